@@ -1,0 +1,23 @@
+#ifndef GPIPM_INTERFACES_TEST__TEST_MESSAGES_HPP_
+#define GPIPM_INTERFACES_TEST__TEST_MESSAGES_HPP_
+
+// Fully populated sample messages shared by the tests.
+
+#include <cstddef>
+
+#include "gpipm_interfaces/msg/camera_info.hpp"
+#include "gpipm_interfaces/msg/load_node_request.hpp"
+#include "gpipm_interfaces/msg/point_cloud2.hpp"
+#include "gpipm_interfaces/msg/tf_message.hpp"
+
+namespace gpipm_interfaces::test {
+
+// An unorganized x/y/z/rgb cloud with `data_bytes` bytes of data (rounded down to whole points).
+msg::PointCloud2 make_cloud(std::size_t data_bytes);
+msg::TFMessage make_tf_message();
+msg::LoadNodeRequest make_load_node_request();
+msg::CameraInfo make_camera_info();
+
+}  // namespace gpipm_interfaces::test
+
+#endif  // GPIPM_INTERFACES_TEST__TEST_MESSAGES_HPP_

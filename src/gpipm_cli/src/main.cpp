@@ -1,0 +1,100 @@
+// gpipm: the command line of the workspace (launch, component, topic, param), shaped like `ros2`.
+#include <iostream>
+
+#include "cli.hpp"
+
+namespace gpipm::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"launch", "run a launch file",
+       "usage: gpipm launch FILE [name:=value ...] [--print] [--load-timeout SECONDS] [--duration SECONDS]\n"
+       "  Starts the containers and nodes of a *.launch.yaml file, loads the composable nodes, relays output,\n"
+       "  and shuts everything down on SIGINT/SIGTERM (or after --duration). --print shows the resolved plan.",
+       launch_command},
+      {"component list", "components loaded in running containers",
+       "usage: gpipm component list [CONTAINER] [--timeout SECONDS]\n"
+       "  Without CONTAINER, every container found on the network.",
+       component_list},
+      {"component types", "components installed (the index)",
+       "usage: gpipm component types [PACKAGE]", component_types},
+      {"component load", "load a component into a running container",
+       "usage: gpipm component load CONTAINER PACKAGE PLUGIN [-n NAME] [--namespace NS] [-r FROM:=TO ...]\n"
+       "                            [-p NAME:=VALUE ...] [--params-file FILE ...] [--timeout SECONDS]",
+       component_load},
+      {"component unload", "unload a component by id",
+       "usage: gpipm component unload CONTAINER ID [--timeout SECONDS]", component_unload},
+      {"topic list", "topics on the network",
+       "usage: gpipm topic list [-t] [--timeout SECONDS]\n  -t also prints each topic's type.", topic_list},
+      {"topic echo", "print messages of a topic as YAML",
+       "usage: gpipm topic echo TOPIC [--count N] [--timeout SECONDS] [--max-array N]", topic_echo},
+      {"topic hz", "message rate of a topic",
+       "usage: gpipm topic hz TOPIC [--window N] [--duration SECONDS]", topic_hz},
+      {"param list", "parameters of a node",
+       "usage: gpipm param list NODE [--prefix P] [--timeout SECONDS]", param_list},
+      {"param get", "values of parameters of a node",
+       "usage: gpipm param get NODE NAME [NAME ...] [--timeout SECONDS]", param_get},
+  };
+  return table;
+}
+
+}  // namespace gpipm::cli
+
+int main(int argc, char** argv) {
+  using namespace gpipm::cli;
+  std::vector<std::string> words(argv + 1, argv + argc);
+  auto print_overview = [] {
+    std::cout << "usage: gpipm COMMAND [ARGS]  (gpipm COMMAND --help for details)\n\ncommands:\n";
+    for (const auto& c : commands()) std::cout << "  " << c.name << std::string(20 - std::min<size_t>(19, c.name.size()), ' ') << c.summary << "\n";
+  };
+  if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
+    print_overview();
+    return words.empty() ? 2 : 0;
+  }
+  // Longest matching command name ("component list" before "component").
+  const Command* cmd = nullptr;
+  size_t used = 0;
+  for (const auto& c : commands()) {
+    std::vector<std::string> parts;
+    size_t start = 0, sp;
+    while ((sp = c.name.find(' ', start)) != std::string::npos) {
+      parts.push_back(c.name.substr(start, sp - start));
+      start = sp + 1;
+    }
+    parts.push_back(c.name.substr(start));
+    if (parts.size() > words.size() || parts.size() <= used) continue;
+    if (std::equal(parts.begin(), parts.end(), words.begin())) {
+      cmd = &c;
+      used = parts.size();
+    }
+  }
+  if (cmd == nullptr) {
+    std::string group = words[0];
+    bool known_group = false;
+    for (const auto& c : commands())
+      if (c.name.rfind(group + " ", 0) == 0) {
+        if (!known_group) std::cerr << "gpipm " << group << ": choose one of:\n";
+        known_group = true;
+        std::cerr << "  gpipm " << c.name << "  - " << c.summary << "\n";
+      }
+    if (!known_group) {
+      std::cerr << "gpipm: unknown command '" << words[0] << "'\n";
+      print_overview();
+    }
+    return (known_group && words.size() > 1 && (words[1] == "--help" || words[1] == "-h")) ? 0 : 2;
+  }
+  Args args(std::vector<std::string>(words.begin() + static_cast<long>(used), words.end()));
+  if (args.flag("--help") || args.flag("-h")) {
+    std::cout << cmd->usage << "\n";
+    return 0;
+  }
+  try {
+    return cmd->run(args);
+  } catch (const UsageError& e) {
+    std::cerr << "gpipm " << cmd->name << ": " << e.what() << "\n" << cmd->usage << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gpipm " << cmd->name << ": " << e.what() << "\n";
+    return 1;
+  }
+}

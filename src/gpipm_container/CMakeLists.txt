@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.16)
+project(gpipm_container LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(gpipm_runtime REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# The container logic and the launcher, as a library the `gpipm` command and tests link.
+add_library(gpipm_container SHARED
+  src/child_process.cpp
+  src/component_manager.cpp
+  src/launch_description.cpp
+  src/launcher.cpp
+  src/substitution.cpp
+)
+target_include_directories(gpipm_container PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(gpipm_container PUBLIC gpipm_runtime::gpipm_runtime PRIVATE yaml-cpp)
+
+# Three container executables, as ROS 2 has: single-threaded, multi-threaded, one thread per component.
+foreach(variant IN ITEMS "component_container;0" "component_container_mt;1" "component_container_isolated;2")
+  list(GET variant 0 exe)
+  list(GET variant 1 threading)
+  add_executable(${exe} src/component_container.cpp)
+  target_compile_definitions(${exe} PRIVATE GPIPM_CONTAINER_THREADING=${threading})
+  target_link_libraries(${exe} PRIVATE gpipm_container)
+  install(TARGETS ${exe} DESTINATION lib/gpipm_container)
+endforeach()
+
+install(TARGETS gpipm_container EXPORT gpipm_containerTargets LIBRARY DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT gpipm_containerTargets NAMESPACE gpipm_container:: DESTINATION share/gpipm_container/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_containerConfig.cmake"
+"include(CMakeFindDependencyMacro)
+find_dependency(gpipm_runtime)
+include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_containerTargets.cmake\")
+")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_containerConfig.cmake" DESTINATION share/gpipm_container/cmake)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  set(GPIPM_TEST_DOMAIN_BASE 130)
+  set(data "${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  file(GLOB container_tests CONFIGURE_DEPENDS test/test_*.cpp)
+  foreach(t IN LISTS container_tests)
+    get_filename_component(name ${t} NAME_WE)
+    gpipm_add_gtest(${name} ${t} LIBS gpipm_container yaml-cpp ENV "GPIPM_TEST_DATA=${data}")
+    target_compile_definitions(${name} PRIVATE GPIPM_TEST_DATA_DIR="${data}")
+  endforeach()
+endif()

@@ -1,0 +1,51 @@
+#pragma once
+// A child process started by the launcher: its own process group (so signals reach it only through us), stdout
+// and stderr merged into one pipe that we read line by line, and the last lines kept for the report if it dies.
+#include <sys/types.h>
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gpipm::launch {
+
+class ChildProcess {
+ public:
+  // Throws std::runtime_error naming the executable when it cannot be started.
+  ChildProcess(std::string name, std::vector<std::string> argv, std::vector<std::string> extra_env = {});
+  ~ChildProcess();  // kills a still-running child (SIGKILL to its group) and reaps it
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  const std::string& name() const { return name_; }
+  pid_t pid() const { return pid_; }
+  int output_fd() const { return out_fd_; }
+  // Reads what is available; complete lines are appended to `lines` (and kept in the tail).
+  void read_output(std::vector<std::string>& lines);
+  // Non-blocking; true once the child has exited (status available).
+  bool poll_exit();
+  bool running() const { return !exited_; }
+  void signal(int sig);
+  // "exited with status 3", "killed by signal 11 (Segmentation fault)"
+  std::string describe_exit() const;
+  bool exited_cleanly() const;  // status 0, or ended by the SIGINT/SIGTERM we sent it
+  int exit_status() const { return status_; }
+  const std::deque<std::string>& tail() const { return tail_; }
+
+ private:
+  std::string name_;
+  pid_t pid_ = -1;
+  int out_fd_ = -1;
+  bool exited_ = false;
+  int status_ = 0;
+  std::string partial_;
+  std::deque<std::string> tail_;
+  bool we_signalled_ = false;
+};
+
+// Finds an executable of a package: <prefix>/lib/<pkg>/<exec>, then <prefix>/bin/<exec>, over the component
+// search prefixes. Throws std::runtime_error listing where it looked.
+std::string find_executable(const std::string& package, const std::string& exec);
+
+}  // namespace gpipm::launch

@@ -1,0 +1,61 @@
+#pragma once
+// The heart of a component container: serves ~/_container/load_node, unload_node and list_nodes, creates
+// components from the installed index, and runs them on the container's executor (or, isolated, each on its
+// own single-threaded executor thread). Any failure while loading is returned to the caller with the reason;
+// the container keeps serving.
+#include <gpipm_interfaces/msg/list_nodes_reply.hpp>
+#include <gpipm_interfaces/msg/list_nodes_request.hpp>
+#include <gpipm_interfaces/msg/load_node_reply.hpp>
+#include <gpipm_interfaces/msg/load_node_request.hpp>
+#include <gpipm_interfaces/msg/unload_node_reply.hpp>
+#include <gpipm_interfaces/msg/unload_node_request.hpp>
+
+#include <gpipm/component_loader.hpp>
+#include <gpipm/executor.hpp>
+#include <gpipm/node.hpp>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+namespace gpipm::container {
+
+namespace msg = gpipm_interfaces::msg;
+
+class ComponentManager : public Node {
+ public:
+  enum class Threading { Shared, Isolated };
+
+  // `executor` runs this node and, unless isolated, every loaded component.
+  ComponentManager(const std::string& name, const std::string& ns, std::shared_ptr<Executor> executor,
+                   Threading threading, NodeOptions options = {});
+  ~ComponentManager() override;
+
+  msg::LoadNodeReply load(const msg::LoadNodeRequest& request);
+  msg::UnloadNodeReply unload(const msg::UnloadNodeRequest& request);
+  msg::ListNodesReply list() const;
+  // Unloads every component, newest first (on shutdown).
+  void unload_all();
+
+ private:
+  struct Loaded {
+    std::string plugin;
+    std::unique_ptr<Node> node;
+    std::unique_ptr<Executor> own_executor;  // isolated threading only
+    std::thread thread;
+  };
+  void destroy(Loaded& c);
+
+  std::shared_ptr<Executor> executor_;
+  Threading threading_;
+  ComponentLoader loader_;
+  mutable std::mutex mutex_;
+  uint64_t next_id_ = 1;
+  std::map<uint64_t, Loaded> loaded_;
+  std::shared_ptr<Service<msg::LoadNodeRequest, msg::LoadNodeReply>> load_service_;
+  std::shared_ptr<Service<msg::UnloadNodeRequest, msg::UnloadNodeReply>> unload_service_;
+  std::shared_ptr<Service<msg::ListNodesRequest, msg::ListNodesReply>> list_service_;
+};
+
+}  // namespace gpipm::container

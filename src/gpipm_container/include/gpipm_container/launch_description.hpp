@@ -1,0 +1,121 @@
+// The launch file (*.launch.yaml) parser: turns a file shaped like a ROS 2 YAML launch file into
+// a LaunchPlan of containers, their composable nodes, and standalone nodes. Nothing is started
+// here; every problem is reported before anything runs.
+//
+//   launch:
+//     - arg: {name: scene, default: kitchen_mixed, description: "..."}
+//     - let: {name: tag, value: "$(var scene)_2"}
+//     - node_container:
+//         {pkg: gpipm_container, exec: component_container, name: perception, namespace: "",
+//          required: true, host: robot,
+//          composable_node: [{pkg: gpipm_sim, plugin: gpipm_sim::RgbdSensor, name: sensor,
+//                             namespace: "", param: [{from: config/sim.params.yaml},
+//                             {name: scene, value: $(var scene)}],
+//                             remap: [{from: cloud, to: /sensor/points}],
+//                             extra_arg: [{name: use_intra_process_comms, value: true}]}]}
+//     - node: {pkg: gpipm_bag, exec: record, name: recorder, args: "--all -o sessions/",
+//              required: false, respawn: false, param: [...], remap: [...]}
+//     - include: {file: other.launch.yaml, arg: [{name: a, value: b}]}
+//
+// Semantics:
+// - Actions run in order: $(var x) sees the args and lets defined above it.
+// - An included file starts with a fresh scope holding only the args the include passes; it must
+//   declare each of them (like the command line for the top file). Its nodes join the plan.
+// - Namespaces are stored absolute ("/" for the root, no trailing '/'). A relative or empty
+//   container/node namespace is taken from the root; a composable node's relative or empty
+//   namespace is taken relative to its container's namespace.
+// - A null value of an optional key (e.g. "namespace:") counts as the empty string.
+// - Parameter values are typed like YAML/ROS after substitution: a plain scalar such as
+//   "$(var rate)" that substitutes to "30" is an integer, a quoted one stays a string, and a plain
+//   scalar that substitutes to nothing is the empty string.
+// - Relative param files and include files are found in the launch file's directory, then in each
+//   of its ancestors, then in the current directory; param files are validated on load.
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gpipm_container/substitution.hpp"
+
+namespace gpipm::launch {
+
+// what() begins with "path:line:column: " and names the key.
+class LaunchError : public std::runtime_error {
+ public:
+  LaunchError(const std::string& path, int line, int column, const std::string& message);
+  const std::string& path() const { return path_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string path_;
+  int line_;
+  int column_;
+  std::string message_;
+};
+
+// One "param" (or "extra_arg") entry: a file (`file` set, name/value_text empty) or a value.
+struct ParamEntry {
+  std::string file;  // resolved absolute path of a validated parameter file, or empty
+  std::string name;
+  std::string value_text;  // canonical YAML flow text: gpipm::parse_parameter_value(value_text)
+                           // gives the typed value (e.g. "30", "'30'", "[1, 2]", "kitchen")
+  std::string source;      // "launch.yaml:12"
+};
+
+struct Remap {
+  std::string from, to;
+};
+
+struct ComposableNodeSpec {
+  std::string pkg, plugin, name, ns;
+  std::vector<ParamEntry> params;
+  std::vector<Remap> remaps;
+  std::vector<ParamEntry> extra_args;
+  std::string source;
+};
+
+struct ContainerSpec {
+  std::string pkg, exec, name, ns, host;
+  bool required = true;
+  std::vector<ComposableNodeSpec> nodes;
+  std::string source;
+};
+
+struct NodeSpec {
+  std::string pkg, exec, name, ns, host;
+  std::vector<std::string> args;  // "args" split like a shell does (whitespace, '...', "...")
+  bool required = false;
+  bool respawn = false;
+  std::vector<ParamEntry> params;
+  std::vector<Remap> remaps;
+  std::string source;
+};
+
+struct LaunchPlan {
+  std::string file;                         // the top launch file, as given
+  std::map<std::string, std::string> args;  // the top file's args with their final values
+  std::vector<ContainerSpec> containers;    // in file order (includes expanded in place)
+  std::vector<NodeSpec> nodes;
+  std::string to_string() const;  // human-readable, for `gpipm launch --print`
+};
+
+// "/" + "cam" -> "/cam"; "/robot" + "cam" -> "/robot/cam".
+std::string fully_qualified_name(const std::string& ns, const std::string& name);
+
+// Parses and checks `path` and everything it includes. `cli_args` are the values of the file's
+// declared args (see parse_launch_arguments). Throws LaunchError.
+LaunchPlan load_launch_file(const std::string& path,
+                            const std::map<std::string, std::string>& cli_args,
+                            const PathResolver& resolver = {});
+
+// {"scene:=kitchen", "rate:=30"} -> {{"scene", "kitchen"}, {"rate", "30"}}. Throws
+// std::invalid_argument naming the argument for a missing ":=", an invalid name or a name given
+// twice.
+std::map<std::string, std::string> parse_launch_arguments(
+    const std::vector<std::string>& arguments);
+
+}  // namespace gpipm::launch

@@ -1,0 +1,148 @@
+#include "gpipm_container/child_process.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#include <gpipm/component_loader.hpp>
+
+namespace gpipm::launch {
+
+namespace {
+constexpr size_t kTailLines = 30;
+}
+
+ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv, std::vector<std::string> extra_env)
+    : name_(std::move(name)) {
+  if (argv.empty()) throw std::runtime_error("process '" + name_ + "': empty command");
+  int pipefd[2];
+  if (::pipe2(pipefd, O_CLOEXEC) != 0) throw std::runtime_error("process '" + name_ + "': pipe failed");
+  // An exec failure is reported through a close-on-exec pipe, so the caller gets a real error, not a dead child.
+  int errpipe[2];
+  if (::pipe2(errpipe, O_CLOEXEC) != 0) throw std::runtime_error("process '" + name_ + "': pipe failed");
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  pid_ = ::fork();
+  if (pid_ < 0) throw std::runtime_error("process '" + name_ + "': fork failed: " + std::strerror(errno));
+  if (pid_ == 0) {
+    ::setpgid(0, 0);
+    ::dup2(pipefd[1], STDOUT_FILENO);
+    ::dup2(pipefd[1], STDERR_FILENO);
+    ::close(STDIN_FILENO);
+    for (auto& e : extra_env) ::putenv(e.data());
+    ::execvp(args[0], args.data());
+    const int err = errno;
+    (void)!::write(errpipe[1], &err, sizeof err);
+    ::_exit(127);
+  }
+  ::setpgid(pid_, pid_);  // also here: no race with an early signal
+  ::close(pipefd[1]);
+  ::close(errpipe[1]);
+  int err = 0;
+  const ssize_t n = ::read(errpipe[0], &err, sizeof err);
+  ::close(errpipe[0]);
+  if (n == sizeof err) {
+    ::close(pipefd[0]);
+    ::waitpid(pid_, nullptr, 0);
+    exited_ = true;
+    throw std::runtime_error("process '" + name_ + "': cannot execute '" + argv[0] + "': " + std::strerror(err));
+  }
+  out_fd_ = pipefd[0];
+  ::fcntl(out_fd_, F_SETFL, ::fcntl(out_fd_, F_GETFL) | O_NONBLOCK);
+}
+
+ChildProcess::~ChildProcess() {
+  if (!exited_ && pid_ > 0) {
+    ::kill(-pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+  }
+  if (out_fd_ >= 0) ::close(out_fd_);
+}
+
+void ChildProcess::read_output(std::vector<std::string>& lines) {
+  if (out_fd_ < 0) return;
+  char buf[8192];
+  for (;;) {
+    const ssize_t n = ::read(out_fd_, buf, sizeof buf);
+    if (n <= 0) {
+      if (n == 0) {  // EOF: flush an unterminated last line
+        if (!partial_.empty()) {
+          lines.push_back(partial_);
+          tail_.push_back(std::move(partial_));
+          partial_.clear();
+        }
+        ::close(out_fd_);
+        out_fd_ = -1;
+      }
+      break;
+    }
+    partial_.append(buf, static_cast<size_t>(n));
+    size_t pos;
+    while ((pos = partial_.find('\n')) != std::string::npos) {
+      std::string line = partial_.substr(0, pos);
+      partial_.erase(0, pos + 1);
+      lines.push_back(line);
+      tail_.push_back(std::move(line));
+      if (tail_.size() > kTailLines) tail_.pop_front();
+    }
+  }
+}
+
+bool ChildProcess::poll_exit() {
+  if (exited_) return true;
+  int status = 0;
+  const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+  if (r == pid_) {
+    exited_ = true;
+    status_ = status;
+  }
+  return exited_;
+}
+
+void ChildProcess::signal(int sig) {
+  if (exited_) return;
+  we_signalled_ = true;
+  ::kill(-pid_, sig);
+}
+
+std::string ChildProcess::describe_exit() const {
+  if (!exited_) return "still running";
+  if (WIFEXITED(status_)) return "exited with status " + std::to_string(WEXITSTATUS(status_));
+  if (WIFSIGNALED(status_)) {
+    const int sig = WTERMSIG(status_);
+    return "killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
+  }
+  return "ended with wait status " + std::to_string(status_);
+}
+
+bool ChildProcess::exited_cleanly() const {
+  if (!exited_) return false;
+  if (WIFEXITED(status_)) return WEXITSTATUS(status_) == 0;
+  if (WIFSIGNALED(status_)) {
+    const int sig = WTERMSIG(status_);
+    return we_signalled_ && (sig == SIGINT || sig == SIGTERM);
+  }
+  return false;
+}
+
+std::string find_executable(const std::string& package, const std::string& exec) {
+  namespace fs = std::filesystem;
+  std::string looked;
+  std::error_code ec;
+  for (const auto& prefix : component_search_prefixes()) {
+    for (const fs::path& p : {fs::path(prefix) / "lib" / package / exec, fs::path(prefix) / "bin" / exec}) {
+      if (fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0) return p.string();
+      looked += "\n  " + p.string();
+    }
+  }
+  throw std::runtime_error("executable '" + exec + "' of package '" + package + "' not found; looked in:" + looked);
+}
+
+}  // namespace gpipm::launch

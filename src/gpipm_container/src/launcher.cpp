@@ -1,0 +1,262 @@
+#include "gpipm_container/launcher.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <gpipm/context.hpp>
+#include <gpipm/names.hpp>
+#include <gpipm/parameter_msg.hpp>
+#include <gpipm/parameter_value.hpp>
+#include <gpipm/service.hpp>
+#include <gpipm_interfaces/msg/load_node_reply.hpp>
+#include <gpipm_interfaces/msg/load_node_request.hpp>
+
+#include "gpipm_container/child_process.hpp"
+
+namespace gpipm::launch {
+
+namespace msg = gpipm_interfaces::msg;
+
+namespace {
+
+int g_signal_pipe[2] = {-1, -1};
+void on_signal(int sig) {
+  const unsigned char s = static_cast<unsigned char>(sig);
+  const int saved = errno;
+  (void)!::write(g_signal_pipe[1], &s, 1);
+  errno = saved;
+}
+
+void install_launcher_signals() {
+  if (g_signal_pipe[0] >= 0) return;
+  if (::pipe2(g_signal_pipe, O_CLOEXEC | O_NONBLOCK) != 0) throw std::runtime_error("launcher: pipe failed");
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+std::vector<std::string> ros_args(const std::string& name, const std::string& ns,
+                                  const std::vector<Remap>& remaps, const std::vector<ParamEntry>& params) {
+  std::vector<std::string> a{"--ros-args", "-r", "__node:=" + name};
+  if (!ns.empty()) a.insert(a.end(), {"-r", "__ns:=" + ns});
+  for (const auto& r : remaps) a.insert(a.end(), {"-r", r.from + ":=" + r.to});
+  for (const auto& p : params) {
+    if (!p.file.empty()) a.insert(a.end(), {"--params-file", p.file});
+    else a.insert(a.end(), {"-p", p.name + ":=" + p.value_text});
+  }
+  return a;
+}
+
+msg::LoadNodeRequest make_load_request(const ComposableNodeSpec& n) {
+  msg::LoadNodeRequest rq;
+  rq.package_name = n.pkg;
+  rq.plugin_name = n.plugin;
+  rq.node_name = n.name;
+  rq.node_namespace = n.ns;
+  for (const auto& r : n.remaps) rq.remap_rules.push_back(r.from + ":=" + r.to);
+  for (const auto& p : n.params) {
+    if (!p.file.empty()) {
+      rq.parameter_files.push_back(p.file);
+      continue;
+    }
+    msg::Parameter m;
+    m.name = p.name;
+    m.value = to_msg(parse_parameter_value(p.value_text));
+    rq.parameters.push_back(std::move(m));
+    rq.parameter_sources.push_back(p.source);
+  }
+  for (const auto& p : n.extra_args) {
+    msg::Parameter m;
+    m.name = p.name;
+    m.value = to_msg(parse_parameter_value(p.value_text));
+    rq.extra_arguments.push_back(std::move(m));
+  }
+  return rq;
+}
+
+struct Proc {
+  std::unique_ptr<ChildProcess> child;
+  bool required = false;
+  bool reported = false;
+};
+
+}  // namespace
+
+Launcher::Launcher(LaunchPlan plan, LauncherOptions options) : plan_(std::move(plan)), options_(options) {}
+
+int Launcher::run() {
+  install_launcher_signals();
+  std::vector<Proc> procs;
+  std::mutex out_mutex;
+  auto say = [&](const std::string& line) {
+    std::lock_guard<std::mutex> lock(out_mutex);
+    std::cout << "[launch] " << line << std::endl;
+  };
+
+  int exit_code = 0;
+  try {
+    for (const auto& c : plan_.containers) {
+      std::vector<std::string> argv{find_executable(c.pkg, c.exec)};
+      auto extra = ros_args(c.name, c.ns, {}, {});
+      argv.insert(argv.end(), extra.begin(), extra.end());
+      procs.push_back({std::make_unique<ChildProcess>(c.name, argv), c.required});
+      say("started container '" + c.name + "' (pid " + std::to_string(procs.back().child->pid()) + ")");
+    }
+    for (const auto& n : plan_.nodes) {
+      std::vector<std::string> argv{find_executable(n.pkg, n.exec)};
+      argv.insert(argv.end(), n.args.begin(), n.args.end());
+      auto extra = ros_args(n.name, n.ns, n.remaps, n.params);
+      argv.insert(argv.end(), extra.begin(), extra.end());
+      procs.push_back({std::make_unique<ChildProcess>(n.name, argv), n.required});
+      say("started node '" + n.name + "' (pid " + std::to_string(procs.back().child->pid()) + ")");
+    }
+  } catch (const std::exception& e) {
+    say(std::string("error: ") + e.what());
+    exit_code = 1;
+  }
+
+  // Loading runs beside the monitor loop so that output keeps flowing while components construct.
+  std::atomic<bool> loads_done{false};
+  std::atomic<bool> load_failed{false};
+  std::atomic<bool> stop_loading{false};
+  std::thread loader;
+  if (exit_code == 0) {
+    loader = std::thread([&] {
+      try {
+        auto ctx = Context::default_context();
+        for (const auto& c : plan_.containers) {
+          const std::string service =
+              fully_qualified_node_name(c.ns.empty() ? "/" : c.ns, c.name) + "/_container/load_node";
+          Client<msg::LoadNodeRequest, msg::LoadNodeReply> client(ctx, service);
+          if (!c.nodes.empty() && !client.wait_for_service(options_.container_timeout)) {
+            if (stop_loading) return;
+            say("error: container '" + c.name + "' did not offer " + service + " within " +
+                std::to_string(options_.container_timeout.count()) + " ms");
+            load_failed = true;
+            return;
+          }
+          for (const auto& n : c.nodes) {
+            if (stop_loading) return;
+            const auto reply = client.call(make_load_request(n), options_.load_timeout);
+            if (!reply.success) {
+              say("error: " + n.source + ": " + reply.error_message);
+              load_failed = true;
+              return;
+            }
+            say("loaded " + n.plugin + " as " + reply.full_node_name + " into '" + c.name + "'");
+          }
+        }
+      } catch (const std::exception& e) {
+        if (!stop_loading) {
+          say(std::string("error: loading components: ") + e.what());
+          load_failed = true;
+        }
+      }
+      loads_done = true;
+    });
+  }
+
+  bool shutting_down = exit_code != 0;
+  auto shutdown_started = std::chrono::steady_clock::now();
+  int escalation = 0;  // 0: none sent yet, 1: SIGINT sent, 2: SIGTERM sent, 3: SIGKILL sent
+  auto begin_shutdown = [&](const std::string& why) {
+    if (!shutting_down) say("shutting down: " + why);
+    shutting_down = true;
+  };
+
+  const auto started = std::chrono::steady_clock::now();
+  for (;;) {
+    if (options_.run_for.count() > 0 && !shutting_down &&
+        std::chrono::steady_clock::now() - started > options_.run_for)
+      begin_shutdown("ran for the requested " + std::to_string(options_.run_for.count() / 1000.0) + " s");
+    std::vector<pollfd> fds;
+    fds.push_back({g_signal_pipe[0], POLLIN, 0});
+    for (auto& p : procs)
+      if (p.child->output_fd() >= 0) fds.push_back({p.child->output_fd(), POLLIN, 0});
+    (void)::poll(fds.data(), fds.size(), 50);
+
+    unsigned char sig = 0;
+    while (::read(g_signal_pipe[0], &sig, 1) == 1)
+      begin_shutdown(sig == SIGINT ? "SIGINT received" : "SIGTERM received");
+
+    for (auto& p : procs) {
+      std::vector<std::string> lines;
+      p.child->read_output(lines);
+      if (!lines.empty()) {
+        std::lock_guard<std::mutex> lock(out_mutex);
+        for (auto& l : lines) std::cout << "[" << p.child->name() << "] " << l << '\n';
+        std::cout.flush();
+      }
+    }
+    bool all_exited = true;
+    for (auto& p : procs) {
+      if (!p.child->poll_exit()) {
+        all_exited = false;
+        continue;
+      }
+      if (p.reported) continue;
+      p.reported = true;
+      if (shutting_down && p.child->exited_cleanly()) {
+        say("process '" + p.child->name() + "' " + p.child->describe_exit());
+        continue;
+      }
+      const bool clean = p.child->exited_cleanly();
+      std::string report = "process '" + p.child->name() + "' (pid " + std::to_string(p.child->pid()) + ") " +
+                           p.child->describe_exit();
+      if (!clean && !p.child->tail().empty()) {
+        report += "; last lines:";
+        for (const auto& l : p.child->tail()) report += "\n    " + l;
+      }
+      say(report);
+      if (p.required) {
+        // A required process that finishes its job ends the launch; one that fails makes it fail.
+        if (!clean) exit_code = 1;
+        begin_shutdown("required process '" + p.child->name() + "' " + (clean ? "finished" : "failed"));
+      }
+    }
+    if (load_failed && !shutting_down) {
+      exit_code = 1;
+      begin_shutdown("a component failed to load");
+    }
+    if (all_exited) break;
+    if (shutting_down) {
+      const auto now = std::chrono::steady_clock::now();
+      if (escalation == 0) {
+        shutdown_started = now;
+        for (auto& p : procs) p.child->signal(SIGINT);
+        escalation = 1;
+      } else if (escalation == 1 && now - shutdown_started > options_.shutdown_timeout) {
+        say("processes still running after SIGINT; sending SIGTERM");
+        for (auto& p : procs) p.child->signal(SIGTERM);
+        escalation = 2;
+      } else if (escalation == 2 && now - shutdown_started > 2 * options_.shutdown_timeout) {
+        say("processes still running after SIGTERM; sending SIGKILL");
+        for (auto& p : procs) p.child->signal(SIGKILL);
+        escalation = 3;
+        exit_code = exit_code ? exit_code : 1;
+      }
+    }
+  }
+  stop_loading = true;
+  Context::default_context()->shutdown("launch ended");  // interrupts a pending load call
+  if (loader.joinable()) loader.join();
+  for (auto& p : procs)
+    if (p.required && !p.child->exited_cleanly()) exit_code = exit_code ? exit_code : 1;
+  say(exit_code == 0 ? "all processes ended cleanly" : "ended with errors (exit code " + std::to_string(exit_code) + ")");
+  return exit_code;
+}
+
+}  // namespace gpipm::launch

@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.16)
+project(gpipm_perception LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(gpipm_interfaces REQUIRED)
+find_package(gpipm_runtime REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Debian 12: PCL's config loads VTK, whose VTK::mpi target links MPI::MPI_C without finding MPI. We use no VTK;
+# an empty stand-in target lets the configuration load without installing an MPI implementation.
+find_package(MPI QUIET COMPONENTS C)
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
+find_package(PCL 1.12 REQUIRED COMPONENTS common io)
+
+# The algorithms: no DDS here, testable alone.
+add_library(gpipm_perception SHARED src/cloud_io.cpp src/synthetic_tabletop.cpp)
+target_include_directories(gpipm_perception PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_include_directories(gpipm_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(gpipm_perception PUBLIC gpipm_interfaces::gpipm_interfaces Eigen3::Eigen
+  PRIVATE ${PCL_LIBRARIES})
+
+# The components: thin adapters from messages to the library.
+add_library(gpipm_perception_components SHARED
+  src/components/cloud_monitor.cpp
+  src/components/pcd_publisher.cpp)
+target_link_libraries(gpipm_perception_components PRIVATE gpipm_perception gpipm_runtime::gpipm_runtime)
+gpipm_register_component(gpipm_perception_components
+  "gpipm_perception::PcdPublisher"
+  "gpipm_perception::CloudMonitor")
+
+install(TARGETS gpipm_perception gpipm_perception_components LIBRARY DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  set(GPIPM_TEST_DOMAIN_BASE 150)
+  gpipm_add_gtest(test_cloud_io test/test_cloud_io.cpp LIBS gpipm_perception)
+endif()

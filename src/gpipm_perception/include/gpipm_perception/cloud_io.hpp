@@ -1,0 +1,26 @@
+#pragma once
+// Reading point clouds from PCD files into the PointCloud2 message layout (the same field layout PCL uses), and
+// checking that a cloud message is consistent before anyone indexes into it.
+#include <gpipm_interfaces/msg/point_cloud2.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace gpipm_perception {
+
+class CloudError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws CloudError naming the file and the reason (missing, unreadable, malformed, inconsistent sizes).
+gpipm_interfaces::msg::PointCloud2 load_pcd(const std::string& path);
+
+// Throws CloudError describing the first inconsistency (width*height vs data size, point_step vs fields,
+// row_step, fields past the point end). `what` names the cloud in the message.
+void validate_cloud(const gpipm_interfaces::msg::PointCloud2& cloud, const std::string& what = "cloud");
+
+// Points whose x, y and z are all finite (a PCL/ROS cloud marks missing depth with NaN).
+size_t count_finite_points(const gpipm_interfaces::msg::PointCloud2& cloud);
+
+}  // namespace gpipm_perception

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>gpipm_perception</name>
+  <version>0.1.0</version>
+  <description>Perception library and components: cloud I/O and checks (segmentation and description to come).</description>
+  <maintainer email="dev@gpipm.invalid">gpipm developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>cmake</buildtool_depend>
+  <depend>gpipm_interfaces</depend>
+  <depend>gpipm_runtime</depend>
+  <depend>libpcl-dev</depend>
+  <depend>eigen</depend>
+  <test_depend>gtest</test_depend>
+  <export><build_type>cmake</build_type></export>
+</package>

@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.16)
+project(gpipm_runtime LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(gpipm_interfaces REQUIRED)
+find_package(CycloneDDS REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_library(gpipm_runtime SHARED
+  src/clock.cpp
+  src/component_loader.cpp
+  src/context.cpp
+  src/dds_error.cpp
+  src/executor.cpp
+  src/graph.cpp
+  src/intra_process.cpp
+  src/logger.cpp
+  src/names.cpp
+  src/node.cpp
+  src/parameter_file.cpp
+  src/parameter_msg.cpp
+  src/parameter_store.cpp
+  src/parameter_value.cpp
+  src/publisher.cpp
+  src/qos.cpp
+  src/ros_args.cpp
+  src/service.cpp
+  src/subscription.cpp
+  src/thread_pool.cpp
+  src/timer.cpp
+  src/transform_buffer.cpp
+  src/transforms.cpp
+  src/waitable.cpp
+)
+target_include_directories(gpipm_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(gpipm_runtime
+  PUBLIC gpipm_interfaces::gpipm_interfaces CycloneDDS::ddsc Eigen3::Eigen Threads::Threads
+  PUBLIC yaml-cpp PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(gpipm_runtime PRIVATE
+  GPIPM_RUNTIME_INSTALL_SHARE="${CMAKE_INSTALL_PREFIX}/share/gpipm_runtime")
+
+# The workspace's DDS configuration (config/cyclonedds.xml at the root) is installed with the runtime,
+# which uses it by default.
+set(GPIPM_DDS_CONFIG "${CMAKE_CURRENT_SOURCE_DIR}/../../config/cyclonedds.xml")
+if(NOT EXISTS "${GPIPM_DDS_CONFIG}")
+  message(FATAL_ERROR "missing ${GPIPM_DDS_CONFIG}")
+endif()
+
+install(TARGETS gpipm_runtime EXPORT gpipm_runtimeTargets LIBRARY DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)
+install(FILES "${GPIPM_DDS_CONFIG}" DESTINATION share/gpipm_runtime)
+install(EXPORT gpipm_runtimeTargets NAMESPACE gpipm_runtime:: DESTINATION share/gpipm_runtime/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_runtimeConfig.cmake"
+"include(CMakeFindDependencyMacro)
+find_dependency(gpipm_interfaces)
+find_dependency(CycloneDDS)
+find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(yaml-cpp)
+find_dependency(Threads)
+include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_runtimeTargets.cmake\")
+include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_runtime-extras.cmake\")
+")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_runtimeConfig.cmake" cmake/gpipm_runtime-extras.cmake
+  DESTINATION share/gpipm_runtime/cmake)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(cmake/gpipm_runtime-extras.cmake)
+  set(GPIPM_TEST_DOMAIN_BASE 100)
+  set(GPIPM_RUNTIME_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  file(GLOB runtime_tests CONFIGURE_DEPENDS test/test_*.cpp)
+  foreach(t IN LISTS runtime_tests)
+    get_filename_component(name ${t} NAME_WE)
+    gpipm_add_gtest(${name} ${t} LIBS gpipm_runtime yaml-cpp
+      ENV "GPIPM_TEST_DATA=${GPIPM_RUNTIME_TEST_DATA};GPIPM_DDS_CONFIG=${GPIPM_DDS_CONFIG}")
+    target_compile_definitions(${name} PRIVATE GPIPM_TEST_DATA_DIR="${GPIPM_RUNTIME_TEST_DATA}")
+  endforeach()
+endif()

@@ -1,0 +1,37 @@
+#pragma once
+// Move-only owner of one DDS entity handle: deleting the owner deletes the entity (and its children).
+#include <dds/dds.h>
+
+#include <utility>
+
+namespace gpipm {
+
+class DdsEntity {
+ public:
+  DdsEntity() = default;
+  explicit DdsEntity(dds_entity_t handle) noexcept : handle_(handle) {}
+  ~DdsEntity() { reset(); }
+  DdsEntity(DdsEntity&& other) noexcept : handle_(std::exchange(other.handle_, 0)) {}
+  DdsEntity& operator=(DdsEntity&& other) noexcept {
+    if (this != &other) {
+      reset();
+      handle_ = std::exchange(other.handle_, 0);
+    }
+    return *this;
+  }
+  DdsEntity(const DdsEntity&) = delete;
+  DdsEntity& operator=(const DdsEntity&) = delete;
+
+  dds_entity_t get() const noexcept { return handle_; }
+  explicit operator bool() const noexcept { return handle_ > 0; }
+  void reset() noexcept {
+    // Deleting may fail only when the domain is already gone (process teardown); nothing to do then.
+    if (handle_ > 0) (void)dds_delete(handle_);
+    handle_ = 0;
+  }
+
+ private:
+  dds_entity_t handle_ = 0;
+};
+
+}  // namespace gpipm

@@ -1,0 +1,76 @@
+#pragma once
+// Typed publisher. Local subscriptions get the very shared_ptr that was published (intra-process, no copy);
+// DDS carries the message only when another process is listening (or for late joiners of a latched topic).
+#include <gpipm_interfaces/message_traits.hpp>
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "gpipm/context.hpp"
+#include "gpipm/dds_entity.hpp"
+#include "gpipm/dds_error.hpp"
+#include "gpipm/intra_process.hpp"
+#include "gpipm/names.hpp"
+#include "gpipm/qos.hpp"
+
+namespace gpipm {
+
+// Type-independent part: the DDS writer, its topic, matching and the intra-process registration.
+class PublisherBase {
+ public:
+  PublisherBase(std::shared_ptr<Context> context, const std::string& topic_fqn, const char* type_name,
+                const dds_topic_descriptor_t* descriptor, const QoS& qos);
+  virtual ~PublisherBase();
+  PublisherBase(const PublisherBase&) = delete;
+  PublisherBase& operator=(const PublisherBase&) = delete;
+
+  const std::string& topic_name() const { return topic_; }
+  const QoS& qos() const { return qos_; }
+  // Readers in other processes currently matched.
+  size_t remote_subscription_count() const;
+  size_t local_subscription_count() const;
+  size_t subscription_count() const { return remote_subscription_count() + local_subscription_count(); }
+  // True once at least n subscriptions (local + remote) are matched, false on timeout.
+  bool wait_for_subscriptions(size_t n, std::chrono::milliseconds timeout) const;
+  dds_entity_t writer() const { return writer_.get(); }
+  uint64_t published_count() const { return published_; }
+
+ protected:
+  void write_c(const void* c_sample);
+  bool needs_dds() const { return qos_.is_latched() || remote_subscription_count() > 0; }
+
+  std::shared_ptr<Context> context_;
+  std::string topic_;
+  QoS qos_;
+  DdsEntity topic_entity_;
+  DdsEntity writer_;
+  uint64_t intra_id_ = 0;
+  std::atomic<uint64_t> published_{0};
+};
+
+template <class T>
+class Publisher : public PublisherBase {
+  static_assert(is_message_v<T>, "Publisher<T> needs a gpipm_interfaces message type");
+  using Traits = MessageTraits<T>;
+
+ public:
+  Publisher(std::shared_ptr<Context> context, const std::string& topic_fqn, const QoS& qos)
+      : PublisherBase(std::move(context), topic_fqn, Traits::type_name, Traits::descriptor(), qos) {}
+
+  void publish(std::shared_ptr<const T> message) {
+    context_->intra_process().publish(intra_id_, message);
+    if (needs_dds()) {
+      CArena arena;
+      typename Traits::CType c{};
+      Traits::to_c(*message, c, arena);
+      write_c(&c);
+    }
+    ++published_;
+  }
+  void publish(const T& message) { publish(std::make_shared<const T>(message)); }
+  void publish(T&& message) { publish(std::make_shared<const T>(std::move(message))); }
+};
+
+}  // namespace gpipm

@@ -1,0 +1,139 @@
+#pragma once
+// Typed subscription. Messages from this process arrive as the publisher's own shared_ptr (intra-process);
+// messages from other processes are taken from DDS (loaned samples) and converted once. The local queue is
+// bounded like the DDS history: keep-last drops the oldest and counts it.
+#include <gpipm_interfaces/message_traits.hpp>
+
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <type_traits>
+
+#include "gpipm/context.hpp"
+#include "gpipm/dds_entity.hpp"
+#include "gpipm/intra_process.hpp"
+#include "gpipm/qos.hpp"
+#include "gpipm/waitable.hpp"
+
+namespace gpipm {
+
+class SubscriptionBase : public Waitable {
+ public:
+  SubscriptionBase(std::shared_ptr<Context> context, const std::string& topic_fqn, const char* type_name,
+                   const dds_topic_descriptor_t* descriptor, const QoS& qos);
+  ~SubscriptionBase() override;
+
+  const std::string& topic_name() const { return topic_; }
+  const QoS& qos() const { return qos_; }
+  void conditions(std::vector<dds_entity_t>& out) const override;
+  // Writers in other processes currently matched.
+  size_t remote_publisher_count() const;
+  uint64_t received_count() const { return received_; }
+  uint64_t dropped_count() const { return dropped_; }
+  dds_entity_t reader() const { return reader_.get(); }
+
+ protected:
+  // Registers with the intra-process manager; called by the typed constructor once it can receive.
+  void register_local(const char* type_name, IntraProcessManager::Push push);
+  void wake_local();
+  void reset_local_wake();
+  size_t queue_limit() const;
+
+  std::shared_ptr<Context> context_;
+  std::string topic_;
+  QoS qos_;
+  DdsEntity topic_entity_;
+  DdsEntity reader_;
+  DdsEntity read_condition_;
+  DdsEntity local_guard_;
+  uint64_t intra_id_ = 0;
+  std::atomic<uint64_t> received_{0};
+  std::atomic<uint64_t> dropped_{0};
+};
+
+template <class T>
+class Subscription : public SubscriptionBase, public std::enable_shared_from_this<Subscription<T>> {
+  static_assert(is_message_v<T>, "Subscription<T> needs a gpipm_interfaces message type");
+  using Traits = MessageTraits<T>;
+
+ public:
+  using Callback = std::function<void(const std::shared_ptr<const T>&)>;
+
+  Subscription(std::shared_ptr<Context> context, const std::string& topic_fqn, const QoS& qos, Callback cb)
+      : SubscriptionBase(std::move(context), topic_fqn, Traits::type_name, Traits::descriptor(), qos),
+        callback_(std::move(cb)) {}
+
+  // Must be called after construction by a shared_ptr owner (Node does): local delivery holds a weak reference.
+  void start() {
+    std::weak_ptr<Subscription<T>> weak = this->shared_from_this();
+    register_local(Traits::type_name, [weak](const std::shared_ptr<const void>& m) {
+      if (auto self = weak.lock()) self->enqueue(std::static_pointer_cast<const T>(m));
+    });
+  }
+
+  bool collect() override {
+    reset_local_wake();
+    take_from_dds();
+    std::lock_guard<std::mutex> lock(mutex_);
+    return !queue_.empty();
+  }
+
+  void execute() override {
+    for (;;) {
+      std::shared_ptr<const T> m;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (queue_.empty()) return;
+        m = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      callback_(m);
+    }
+  }
+
+ private:
+  void enqueue(std::shared_ptr<const T> m) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      queue_.push_back(std::move(m));
+      ++received_;
+      while (queue_.size() > queue_limit()) {
+        queue_.pop_front();
+        ++dropped_;
+      }
+    }
+    wake_local();
+  }
+
+  void take_from_dds() {
+    constexpr int kBatch = 16;
+    for (;;) {
+      void* samples[kBatch] = {nullptr};
+      dds_sample_info_t infos[kBatch];
+      const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
+      if (n <= 0) return;
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (!infos[i].valid_data) continue;
+        auto m = std::make_shared<T>();
+        Traits::from_c(*static_cast<const typename Traits::CType*>(samples[i]), *m);
+        std::lock_guard<std::mutex> lock(mutex_);
+        queue_.push_back(std::move(m));
+        ++received_;
+        while (queue_.size() > queue_limit()) {
+          queue_.pop_front();
+          ++dropped_;
+        }
+      }
+      (void)dds_return_loan(reader_.get(), samples, n);
+      if (n < kBatch) return;
+    }
+  }
+
+  Callback callback_;
+  std::mutex mutex_;
+  std::deque<std::shared_ptr<const T>> queue_;
+};
+
+}  // namespace gpipm

@@ -1,0 +1,167 @@
+#include "gpipm/context.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "gpipm/dds_error.hpp"
+#include "gpipm/intra_process.hpp"
+
+#ifndef GPIPM_RUNTIME_INSTALL_SHARE
+#define GPIPM_RUNTIME_INSTALL_SHARE ""
+#endif
+
+namespace gpipm {
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read DDS configuration '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool file_exists(const std::string& path) { return ::access(path.c_str(), R_OK) == 0; }
+
+}  // namespace
+
+int domain_id_from_environment() {
+  for (const char* var : {"GPIPM_DOMAIN_ID", "ROS_DOMAIN_ID"}) {
+    const char* v = std::getenv(var);
+    if (v == nullptr || *v == '\0') continue;
+    char* end = nullptr;
+    const long id = std::strtol(v, &end, 10);
+    if (*end != '\0' || id < 0 || id > 232)
+      throw std::invalid_argument(std::string(var) + "='" + v + "' is not a DDS domain id (0..232)");
+    return static_cast<int>(id);
+  }
+  return 0;
+}
+
+std::string default_dds_config_path() {
+  if (const char* p = std::getenv("GPIPM_DDS_CONFIG"); p != nullptr && *p != '\0') return p;
+  const std::string installed = std::string(GPIPM_RUNTIME_INSTALL_SHARE) + "/cyclonedds.xml";
+  if (file_exists(installed)) return installed;
+  return {};
+}
+
+Context::Context(const Options& options) : intra_process_(std::make_unique<IntraProcessManager>()) {
+  domain_id_ = options.domain_id >= 0 ? options.domain_id : domain_id_from_environment();
+  std::string xml = options.config_xml;
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  if (xml.empty() && (uri == nullptr || *uri == '\0')) {
+    const std::string path = default_dds_config_path();
+    if (!path.empty()) {
+      xml = read_file(path);
+      config_source_ = path;
+    } else {
+      config_source_ = "Cyclone DDS defaults";
+    }
+  } else if (xml.empty()) {
+    config_source_ = std::string("CYCLONEDDS_URI=") + uri;
+  } else {
+    config_source_ = "explicit configuration";
+  }
+  if (!xml.empty()) {
+    // An explicit domain with our configuration; with CYCLONEDDS_URI set, Cyclone reads it itself.
+    const dds_entity_t d = dds_create_domain(static_cast<dds_domainid_t>(domain_id_), xml.c_str());
+    if (d < 0 && d != DDS_RETCODE_PRECONDITION_NOT_MET)  // already created in this process: reuse it
+      dds_check(d, "creating DDS domain " + std::to_string(domain_id_) + " with configuration " + config_source_);
+    // The domain is deliberately not owned: it must outlive every participant of the process.
+  }
+  participant_ = DdsEntity(dds_check_entity(
+      dds_create_participant(static_cast<dds_domainid_t>(domain_id_), nullptr, nullptr),
+      "creating DDS participant on domain " + std::to_string(domain_id_) + " (configuration: " + config_source_ +
+          ")"));
+  char host[256] = {0};
+  ::gethostname(host, sizeof host - 1);
+  process_id_ = std::string(host) + "/" + std::to_string(::getpid()) + "/" +
+                std::to_string(reinterpret_cast<uintptr_t>(this) & 0xffffff);
+}
+
+Context::~Context() {
+  shutdown("context destroyed");
+  participant_.reset();
+}
+
+std::shared_ptr<Context> Context::default_context() {
+  static std::mutex m;
+  static std::shared_ptr<Context> instance;
+  std::lock_guard<std::mutex> lock(m);
+  if (!instance) instance = std::make_shared<Context>(Options{});
+  return instance;
+}
+
+void Context::shutdown(const std::string& reason) {
+  std::vector<std::function<void()>> callbacks;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (shutdown_.exchange(true)) return;
+    shutdown_reason_ = reason;
+    for (auto& [id, cb] : shutdown_callbacks_) callbacks.push_back(cb);
+  }
+  for (auto& cb : callbacks) cb();
+}
+
+const std::string& Context::shutdown_reason() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return shutdown_reason_;
+}
+
+uint64_t Context::on_shutdown(std::function<void()> callback) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const uint64_t id = next_callback_id_++;
+  shutdown_callbacks_.emplace_back(id, std::move(callback));
+  return id;
+}
+
+void Context::remove_on_shutdown(uint64_t id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto it = shutdown_callbacks_.begin(); it != shutdown_callbacks_.end(); ++it) {
+    if (it->first == id) {
+      shutdown_callbacks_.erase(it);
+      return;
+    }
+  }
+}
+
+namespace {
+int g_signal_pipe[2] = {-1, -1};
+
+void on_signal(int sig) {
+  const unsigned char s = static_cast<unsigned char>(sig);
+  const int saved = errno;
+  (void)!::write(g_signal_pipe[1], &s, 1);
+  errno = saved;
+}
+}  // namespace
+
+void install_signal_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (::pipe(g_signal_pipe) != 0) throw std::runtime_error("install_signal_handlers: pipe() failed");
+    // The watcher thread turns the async signal into an ordinary shutdown call.
+    std::thread([] {
+      unsigned char s = 0;
+      while (::read(g_signal_pipe[0], &s, 1) == 1) {
+        Context::default_context()->shutdown(s == SIGINT ? "SIGINT received" : "SIGTERM received");
+      }
+    }).detach();
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    ::sigaction(SIGINT, &sa, nullptr);
+    ::sigaction(SIGTERM, &sa, nullptr);
+  });
+}
+
+}  // namespace gpipm

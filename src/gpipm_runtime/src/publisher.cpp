@@ -1,0 +1,44 @@
+#include "gpipm/publisher.hpp"
+
+namespace gpipm {
+
+PublisherBase::PublisherBase(std::shared_ptr<Context> context, const std::string& topic_fqn, const char* type_name,
+                             const dds_topic_descriptor_t* descriptor, const QoS& qos)
+    : context_(std::move(context)), topic_(topic_fqn), qos_(qos) {
+  const std::string dds_name = to_dds_topic_name(topic_fqn, NameKind::Topic);
+  topic_entity_ = DdsEntity(dds_check_entity(
+      dds_create_topic(context_->participant(), descriptor, dds_name.c_str(), nullptr, nullptr),
+      "creating topic '" + topic_fqn + "' of type " + type_name));
+  auto dds_qos = to_dds_qos(qos);
+  writer_ = DdsEntity(dds_check_entity(dds_create_writer(context_->participant(), topic_entity_.get(),
+                                                         dds_qos.get(), nullptr),
+                                       "creating writer for '" + topic_fqn + "'"));
+  intra_id_ = context_->intra_process().add_publisher(topic_fqn, type_name, qos);
+}
+
+PublisherBase::~PublisherBase() { context_->intra_process().remove_publisher(intra_id_); }
+
+size_t PublisherBase::remote_subscription_count() const {
+  dds_publication_matched_status_t st{};
+  if (dds_get_publication_matched_status(writer_.get(), &st) < 0) return 0;
+  return st.current_count;
+}
+
+size_t PublisherBase::local_subscription_count() const {
+  return context_->intra_process().subscription_count(topic_);
+}
+
+bool PublisherBase::wait_for_subscriptions(size_t n, std::chrono::milliseconds timeout) const {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (subscription_count() < n) {
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+void PublisherBase::write_c(const void* c_sample) {
+  dds_check(dds_write(writer_.get(), c_sample), "publishing on '" + topic_ + "'");
+}
+
+}  // namespace gpipm

@@ -1,0 +1,47 @@
+#include "gpipm/service.hpp"
+
+#include <cstdlib>
+
+#include "gpipm/names.hpp"
+
+namespace gpipm {
+
+std::chrono::milliseconds default_service_timeout() {
+  if (const char* v = std::getenv("GPIPM_SERVICE_TIMEOUT_MS"); v != nullptr && *v != '\0')
+    return std::chrono::milliseconds(std::strtol(v, nullptr, 10));
+  return std::chrono::milliseconds(5000);
+}
+
+ServiceEndpoints ServiceEndpoints::create(Context& ctx, const std::string& service_fqn, bool server,
+                                          const char* request_type, const dds_topic_descriptor_t* request_desc,
+                                          const char* reply_type, const dds_topic_descriptor_t* reply_desc) {
+  ServiceEndpoints ep;
+  const std::string rq = to_dds_topic_name(service_fqn, NameKind::Request);
+  const std::string rr = to_dds_topic_name(service_fqn, NameKind::Reply);
+  ep.request_topic = DdsEntity(dds_check_entity(
+      dds_create_topic(ctx.participant(), request_desc, rq.c_str(), nullptr, nullptr),
+      "creating request topic of service '" + service_fqn + "' (" + request_type + ")"));
+  ep.reply_topic = DdsEntity(
+      dds_check_entity(dds_create_topic(ctx.participant(), reply_desc, rr.c_str(), nullptr, nullptr),
+                       "creating reply topic of service '" + service_fqn + "' (" + reply_type + ")"));
+  auto qos = to_dds_qos(QoS::reliable(100));
+  const dds_entity_t wt = server ? ep.reply_topic.get() : ep.request_topic.get();
+  const dds_entity_t rt = server ? ep.request_topic.get() : ep.reply_topic.get();
+  ep.writer = DdsEntity(dds_check_entity(dds_create_writer(ctx.participant(), wt, qos.get(), nullptr),
+                                         "creating writer of service '" + service_fqn + "'"));
+  ep.reader = DdsEntity(dds_check_entity(dds_create_reader(ctx.participant(), rt, qos.get(), nullptr),
+                                         "creating reader of service '" + service_fqn + "'"));
+  ep.read_condition = DdsEntity(dds_check_entity(dds_create_readcondition(ep.reader.get(), DDS_ANY_STATE),
+                                                 "creating read condition of service '" + service_fqn + "'"));
+  return ep;
+}
+
+bool ServiceEndpoints::matched() const {
+  dds_publication_matched_status_t pub{};
+  dds_subscription_matched_status_t sub{};
+  if (dds_get_publication_matched_status(writer.get(), &pub) < 0) return false;
+  if (dds_get_subscription_matched_status(reader.get(), &sub) < 0) return false;
+  return pub.current_count > 0 && sub.current_count > 0;
+}
+
+}  // namespace gpipm

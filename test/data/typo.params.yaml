@@ -1,0 +1,4 @@
+/echo:
+  ros__parameters:
+    prefix: "hello:"
+    prefx: "typo on line 4"

@@ -1,0 +1,76 @@
+#include "process_helpers.hpp"
+
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <thread>
+
+namespace gpipm::system_tests {
+
+Background::Background(const std::vector<std::string>& argv, const std::string& name)
+    : child_(std::make_unique<launch::ChildProcess>(name, argv)) {}
+
+void Background::pump() {
+  std::vector<std::string> lines;
+  child_->read_output(lines);
+  for (auto& l : lines) output_ += l + "\n";
+}
+
+bool Background::wait_for_output(const std::function<bool(const std::string&)>& predicate,
+                                 std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    pump();
+    if (predicate(output_)) return true;
+    if (child_->poll_exit()) {
+      pump();
+      return predicate(output_);
+    }
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+int Background::stop(int sig, std::chrono::milliseconds timeout, double* seconds) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!child_->poll_exit()) ::kill(child_->pid(), sig);  // the process itself, as a terminal's Ctrl-C would
+  while (!child_->poll_exit()) {
+    pump();
+    if (std::chrono::steady_clock::now() - start > timeout) {
+      child_->signal(SIGKILL);
+      while (!child_->poll_exit()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      pump();
+      if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  pump();
+  if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int st = child_->exit_status();
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+bool Background::running() { return !child_->poll_exit(); }
+
+const std::string& Background::output() {
+  pump();
+  return output_;
+}
+
+CommandResult run_command(const std::vector<std::string>& argv, std::chrono::milliseconds timeout) {
+  CommandResult r;
+  const auto start = std::chrono::steady_clock::now();
+  Background b(argv, "cmd");
+  const bool exited = b.wait_for_output([&](const std::string&) { return !b.running(); }, timeout);
+  r.timed_out = !exited;
+  r.exit_code = b.stop(SIGKILL, std::chrono::milliseconds(2000));
+  r.output = b.output();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+std::string data_file(const std::string& name) { return std::string(GPIPM_SYSTEM_TEST_DATA) + "/" + name; }
+std::string workspace_file(const std::string& name) { return std::string(GPIPM_WORKSPACE) + "/" + name; }
+
+}  // namespace gpipm::system_tests

@@ -1,0 +1,47 @@
+#pragma once
+// Running real processes from system tests, with their output collected and a hard time limit.
+#include <gpipm_container/child_process.hpp>
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gpipm::system_tests {
+
+struct CommandResult {
+  int exit_code = -1;         // -1: killed by a signal or timed out
+  bool timed_out = false;
+  std::string output;         // stdout and stderr, merged
+  double seconds = 0;
+};
+
+// Runs to completion (killed after `timeout`).
+CommandResult run_command(const std::vector<std::string>& argv, std::chrono::milliseconds timeout);
+
+// A process running in the background while the test talks to it.
+class Background {
+ public:
+  explicit Background(const std::vector<std::string>& argv, const std::string& name = "bg");
+  // Reads output until `predicate(all_output)` holds or the timeout passes.
+  bool wait_for_output(const std::function<bool(const std::string&)>& predicate, std::chrono::milliseconds timeout);
+  bool wait_for_text(const std::string& text, std::chrono::milliseconds timeout) {
+    return wait_for_output([&](const std::string& o) { return o.find(text) != std::string::npos; }, timeout);
+  }
+  // Sends `sig`, waits for exit; returns the exit code (-1 for a signal death or a timeout).
+  int stop(int sig, std::chrono::milliseconds timeout, double* seconds = nullptr);
+  bool running();
+  const std::string& output();
+  pid_t pid() const { return child_->pid(); }
+
+ private:
+  void pump();
+  std::unique_ptr<launch::ChildProcess> child_;
+  std::string output_;
+};
+
+std::string data_file(const std::string& name);  // test/data/<name>
+std::string workspace_file(const std::string& name);
+
+}  // namespace gpipm::system_tests

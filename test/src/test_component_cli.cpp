@@ -1,0 +1,164 @@
+// `gpipm component|topic|param` against a running container process, over DDS.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <gpipm/executor.hpp>
+#include <gpipm/node.hpp>
+#include <gpipm_interfaces/msg/string.hpp>
+
+#include <atomic>
+#include <thread>
+
+#include "process_helpers.hpp"
+
+using namespace gpipm;
+using namespace gpipm::system_tests;
+using namespace std::chrono_literals;
+namespace msg = gpipm_interfaces::msg;
+
+namespace {
+std::string gpipm_exe() { return launch::find_executable("gpipm_cli", "gpipm"); }
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+CommandResult gpipm_cmd(std::vector<std::string> args) {
+  args.insert(args.begin(), gpipm_exe());
+  return run_command(args, 30s);
+}
+
+class ContainerCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    container_ = std::make_unique<Background>(
+        std::vector<std::string>{launch::find_executable("gpipm_container", "component_container"), "--ros-args",
+                                 "-r", "__node:=cli_container"},
+        "container");
+    ASSERT_TRUE(container_->wait_for_text("ready", 20s)) << container_->output();
+  }
+  void TearDown() override {
+    if (container_) {
+      EXPECT_EQ(container_->stop(SIGINT, 10s), 0) << container_->output();
+    }
+  }
+  std::unique_ptr<Background> container_;
+};
+}  // namespace
+
+TEST_F(ContainerCli, LoadListUseAndUnloadAComponent) {
+  auto r = gpipm_cmd({"component", "load", "/cli_container", "gpipm_system_tests", "gpipm_system_tests::Echo", "-n",
+                      "echo1", "-p", "prefix:=X-", "-r", "in:=/echo/in", "-r", "out:=/echo/out"});
+  ASSERT_EQ(r.exit_code, 0) << r.output << container_->output();
+  EXPECT_TRUE(contains(r.output, "loaded component 1")) << r.output;
+  EXPECT_TRUE(contains(r.output, "'/echo1'")) << r.output;
+
+  r = gpipm_cmd({"component", "list"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "/cli_container")) << r.output;
+  EXPECT_TRUE(contains(r.output, "1  /echo1  (gpipm_system_tests::Echo)")) << r.output;
+
+  r = gpipm_cmd({"param", "get", "/echo1", "prefix"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "prefix: X-")) << r.output;
+  r = gpipm_cmd({"param", "list", "/echo1"});
+  EXPECT_TRUE(contains(r.output, "prefix (string): text put before each message")) << r.output;
+
+  // The loaded component works: this process publishes, the component in the container answers.
+  NodeOptions o;
+  o.publish_logs = false;
+  Node n("cli_test_peer", "/", o);
+  SingleThreadedExecutor ex;
+  ex.add_node(n);
+  std::vector<std::string> got;
+  auto sub = n.create_subscription<msg::String>("/echo/out", QoS::reliable(100),
+                                                [&](const msg::String& m) { got.push_back(m.data); });
+  auto pub = n.create_publisher<msg::String>("/echo/in", QoS::reliable(100));
+  ASSERT_TRUE(pub->wait_for_subscriptions(1, 10s));
+  msg::String m;
+  m.data = "hello";
+  pub->publish(m);
+  ASSERT_TRUE(ex.spin_until([&] { return !got.empty(); }, 10s));
+  EXPECT_EQ(got.front(), "X-hello");
+
+  // topic list / echo / hz see the same topics from yet another process.
+  r = gpipm_cmd({"topic", "list", "-t"});
+  EXPECT_TRUE(contains(r.output, "/echo/in [gpipm_interfaces::msg::String]")) << r.output;
+  std::atomic<bool> stop{false};
+  std::thread ticker([&] {
+    while (!stop) {
+      msg::String t;
+      t.data = "tick";
+      pub->publish(t);
+      std::this_thread::sleep_for(50ms);
+    }
+  });
+  r = gpipm_cmd({"topic", "echo", "/echo/out", "--count", "2"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "data: X-tick")) << r.output;
+  r = gpipm_cmd({"topic", "hz", "/echo/in", "--duration", "3"});
+  stop = true;
+  ticker.join();
+  EXPECT_TRUE(contains(r.output, "average rate:")) << r.output;
+
+  r = gpipm_cmd({"component", "unload", "/cli_container", "1"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = gpipm_cmd({"component", "list", "/cli_container"});
+  EXPECT_FALSE(contains(r.output, "/echo1")) << r.output;
+  // Unloaded means unloaded: nothing answers any more (first drain the echoes queued while we were not spinning).
+  ex.spin_until([] { return false; }, 500ms);
+  got.clear();
+  pub->publish(m);
+  ex.spin_until([] { return false; }, 1s);
+  EXPECT_TRUE(got.empty());
+}
+
+TEST_F(ContainerCli, LoadErrorsComeBackWithTheReasonAndTheContainerKeepsServing) {
+  auto r = gpipm_cmd({"component", "load", "/cli_container", "gpipm_system_tests", "gpipm_system_tests::Nope"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "not found")) << r.output;
+  EXPECT_TRUE(contains(r.output, "gpipm_system_tests::Echo")) << "should list what the package provides\n" << r.output;
+
+  r = gpipm_cmd({"component", "load", "/cli_container", "no_such_package", "no_such_package::X"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "no_such_package")) << r.output;
+
+  r = gpipm_cmd({"component", "load", "/cli_container", "gpipm_system_tests", "gpipm_system_tests::Thrower"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "Thrower refuses to start (on purpose)")) << r.output;
+
+  r = gpipm_cmd({"component", "load", "/cli_container", "gpipm_system_tests", "gpipm_system_tests::Echo", "-p",
+                 "prefx:=1"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "unknown parameter 'prefx'")) << r.output;
+
+  r = gpipm_cmd({"component", "load", "/cli_container", "gpipm_system_tests", "gpipm_system_tests::Echo", "-p",
+                 "prefix:=[1, 2]"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "prefix")) << r.output;
+
+  r = gpipm_cmd({"component", "unload", "/cli_container", "42"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "no component with id 42")) << r.output;
+
+  EXPECT_TRUE(container_->running());
+  r = gpipm_cmd({"component", "load", "/cli_container", "gpipm_system_tests", "gpipm_system_tests::Echo"});
+  EXPECT_EQ(r.exit_code, 0) << "after all those errors a good load still works\n" << r.output;
+}
+
+TEST(Cli, HelpForEveryCommand) {
+  for (const auto& cmd : std::vector<std::vector<std::string>>{{"--help"},
+                                                               {"launch", "--help"},
+                                                               {"component", "load", "--help"},
+                                                               {"component", "list", "--help"},
+                                                               {"component", "unload", "--help"},
+                                                               {"topic", "list", "--help"},
+                                                               {"topic", "echo", "--help"},
+                                                               {"topic", "hz", "--help"},
+                                                               {"param", "list", "--help"},
+                                                               {"param", "get", "--help"}}) {
+    const auto r = gpipm_cmd(cmd);
+    EXPECT_EQ(r.exit_code, 0) << cmd[0] << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "usage: gpipm")) << r.output;
+  }
+  const auto r = gpipm_cmd({"frobnicate"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.output, "unknown command 'frobnicate'")) << r.output;
+}

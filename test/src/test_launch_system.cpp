@@ -1,0 +1,124 @@
+// The launcher with real processes: two containers exchanging clouds over DDS, clean SIGINT shutdown, and the
+// reports a user gets for a broken launch file, a crashing component process and a failing component.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <gpipm/executor.hpp>
+#include <gpipm/node.hpp>
+#include <gpipm_container/child_process.hpp>
+#include <gpipm_interfaces/msg/point_cloud2.hpp>
+#include <gpipm_interfaces/msg/string.hpp>
+
+#include <atomic>
+#include <regex>
+#include <thread>
+
+#include "process_helpers.hpp"
+
+using namespace gpipm;
+using namespace gpipm::system_tests;
+using namespace std::chrono_literals;
+namespace msg = gpipm_interfaces::msg;
+
+namespace {
+std::string gpipm_exe() { return launch::find_executable("gpipm_cli", "gpipm"); }
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+}  // namespace
+
+TEST(Launch, TwoContainersExchangeCloudsOverDds) {
+  Background launcher({gpipm_exe(), "launch", workspace_file("bringup/cloud_demo.launch.yaml"), "--duration", "8",
+                       "rate:=10.0"},
+                      "launch");
+  // A third process (this test) listens too: the clouds really travel over DDS.
+  NodeOptions o;
+  o.publish_logs = false;
+  Node listener("system_test_listener", "/", o);
+  SingleThreadedExecutor ex;
+  ex.add_node(listener);
+  std::atomic<int> clouds{0};
+  std::vector<std::string> reports;
+  auto s1 = listener.create_subscription<msg::PointCloud2>("/sensor/points", QoS::reliable(2),
+                                                           [&](const msg::PointCloud2& c) {
+                                                             if (c.width == 640 && c.height == 480) ++clouds;
+                                                           });
+  auto s2 = listener.create_subscription<msg::String>("/cloud_monitor/report", QoS::reliable(10),
+                                                      [&](const msg::String& r) { reports.push_back(r.data); });
+  ex.spin_until([&] { return !launcher.running(); }, 30s);
+  const int code = launcher.stop(SIGINT, 10s);
+  const std::string out = launcher.output();
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_TRUE(contains(out, "loaded gpipm_perception::PcdPublisher as /sensor/cloud_source")) << out;
+  EXPECT_TRUE(contains(out, "loaded gpipm_perception::CloudMonitor as /cloud_monitor")) << out;
+  EXPECT_GE(clouds.load(), 20) << "this process should have received ~60 clouds in 8 s at 10 Hz";
+  // The monitor in the second container reports what it received from the first.
+  bool nonzero_rate = false;
+  for (const auto& r : reports) {
+    double rate = 0;
+    if (std::sscanf(r.c_str(), "%lf clouds/s", &rate) == 1 && rate > 5) nonzero_rate = true;
+  }
+  EXPECT_TRUE(nonzero_rate) << "reports: " << (reports.empty() ? "none" : reports.back()) << "\n" << out;
+}
+
+TEST(Launch, SigintShutsEverythingDownWithinFiveSecondsWithExitCodeZero) {
+  Background launcher({gpipm_exe(), "launch", workspace_file("bringup/cloud_demo.launch.yaml")}, "launch");
+  ASSERT_TRUE(launcher.wait_for_text("loaded gpipm_perception::CloudMonitor", 30s)) << launcher.output();
+  std::this_thread::sleep_for(1s);
+  double seconds = 0;
+  const int code = launcher.stop(SIGINT, 10s, &seconds);
+  const std::string out = launcher.output();
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_LT(seconds, 5.0) << out;
+  // Every child it started is gone.
+  std::regex pid_re("started (container|node) '[^']+' \\(pid ([0-9]+)\\)");
+  int children = 0;
+  for (std::sregex_iterator it(out.begin(), out.end(), pid_re), end; it != end; ++it) {
+    const pid_t pid = std::stoi((*it)[2]);
+    ++children;
+    EXPECT_NE(::kill(pid, 0), 0) << "child " << pid << " still alive";
+  }
+  EXPECT_EQ(children, 2) << out;
+}
+
+TEST(Launch, BrokenLaunchFileNamesFileLineAndKey) {
+  const auto r = run_command({gpipm_exe(), "launch", data_file("bad_key.launch.yaml")}, 20s);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(contains(r.output, "bad_key.launch.yaml:9")) << r.output;
+  EXPECT_TRUE(contains(r.output, "plgin")) << r.output;
+  EXPECT_FALSE(contains(r.output, "started container")) << "nothing may start from a broken file\n" << r.output;
+}
+
+TEST(Launch, CrashingComponentProcessIsReportedWithStatusAndLastLines) {
+  const auto r = run_command({gpipm_exe(), "launch", data_file("crash.launch.yaml")}, 40s);
+  EXPECT_FALSE(r.timed_out) << r.output;
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "process 'crash_container'")) << r.output;
+  EXPECT_TRUE(contains(r.output, "killed by signal 6")) << r.output;
+  EXPECT_TRUE(contains(r.output, "last lines:")) << r.output;
+  EXPECT_TRUE(contains(r.output, "crashing now (on purpose)")) << r.output;
+}
+
+TEST(Launch, ComponentWhoseConstructorThrowsFailsTheLaunchWithTheReason) {
+  const auto r = run_command({gpipm_exe(), "launch", data_file("thrower.launch.yaml")}, 40s);
+  EXPECT_FALSE(r.timed_out) << r.output;
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "Thrower refuses to start (on purpose)")) << r.output;
+}
+
+TEST(Launch, MisspelledParameterIsRefusedNamingFileLineAndSuggestion) {
+  const auto r = run_command({gpipm_exe(), "launch", data_file("typo_param.launch.yaml")}, 40s);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "unknown parameter 'prefx'")) << r.output;
+  EXPECT_TRUE(contains(r.output, "typo.params.yaml:4")) << r.output;
+  EXPECT_TRUE(contains(r.output, "did you mean 'prefix'")) << r.output;
+}
+
+TEST(Launch, PrintShowsThePlanWithoutStartingAnything) {
+  const auto r = run_command({gpipm_exe(), "launch", workspace_file("bringup/cloud_demo.launch.yaml"), "--print",
+                              "rate:=3.0"},
+                             20s);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "sensor_container")) << r.output;
+  EXPECT_TRUE(contains(r.output, "gpipm_perception::PcdPublisher")) << r.output;
+  EXPECT_TRUE(contains(r.output, "3")) << r.output;
+  EXPECT_FALSE(contains(r.output, "started container")) << r.output;
+}
