@@ -17,6 +17,7 @@ add_library(gpipm_runtime SHARED
   src/component_loader.cpp
   src/context.cpp
   src/dds_error.cpp
+  src/dds_topic.cpp
   src/executor.cpp
   src/graph.cpp
   src/intra_process.cpp
@@ -31,6 +32,7 @@ add_library(gpipm_runtime SHARED
   src/qos.cpp
   src/ros_args.cpp
   src/service.cpp
+  src/signal_pipe.cpp
   src/subscription.cpp
   src/thread_pool.cpp
   src/timer.cpp

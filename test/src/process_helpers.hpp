@@ -41,6 +41,10 @@ class Background {
   std::string output_;
 };
 
+// The installed `gpipm` command.
+inline std::string gpipm_exe() { return launch::find_executable("gpipm_cli", "gpipm"); }
+inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
 std::string data_file(const std::string& name);  // test/data/<name>
 std::string workspace_file(const std::string& name);
 

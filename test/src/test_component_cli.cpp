@@ -17,8 +17,6 @@ using namespace std::chrono_literals;
 namespace msg = gpipm_interfaces::msg;
 
 namespace {
-std::string gpipm_exe() { return launch::find_executable("gpipm_cli", "gpipm"); }
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 CommandResult gpipm_cmd(std::vector<std::string> args) {
   args.insert(args.begin(), gpipm_exe());

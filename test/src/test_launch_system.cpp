@@ -20,11 +20,6 @@ using namespace gpipm::system_tests;
 using namespace std::chrono_literals;
 namespace msg = gpipm_interfaces::msg;
 
-namespace {
-std::string gpipm_exe() { return launch::find_executable("gpipm_cli", "gpipm"); }
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-}  // namespace
-
 TEST(Launch, TwoContainersExchangeCloudsOverDds) {
   Background launcher({gpipm_exe(), "launch", workspace_file("bringup/cloud_demo.launch.yaml"), "--duration", "8",
                        "rate:=10.0"},

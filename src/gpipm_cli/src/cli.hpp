@@ -1,5 +1,8 @@
 #pragma once
 // Shared pieces of the `gpipm` command: argument scanning and the command table.
+#include <gpipm/service.hpp>
+
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -37,6 +40,23 @@ struct Command {
 };
 
 const std::vector<Command>& commands();
+
+// "/name" for "name".
+inline std::string absolute_name(const std::string& name) { return name.front() == '/' ? name : "/" + name; }
+
+// --timeout SECONDS (or the fallback) as milliseconds.
+inline std::chrono::milliseconds timeout_option(Args& args, double fallback_seconds) {
+  return std::chrono::milliseconds(static_cast<int64_t>(args.number("--timeout", fallback_seconds) * 1000));
+}
+
+// One request/reply call; `who` names the answering side in the error when nobody answers.
+template <class Req, class Rep>
+Rep call_service(const std::string& service, Req request, std::chrono::milliseconds timeout, const std::string& who) {
+  Client<Req, Rep> client(Context::default_context(), service);
+  if (!client.wait_for_service(timeout))
+    throw std::runtime_error(who + " does not answer (waited " + std::to_string(timeout.count()) + " ms)");
+  return client.call(std::move(request), timeout);
+}
 
 int launch_command(Args& args);
 int component_list(Args& args);

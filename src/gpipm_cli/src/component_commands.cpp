@@ -21,30 +21,21 @@ namespace msg = gpipm_interfaces::msg;
 
 namespace {
 
-std::chrono::milliseconds timeout_of(Args& args, double fallback_s) {
-  return std::chrono::milliseconds(static_cast<int64_t>(args.number("--timeout", fallback_s) * 1000));
-}
-
-std::string container_fqn(const std::string& name) { return name.front() == '/' ? name : "/" + name; }
-
 template <class Req, class Rep>
 Rep call_container(const std::string& container, const std::string& service, Req req,
                    std::chrono::milliseconds timeout) {
-  Client<Req, Rep> client(Context::default_context(), container_fqn(container) + "/_container/" + service);
-  if (!client.wait_for_service(timeout))
-    throw std::runtime_error("no container '" + container_fqn(container) + "' answers (waited " +
-                             std::to_string(timeout.count()) + " ms); see `gpipm component list`");
-  return client.call(std::move(req), timeout);
+  return call_service<Req, Rep>(absolute_name(container) + "/_container/" + service, std::move(req), timeout,
+                                "container '" + absolute_name(container) + "' (see `gpipm component list`)");
 }
 
 }  // namespace
 
 int component_list(Args& args) {
-  const auto timeout = timeout_of(args, 3);
+  const auto timeout = timeout_option(args, 3);
   auto words = args.positionals();
   std::vector<std::string> containers;
   if (!words.empty()) {
-    containers.push_back(container_fqn(words[0]));
+    containers.push_back(absolute_name(words[0]));
   } else {
     GraphView graph;
     graph.endpoints_after(std::min(timeout, std::chrono::milliseconds(1500)));
@@ -70,7 +61,7 @@ int component_types(Args& args) {
 }
 
 int component_load(Args& args) {
-  const auto timeout = timeout_of(args, 30);
+  const auto timeout = timeout_option(args, 30);
   msg::LoadNodeRequest rq;
   rq.node_name = args.option("--node-name", "-n").value_or("");
   rq.node_namespace = args.option("--namespace").value_or("");
@@ -94,13 +85,13 @@ int component_load(Args& args) {
     std::cerr << "failed: " << rep.error_message << "\n";
     return 1;
   }
-  std::cout << "loaded component " << rep.unique_id << " into '" << container_fqn(words[0]) << "' with name '"
+  std::cout << "loaded component " << rep.unique_id << " into '" << absolute_name(words[0]) << "' with name '"
             << rep.full_node_name << "'\n";
   return 0;
 }
 
 int component_unload(Args& args) {
-  const auto timeout = timeout_of(args, 10);
+  const auto timeout = timeout_option(args, 10);
   auto words = args.positionals();
   if (words.size() != 2) throw UsageError("expected CONTAINER ID");
   msg::UnloadNodeRequest rq;
@@ -115,7 +106,7 @@ int component_unload(Args& args) {
     std::cerr << "failed: " << rep.error_message << "\n";
     return 1;
   }
-  std::cout << "unloaded component " << rq.unique_id << " from '" << container_fqn(words[0]) << "'\n";
+  std::cout << "unloaded component " << rq.unique_id << " from '" << absolute_name(words[0]) << "'\n";
   return 0;
 }
 

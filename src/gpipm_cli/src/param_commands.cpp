@@ -14,20 +14,15 @@ namespace gpipm::cli {
 namespace msg = gpipm_interfaces::msg;
 
 namespace {
-std::string node_fqn(const std::string& n) { return n.front() == '/' ? n : "/" + n; }
-
 template <class Req, class Rep>
 Rep call_node(const std::string& node, const std::string& service, Req rq, std::chrono::milliseconds timeout) {
-  Client<Req, Rep> client(Context::default_context(), node_fqn(node) + "/" + service);
-  if (!client.wait_for_service(timeout))
-    throw std::runtime_error("node '" + node_fqn(node) + "' does not answer (waited " +
-                             std::to_string(timeout.count()) + " ms)");
-  return client.call(std::move(rq), timeout);
+  return call_service<Req, Rep>(absolute_name(node) + "/" + service, std::move(rq), timeout,
+                                "node '" + absolute_name(node) + "'");
 }
 }  // namespace
 
 int param_list(Args& args) {
-  const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(args.number("--timeout", 5) * 1000));
+  const auto timeout = timeout_option(args, 5);
   msg::ListParametersRequest rq;
   rq.prefix = args.option("--prefix").value_or("");
   auto words = args.positionals();
@@ -44,7 +39,7 @@ int param_list(Args& args) {
 }
 
 int param_get(Args& args) {
-  const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(args.number("--timeout", 5) * 1000));
+  const auto timeout = timeout_option(args, 5);
   auto words = args.positionals();
   if (words.size() < 2) throw UsageError("expected NODE NAME [NAME ...]");
   msg::GetParametersRequest rq;

@@ -1,6 +1,7 @@
 // topic list / echo / hz: type-agnostic through the interfaces' type registry (every gpipm message type is known
 // to this binary; the type of a topic comes from discovery).
 #include <gpipm/dds_error.hpp>
+#include <gpipm/dds_topic.hpp>
 #include <gpipm/graph.hpp>
 #include <gpipm/qos.hpp>
 #include <gpipm_interfaces/type_support.hpp>
@@ -46,9 +47,7 @@ TopicReader open_topic(const std::string& name, std::chrono::milliseconds timeou
   QoS qos = QoS::reliable(100);
   if (std::any_of(pubs.begin(), pubs.end(), [](auto& p) { return !p.reliable; })) qos.best_effort();
   if (std::all_of(pubs.begin(), pubs.end(), [](auto& p) { return p.transient_local; })) qos.transient_local();
-  const std::string dds_name = to_dds_topic_name(name, NameKind::Topic);
-  r.topic = DdsEntity(dds_check_entity(dds_create_topic(ctx->participant(), r.type->descriptor, dds_name.c_str(),
-                                                        nullptr, nullptr), "creating topic " + name));
+  r.topic = create_dds_topic(*ctx, name, NameKind::Topic, r.type->type_name, r.type->descriptor);
   auto q = to_dds_qos(qos);
   r.reader = DdsEntity(dds_check_entity(dds_create_reader(ctx->participant(), r.topic.get(), q.get(), nullptr),
                                         "creating reader for " + name));

@@ -18,6 +18,7 @@
 #include <gpipm/parameter_msg.hpp>
 #include <gpipm/parameter_value.hpp>
 #include <gpipm/service.hpp>
+#include <gpipm/signal_pipe.hpp>
 #include <gpipm_interfaces/msg/load_node_reply.hpp>
 #include <gpipm_interfaces/msg/load_node_request.hpp>
 
@@ -28,25 +29,6 @@ namespace gpipm::launch {
 namespace msg = gpipm_interfaces::msg;
 
 namespace {
-
-int g_signal_pipe[2] = {-1, -1};
-void on_signal(int sig) {
-  const unsigned char s = static_cast<unsigned char>(sig);
-  const int saved = errno;
-  (void)!::write(g_signal_pipe[1], &s, 1);
-  errno = saved;
-}
-
-void install_launcher_signals() {
-  if (g_signal_pipe[0] >= 0) return;
-  if (::pipe2(g_signal_pipe, O_CLOEXEC | O_NONBLOCK) != 0) throw std::runtime_error("launcher: pipe failed");
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESTART;
-  ::sigaction(SIGINT, &sa, nullptr);
-  ::sigaction(SIGTERM, &sa, nullptr);
-}
 
 std::vector<std::string> ros_args(const std::string& name, const std::string& ns,
                                   const std::vector<Remap>& remaps, const std::vector<ParamEntry>& params) {
@@ -98,7 +80,7 @@ struct Proc {
 Launcher::Launcher(LaunchPlan plan, LauncherOptions options) : plan_(std::move(plan)), options_(options) {}
 
 int Launcher::run() {
-  install_launcher_signals();
+  SignalPipe& signals = SignalPipe::instance();
   std::vector<Proc> procs;
   std::mutex out_mutex;
   auto say = [&](const std::string& line) {
@@ -183,14 +165,12 @@ int Launcher::run() {
         std::chrono::steady_clock::now() - started > options_.run_for)
       begin_shutdown("ran for the requested " + std::to_string(options_.run_for.count() / 1000.0) + " s");
     std::vector<pollfd> fds;
-    fds.push_back({g_signal_pipe[0], POLLIN, 0});
+    fds.push_back({signals.read_fd(), POLLIN, 0});
     for (auto& p : procs)
       if (p.child->output_fd() >= 0) fds.push_back({p.child->output_fd(), POLLIN, 0});
     (void)::poll(fds.data(), fds.size(), 50);
 
-    unsigned char sig = 0;
-    while (::read(g_signal_pipe[0], &sig, 1) == 1)
-      begin_shutdown(sig == SIGINT ? "SIGINT received" : "SIGTERM received");
+    while (const int sig = signals.poll()) begin_shutdown(sig == SIGINT ? "SIGINT received" : "SIGTERM received");
 
     for (auto& p : procs) {
       std::vector<std::string> lines;

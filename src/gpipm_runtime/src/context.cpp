@@ -12,6 +12,7 @@
 
 #include "gpipm/dds_error.hpp"
 #include "gpipm/intra_process.hpp"
+#include "gpipm/signal_pipe.hpp"
 
 #ifndef GPIPM_RUNTIME_INSTALL_SHARE
 #define GPIPM_RUNTIME_INSTALL_SHARE ""
@@ -133,34 +134,18 @@ void Context::remove_on_shutdown(uint64_t id) {
   }
 }
 
-namespace {
-int g_signal_pipe[2] = {-1, -1};
-
-void on_signal(int sig) {
-  const unsigned char s = static_cast<unsigned char>(sig);
-  const int saved = errno;
-  (void)!::write(g_signal_pipe[1], &s, 1);
-  errno = saved;
-}
-}  // namespace
-
 void install_signal_handlers() {
   static std::once_flag once;
   std::call_once(once, [] {
-    if (::pipe(g_signal_pipe) != 0) throw std::runtime_error("install_signal_handlers: pipe() failed");
+    SignalPipe& pipe = SignalPipe::instance();
     // The watcher thread turns the async signal into an ordinary shutdown call.
-    std::thread([] {
-      unsigned char s = 0;
-      while (::read(g_signal_pipe[0], &s, 1) == 1) {
+    std::thread([&pipe] {
+      for (;;) {
+        const int s = pipe.wait();
+        if (s == 0) return;
         Context::default_context()->shutdown(s == SIGINT ? "SIGINT received" : "SIGTERM received");
       }
     }).detach();
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESTART;
-    ::sigaction(SIGINT, &sa, nullptr);
-    ::sigaction(SIGTERM, &sa, nullptr);
   });
 }
 

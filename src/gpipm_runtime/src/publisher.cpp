@@ -1,14 +1,13 @@
 #include "gpipm/publisher.hpp"
 
+#include "gpipm/dds_topic.hpp"
+
 namespace gpipm {
 
 PublisherBase::PublisherBase(std::shared_ptr<Context> context, const std::string& topic_fqn, const char* type_name,
                              const dds_topic_descriptor_t* descriptor, const QoS& qos)
     : context_(std::move(context)), topic_(topic_fqn), qos_(qos) {
-  const std::string dds_name = to_dds_topic_name(topic_fqn, NameKind::Topic);
-  topic_entity_ = DdsEntity(dds_check_entity(
-      dds_create_topic(context_->participant(), descriptor, dds_name.c_str(), nullptr, nullptr),
-      "creating topic '" + topic_fqn + "' of type " + type_name));
+  topic_entity_ = create_dds_topic(*context_, topic_fqn, NameKind::Topic, type_name, descriptor);
   auto dds_qos = to_dds_qos(qos);
   writer_ = DdsEntity(dds_check_entity(dds_create_writer(context_->participant(), topic_entity_.get(),
                                                          dds_qos.get(), nullptr),

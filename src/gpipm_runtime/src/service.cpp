@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "gpipm/names.hpp"
+#include "gpipm/dds_topic.hpp"
 
 namespace gpipm {
 
@@ -16,14 +16,8 @@ ServiceEndpoints ServiceEndpoints::create(Context& ctx, const std::string& servi
                                           const char* request_type, const dds_topic_descriptor_t* request_desc,
                                           const char* reply_type, const dds_topic_descriptor_t* reply_desc) {
   ServiceEndpoints ep;
-  const std::string rq = to_dds_topic_name(service_fqn, NameKind::Request);
-  const std::string rr = to_dds_topic_name(service_fqn, NameKind::Reply);
-  ep.request_topic = DdsEntity(dds_check_entity(
-      dds_create_topic(ctx.participant(), request_desc, rq.c_str(), nullptr, nullptr),
-      "creating request topic of service '" + service_fqn + "' (" + request_type + ")"));
-  ep.reply_topic = DdsEntity(
-      dds_check_entity(dds_create_topic(ctx.participant(), reply_desc, rr.c_str(), nullptr, nullptr),
-                       "creating reply topic of service '" + service_fqn + "' (" + reply_type + ")"));
+  ep.request_topic = create_dds_topic(ctx, service_fqn, NameKind::Request, request_type, request_desc);
+  ep.reply_topic = create_dds_topic(ctx, service_fqn, NameKind::Reply, reply_type, reply_desc);
   auto qos = to_dds_qos(QoS::reliable(100));
   const dds_entity_t wt = server ? ep.reply_topic.get() : ep.request_topic.get();
   const dds_entity_t rt = server ? ep.request_topic.get() : ep.reply_topic.get();

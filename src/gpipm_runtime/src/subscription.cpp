@@ -3,6 +3,7 @@
 #include <climits>
 
 #include "gpipm/dds_error.hpp"
+#include "gpipm/dds_topic.hpp"
 #include "gpipm/intra_process.hpp"
 #include "gpipm/names.hpp"
 
@@ -11,10 +12,7 @@ namespace gpipm {
 SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> context, const std::string& topic_fqn,
                                    const char* type_name, const dds_topic_descriptor_t* descriptor, const QoS& qos)
     : context_(std::move(context)), topic_(topic_fqn), qos_(qos) {
-  const std::string dds_name = to_dds_topic_name(topic_fqn, NameKind::Topic);
-  topic_entity_ = DdsEntity(dds_check_entity(
-      dds_create_topic(context_->participant(), descriptor, dds_name.c_str(), nullptr, nullptr),
-      "creating topic '" + topic_fqn + "' of type " + type_name));
+  topic_entity_ = create_dds_topic(*context_, topic_fqn, NameKind::Topic, type_name, descriptor);
   auto dds_qos = to_dds_qos(qos);
   // Samples written in this process arrive intra-process; DDS must not deliver them a second time.
   dds_qset_ignorelocal(dds_qos.get(), DDS_IGNORELOCAL_PARTICIPANT);

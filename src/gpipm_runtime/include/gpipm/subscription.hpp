@@ -97,14 +97,19 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
   void enqueue(std::shared_ptr<const T> m) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      queue_.push_back(std::move(m));
-      ++received_;
-      while (queue_.size() > queue_limit()) {
-        queue_.pop_front();
-        ++dropped_;
-      }
+      push_locked(std::move(m));
     }
     wake_local();
+  }
+
+  // The local queue is the subscription's history: keep-last drops (and counts) the oldest.
+  void push_locked(std::shared_ptr<const T> m) {
+    queue_.push_back(std::move(m));
+    ++received_;
+    while (queue_.size() > queue_limit()) {
+      queue_.pop_front();
+      ++dropped_;
+    }
   }
 
   void take_from_dds() {
@@ -119,12 +124,7 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
         auto m = std::make_shared<T>();
         Traits::from_c(*static_cast<const typename Traits::CType*>(samples[i]), *m);
         std::lock_guard<std::mutex> lock(mutex_);
-        queue_.push_back(std::move(m));
-        ++received_;
-        while (queue_.size() > queue_limit()) {
-          queue_.pop_front();
-          ++dropped_;
-        }
+        push_locked(std::move(m));
       }
       (void)dds_return_loan(reader_.get(), samples, n);
       if (n < kBatch) return;

@@ -1,0 +1,17 @@
+#pragma once
+// Creates the DDS topic behind a ROS-style name ("/a/b" -> "rt/a/b", services "rq/..Request", "rr/..Reply").
+#include <dds/dds.h>
+
+#include <string>
+
+#include "gpipm/context.hpp"
+#include "gpipm/dds_entity.hpp"
+#include "gpipm/names.hpp"
+
+namespace gpipm {
+
+// Throws DdsError naming the topic and the type.
+DdsEntity create_dds_topic(Context& context, const std::string& fqn, NameKind kind, const char* type_name,
+                           const dds_topic_descriptor_t* descriptor);
+
+}  // namespace gpipm

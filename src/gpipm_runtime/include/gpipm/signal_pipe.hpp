@@ -1,0 +1,21 @@
+#pragma once
+// SIGINT and SIGTERM turned into bytes on a pipe: the signal handler only writes one byte (async-signal-safe),
+// and ordinary code reads them (poll the fd, or a thread blocking on it). One per process.
+namespace gpipm {
+
+class SignalPipe {
+ public:
+  // Installs the handlers on first call; later calls return the same pipe.
+  static SignalPipe& instance();
+  int read_fd() const { return fds_[0]; }
+  // Blocks until a signal arrives; returns its number.
+  int wait();
+  // Returns a pending signal number, or 0 when none (never blocks).
+  int poll();
+
+ private:
+  SignalPipe();
+  int fds_[2] = {-1, -1};
+};
+
+}  // namespace gpipm
