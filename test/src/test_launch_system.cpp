@@ -117,3 +117,17 @@ TEST(Launch, PrintShowsThePlanWithoutStartingAnything) {
   EXPECT_TRUE(contains(r.output, "3")) << r.output;
   EXPECT_FALSE(contains(r.output, "started container")) << r.output;
 }
+
+TEST(Launch, PlainNodeThatFinishesEndsTheLaunchCleanly) {
+  const auto r = run_command({gpipm_exe(), "launch", data_file("plain_node.launch.yaml")}, 40s);
+  EXPECT_FALSE(r.timed_out) << r.output;
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "peer solo heard 0 of 0")) << r.output;
+  EXPECT_TRUE(contains(r.output, "required process 'solo' finished")) << r.output;
+}
+
+TEST(Launch, UnsupportedExtraArgumentIsRefusedWithTheReason) {
+  const auto r = run_command({gpipm_exe(), "launch", data_file("extra_arg.launch.yaml")}, 40s);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "use_intra_process_comms: false is not supported")) << r.output;
+}

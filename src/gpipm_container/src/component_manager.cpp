@@ -25,6 +25,16 @@ msg::LoadNodeReply ComponentManager::load(const msg::LoadNodeRequest& rq) {
     if (rq.parameter_sources.size() != rq.parameters.size() && !rq.parameter_sources.empty())
       throw std::invalid_argument("request has " + std::to_string(rq.parameters.size()) + " parameters but " +
                                   std::to_string(rq.parameter_sources.size()) + " parameter sources");
+    // ROS 2 launch files pass use_intra_process_comms; here intra-process delivery is always on.
+    for (const auto& extra : rq.extra_arguments) {
+      const ParameterValue v = from_msg(extra.value);
+      if (extra.name != "use_intra_process_comms" || v.type() != ParameterType::Bool)
+        throw std::invalid_argument("unknown extra argument '" + extra.name + "' = " + v.to_string() +
+                                    " (supported: use_intra_process_comms: true)");
+      if (!v.get<bool>())
+        throw std::invalid_argument("use_intra_process_comms: false is not supported; intra-process delivery is "
+                                    "always on inside a container");
+    }
     const ComponentInfo info = find_component(rq.package_name, rq.plugin_name);
     NodeOptions options;
     options.context = context();

@@ -163,7 +163,7 @@ int Launcher::run() {
   for (;;) {
     if (options_.run_for.count() > 0 && !shutting_down &&
         std::chrono::steady_clock::now() - started > options_.run_for)
-      begin_shutdown("ran for the requested " + std::to_string(options_.run_for.count() / 1000.0) + " s");
+      begin_shutdown("ran for the requested " + std::to_string(options_.run_for.count()) + " ms");
     std::vector<pollfd> fds;
     fds.push_back({signals.read_fd(), POLLIN, 0});
     for (auto& p : procs)
