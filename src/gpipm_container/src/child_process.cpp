@@ -25,17 +25,27 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv, std:
   if (::pipe2(pipefd, O_CLOEXEC) != 0) throw std::runtime_error("process '" + name_ + "': pipe failed");
   // An exec failure is reported through a close-on-exec pipe, so the caller gets a real error, not a dead child.
   int errpipe[2];
-  if (::pipe2(errpipe, O_CLOEXEC) != 0) throw std::runtime_error("process '" + name_ + "': pipe failed");
+  if (::pipe2(errpipe, O_CLOEXEC) != 0) {
+    ::close(pipefd[0]);
+    ::close(pipefd[1]);
+    throw std::runtime_error("process '" + name_ + "': pipe failed");
+  }
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
   pid_ = ::fork();
-  if (pid_ < 0) throw std::runtime_error("process '" + name_ + "': fork failed: " + std::strerror(errno));
+  if (pid_ < 0) {
+    const int err = errno;
+    for (int fd : {pipefd[0], pipefd[1], errpipe[0], errpipe[1]}) ::close(fd);
+    throw std::runtime_error("process '" + name_ + "': fork failed: " + std::strerror(err));
+  }
   if (pid_ == 0) {
     ::setpgid(0, 0);
     ::dup2(pipefd[1], STDOUT_FILENO);
     ::dup2(pipefd[1], STDERR_FILENO);
-    ::close(STDIN_FILENO);
+    // stdin from /dev/null: a closed fd 0 would be handed to the child's first socket.
+    const int devnull = ::open("/dev/null", O_RDONLY);
+    if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
     for (auto& e : extra_env) ::putenv(e.data());
     ::execvp(args[0], args.data());
     const int err = errno;

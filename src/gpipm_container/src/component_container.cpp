@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
                                manager->context()->domain_id(), manager->context()->config_source().c_str());
     executor->spin();
     manager->get_logger().info("shutting down: %s", manager->context()->shutdown_reason().c_str());
+    manager->stop_callbacks();  // no load or unload may still be running while we unload
     manager->unload_all();
     executor->remove_node(*manager);
     return 0;

@@ -16,7 +16,11 @@ ComponentManager::ComponentManager(const std::string& name, const std::string& n
       "~/_container/list_nodes", [this](const msg::ListNodesRequest&, msg::ListNodesReply& rp) { rp = list(); });
 }
 
-ComponentManager::~ComponentManager() { unload_all(); }
+ComponentManager::~ComponentManager() {
+  // First let no load/unload callback run (or still be running), then unload what is there.
+  stop_callbacks();
+  unload_all();
+}
 
 msg::LoadNodeReply ComponentManager::load(const msg::LoadNodeRequest& rq) {
   msg::LoadNodeReply rp;
@@ -55,22 +59,35 @@ msg::LoadNodeReply ComponentManager::load(const msg::LoadNodeRequest& rq) {
     c.node->parameters().check_no_unused_overrides();
     rp.full_node_name = c.node->get_fully_qualified_name();
     {
+      // Checked and registered under one lock: two concurrent loads of one name cannot both succeed.
       std::lock_guard<std::mutex> lock(mutex_);
       for (const auto& [id, other] : loaded_)
         if (other.node->get_fully_qualified_name() == rp.full_node_name)
           throw std::invalid_argument("a node named " + rp.full_node_name + " is already loaded (id " +
                                       std::to_string(id) + ")");
+      rp.unique_id = next_id_++;
+      loaded_.emplace(rp.unique_id, std::move(c));
     }
+    Loaded* slot = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      slot = &loaded_.at(rp.unique_id);  // std::map elements stay where they are
+    }
+    Loaded& placed = *slot;
     if (threading_ == Threading::Isolated) {
-      c.own_executor = std::make_unique<SingleThreadedExecutor>(context());
-      c.own_executor->add_node(*c.node);
-      c.thread = std::thread([ex = c.own_executor.get()] { ex->spin(); });
+      placed.own_executor = std::make_unique<SingleThreadedExecutor>(context());
+      placed.own_executor->add_node(*placed.node);
+      placed.thread = std::thread([ex = placed.own_executor.get(), name = rp.full_node_name, this] {
+        try {
+          ex->spin();
+        } catch (const std::exception& e) {
+          // One component's executor failing must not terminate the container.
+          get_logger().error("executor of %s stopped: %s", name.c_str(), e.what());
+        }
+      });
     } else {
-      executor_->add_node(*c.node);
+      executor_->add_node(*placed.node);
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    rp.unique_id = next_id_++;
-    loaded_.emplace(rp.unique_id, std::move(c));
     rp.success = true;
     get_logger().info("loaded %s as %s (id %llu)", rq.plugin_name.c_str(), rp.full_node_name.c_str(),
                       static_cast<unsigned long long>(rp.unique_id));

@@ -114,11 +114,24 @@ int Launcher::run() {
   std::atomic<bool> loads_done{false};
   std::atomic<bool> load_failed{false};
   std::atomic<bool> stop_loading{false};
-  std::thread loader;
-  if (exit_code == 0) {
-    loader = std::thread([&] {
+  std::mutex ctx_mutex;
+  std::shared_ptr<Context> loader_context;  // created by the loader; shut down at the end to end its waits
+  struct Joiner {
+    std::thread t;
+    ~Joiner() {
+      if (t.joinable()) t.join();
+    }
+  } loader;
+  bool anything_to_load = false;
+  for (const auto& c : plan_.containers) anything_to_load |= !c.nodes.empty();
+  if (exit_code == 0 && anything_to_load) {
+    loader.t = std::thread([&] {
       try {
         auto ctx = Context::default_context();
+        {
+          std::lock_guard<std::mutex> lock(ctx_mutex);
+          loader_context = ctx;
+        }
         for (const auto& c : plan_.containers) {
           const std::string service =
               fully_qualified_node_name(c.ns.empty() ? "/" : c.ns, c.name) + "/_container/load_node";
@@ -189,6 +202,13 @@ int Launcher::run() {
       }
       if (p.reported) continue;
       p.reported = true;
+      {
+        // What the process wrote just before it ended belongs before its report.
+        std::vector<std::string> last;
+        p.child->read_output(last);
+        std::lock_guard<std::mutex> lock(out_mutex);
+        for (auto& l : last) std::cout << "[" << p.child->name() << "] " << l << '\n';
+      }
       if (shutting_down && p.child->exited_cleanly()) {
         say("process '" + p.child->name() + "' " + p.child->describe_exit());
         continue;
@@ -231,8 +251,11 @@ int Launcher::run() {
     }
   }
   stop_loading = true;
-  Context::default_context()->shutdown("launch ended");  // interrupts a pending load call
-  if (loader.joinable()) loader.join();
+  {
+    std::lock_guard<std::mutex> lock(ctx_mutex);
+    if (loader_context) loader_context->shutdown("launch ended");  // interrupts a pending load call
+  }
+  if (loader.t.joinable()) loader.t.join();
   for (auto& p : procs)
     if (p.required && !p.child->exited_cleanly()) exit_code = exit_code ? exit_code : 1;
   say(exit_code == 0 ? "all processes ended cleanly" : "ended with errors (exit code " + std::to_string(exit_code) + ")");

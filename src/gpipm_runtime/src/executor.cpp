@@ -13,10 +13,11 @@ namespace gpipm {
 
 Executor::Executor(std::shared_ptr<Context> context) : context_(std::move(context)) {
   waitset_ = DdsEntity(dds_check_entity(dds_create_waitset(context_->participant()), "creating executor waitset"));
-  wake_guard_ = DdsEntity(
+  wake_ = std::make_shared<WakeState>();
+  wake_->guard = DdsEntity(
       dds_check_entity(dds_create_guardcondition(context_->participant()), "creating executor guard condition"));
-  dds_check(dds_waitset_attach(waitset_.get(), wake_guard_.get(), 0), "attaching executor guard condition");
-  shutdown_callback_ = context_->on_shutdown([this] { wake(); });
+  dds_check(dds_waitset_attach(waitset_.get(), wake_->guard.get(), 0), "attaching executor guard condition");
+  shutdown_callback_ = context_->on_shutdown([w = wake_] { w->wake(); });
 }
 
 Executor::~Executor() {
@@ -25,8 +26,6 @@ Executor::~Executor() {
   for (auto& a : sets_)
     if (auto s = a.set.lock()) s->remove_listener(a.listener);
 }
-
-void Executor::wake() { (void)dds_set_guardcondition(wake_guard_.get(), true); }
 
 void Executor::add_node(Node& node) { add_waitables(node.waitables()); }
 void Executor::remove_node(Node& node) { remove_waitables(node.waitables()); }
@@ -38,13 +37,13 @@ void Executor::add_waitables(const std::shared_ptr<WaitableSet>& set) {
       if (a.set.lock() == set) throw std::invalid_argument("node already added to this executor");
     Attached a;
     a.set = set;
-    a.listener = set->add_listener([this] {
-      dirty_ = true;
-      wake();
+    a.listener = set->add_listener([w = wake_] {
+      w->dirty = true;
+      w->wake();
     });
     sets_.push_back(a);
   }
-  dirty_ = true;
+  wake_->dirty = true;
   wake();
 }
 
@@ -56,13 +55,13 @@ void Executor::remove_waitables(const std::shared_ptr<WaitableSet>& set) {
     set->remove_listener(it->listener);
     sets_.erase(it);
   }
-  dirty_ = true;
+  wake_->dirty = true;
   wake();
 }
 
 // Rebuilds the waitset from the current nodes; cheap enough to do whenever something was added or removed.
 void Executor::sync_attachments() {
-  if (!dirty_.exchange(false)) return;
+  if (!wake_->dirty.exchange(false)) return;
   std::vector<std::shared_ptr<Waitable>> all;
   {
     std::lock_guard<std::mutex> lock(sets_mutex_);
@@ -78,6 +77,8 @@ void Executor::sync_attachments() {
   std::vector<std::weak_ptr<Waitable>> timers;
   std::vector<dds_entity_t> conds;
   for (auto& w : all) {
+    // A stopped node's conditions stay triggered (nobody takes its data): attaching them would spin the loop.
+    if (w->gate && !w->gate->is_open()) continue;
     conds.clear();
     w->conditions(conds);
     for (auto c : conds) wanted[c] = w;
@@ -96,10 +97,11 @@ void Executor::sync_attachments() {
 std::vector<std::shared_ptr<Waitable>> Executor::wait_for_work(std::chrono::nanoseconds max_wait) {
   sync_attachments();
   const int64_t now = steady_now_ns();
-  int64_t deadline = now + max_wait.count();
+  // Saturating: nanoseconds::max() means "wait as long as needed".
+  int64_t deadline = max_wait.count() > INT64_MAX - now ? INT64_MAX : now + max_wait.count();
   for (auto& t : timers_)
     if (auto w = t.lock()) deadline = std::min(deadline, w->next_deadline_ns());
-  const dds_duration_t timeout = std::max<int64_t>(0, deadline - now);
+  const dds_duration_t timeout = deadline == INT64_MAX ? DDS_INFINITY : std::max<int64_t>(0, deadline - now);
 
   dds_attach_t triggered[64];
   const dds_return_t n = dds_waitset_wait(waitset_.get(), triggered, 64, timeout);
@@ -108,7 +110,7 @@ std::vector<std::shared_ptr<Waitable>> Executor::wait_for_work(std::chrono::nano
   for (dds_return_t i = 0; i < std::min<dds_return_t>(n, 64); ++i) {
     const auto cond = static_cast<dds_entity_t>(triggered[i]);
     if (cond == 0) {
-      (void)dds_set_guardcondition(wake_guard_.get(), false);
+      (void)dds_set_guardcondition(wake_->guard.get(), false);
       continue;
     }
     auto it = by_condition_.find(cond);
@@ -122,23 +124,31 @@ std::vector<std::shared_ptr<Waitable>> Executor::wait_for_work(std::chrono::nano
       if (std::find(ready.begin(), ready.end(), w) == ready.end()) ready.push_back(std::move(w));
   std::vector<std::shared_ptr<Waitable>> work;
   for (auto& w : ready) {
-    if (w->gate && !w->gate->is_open()) continue;
+    if (w->gate && !w->gate->is_open()) {
+      wake_->dirty = true;  // detach it on the next round
+      continue;
+    }
     if (w->collect()) work.push_back(w);
   }
   return work;
 }
 
 void Executor::run(const std::shared_ptr<Waitable>& w) {
-  std::lock_guard<std::mutex> lock(w->execute_mutex);
-  w->scheduled = false;
   if (w->gate && !w->gate->enter()) return;
+  struct Leave {
+    CallbackGate* gate;
+    ~Leave() {
+      if (gate) gate->leave();
+    }
+  } leave{w->gate.get()};
   try {
     w->execute();
   } catch (const std::exception& e) {
     // A throwing callback must not take the whole container down; it is reported and the executor goes on.
     std::cerr << "[ERROR] callback threw: " << e.what() << std::endl;
+  } catch (...) {
+    std::cerr << "[ERROR] callback threw something that is not a std::exception" << std::endl;
   }
-  if (w->gate) w->gate->leave();
 }
 
 void Executor::dispatch(const std::shared_ptr<Waitable>& w) { run(w); }
@@ -151,6 +161,7 @@ void Executor::spin_once(std::chrono::nanoseconds timeout) {
 void Executor::spin() {
   // cancel() is sticky: a cancel that arrives before spin() starts still stops it.
   while (context_->ok() && !cancelled_) spin_once(std::chrono::seconds(1));
+  wait_idle();
 }
 
 bool Executor::spin_until(const std::function<bool()>& predicate, std::chrono::nanoseconds timeout) {
@@ -175,8 +186,39 @@ MultiThreadedExecutor::MultiThreadedExecutor(std::shared_ptr<Context> context, s
 MultiThreadedExecutor::~MultiThreadedExecutor() { pool_.reset(); }
 
 void MultiThreadedExecutor::dispatch(const std::shared_ptr<Waitable>& w) {
-  if (w->scheduled.exchange(true)) return;  // already queued: that run will see the new work too
-  pool_->post([w] { run(w); });
+  // One pool task per waitable at a time, so a busy waitable never parks a second pool thread (with two threads
+  // that would stall everything else). Requests made while it runs coalesce into one more run: the run drains all
+  // queued messages, and a timer that fell behind fires once, not once per missed period.
+  enum : int { kIdle = 0, kScheduled = 1, kDirty = 2 };
+  int state = w->pending.load();
+  for (;;) {
+    if (state == kIdle) {
+      if (w->pending.compare_exchange_weak(state, kScheduled)) break;
+    } else if (state == kScheduled) {
+      if (w->pending.compare_exchange_weak(state, kDirty)) return;
+    } else {
+      return;
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(idle_mutex_);
+    ++in_flight_;
+  }
+  pool_->post([this, w] {
+    for (;;) {
+      run(w);
+      int expected = kScheduled;
+      if (w->pending.compare_exchange_strong(expected, kIdle)) break;
+      w->pending.store(kScheduled);  // was dirty: run once more
+    }
+    std::lock_guard<std::mutex> lock(idle_mutex_);
+    if (--in_flight_ == 0) idle_.notify_all();
+  });
+}
+
+void MultiThreadedExecutor::wait_idle() {
+  std::unique_lock<std::mutex> lock(idle_mutex_);
+  idle_.wait(lock, [this] { return in_flight_ == 0; });
 }
 
 }  // namespace gpipm

@@ -1,6 +1,7 @@
 #include "gpipm/service.hpp"
 
 #include <cstdlib>
+#include <thread>
 
 #include "gpipm/dds_topic.hpp"
 
@@ -28,6 +29,18 @@ ServiceEndpoints ServiceEndpoints::create(Context& ctx, const std::string& servi
   ep.read_condition = DdsEntity(dds_check_entity(dds_create_readcondition(ep.reader.get(), DDS_ANY_STATE),
                                                  "creating read condition of service '" + service_fqn + "'"));
   return ep;
+}
+
+void ServiceEndpoints::wait_for_reply_match(std::chrono::milliseconds limit) const {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  for (;;) {
+    dds_publication_matched_status_t pub{};
+    dds_subscription_matched_status_t sub{};
+    if (dds_get_publication_matched_status(writer.get(), &pub) < 0) return;
+    if (dds_get_subscription_matched_status(reader.get(), &sub) < 0) return;
+    if (pub.current_count >= sub.current_count || std::chrono::steady_clock::now() >= end) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
 }
 
 bool ServiceEndpoints::matched() const {

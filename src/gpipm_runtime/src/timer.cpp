@@ -28,6 +28,7 @@ int64_t Timer::next_deadline_ns() const { return cancelled_ ? INT64_MAX : next_n
 void Timer::reset() {
   cancelled_ = false;
   next_ns_ = steady_now_ns() + period_.count();
+  request_wake();  // the executor may be sleeping on the old (or no) deadline
 }
 
 }  // namespace gpipm

@@ -43,14 +43,26 @@ bool CallbackGate::is_open() const {
 }
 
 void WaitableSet::add(const std::shared_ptr<Waitable>& w) {
-  std::vector<std::function<void()>> wake;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     w->gate = gate_;
+    std::weak_ptr<WaitableSet> weak = shared_from_this();
+    w->wake_hook = [weak] {
+      if (auto set = weak.lock()) set->notify();
+    };
     items_.push_back(w);
     ++generation_;
+  }
+  notify();
+}
+
+void WaitableSet::notify() {
+  std::vector<std::function<void()>> wake;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
     for (auto& [id, f] : listeners_) wake.push_back(f);
   }
+  // Listeners capture only shared state of their executor, so calling a copy after the executor is gone is safe.
   for (auto& f : wake) f();
 }
 

@@ -159,3 +159,98 @@ TEST(Parameters, NodeParameterServiceAnswersGet) {
   EXPECT_EQ(n.declare_parameter<std::string>("mode", "auto"), "auto");
   EXPECT_FALSE(n.get_clock()->is_simulated());
 }
+
+// Regression tests for the concurrency review.
+
+TEST(Timer, ResetWakesASleepingExecutor) {
+  Node n("reset_node", "/r1", quiet());
+  SingleThreadedExecutor ex;
+  ex.add_node(n);
+  std::atomic<int> ticks{0};
+  auto t = n.create_wall_timer(50ms, [&] { ++ticks; });
+  t->cancel();
+  std::thread spinner([&] { ex.spin(); });
+  std::this_thread::sleep_for(100ms);  // the executor now waits with no deadline
+  const auto start = std::chrono::steady_clock::now();
+  t->reset();
+  while (ticks == 0 && std::chrono::steady_clock::now() - start < 2s) std::this_thread::sleep_for(1ms);
+  const auto late = std::chrono::steady_clock::now() - start;
+  ex.cancel();
+  spinner.join();
+  EXPECT_GE(ticks.load(), 1);
+  EXPECT_LT(late, 300ms) << "a 50 ms timer fired " << std::chrono::duration<double>(late).count() << " s after reset";
+}
+
+TEST(CallbackGate, StoppedNodeDoesNotMakeTheExecutorSpin) {
+  Node n("busy_node", "/r2", quiet());
+  SingleThreadedExecutor ex;
+  ex.add_node(n);
+  auto t = n.create_wall_timer(1ms, [] {});
+  ex.spin_until([] { return false; }, 20ms);
+  n.stop_callbacks();
+  int rounds = 0;
+  const auto end = std::chrono::steady_clock::now() + 300ms;
+  while (std::chrono::steady_clock::now() < end) {
+    ex.spin_once(200ms);
+    ++rounds;
+  }
+  EXPECT_LT(rounds, 10) << "spin_once returned " << rounds << " times in 300 ms: busy loop";
+}
+
+TEST(MultiThreadedExecutor, SlowCallbackDoesNotStarveOthersOnTwoThreads) {
+  Node n("starve_node", "/r3", quiet());
+  MultiThreadedExecutor ex(Context::default_context(), 2);
+  ex.add_node(n);
+  std::atomic<bool> slow_running{false};
+  std::atomic<int> fast_during_slow{0};
+  auto slow = n.create_wall_timer(5ms, [&] {
+    slow_running = true;
+    std::this_thread::sleep_for(500ms);
+    slow_running = false;
+  });
+  auto fast = n.create_wall_timer(10ms, [&] {
+    if (slow_running) ++fast_during_slow;
+  });
+  std::thread spinner([&] { ex.spin(); });
+  std::this_thread::sleep_for(700ms);
+  ex.cancel();
+  spinner.join();
+  EXPECT_GE(fast_during_slow.load(), 20) << "the 10 ms timer barely ran while the slow one held a thread";
+}
+
+TEST(MultiThreadedExecutor, SpinReturnsOnlyAfterRunningCallbacksFinished) {
+  Node n("idle_node", "/r4", quiet());
+  MultiThreadedExecutor ex(Context::default_context(), 2);
+  ex.add_node(n);
+  std::atomic<bool> started{false}, finished{false};
+  auto t = n.create_wall_timer(5ms, [&] {
+    if (started.exchange(true)) return;
+    std::this_thread::sleep_for(300ms);
+    finished = true;
+  });
+  std::thread spinner([&] { ex.spin(); });
+  while (!started) std::this_thread::sleep_for(1ms);
+  ex.cancel();
+  spinner.join();
+  EXPECT_TRUE(finished.load()) << "spin() returned while a callback was still running";
+}
+
+TEST(CallbackGate, CallbackThrowingANonStdExceptionDoesNotWedgeTheNode) {
+  auto n = std::make_unique<Node>("throw_node", "/r5", quiet());
+  SingleThreadedExecutor ex;
+  ex.add_node(*n);
+  std::atomic<int> calls{0};
+  auto t = n->create_wall_timer(5ms, [&] {
+    ++calls;
+    throw 42;
+  });
+  EXPECT_NO_THROW(ex.spin_until([&] { return calls >= 2; }, 2s));
+  std::atomic<bool> closed{false};
+  std::thread closer([&] {
+    n->stop_callbacks();
+    closed = true;
+  });
+  for (int i = 0; i < 200 && !closed; ++i) std::this_thread::sleep_for(5ms);
+  EXPECT_TRUE(closed.load()) << "stop_callbacks() hung";
+  if (!closed) closer.detach(); else closer.join();
+}

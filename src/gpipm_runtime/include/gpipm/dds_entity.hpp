@@ -34,4 +34,20 @@ class DdsEntity {
   dds_entity_t handle_ = 0;
 };
 
+// Samples loaned by dds_take/dds_read, returned to the reader however the scope is left.
+class DdsLoan {
+ public:
+  DdsLoan(dds_entity_t reader, void** samples, dds_return_t count) : reader_(reader), samples_(samples), n_(count) {}
+  ~DdsLoan() {
+    if (n_ > 0) (void)dds_return_loan(reader_, samples_, n_);
+  }
+  DdsLoan(const DdsLoan&) = delete;
+  DdsLoan& operator=(const DdsLoan&) = delete;
+
+ private:
+  dds_entity_t reader_;
+  void** samples_;
+  dds_return_t n_;
+};
+
 }  // namespace gpipm

@@ -3,6 +3,7 @@
 // ready work and either runs it (SingleThreadedExecutor) or hands it to a pool (MultiThreadedExecutor). Executors
 // keep weak references: a destroyed node or subscription simply stops being served.
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -43,16 +44,25 @@ class Executor {
 
  protected:
   virtual void dispatch(const std::shared_ptr<Waitable>& w);
+  // Returns once no callback dispatched by this executor is still running (spin() ends with it).
+  virtual void wait_idle() {}
   static void run(const std::shared_ptr<Waitable>& w);
 
  private:
-  void wake();
+  // What callbacks from other objects (context shutdown, node listeners) may touch: shared, so a call that
+  // races the executor's destruction only reaches live memory.
+  struct WakeState {
+    DdsEntity guard;
+    std::atomic<bool> dirty{true};
+    void wake() { (void)dds_set_guardcondition(guard.get(), true); }
+  };
+  void wake() { wake_->wake(); }
   void sync_attachments();
   std::vector<std::shared_ptr<Waitable>> wait_for_work(std::chrono::nanoseconds max_wait);
 
   std::shared_ptr<Context> context_;
   DdsEntity waitset_;
-  DdsEntity wake_guard_;
+  std::shared_ptr<WakeState> wake_;
   uint64_t shutdown_callback_ = 0;
   std::atomic<bool> cancelled_{false};
   std::mutex spin_mutex_;  // one spinning thread at a time
@@ -64,7 +74,6 @@ class Executor {
   };
   std::mutex sets_mutex_;
   std::vector<Attached> sets_;
-  std::atomic<bool> dirty_{true};
   std::map<dds_entity_t, std::weak_ptr<Waitable>> by_condition_;
   std::vector<std::weak_ptr<Waitable>> timers_;
 };
@@ -82,8 +91,12 @@ class MultiThreadedExecutor : public Executor {
 
  protected:
   void dispatch(const std::shared_ptr<Waitable>& w) override;
+  void wait_idle() override;
 
  private:
+  std::mutex idle_mutex_;
+  std::condition_variable idle_;
+  int in_flight_ = 0;
   std::unique_ptr<ThreadPool> pool_;
 };
 

@@ -116,8 +116,9 @@ class Node {
   }
   ParameterValue get_parameter(const std::string& name) const { return parameters_->get(name); }
 
-  // Stops every callback of this node and waits for running ones (except the caller's own). Called by the
-  // container before a component is destroyed, so no callback sees a half-destroyed object.
+  // Stops every callback of this node and waits for running ones (except the caller's own). The container calls
+  // it before destroying a component. A node run elsewhere on another thread should call it first thing in its
+  // own destructor: ~Node runs only after the derived members are gone, too late for callbacks that use them.
   void stop_callbacks();
 
  private:

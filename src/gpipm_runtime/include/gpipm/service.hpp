@@ -38,6 +38,10 @@ struct ServiceEndpoints {
                                  const char* request_type, const dds_topic_descriptor_t* request_desc,
                                  const char* reply_type, const dds_topic_descriptor_t* reply_desc);
   bool matched() const;  // writer and reader both matched with the other side
+  // Server side: discovery can be one-sided for a moment (the client sees us before we see its reply reader), and
+  // a reply written then would be lost. Waits (bounded) until the reply writer matches as many readers as the
+  // request reader matches writers.
+  void wait_for_reply_match(std::chrono::milliseconds limit) const;
 };
 
 std::chrono::milliseconds default_service_timeout();
@@ -64,6 +68,7 @@ class Service : public Waitable {
     for (;;) {
       const dds_return_t n = dds_take(ep_.reader.get(), samples, infos, 8, 8);
       if (n <= 0) break;
+      DdsLoan loan(ep_.reader.get(), samples, n);
       for (dds_return_t i = 0; i < n; ++i) {
         if (!infos[i].valid_data) continue;
         Req r;
@@ -71,7 +76,6 @@ class Service : public Waitable {
         std::lock_guard<std::mutex> lock(mutex_);
         pending_.push_back(std::move(r));
       }
-      (void)dds_return_loan(ep_.reader.get(), samples, n);
       if (n < 8) break;
     }
     std::lock_guard<std::mutex> lock(mutex_);
@@ -90,6 +94,7 @@ class Service : public Waitable {
       Rep rep;
       handler_(req, rep);
       rep.header = req.header;
+      ep_.wait_for_reply_match(std::chrono::milliseconds(500));
       CArena arena;
       typename RepTraits::CType c{};
       RepTraits::to_c(rep, c, arena);
@@ -152,6 +157,7 @@ class Client {
       void* samples[8] = {nullptr};
       dds_sample_info_t infos[8];
       const dds_return_t n = dds_take(ep_.reader.get(), samples, infos, 8, 8);
+      DdsLoan loan(ep_.reader.get(), samples, n);
       std::optional<Rep> mine;
       for (dds_return_t i = 0; i < n; ++i) {
         if (!infos[i].valid_data) continue;
@@ -160,7 +166,6 @@ class Client {
         RepTraits::from_c(*c, rep);
         if (rep.header.client_id == client_id_ && rep.header.sequence_number == sequence_) mine = std::move(rep);
       }
-      if (n > 0) (void)dds_return_loan(ep_.reader.get(), samples, n);
       if (mine) return std::move(*mine);
       const auto left = end - std::chrono::steady_clock::now();
       if (!context_->ok()) throw TimeoutError("call to service '" + name_ + "' interrupted: shutdown");

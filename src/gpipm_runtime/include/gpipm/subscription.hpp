@@ -119,6 +119,7 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
       dds_sample_info_t infos[kBatch];
       const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
       if (n <= 0) return;
+      DdsLoan loan(reader_.get(), samples, n);
       for (dds_return_t i = 0; i < n; ++i) {
         if (!infos[i].valid_data) continue;
         auto m = std::make_shared<T>();
@@ -126,7 +127,6 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
         std::lock_guard<std::mutex> lock(mutex_);
         push_locked(std::move(m));
       }
-      (void)dds_return_loan(reader_.get(), samples, n);
       if (n < kBatch) return;
     }
   }

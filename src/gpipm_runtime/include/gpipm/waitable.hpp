@@ -46,13 +46,18 @@ class Waitable {
   // Timers: the steady-clock time (ns) when collect() will next return true; INT64_MAX for none.
   virtual int64_t next_deadline_ns() const { return INT64_MAX; }
 
+  // Asks the executors serving this waitable to look at it again (e.g. a timer that was reset).
+  void request_wake() const {
+    if (wake_hook) wake_hook();
+  }
+
   std::shared_ptr<CallbackGate> gate;     // the owning node's gate
-  std::atomic<bool> scheduled{false};     // queued on a pool, not yet started
-  std::mutex execute_mutex;               // one execute() at a time
+  std::function<void()> wake_hook;        // set by WaitableSet::add
+  std::atomic<int> pending{0};            // multi-threaded executor: idle, scheduled, or scheduled again
 };
 
 // The waitables of one node, shared with executors (which keep only weak references).
-class WaitableSet {
+class WaitableSet : public std::enable_shared_from_this<WaitableSet> {
  public:
   WaitableSet() : gate_(std::make_shared<CallbackGate>()) {}
   void add(const std::shared_ptr<Waitable>& w);
@@ -63,6 +68,8 @@ class WaitableSet {
   // Executors register a wake-up so a waitable created later (e.g. inside a callback) is attached promptly.
   uint64_t add_listener(std::function<void()> wake);
   void remove_listener(uint64_t id);
+  // Calls every listener (executors then re-read this set and wake up).
+  void notify();
 
  private:
   std::shared_ptr<CallbackGate> gate_;
