@@ -1,5 +1,14 @@
-// gpipm: the command line of the workspace (launch, component, topic, param), shaped like `ros2`.
+// gpipm: the command line of the workspace (launch, component, topic, param), shaped like `ros2`. Other packages
+// add verbs as executables named gpipm-<verb> in lib/<package>/ (as git does): `gpipm learn ...` runs gpipm-learn.
+#include <unistd.h>
+
+#include <gpipm/component_loader.hpp>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "cli.hpp"
 
@@ -38,6 +47,26 @@ const std::vector<Command>& commands() {
   return table;
 }
 
+// verb -> executable, for every gpipm-<verb> installed by some package (earlier prefixes win).
+std::map<std::string, std::string> external_verbs() {
+  namespace fs = std::filesystem;
+  std::map<std::string, std::string> verbs;
+  std::error_code ec;
+  for (const auto& prefix : component_search_prefixes()) {
+    const fs::path lib = fs::path(prefix) / "lib";
+    if (!fs::is_directory(lib, ec)) continue;
+    for (const auto& pkg : fs::directory_iterator(lib, ec)) {
+      if (!pkg.is_directory(ec)) continue;
+      for (const auto& f : fs::directory_iterator(pkg.path(), ec)) {
+        const std::string name = f.path().filename().string();
+        if (name.rfind("gpipm-", 0) != 0 || ::access(f.path().c_str(), X_OK) != 0) continue;
+        verbs.emplace(name.substr(6), f.path().string());
+      }
+    }
+  }
+  return verbs;
+}
+
 }  // namespace gpipm::cli
 
 int main(int argc, char** argv) {
@@ -46,6 +75,8 @@ int main(int argc, char** argv) {
   auto print_overview = [] {
     std::cout << "usage: gpipm COMMAND [ARGS]  (gpipm COMMAND --help for details)\n\ncommands:\n";
     for (const auto& c : commands()) std::cout << "  " << c.name << std::string(20 - std::min<size_t>(19, c.name.size()), ' ') << c.summary << "\n";
+    for (const auto& [verb, path] : external_verbs())
+      std::cout << "  " << verb << std::string(20 - std::min<size_t>(19, verb.size()), ' ') << "(" << path << ")\n";
   };
   if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
     print_overview();
@@ -69,6 +100,15 @@ int main(int argc, char** argv) {
     }
   }
   if (cmd == nullptr) {
+    auto verbs = external_verbs();
+    if (auto it = verbs.find(words[0]); it != verbs.end()) {
+      std::vector<char*> args{it->second.data()};
+      for (size_t i = 1; i < words.size(); ++i) args.push_back(words[i].data());
+      args.push_back(nullptr);
+      ::execv(it->second.c_str(), args.data());
+      std::cerr << "gpipm: cannot run " << it->second << ": " << std::strerror(errno) << "\n";
+      return 1;
+    }
     std::string group = words[0];
     bool known_group = false;
     for (const auto& c : commands())
