@@ -1,5 +1,6 @@
 #include "gpipm/context.hpp"
 
+#include <malloc.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -32,6 +33,22 @@ std::string read_file(const std::string& path) {
 
 bool file_exists(const std::string& path) { return ::access(path.c_str(), R_OK) == 0; }
 
+// glibc serves blocks of a point cloud's size (megabytes) with mmap and gives them back to the kernel on free, so
+// every received cloud faults its pages in again: measured here at 13-17 ms per 4.9 MB block against 0.1-0.4 ms
+// for the copy itself (bench/transport). Keeping large blocks in the heap makes inter-process clouds ~18x faster.
+// Skipped when the user tunes malloc themselves, or sets GPIPM_MALLOC_TUNING=0.
+void tune_malloc_for_large_messages() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const char* opt_out = std::getenv("GPIPM_MALLOC_TUNING");
+    if (opt_out != nullptr && std::string(opt_out) == "0") return;
+    for (const char* v : {"GLIBC_TUNABLES", "MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_"})
+      if (std::getenv(v) != nullptr) return;
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 128 << 20);
+  });
+}
+
 }  // namespace
 
 int domain_id_from_environment() {
@@ -55,6 +72,7 @@ std::string default_dds_config_path() {
 }
 
 Context::Context(const Options& options) : intra_process_(std::make_unique<IntraProcessManager>()) {
+  tune_malloc_for_large_messages();  // before DDS allocates its receive buffers
   domain_id_ = options.domain_id >= 0 ? options.domain_id : domain_id_from_environment();
   std::string xml = options.config_xml;
   const char* uri = std::getenv("CYCLONEDDS_URI");

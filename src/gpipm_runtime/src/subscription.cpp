@@ -1,6 +1,8 @@
 #include "gpipm/subscription.hpp"
 
 #include <climits>
+#include <cstring>
+#include <new>
 
 #include "gpipm/dds_error.hpp"
 #include "gpipm/dds_topic.hpp"
@@ -11,7 +13,7 @@ namespace gpipm {
 
 SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> context, const std::string& topic_fqn,
                                    const char* type_name, const dds_topic_descriptor_t* descriptor, const QoS& qos)
-    : context_(std::move(context)), topic_(topic_fqn), qos_(qos) {
+    : context_(std::move(context)), topic_(topic_fqn), qos_(qos), descriptor_(descriptor) {
   topic_entity_ = create_dds_topic(*context_, topic_fqn, NameKind::Topic, type_name, descriptor);
   auto dds_qos = to_dds_qos(qos);
   // Samples written in this process arrive intra-process; DDS must not deliver them a second time.
@@ -28,6 +30,19 @@ SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> context, const std::
 SubscriptionBase::~SubscriptionBase() {
   if (intra_id_) context_->intra_process().remove_subscription(intra_id_);
   read_condition_.reset();
+  for (void* s : owned_) dds_sample_free(s, descriptor_, DDS_FREE_ALL);
+}
+
+void* const* SubscriptionBase::owned_samples() {
+  if (owned_.empty()) {
+    for (int i = 0; i < kBatch; ++i) {
+      void* s = dds_alloc(descriptor_->m_size);
+      if (s == nullptr) throw std::bad_alloc();
+      std::memset(s, 0, descriptor_->m_size);  // empty sequences, null strings: dds_take fills and grows them
+      owned_.push_back(s);
+    }
+  }
+  return owned_.data();
 }
 
 void SubscriptionBase::register_local(const char* type_name, IntraProcessManager::Push push) {

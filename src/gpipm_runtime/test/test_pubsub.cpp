@@ -7,6 +7,7 @@
 #include <gpipm_interfaces/msg/point_cloud2.hpp>
 #include <gpipm_interfaces/msg/string.hpp>
 
+#include <algorithm>
 #include <atomic>
 
 using namespace gpipm;
@@ -160,4 +161,39 @@ TEST(Topics, RemapRulesRedirectTopics) {
   EXPECT_EQ(n.resolve_name("cloud"), "/camera/points");
   EXPECT_EQ(n.resolve_name("other"), "/robot/other");
   EXPECT_EQ(n.resolve_name("~/status"), "/robot/remap_node/status");
+}
+
+TEST(Dds, RecycledMessagesNeverOverwriteOnesStillHeld) {
+  auto other = std::make_shared<Context>(Context::Options{});
+  Node a("recycle_a", "/t8", quiet());
+  Node b("recycle_b", "/t8", quiet(other));
+  SingleThreadedExecutor ex(other);
+  ex.add_node(b);
+  std::vector<std::shared_ptr<const PointCloud2>> held;  // kept beyond the callback
+  int checked_in_callback = 0, bad = 0;
+  auto sub = b.create_subscription<PointCloud2>("cloud", QoS::keep_all(), [&](const std::shared_ptr<const PointCloud2>& m) {
+    const uint32_t i = m->width;
+    const bool ok = m->data.size() == 1000u + 997u * i &&
+                    std::all_of(m->data.begin(), m->data.end(), [&](uint8_t v) { return v == static_cast<uint8_t>(i); });
+    bad += !ok;
+    if (i % 2 == 0) held.push_back(m);  // every other message is kept, the rest can be recycled
+    ++checked_in_callback;
+  });
+  auto pub = a.create_publisher<PointCloud2>("cloud", QoS::keep_all());
+  ASSERT_TRUE(pub->wait_for_subscriptions(1, 5s));
+  for (uint32_t i = 0; i < 40; ++i) {
+    PointCloud2 c;
+    c.width = i;
+    c.data.assign(1000u + 997u * i, static_cast<uint8_t>(i));  // sizes differ: buffers grow and shrink
+    pub->publish(c);
+    if (i % 10 == 9) ex.spin_until([&] { return checked_in_callback > static_cast<int>(i) - 3; }, 2s);
+  }
+  ASSERT_TRUE(ex.spin_until([&] { return checked_in_callback == 40; }, 5s));
+  EXPECT_EQ(bad, 0);
+  for (const auto& m : held) {
+    const uint32_t i = m->width;
+    EXPECT_EQ(m->data.size(), 1000u + 997u * i);
+    EXPECT_TRUE(std::all_of(m->data.begin(), m->data.end(), [&](uint8_t v) { return v == static_cast<uint8_t>(i); }))
+        << "a held message was overwritten by a later one (" << i << ")";
+  }
 }

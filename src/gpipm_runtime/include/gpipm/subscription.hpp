@@ -4,6 +4,7 @@
 // bounded like the DDS history: keep-last drops the oldest and counts it.
 #include <gpipm_interfaces/message_traits.hpp>
 
+#include <algorithm>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -51,6 +52,15 @@ class SubscriptionBase : public Waitable {
   uint64_t intra_id_ = 0;
   std::atomic<uint64_t> received_{0};
   std::atomic<uint64_t> dropped_{0};
+
+  // C samples owned by this subscription that dds_take deserialises into. Unlike loans they keep their sequence
+  // buffers between messages, so a steady stream of clouds allocates (and page-faults) nothing here.
+  static constexpr int kBatch = 8;
+  void* const* owned_samples();
+
+ private:
+  const dds_topic_descriptor_t* descriptor_;
+  std::vector<void*> owned_;
 };
 
 template <class T>
@@ -113,16 +123,16 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
   }
 
   void take_from_dds() {
-    constexpr int kBatch = 16;
+    void* const* owned = owned_samples();
     for (;;) {
-      void* samples[kBatch] = {nullptr};
+      void* samples[kBatch];
+      std::copy(owned, owned + kBatch, samples);
       dds_sample_info_t infos[kBatch];
       const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
       if (n <= 0) return;
-      DdsLoan loan(reader_.get(), samples, n);
       for (dds_return_t i = 0; i < n; ++i) {
         if (!infos[i].valid_data) continue;
-        auto m = std::make_shared<T>();
+        std::shared_ptr<T> m = recycled_message();
         Traits::from_c(*static_cast<const typename Traits::CType*>(samples[i]), *m);
         std::lock_guard<std::mutex> lock(mutex_);
         push_locked(std::move(m));
@@ -130,6 +140,19 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
       if (n < kBatch) return;
     }
   }
+
+  // A message delivered earlier that nobody holds any more (only this pool does), else a new one. Converting into
+  // it reuses its vectors' capacity. Only the waiting thread calls this; use_count() == 1 means no one else can
+  // still get at it.
+  std::shared_ptr<T> recycled_message() {
+    for (auto& p : pool_)
+      if (p.use_count() == 1) return p;
+    auto m = std::make_shared<T>();
+    if (pool_.size() < kPoolSize) pool_.push_back(m);
+    return m;
+  }
+  static constexpr size_t kPoolSize = 4;
+  std::vector<std::shared_ptr<T>> pool_;
 
   Callback callback_;
   std::mutex mutex_;
