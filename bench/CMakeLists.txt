@@ -1,0 +1,18 @@
+cmake_minimum_required(VERSION 3.16)
+project(gpipm_benchmarks LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  # Timing an unoptimised build would measure the compiler, not the transport.
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(gpipm_runtime REQUIRED)
+
+# One executable, role chosen by the first argument (intra, pub, sub, ping, pong); run.sh drives it.
+add_executable(transport_bench transport/transport_bench.cpp)
+target_link_libraries(transport_bench PRIVATE gpipm_runtime::gpipm_runtime)
+install(TARGETS transport_bench DESTINATION lib/${PROJECT_NAME})
+install(PROGRAMS transport/run.sh DESTINATION lib/${PROJECT_NAME} RENAME transport_run.sh)

@@ -1,0 +1,127 @@
+cmake_minimum_required(VERSION 3.16)
+project(gpipm_learning LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # The dense linear algebra is unusably slow unoptimised.
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
+# The n x n factorisations and products of the GP go straight to BLAS/LAPACK (src/dense_linear_algebra.cpp)
+# rather than through Eigen: no -march flags or EIGEN_USE_* macros, so every gpipm target sees the same
+# Eigen configuration. Debian's OpenBLAS (libopenblas-dev) picks its kernels for the CPU at run time and
+# contains LAPACK.
+set(BLA_VENDOR OpenBLAS)
+find_package(BLAS REQUIRED)
+find_package(LAPACK REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(gpipm_learning SHARED
+  src/class_parallel.cpp
+  src/class_probabilities.cpp
+  src/csv_dataset.cpp
+  src/dataset.cpp
+  src/dense_linear_algebra.cpp
+  src/gp_classifier.cpp
+  src/hyperparameter_search.cpp
+  src/laplace_mode.cpp
+  src/latent_prediction.cpp
+  src/lbfgs.cpp
+  src/marginal_likelihood.cpp
+  src/model_file.cpp
+  src/rbf_kernel.cpp
+  src/standardizer.cpp
+  src/stratified_folds.cpp
+)
+target_include_directories(gpipm_learning PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(gpipm_learning PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB LAPACK::LAPACK BLAS::BLAS Threads::Threads)
+
+# Evaluation and the SVM baseline (libsvm, no CMake package of its own: Debian libsvm-dev).
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h)
+find_library(LIBSVM_LIBRARY svm)
+if(NOT LIBSVM_INCLUDE_DIR OR NOT LIBSVM_LIBRARY)
+  message(FATAL_ERROR "libsvm not found (libsvm/svm.h, libsvm.so): install Debian's libsvm-dev")
+endif()
+target_sources(gpipm_learning PRIVATE
+  src/classification_metrics.cpp
+  src/cross_validation.cpp
+  src/evaluation_report.cpp
+  src/gp_classifier_model.cpp
+  src/libsvm_handles.cpp
+  src/svm_classifier.cpp
+)
+target_include_directories(gpipm_learning PRIVATE ${LIBSVM_INCLUDE_DIR})
+target_link_libraries(gpipm_learning PRIVATE ${LIBSVM_LIBRARY})
+
+# PNG plots in their own library, so the classifier library needs no OpenCV.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+add_library(gpipm_learning_plots SHARED src/plots.cpp)
+target_link_libraries(gpipm_learning_plots PUBLIC gpipm_learning opencv_core PRIVATE opencv_imgproc opencv_imgcodecs)
+
+# The cross-validated comparison with scikit-learn (bench/learning/compare.py, run with /usr/bin/python3).
+find_package(yaml-cpp REQUIRED)
+get_filename_component(GPIPM_LEARNING_COMPARE_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/../../bench/learning/compare.py" ABSOLUTE)
+get_filename_component(GPIPM_LEARNING_DATA_DEFAULT "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
+add_executable(learning_compare tools/learning_compare.cpp)
+target_link_libraries(learning_compare PRIVATE gpipm_learning gpipm_learning_plots yaml-cpp)
+target_compile_definitions(learning_compare PRIVATE
+  GPIPM_LEARNING_COMPARE_SCRIPT="${GPIPM_LEARNING_COMPARE_SCRIPT}"
+  GPIPM_LEARNING_DATA_DEFAULT="${GPIPM_LEARNING_DATA_DEFAULT}")
+install(TARGETS gpipm_learning_plots EXPORT gpipm_learningTargets LIBRARY DESTINATION lib)
+install(TARGETS learning_compare RUNTIME DESTINATION lib/${PROJECT_NAME})
+
+install(TARGETS gpipm_learning EXPORT gpipm_learningTargets LIBRARY DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT gpipm_learningTargets NAMESPACE gpipm_learning:: DESTINATION share/gpipm_learning/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_learningConfig.cmake"
+"include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
+include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_learningTargets.cmake\")
+")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_learningConfig.cmake" DESTINATION share/gpipm_learning/cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # Default data folder: ../shared/data next to the workspace root; GPIPM_DATA overrides it at run time.
+  get_filename_component(GPIPM_LEARNING_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
+  set(GPIPM_LEARNING_TESTS
+    test_dataset
+    test_laplace
+    test_gradient
+    test_prediction
+    test_model_file
+    test_bad_input
+    test_optimisation
+    test_sklearn_binary
+    test_mode_search
+  )
+  foreach(name IN LISTS GPIPM_LEARNING_TESTS)
+    add_executable(${name} test/${name}.cpp test/test_support.cpp)
+    target_link_libraries(${name} PRIVATE gpipm_learning GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}"
+      GPIPM_LEARNING_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endforeach()
+  # Evaluation tests; test_plots also needs the plotting library.
+  foreach(name IN ITEMS test_metrics test_cross_validation test_svm test_evaluation_bad_input test_plots)
+    add_executable(${name} test/${name}.cpp test/test_support.cpp)
+    target_link_libraries(${name} PRIVATE gpipm_learning gpipm_learning_plots opencv_imgcodecs GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endforeach()
+  add_executable(bench_fit test/bench_fit.cpp)
+  target_link_libraries(bench_fit PRIVATE gpipm_learning)
+endif()
+
+# The `gpipm learn` command and the ObjectClassifier component (they link the DDS runtime; the library does not).
+include(cmake/cli_and_components.cmake)

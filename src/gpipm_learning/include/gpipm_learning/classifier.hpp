@@ -1,0 +1,35 @@
+#pragma once
+
+#include "gpipm_learning/dataset.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace gpipm_learning {
+
+// What the evaluation needs from a classifier, so the GP and the SVM baseline are run the same way.
+class Classifier {
+ public:
+  virtual ~Classifier() = default;
+
+  // Short name for tables and plot titles, e.g. "GP (Laplace)".
+  virtual std::string name() const = 0;
+
+  // Trains on `train`, replacing any earlier model. The model's classes are train.class_names, in that
+  // order; every one of them must have at least one example (DataError otherwise).
+  virtual void fit(const Dataset& train) = 0;
+
+  // m x C class probabilities for raw (unstandardised) features, m x d; rows sum to 1 and column c is
+  // class c of the training set. Throws LearningError if fit() has not succeeded, DataError on a
+  // dimension mismatch or non-finite features.
+  virtual Eigen::MatrixXd predict_proba(const Eigen::MatrixXd& features) const = 0;
+
+  virtual bool fitted() const = 0;
+
+  // One line about the last fit (chosen hyper-parameters), for logs; empty before fit().
+  virtual std::string fit_summary() const = 0;
+};
+
+}  // namespace gpipm_learning

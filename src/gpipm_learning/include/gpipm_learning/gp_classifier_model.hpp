@@ -1,0 +1,32 @@
+#pragma once
+
+#include "gpipm_learning/class_probabilities.hpp"
+#include "gpipm_learning/classifier.hpp"
+#include "gpipm_learning/gp_classifier.hpp"
+
+#include <optional>
+
+namespace gpipm_learning {
+
+// The multi-class GP classifier behind the Classifier interface: fit() calls GpClassifier::fit with
+// `fit_options`, predict_proba() returns GpClassifier::predict(...).probabilities.
+class GpClassifierModel : public Classifier {
+ public:
+  explicit GpClassifierModel(FitOptions fit_options = {}, ProbabilityOptions probability_options = {});
+
+  std::string name() const override { return "GP (Laplace)"; }
+  void fit(const Dataset& train) override;
+  Eigen::MatrixXd predict_proba(const Eigen::MatrixXd& features) const override;
+  bool fitted() const override { return model_.has_value(); }
+  std::string fit_summary() const override;
+
+  // The trained classifier; throws LearningError before fit().
+  const GpClassifier& model() const;
+
+ private:
+  FitOptions fit_options_;
+  ProbabilityOptions probability_options_;
+  std::optional<GpClassifier> model_;
+};
+
+}  // namespace gpipm_learning

@@ -1,0 +1,170 @@
+// gpipm-learn (run as `gpipm learn ...`): train, predict and evaluate classifiers on CSV files of descriptors.
+//   gpipm learn train DATA.csv -o MODEL [--label-column NAME] [--theta LOG_A2,LOG_B] [--restarts N] [--quiet]
+//   gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--samples N] [--seed S]
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gpipm_learning/csv_dataset.hpp"
+#include "gpipm_learning/errors.hpp"
+#include "gpipm_learning/gp_classifier.hpp"
+#include "gpipm_learning/model_file.hpp"
+
+namespace {
+
+using namespace gpipm_learning;
+
+const char* kUsage =
+    "usage: gpipm learn train DATA.csv -o MODEL [--label-column NAME] [--theta LOG_A2,LOG_B] [--restarts N]\n"
+    "                        [--quiet]\n"
+    "       gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--samples N] [--seed S]\n"
+    "  train:   fits the multi-class GP classifier (Laplace approximation, RBF kernel) and saves it; the kernel's\n"
+    "           hyper-parameters are found by maximising the marginal likelihood unless --theta gives them.\n"
+    "  predict: class probabilities (Monte Carlo over the latent posterior), label and confidence per row, as CSV;\n"
+    "           prints the accuracy when DATA.csv has labels.\n";
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::vector<std::string> positional;
+  std::string output, label_column, theta;
+  int restarts = -1, samples = 1000;
+  unsigned long long seed = 20160;
+  bool quiet = false;
+};
+
+Options parse(int argc, char** argv, int first) {
+  Options o;
+  for (int i = first; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
+      return argv[++i];
+    };
+    auto number = [&](const std::string& v) {
+      char* end = nullptr;
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || n < 0) throw UsageError("option " + a + " expects a whole number, got '" + v + "'");
+      return n;
+    };
+    if (a == "-o" || a == "--output") o.output = value();
+    else if (a == "--label-column") o.label_column = value();
+    else if (a == "--theta") o.theta = value();
+    else if (a == "--restarts") o.restarts = static_cast<int>(number(value()));
+    else if (a == "--samples") o.samples = static_cast<int>(number(value()));
+    else if (a == "--seed") o.seed = static_cast<unsigned long long>(number(value()));
+    else if (a == "--quiet") o.quiet = true;
+    else if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a);
+    else o.positional.push_back(a);
+  }
+  return o;
+}
+
+RbfHyperparameters parse_theta(const std::string& text) {
+  double a = 0, b = 0;
+  char comma = 0;
+  std::istringstream in(text);
+  if (!(in >> a >> comma >> b) || comma != ',' || !(in >> std::ws).eof())
+    throw UsageError("--theta expects LOG_A2,LOG_B (two numbers), got '" + text + "'");
+  return RbfHyperparameters{a, b};
+}
+
+int train(const Options& o) {
+  if (o.positional.size() != 1) throw UsageError("train expects one DATA.csv");
+  if (o.output.empty()) throw UsageError("train needs -o MODEL");
+  CsvDatasetOptions csv;
+  csv.label_column = o.label_column;
+  const Dataset data = read_csv_dataset(o.positional[0], csv);
+  FitOptions fit;
+  if (!o.theta.empty()) {
+    fit.optimise = false;
+    fit.theta = parse_theta(o.theta);
+  }
+  if (o.restarts >= 0) fit.search.restarts = o.restarts;
+  std::fprintf(stderr, "training on %zu examples, %d features, %d classes from %s\n", data.size(), data.dimension(),
+               data.num_classes(), o.positional[0].c_str());
+  const auto progress = [&](const HyperparameterProgress& p) {
+    if (o.quiet) return;
+    std::fprintf(stderr, "  restart %d  iteration %3d  log a^2 = %8.4f  log b = %8.4f  log marginal likelihood = %.6f\n",
+                 p.restart, p.iteration, p.theta.log_signal_variance, p.theta.log_length_scale,
+                 p.log_marginal_likelihood);
+  };
+  const GpClassifier model = GpClassifier::fit(data, fit, progress);
+  save_model(model, o.output);
+  const FitReport& r = model.report();
+  for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  std::printf("model: %s\nclasses: %d\ntheta: log a^2 = %.6f, log b = %.6f\nlog marginal likelihood: %.6f\n"
+              "evaluations: %d\nseconds: %.3f\n",
+              o.output.c_str(), model.num_classes(), r.theta.log_signal_variance, r.theta.log_length_scale,
+              r.log_marginal_likelihood, r.evaluations, r.seconds);
+  return 0;
+}
+
+int predict(const Options& o) {
+  if (o.positional.size() != 2) throw UsageError("predict expects MODEL DATA.csv");
+  const GpClassifier model = load_model(o.positional[0]);
+  CsvDatasetOptions csv;
+  csv.label_column = o.label_column;
+  const Dataset data = read_csv_dataset(o.positional[1], csv);
+  ProbabilityOptions p;
+  p.samples = o.samples;
+  p.seed = o.seed;
+  const Prediction pred = model.predict(data.features, p);
+  std::ofstream file;
+  if (!o.output.empty()) {
+    file.open(o.output);
+    if (!file) throw std::runtime_error("cannot write '" + o.output + "'");
+  }
+  std::ostream& out = o.output.empty() ? std::cout : file;
+  out << "row,label,confidence";
+  for (const auto& c : model.class_names()) out << ",p_" << c;
+  out << "\n";
+  for (size_t i = 0; i < data.size(); ++i) {
+    out << i << "," << model.class_names()[static_cast<size_t>(pred.labels[i])] << "," << pred.confidence[static_cast<long>(i)];
+    for (int c = 0; c < model.num_classes(); ++c) out << "," << pred.probabilities(static_cast<long>(i), c);
+    out << "\n";
+  }
+  if (!data.labels.empty()) {
+    const std::vector<int> truth = model.model_labels(data);
+    size_t correct = 0;
+    for (size_t i = 0; i < truth.size(); ++i) correct += truth[i] == pred.labels[i];
+    std::fprintf(stderr, "accuracy: %.4f (%zu of %zu)\n", static_cast<double>(correct) / truth.size(), correct,
+                 truth.size());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string verb = argv[1];
+  try {
+    for (int i = 2; i < argc; ++i)
+      if (std::string(argv[i]) == "--help") {
+        std::cout << kUsage;
+        return 0;
+      }
+    const Options o = parse(argc, argv, 2);
+    if (verb == "train") return train(o);
+    if (verb == "predict") return predict(o);
+    throw UsageError("unknown verb '" + verb + "'");
+  } catch (const UsageError& e) {
+    std::cerr << "gpipm learn: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gpipm learn " << verb << ": " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,192 @@
+#include "gpipm_learning/svm_classifier.hpp"
+
+#include "gpipm_learning/errors.hpp"
+#include "gpipm_learning/stratified_folds.hpp"
+#include "libsvm_handles.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace gpipm_learning {
+
+std::vector<double> powers_of_two(int first, int last, int step) {
+  if (step < 1) throw DataError("powers_of_two: step must be positive, got " + std::to_string(step));
+  std::vector<double> values;
+  for (int e = first; e <= last; e += step) values.push_back(std::ldexp(1.0, e));
+  return values;
+}
+
+struct SvmClassifier::Trained {
+  Standardizer standardizer;
+  detail::LibsvmProblem problem;  // declared before the model: the model points into its nodes
+  detail::LibsvmModel model;
+  std::vector<int> column_class;  // libsvm's probability column k -> our class index
+
+  Trained(Standardizer s, const Eigen::MatrixXd& x, const std::vector<int>& labels)
+      : standardizer(std::move(s)), problem(x, labels) {}
+};
+
+SvmClassifier::SvmClassifier(SvmOptions options) : options_(std::move(options)) {}
+SvmClassifier::~SvmClassifier() = default;
+SvmClassifier::SvmClassifier(SvmClassifier&&) noexcept = default;
+SvmClassifier& SvmClassifier::operator=(SvmClassifier&&) noexcept = default;
+
+namespace {
+
+std::string source_of(const Dataset& d) { return d.source.empty() ? std::string("training data") : d.source; }
+
+void check_grid(const std::vector<double>& values, const char* name) {
+  if (values.empty()) throw DataError(std::string("SvmClassifier: the grid of ") + name + " values is empty");
+  for (double v : values) {
+    if (!std::isfinite(v) || v <= 0.0) {
+      throw DataError(std::string("SvmClassifier: grid value ") + name + " = " + std::to_string(v) +
+                      " is not a positive number");
+    }
+  }
+}
+
+// One split of the training set for scoring a grid point.
+struct InnerFold {
+  std::unique_ptr<detail::LibsvmProblem> train;
+  Eigen::MatrixXd test_x;
+  std::vector<int> test_labels;
+};
+
+}  // namespace
+
+void SvmClassifier::fit(const Dataset& train) {
+  const auto start = std::chrono::steady_clock::now();
+  trained_.reset();  // a failed fit must not leave the previous model in place
+  report_ = {};
+  train.validate();
+  if (train.num_classes() < 2) {
+    throw DataError(source_of(train) + ": need at least two classes, got " + std::to_string(train.num_classes()));
+  }
+  const std::vector<std::size_t> counts = train.class_counts();
+  for (std::size_t c = 0; c < counts.size(); ++c) {
+    if (counts[c] == 0) {
+      throw DataError(source_of(train) + ": class '" + train.class_names[c] + "' (index " + std::to_string(c) +
+                      ") has no training examples; remove it from the class names or add examples");
+    }
+  }
+  Standardizer standardizer =
+      options_.standardize
+          ? Standardizer::fit(train.features)
+          : Standardizer(Eigen::VectorXd::Zero(train.dimension()), Eigen::VectorXd::Ones(train.dimension()));
+  const Eigen::MatrixXd x = standardizer.transform(train.features);
+
+  double best_c = options_.c;
+  double best_gamma = options_.gamma > 0.0 ? options_.gamma : 1.0 / train.dimension();
+  if (options_.search) {
+    check_grid(options_.c_values, "C");
+    check_grid(options_.gamma_values, "gamma");
+    if (options_.inner_folds < 2) {
+      throw DataError("SvmClassifier: need at least 2 inner folds, got " + std::to_string(options_.inner_folds));
+    }
+    const int k = std::min<int>(options_.inner_folds, static_cast<int>(train.size()));
+    if (k < 2) throw DataError(source_of(train) + ": too few examples (" + std::to_string(train.size()) + ") for a grid search");
+    std::vector<InnerFold> folds;
+    for (const std::vector<std::size_t>& test_rows : stratified_folds(train.labels, k, options_.seed)) {
+      const std::vector<std::size_t> train_rows = complement_indices(train.size(), test_rows);
+      InnerFold f;
+      Eigen::MatrixXd train_x(static_cast<Eigen::Index>(train_rows.size()), x.cols());
+      std::vector<int> train_labels;
+      for (std::size_t r = 0; r < train_rows.size(); ++r) {
+        train_x.row(static_cast<Eigen::Index>(r)) = x.row(static_cast<Eigen::Index>(train_rows[r]));
+        train_labels.push_back(train.labels[train_rows[r]]);
+      }
+      f.train = std::make_unique<detail::LibsvmProblem>(train_x, train_labels);
+      f.test_x.resize(static_cast<Eigen::Index>(test_rows.size()), x.cols());
+      for (std::size_t r = 0; r < test_rows.size(); ++r) {
+        f.test_x.row(static_cast<Eigen::Index>(r)) = x.row(static_cast<Eigen::Index>(test_rows[r]));
+        f.test_labels.push_back(train.labels[test_rows[r]]);
+      }
+      folds.push_back(std::move(f));
+    }
+    std::vector<svm_node> nodes;
+    double best_accuracy = -1.0;
+    for (double c : options_.c_values) {
+      for (double gamma : options_.gamma_values) {
+        const svm_parameter p = detail::rbf_parameters(c, gamma, false, options_.tolerance, options_.cache_mb);
+        std::size_t correct = 0;
+        for (const InnerFold& f : folds) {
+          const detail::LibsvmModel m = detail::train_libsvm(*f.train, p, "SvmClassifier grid search");
+          for (Eigen::Index i = 0; i < f.test_x.rows(); ++i) {
+            detail::fill_nodes(f.test_x.row(i), nodes);
+            correct += static_cast<int>(svm_predict(m.get(), nodes.data())) == f.test_labels[static_cast<std::size_t>(i)];
+          }
+        }
+        const double accuracy = static_cast<double>(correct) / static_cast<double>(train.size());
+        report_.grid.push_back({c, gamma, accuracy});
+        if (accuracy > best_accuracy) {  // strict: ties keep the earlier grid point
+          best_accuracy = accuracy;
+          best_c = c;
+          best_gamma = gamma;
+        }
+      }
+    }
+    report_.inner_accuracy = best_accuracy;
+  } else if (!std::isfinite(best_c) || best_c <= 0.0 || !std::isfinite(best_gamma)) {
+    throw DataError("SvmClassifier: C = " + std::to_string(best_c) + " and gamma = " + std::to_string(best_gamma) +
+                    " must be positive numbers");
+  }
+
+  auto trained = std::make_unique<Trained>(std::move(standardizer), x, train.labels);
+  // libsvm's Platt scaling splits the data with rand(); seeding it makes the probabilities reproducible.
+  std::srand(static_cast<unsigned>(options_.seed));
+  trained->model = detail::train_libsvm(
+      trained->problem, detail::rbf_parameters(best_c, best_gamma, true, options_.tolerance, options_.cache_mb),
+      "SvmClassifier::fit (" + source_of(train) + ")");
+  if (svm_check_probability_model(trained->model.get()) == 0) {
+    throw LearningError("SvmClassifier::fit (" + source_of(train) + "): libsvm built no probability model");
+  }
+  const int nr_class = svm_get_nr_class(trained->model.get());
+  trained->column_class.resize(static_cast<std::size_t>(nr_class));
+  svm_get_labels(trained->model.get(), trained->column_class.data());
+  report_.c = best_c;
+  report_.gamma = best_gamma;
+  report_.support_vectors = svm_get_nr_sv(trained->model.get());
+  class_names_ = train.class_names;
+  trained_ = std::move(trained);
+  report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Eigen::MatrixXd SvmClassifier::predict_proba(const Eigen::MatrixXd& features) const {
+  if (!trained_) throw LearningError("SvmClassifier: predict_proba() before a successful fit()");
+  if (features.cols() != trained_->standardizer.dimension()) {
+    throw DataError("SvmClassifier::predict_proba: test points have " + std::to_string(features.cols()) +
+                    " features, the model was trained on " + std::to_string(trained_->standardizer.dimension()));
+  }
+  for (Eigen::Index i = 0; i < features.rows(); ++i)
+    for (Eigen::Index j = 0; j < features.cols(); ++j)
+      if (!std::isfinite(features(i, j))) {
+        throw DataError("SvmClassifier::predict_proba: feature " + std::to_string(j) + " of test point " +
+                        std::to_string(i) + " is not finite");
+      }
+  const Eigen::MatrixXd x = trained_->standardizer.transform(features);
+  const std::size_t nr_class = trained_->column_class.size();
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(x.rows(), static_cast<Eigen::Index>(class_names_.size()));
+  std::vector<svm_node> nodes;
+  std::vector<double> estimates(nr_class);
+  for (Eigen::Index i = 0; i < x.rows(); ++i) {
+    detail::fill_nodes(x.row(i), nodes);
+    svm_predict_probability(trained_->model.get(), nodes.data(), estimates.data());
+    for (std::size_t k = 0; k < nr_class; ++k) out(i, trained_->column_class[k]) = estimates[k];
+    out.row(i) /= out.row(i).sum();  // pairwise coupling sums to 1 up to rounding
+  }
+  return out;
+}
+
+std::string SvmClassifier::fit_summary() const {
+  if (!trained_) return {};
+  char line[200];
+  std::snprintf(line, sizeof line, "C = 2^%.1f, gamma = 2^%.1f, inner accuracy %.4f, %d support vectors, %.2f s",
+                std::log2(report_.c), std::log2(report_.gamma), report_.inner_accuracy, report_.support_vectors,
+                report_.seconds);
+  return line;
+}
+
+}  // namespace gpipm_learning
