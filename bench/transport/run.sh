@@ -9,8 +9,8 @@
 #                         with gpipm_runtime); gpipm and ddsperf both read it
 #   GPIPM_BENCH_SECONDS   throughput run length per tool (default 10)
 #   GPIPM_BENCH_DEPTH     history depth for the throughput run, or "all" for keep-all (default 8, see README.md)
-#   GPIPM_BENCH_TUNED     1 (default): also run gpipm with glibc's malloc told not to give 5 MB blocks back to the
-#                         kernel (the fix README.md describes), 0: skip those rows
+#   GPIPM_BENCH_MALLOC    1 (default): also run gpipm's cloud transfers with GPIPM_MALLOC_TUNING=0, i.e. without
+#                         the runtime's malloc tuning (README.md, findings), 0: skip those rows
 #   GPIPM_BENCH_DDSPERF_WAITSET  1 (default): also run ddsperf's subscriber in waitset mode, 0: skip
 #   GPIPM_BENCH_OUT       directory for the raw outputs (default: a new directory under /tmp)
 set -u
@@ -65,13 +65,11 @@ export GPIPM_DOMAIN_ID=$DOMAIN
 unset ROS_DOMAIN_ID
 SECS=${GPIPM_BENCH_SECONDS:-10}
 DEPTH=${GPIPM_BENCH_DEPTH:-8}
-TUNED=${GPIPM_BENCH_TUNED:-1}
+UNTUNED=${GPIPM_BENCH_MALLOC:-1}
 DDSPERF_WAITSET=${GPIPM_BENCH_DDSPERF_WAITSET:-1}
 OUT=${GPIPM_BENCH_OUT:-$(mktemp -d /tmp/gpipm-bench-transport.XXXXXX)}
 mkdir -p "$OUT"
 SIZE=4915200
-# Keeps freed multi-megabyte blocks in the heap instead of returning them to the kernel (see README.md).
-MALLOC_FIX="glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=134217728"
 
 if [[ "$DEPTH" == all ]]; then
   QOS_ARGS=(--keep-all); DDSPERF_K=(-k all); QOS_TEXT="reliable keep-all"
@@ -124,9 +122,9 @@ gpipm_throughput() {  # NAME [env assignments...]
 load
 echo "== inter-process throughput, $QOS_TEXT, ${SECS} s ($BENCH sub|pub --seconds $SECS ${QOS_ARGS[*]})"
 gpipm_throughput tp
-if [[ "$TUNED" == 1 ]]; then
-  echo "== the same with GLIBC_TUNABLES=$MALLOC_FIX"
-  gpipm_throughput tp-tuned GLIBC_TUNABLES="$MALLOC_FIX"
+if [[ "$UNTUNED" == 1 ]]; then
+  echo "== the same with GPIPM_MALLOC_TUNING=0 (glibc's default malloc thresholds)"
+  gpipm_throughput tp-untuned GPIPM_MALLOC_TUNING=0
 fi
 
 ddsperf_throughput() {  # NAME [waitset] -> sets dds_msgs, dds_mbps, dds_lost
@@ -194,9 +192,9 @@ load
 echo "== inter-process latency, ping-pong, round trip / 2 ($BENCH ping|pong --type cloud|string)"
 gpipm_latency lat-cloud cloud
 gpipm_latency lat-string string
-if [[ "$TUNED" == 1 ]]; then
-  echo "== the cloud ping-pong with GLIBC_TUNABLES=$MALLOC_FIX"
-  gpipm_latency lat-cloud-tuned cloud GLIBC_TUNABLES="$MALLOC_FIX"
+if [[ "$UNTUNED" == 1 ]]; then
+  echo "== the cloud ping-pong with GPIPM_MALLOC_TUNING=0"
+  gpipm_latency lat-cloud-untuned cloud GPIPM_MALLOC_TUNING=0
 fi
 echo "== ddsperf latency ($DDSPERF -i $DOMAIN ping size S [waitset] / pong [waitset]), listener mode (default)"
 ddsperf_latency ddsperf-lat-cloud "$SIZE"
@@ -213,9 +211,9 @@ meets() {  # VALUE OP LIMIT
 }
 row() { printf "%-48s %14s %14s %8s  %s\n" "$@"; }
 
-I="$OUT/intra.txt"; T="$OUT/tp-sub.txt"; TT="$OUT/tp-tuned-sub.txt"
-tp=$(get "$T" tp_mbps); tp_tuned=$(get "$TT" tp_mbps)
-tp_ratio=$(ratio "$tp" "$dds_mbps"); tp_tuned_ratio=$(ratio "$tp_tuned" "$dds_mbps")
+I="$OUT/intra.txt"; T="$OUT/tp-sub.txt"; TU="$OUT/tp-untuned-sub.txt"
+tp=$(get "$T" tp_mbps); tp_untuned=$(get "$TU" tp_mbps)
+tp_ratio=$(ratio "$tp" "$dds_mbps"); tp_untuned_ratio=$(ratio "$tp_untuned" "$dds_mbps")
 dlc50=$(ddsperf_lat_col "$OUT/ddsperf-lat-cloud-ping.txt" 50%); dlc90=$(ddsperf_lat_col "$OUT/ddsperf-lat-cloud-ping.txt" 90%)
 dls50=$(ddsperf_lat_col "$OUT/ddsperf-lat-string-ping.txt" 50%); dls90=$(ddsperf_lat_col "$OUT/ddsperf-lat-string-ping.txt" 90%)
 wlc50=$(ddsperf_lat_col "$OUT/ddsperf-lat-cloud-ws-ping.txt" 50%)
@@ -252,11 +250,11 @@ row "inter throughput, msg/s" "$(fmt "$(get "$T" tp_msgs_per_s)")" "$dds_msgs" "
 row "  sent / received / missing / dropped" \
     "$(get "$OUT/tp-pub.txt" tp_pub_sent | cut -d. -f1)/$(get "$T" tp_received | cut -d. -f1)/$(get "$T" tp_missing | cut -d. -f1)/$(get "$T" tp_dropped | cut -d. -f1)" \
     "lost $dds_lost" "" "missing = sequence gaps seen by the subscriber"
-if [[ "$TUNED" == 1 ]]; then
-  row "inter throughput with malloc fix, MB/s" "$(fmt "$tp_tuned")" "$dds_mbps" "$tp_tuned_ratio" \
-      "$(meets "$tp_tuned_ratio" ">=" 0.8) (>= 0.80)"
+if [[ "$UNTUNED" == 1 ]]; then
+  row "inter throughput, GPIPM_MALLOC_TUNING=0, MB/s" "$(fmt "$tp_untuned")" "$dds_mbps" "$tp_untuned_ratio" \
+      "without the runtime's malloc tuning"
   row "  sent / received / missing / dropped" \
-      "$(get "$OUT/tp-tuned-pub.txt" tp_pub_sent | cut -d. -f1)/$(get "$TT" tp_received | cut -d. -f1)/$(get "$TT" tp_missing | cut -d. -f1)/$(get "$TT" tp_dropped | cut -d. -f1)" \
+      "$(get "$OUT/tp-untuned-pub.txt" tp_pub_sent | cut -d. -f1)/$(get "$TU" tp_received | cut -d. -f1)/$(get "$TU" tp_missing | cut -d. -f1)/$(get "$TU" tp_dropped | cut -d. -f1)" \
       "" "" ""
 fi
 lc=$(get "$OUT/lat-cloud-ping.txt" lat_cloud_median_us)
@@ -265,9 +263,11 @@ row "latency 4.9 MB cloud, median us" "$(fmt "$lc")" "$dlc50" "$(ratio "$lc" "$d
     "ddsperf waitset mode: $wlc50"
 row "latency 4.9 MB cloud, p90 us" "$(fmt "$(get "$OUT/lat-cloud-ping.txt" lat_cloud_p90_us)")" "$dlc90" \
     "$(ratio "$(get "$OUT/lat-cloud-ping.txt" lat_cloud_p90_us)" "$dlc90")" ""
-if [[ "$TUNED" == 1 ]]; then
-  lct=$(get "$OUT/lat-cloud-tuned-ping.txt" lat_cloud_median_us)
-  row "latency 4.9 MB cloud with malloc fix, median us" "$(fmt "$lct")" "$dlc50" "$(ratio "$lct" "$dlc50")" ""
+if [[ "$UNTUNED" == 1 ]]; then
+  lcu=$(get "$OUT/lat-cloud-untuned-ping.txt" lat_cloud_median_us)
+  lcu90=$(get "$OUT/lat-cloud-untuned-ping.txt" lat_cloud_p90_us)
+  row "latency cloud, MALLOC_TUNING=0, median/p90 us" "$(fmt "$lcu") / $(fmt "$lcu90")" "$dlc50 / $dlc90" \
+      "$(ratio "$lcu" "$dlc50")" "without the runtime's malloc tuning"
 fi
 row "latency 100 B string, median us" "$(fmt "$ls_")" "$dls50" "$(ratio "$ls_" "$dls50")" \
     "ddsperf waitset mode: $wls50"

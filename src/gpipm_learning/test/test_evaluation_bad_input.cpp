@@ -10,18 +10,10 @@
 #include <limits>
 
 using namespace gpipm_learning;
+using gpipm_learning::test::expect_data_error;
 
 namespace {
 
-template <typename F>
-void expect_data_error(F&& f, const std::string& fragment) {
-  try {
-    f();
-    FAIL() << "expected DataError containing '" << fragment << "'";
-  } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
 
 SvmOptions fixed_svm() {
   SvmOptions o;

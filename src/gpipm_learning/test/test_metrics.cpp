@@ -6,7 +6,10 @@
 #include <cmath>
 #include <limits>
 
+#include "test_support.hpp"
+
 using namespace gpipm_learning;
+using gpipm_learning::test::expect_data_error;
 
 namespace {
 
@@ -114,15 +117,6 @@ TEST(Metrics, EvaluateProbabilitiesCombinesEverything) {
   EXPECT_NEAR(m.expected_calibration_error, 0.35, 1e-14);
 }
 
-template <typename F>
-void expect_data_error(F&& f, const std::string& fragment) {
-  try {
-    f();
-    FAIL() << "expected DataError containing '" << fragment << "'";
-  } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
 
 TEST(Metrics, BadInputIsRejectedWithTheRow) {
   Eigen::MatrixXd p(2, 2);

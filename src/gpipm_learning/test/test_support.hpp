@@ -1,6 +1,9 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include "gpipm_learning/dataset.hpp"
+#include "gpipm_learning/errors.hpp"
 
 #include <Eigen/Core>
 
@@ -33,5 +36,16 @@ double dense_log_marginal_likelihood(const Eigen::MatrixXd& kernel, const Eigen:
 
 // A unique temporary file path for this test process.
 std::string temp_path(const std::string& name);
+
+// Runs f and expects a DataError whose message contains `fragment`.
+template <typename F>
+void expect_data_error(F&& f, const std::string& fragment) {
+  try {
+    f();
+    FAIL() << "expected DataError containing '" << fragment << "'";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
 
 }  // namespace gpipm_learning::test
