@@ -392,7 +392,7 @@ int run_sub(const Options& o) {
   print_context();
   gpipm::Node node("throughput_sub", "/bench", quiet_node());
 
-  int64_t t_first = 0, t_last = 0, window_start = 0, window_end = 0;
+  int64_t t_first = 0, t_last = 0, window_start = 0, window_end = 0, max_gap = 0;
   uint64_t total = 0, in_window = 0, window_bytes = 0, gaps = 0, out_of_order = 0;
   uint32_t last_seq = 0;
   auto sub = node.create_subscription<PointCloud2>(
@@ -404,6 +404,7 @@ int run_sub(const Options& o) {
           window_end = window_start + window_ns;
         }
         ++total;
+        if (total > 1) max_gap = std::max(max_gap, t - t_last);
         t_last = t;
         const uint32_t seq = get_seq(*m);
         if (last_seq != 0) {
@@ -451,6 +452,8 @@ int run_sub(const Options& o) {
               static_cast<unsigned long long>(total), static_cast<unsigned long long>(in_window), window_s,
               static_cast<unsigned long long>(gaps), static_cast<unsigned long long>(out_of_order),
               static_cast<unsigned long long>(sub->dropped_count()), lost.total_count, rejected.total_count);
+  std::printf("# sub: messages arrived during %.2f s, longest pause between two %.1f ms\n", (t_last - t_first) / 1e9,
+              max_gap / 1e6);
   std::printf("throughput: %.1f MB/s = %.2f Gbit/s = %.1f msg/s\n", mbps, mbps * 8 / 1e3, msgs);
   result("tp_mbps", mbps);
   result("tp_gbps", mbps * 8 / 1e3);
@@ -461,6 +464,7 @@ int run_sub(const Options& o) {
   result("tp_dropped", static_cast<double>(sub->dropped_count()));
   result("tp_dds_lost", lost.total_count);
   result("tp_dds_rejected", rejected.total_count);
+  result("tp_max_gap_ms", max_gap / 1e6);
   return 0;
 }
 

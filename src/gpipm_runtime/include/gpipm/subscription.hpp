@@ -122,22 +122,21 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
     }
   }
 
+  // One batch per collect(): looping until DDS is empty never ends while the receive thread keeps up, and then no
+  // callback runs and the queue grows without bound. The read condition stays triggered, so the executor comes
+  // back for the rest after running the callbacks.
   void take_from_dds() {
     void* const* owned = owned_samples();
-    for (;;) {
-      void* samples[kBatch];
-      std::copy(owned, owned + kBatch, samples);
-      dds_sample_info_t infos[kBatch];
-      const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
-      if (n <= 0) return;
-      for (dds_return_t i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;
-        std::shared_ptr<T> m = recycled_message();
-        Traits::from_c(*static_cast<const typename Traits::CType*>(samples[i]), *m);
-        std::lock_guard<std::mutex> lock(mutex_);
-        push_locked(std::move(m));
-      }
-      if (n < kBatch) return;
+    void* samples[kBatch];
+    std::copy(owned, owned + kBatch, samples);
+    dds_sample_info_t infos[kBatch];
+    const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      std::shared_ptr<T> m = recycled_message();
+      Traits::from_c(*static_cast<const typename Traits::CType*>(samples[i]), *m);
+      std::lock_guard<std::mutex> lock(mutex_);
+      push_locked(std::move(m));
     }
   }
 
