@@ -104,24 +104,28 @@ LaplaceFactors factorize_laplace(const Eigen::MatrixXd& K, const Eigen::MatrixXd
   return out;
 }
 
-Eigen::MatrixXd solve_laplace_newton_system(const Eigen::MatrixXd& K, const LaplaceFactors& fac, const Eigen::MatrixXd& g) {
-  const Eigen::Index n = g.rows(), C = g.cols();
-  // (I + W K)^-1 = I - (W^-1 + K)^-1 K with (W^-1 + K)^-1 = E - E R (M M')^-1 R' E (GPML section 3.5).
-  Eigen::MatrixXd kg;
-  dense::symmetric_multiply(K, g, kg);
-  Eigen::MatrixXd c(n, C);
-  for (Eigen::Index k = 0; k < C; ++k)
-    dense::symmetric_multiply_vector(fac.E[static_cast<std::size_t>(k)], kg.col(k).data(), c.col(k).data());
-  Eigen::MatrixXd t = c.rowwise().sum();
+Eigen::MatrixXd apply_inverse_w_plus_k(const LaplaceFactors& fac, const Eigen::MatrixXd& b) {
+  // (W^-1 + K)^-1 b = E b - E R (M M')^-1 R' E b (GPML section 3.5), without nC x nC matrices.
+  const Eigen::Index n = b.rows(), C = b.cols();
+  Eigen::MatrixXd eb(n, C);
+  for (Eigen::Index c = 0; c < C; ++c)
+    dense::symmetric_multiply_vector(fac.E[static_cast<std::size_t>(c)], b.col(c).data(), eb.col(c).data());
+  Eigen::MatrixXd t = eb.rowwise().sum();
   dense::solve_lower(fac.M_lower, t, false);
   dense::solve_lower(fac.M_lower, t, true);
-  Eigen::MatrixXd out = g - c;
   Eigen::VectorXd et(n);
-  for (Eigen::Index k = 0; k < C; ++k) {
-    dense::symmetric_multiply_vector(fac.E[static_cast<std::size_t>(k)], t.data(), et.data());
-    out.col(k) += et;
+  for (Eigen::Index c = 0; c < C; ++c) {
+    dense::symmetric_multiply_vector(fac.E[static_cast<std::size_t>(c)], t.data(), et.data());
+    eb.col(c) -= et;
   }
-  return out;
+  return eb;
+}
+
+Eigen::MatrixXd solve_laplace_newton_system(const Eigen::MatrixXd& K, const LaplaceFactors& fac, const Eigen::MatrixXd& g) {
+  // (I + W K)^-1 g = g - (W^-1 + K)^-1 K g.
+  Eigen::MatrixXd kg;
+  dense::symmetric_multiply(K, g, kg);
+  return g - apply_inverse_w_plus_k(fac, kg);
 }
 
 LaplaceMode find_laplace_mode(const Eigen::MatrixXd& K, const Eigen::MatrixXd& y, const LaplaceOptions& options,

@@ -110,23 +110,6 @@ MarginalLikelihoodValue LaplaceMarginalLikelihood::evaluate(const RbfHyperparame
 
 namespace {
 
-// (W^-1 + K)^-1 b = E b - E R (M M')^-1 R' E b for b n x C (GPML section 3.5), without nC x nC matrices.
-Eigen::MatrixXd apply_inverse_w_plus_k(const LaplaceFactors& fac, const Eigen::MatrixXd& b) {
-  const Eigen::Index n = b.rows(), C = b.cols();
-  Eigen::MatrixXd eb(n, C);
-  for (Eigen::Index c = 0; c < C; ++c)
-    dense::symmetric_multiply_vector(fac.E[static_cast<std::size_t>(c)], b.col(c).data(), eb.col(c).data());
-  Eigen::MatrixXd t = eb.rowwise().sum();
-  dense::solve_lower(fac.M_lower, t, false);
-  dense::solve_lower(fac.M_lower, t, true);
-  Eigen::VectorXd et(n);
-  for (Eigen::Index c = 0; c < C; ++c) {
-    dense::symmetric_multiply_vector(fac.E[static_cast<std::size_t>(c)], t.data(), et.data());
-    eb.col(c) -= et;
-  }
-  return eb;
-}
-
 // Below this a class probability's contribution to d log|I + K W| / d f is far under rounding (it is
 // proportional to the probability), and computing it would divide two underflowing numbers.
 constexpr double kNegligibleProbability = 1e-100;

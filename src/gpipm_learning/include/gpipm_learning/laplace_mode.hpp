@@ -60,6 +60,9 @@ LaplaceFactors factorize_laplace(const Eigen::MatrixXd& K, const Eigen::MatrixXd
 
 // (I + W K)^-1 g for the W at which `factors` were computed (g is n x C, one column per class), through the
 // factors: about 8 C n^2 flops. With g = dPsi/df at that point, f + K (result) is the Newton step.
+// (W^-1 + K)^-1 b for b n x C, from the factors (never forming W^-1, which is singular in the multi-class case).
+Eigen::MatrixXd apply_inverse_w_plus_k(const LaplaceFactors& factors, const Eigen::MatrixXd& b);
+
 Eigen::MatrixXd solve_laplace_newton_system(const Eigen::MatrixXd& K, const LaplaceFactors& factors,
                                             const Eigen::MatrixXd& g);
 
