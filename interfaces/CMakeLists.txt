@@ -84,6 +84,7 @@ list(FILTER cpp_sources INCLUDE REGEX "\\.cpp$")
 
 add_library(gpipm_interfaces SHARED
   src/c_conversion.cpp
+  src/cdr_reader.cpp
   src/yaml_writer.cpp
   ${cpp_sources}
   ${c_type_sources})

@@ -914,6 +914,7 @@ def emit_header(struct, source_rel):
     w("#include <vector>")
     w("")
     w("#include \"%s\"" % struct.c_header)
+    w("#include \"gpipm_interfaces/cdr_reader.hpp\"")
     w("#include \"gpipm_interfaces/message_traits.hpp\"")
     w("#include \"gpipm_interfaces/yaml_options.hpp\"")
     for dep in deps:
@@ -956,6 +957,8 @@ def emit_header(struct, source_rel):
     w("  static void to_c(const ::%s& msg, CType& out, CArena& arena);" % struct.scoped_name)
     w("  // Deep copy out of a DDS-owned sample.")
     w("  static void from_c(const CType& in, ::%s& out);" % struct.scoped_name)
+    w("  // Straight from the serialized bytes (one copy); throws gpipm_interfaces::CdrError on a bad buffer.")
+    w("  static void from_cdr(gpipm_interfaces::CdrReader& in, ::%s& out);" % struct.scoped_name)
     w("};")
     w("")
     w("#endif  // %s" % header_guard(struct))
@@ -1040,6 +1043,36 @@ def emit_source(struct, source_rel):
                 w("  detail::string_sequence_from_c(in.%s, out.%s, %s);" % (m.name, m.name, where))
             else:
                 w("  detail::struct_sequence_from_c(in.%s, out.%s, %s);" % (m.name, m.name, where))
+    w("}")
+    w("")
+    # from_cdr: members in declaration order, as XCDR lays them out for @final structs.
+    w("void %s::from_cdr(gpipm_interfaces::CdrReader& in, %s& out) {" % (traits, qualified))
+    if not struct.members:
+        w("  (void)in;")
+        w("  (void)out;")
+    for m in struct.members:
+        where = cxx_string_literal("%s.%s" % (name, m.name))
+        t = m.type
+        if m.array_size is not None:
+            w("  in.primitive_array(out.%s, %s);" % (m.name, where))
+        elif t.kind == "primitive" and t.name == "boolean":
+            w("  in.boolean(out.%s, %s);" % (m.name, where))
+        elif t.kind == "primitive":
+            w("  in.primitive(out.%s, %s);" % (m.name, where))
+        elif t.kind == "string":
+            w("  in.string(out.%s, %s);" % (m.name, where))
+        elif t.kind == "struct":
+            w("  gpipm::MessageTraits<::%s>::from_cdr(in, out.%s);" % (t.struct.scoped_name, m.name))
+        else:
+            e = t.element
+            if e.kind == "primitive":
+                w("  in.primitive_sequence(out.%s, %s);" % (m.name, where))
+            elif e.kind == "string":
+                w("  in.string_sequence(out.%s, %s);" % (m.name, where))
+            else:
+                w("  out.%s.resize(in.struct_sequence_length(%s));" % (m.name, where))
+                w("  for (auto& element : out.%s) gpipm::MessageTraits<::%s>::from_cdr(in, element);"
+                  % (m.name, e.struct.scoped_name))
     w("}")
     w("")
     # YAML

@@ -8,6 +8,7 @@ else()
 endif()
 
 add_executable(gpipm_interfaces_tests
+  cdr_reader_test.cpp
   conversion_test.cpp
   constants_test.cpp
   dds_round_trip_test.cpp

@@ -1,8 +1,10 @@
 #include "gpipm/subscription.hpp"
 
 #include <climits>
-#include <cstring>
-#include <new>
+#include <cstdio>
+
+#include "dds/ddsi/ddsi_serdata.h"
+#include "gpipm_interfaces/cdr_reader.hpp"
 
 #include "gpipm/dds_error.hpp"
 #include "gpipm/dds_topic.hpp"
@@ -13,7 +15,7 @@ namespace gpipm {
 
 SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> context, const std::string& topic_fqn,
                                    const char* type_name, const dds_topic_descriptor_t* descriptor, const QoS& qos)
-    : context_(std::move(context)), topic_(topic_fqn), qos_(qos), descriptor_(descriptor) {
+    : context_(std::move(context)), topic_(topic_fqn), qos_(qos) {
   topic_entity_ = create_dds_topic(*context_, topic_fqn, NameKind::Topic, type_name, descriptor);
   auto dds_qos = to_dds_qos(qos);
   // Samples written in this process arrive intra-process; DDS must not deliver them a second time.
@@ -30,19 +32,57 @@ SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> context, const std::
 SubscriptionBase::~SubscriptionBase() {
   if (intra_id_) context_->intra_process().remove_subscription(intra_id_);
   read_condition_.reset();
-  for (void* s : owned_) dds_sample_free(s, descriptor_, DDS_FREE_ALL);
 }
 
-void* const* SubscriptionBase::owned_samples() {
-  if (owned_.empty()) {
-    for (int i = 0; i < kBatch; ++i) {
-      void* s = dds_alloc(descriptor_->m_size);
-      if (s == nullptr) throw std::bad_alloc();
-      std::memset(s, 0, descriptor_->m_size);  // empty sequences, null strings: dds_take fills and grows them
-      owned_.push_back(s);
+namespace {
+
+// Releases the references dds_takecdr handed out, also when reading one of them throws.
+class TakenSerdata {
+ public:
+  TakenSerdata(ddsi_serdata** samples, dds_return_t count) : samples_(samples), count_(count < 0 ? 0 : count) {}
+  TakenSerdata(const TakenSerdata&) = delete;
+  TakenSerdata& operator=(const TakenSerdata&) = delete;
+  ~TakenSerdata() {
+    for (dds_return_t i = 0; i < count_; ++i) ddsi_serdata_unref(samples_[i]);
+  }
+
+ private:
+  ddsi_serdata** samples_;
+  dds_return_t count_;
+};
+
+// A contiguous view of one sample's serialized form, held while it is read.
+class SerializedView {
+ public:
+  explicit SerializedView(ddsi_serdata* sample)
+      : ref_(ddsi_serdata_to_ser_ref(sample, 0, ddsi_serdata_size(sample), &iov_)) {}
+  SerializedView(const SerializedView&) = delete;
+  SerializedView& operator=(const SerializedView&) = delete;
+  ~SerializedView() { ddsi_serdata_to_ser_unref(ref_, &iov_); }
+  const void* data() const { return iov_.iov_base; }
+  size_t size() const { return iov_.iov_len; }
+
+ private:
+  ddsrt_iovec_t iov_{};
+  ddsi_serdata* ref_;
+};
+
+}  // namespace
+
+void SubscriptionBase::take_serialized(const SerializedReader& read) {
+  ddsi_serdata* samples[kBatch] = {};
+  dds_sample_info_t infos[kBatch];
+  const dds_return_t n = dds_takecdr(reader_.get(), samples, kBatch, infos, DDS_ANY_STATE);
+  TakenSerdata taken(samples, n);
+  for (dds_return_t i = 0; i < n; ++i) {
+    if (!infos[i].valid_data) continue;  // a dispose or unregister carries only a key
+    const SerializedView view(samples[i]);
+    try {
+      read(view.data(), view.size());
+    } catch (const gpipm_interfaces::CdrError& e) {
+      if (rejected_++ == 0) std::fprintf(stderr, "[subscription %s] dropping unreadable samples: %s\n", topic_.c_str(), e.what());
     }
   }
-  return owned_.data();
 }
 
 void SubscriptionBase::register_local(const char* type_name, IntraProcessManager::Push push) {

@@ -1,7 +1,8 @@
 #pragma once
 // Typed subscription. Messages from this process arrive as the publisher's own shared_ptr (intra-process);
-// messages from other processes are taken from DDS (loaned samples) and converted once. The local queue is
+// messages from other processes are taken from DDS as serialized bytes and read once into the message. The local queue is
 // bounded like the DDS history: keep-last drops the oldest and counts it.
+#include <gpipm_interfaces/cdr_reader.hpp>
 #include <gpipm_interfaces/message_traits.hpp>
 
 #include <algorithm>
@@ -33,6 +34,8 @@ class SubscriptionBase : public Waitable {
   size_t remote_publisher_count() const;
   uint64_t received_count() const { return received_; }
   uint64_t dropped_count() const { return dropped_; }
+  // Samples from other processes that could not be read (malformed, or another layout under the same name).
+  uint64_t rejected_count() const { return rejected_; }
   dds_entity_t reader() const { return reader_.get(); }
 
  protected:
@@ -53,14 +56,15 @@ class SubscriptionBase : public Waitable {
   std::atomic<uint64_t> received_{0};
   std::atomic<uint64_t> dropped_{0};
 
-  // C samples owned by this subscription that dds_take deserialises into. Unlike loans they keep their sequence
-  // buffers between messages, so a steady stream of clouds allocates (and page-faults) nothing here.
-  static constexpr int kBatch = 8;
-  void* const* owned_samples();
+  // Takes one batch of serialized samples from DDS and hands each valid one to `read` (bytes start with the
+  // encapsulation header). A sample `read` rejects with CdrError is counted in rejected_count() and logged once
+  // per subscription; the rest of the batch is still delivered.
+  using SerializedReader = std::function<void(const void* bytes, size_t size)>;
+  void take_serialized(const SerializedReader& read);
 
  private:
-  const dds_topic_descriptor_t* descriptor_;
-  std::vector<void*> owned_;
+  static constexpr int kBatch = 8;
+  std::atomic<uint64_t> rejected_{0};
 };
 
 template <class T>
@@ -124,20 +128,16 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
 
   // One batch per collect(): looping until DDS is empty never ends while the receive thread keeps up, and then no
   // callback runs and the queue grows without bound. The read condition stays triggered, so the executor comes
-  // back for the rest after running the callbacks.
+  // back for the rest after running the callbacks. Samples are read from their serialized bytes straight into
+  // the message (one copy; the C struct route would copy twice).
   void take_from_dds() {
-    void* const* owned = owned_samples();
-    void* samples[kBatch];
-    std::copy(owned, owned + kBatch, samples);
-    dds_sample_info_t infos[kBatch];
-    const dds_return_t n = dds_take(reader_.get(), samples, infos, kBatch, kBatch);
-    for (dds_return_t i = 0; i < n; ++i) {
-      if (!infos[i].valid_data) continue;
+    take_serialized([this](const void* bytes, size_t size) {
       std::shared_ptr<T> m = recycled_message();
-      Traits::from_c(*static_cast<const typename Traits::CType*>(samples[i]), *m);
+      gpipm_interfaces::CdrReader in(bytes, size, Traits::type_name);
+      Traits::from_cdr(in, *m);
       std::lock_guard<std::mutex> lock(mutex_);
       push_locked(std::move(m));
-    }
+    });
   }
 
   // A message delivered earlier that nobody holds any more (only this pool does), else a new one. Converting into
