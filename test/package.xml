@@ -2,13 +2,14 @@
 <package format="3">
   <name>gpipm_system_tests</name>
   <version>0.1.0</version>
-  <description>System tests across real processes: launcher, containers, CLI, discovery at scale.</description>
+  <description>System tests across real processes: launcher, containers, CLI, discovery at scale, the learning command and component.</description>
   <maintainer email="dev@gpipm.invalid">gpipm developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
   <depend>gpipm_container</depend>
   <depend>gpipm_cli</depend>
   <depend>gpipm_perception</depend>
+  <depend>gpipm_learning</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

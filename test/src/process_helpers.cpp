@@ -1,5 +1,7 @@
 #include "process_helpers.hpp"
 
+#include <gtest/gtest.h>
+
 #include <signal.h>
 #include <sys/wait.h>
 
@@ -68,6 +70,19 @@ CommandResult run_command(const std::vector<std::string>& argv, std::chrono::mil
   r.output = b.output();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
+}
+
+std::unique_ptr<Background> start_container(const std::string& node_name) {
+  auto container = std::make_unique<Background>(
+      std::vector<std::string>{launch::find_executable("gpipm_container", "component_container"), "--ros-args", "-r",
+                               "__node:=" + node_name},
+      node_name);
+  if (!container->wait_for_text("ready", std::chrono::seconds(20))) {
+    ADD_FAILURE() << node_name << " did not become ready:\n" << container->output();
+    container->stop(SIGKILL, std::chrono::seconds(5));
+    return nullptr;
+  }
+  return container;
 }
 
 std::string data_file(const std::string& name) { return std::string(GPIPM_SYSTEM_TEST_DATA) + "/" + name; }

@@ -41,6 +41,10 @@ class Background {
   std::string output_;
 };
 
+// A component_container process whose node is `/<node_name>`, once it has said it is ready (empty if it did not
+// within 20 s; the test then fails with its output).
+std::unique_ptr<Background> start_container(const std::string& node_name);
+
 // The installed `gpipm` command.
 inline std::string gpipm_exe() { return launch::find_executable("gpipm_cli", "gpipm"); }
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }

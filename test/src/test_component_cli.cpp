@@ -26,11 +26,8 @@ CommandResult gpipm_cmd(std::vector<std::string> args) {
 class ContainerCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    container_ = std::make_unique<Background>(
-        std::vector<std::string>{launch::find_executable("gpipm_container", "component_container"), "--ros-args",
-                                 "-r", "__node:=cli_container"},
-        "container");
-    ASSERT_TRUE(container_->wait_for_text("ready", 20s)) << container_->output();
+    container_ = start_container("cli_container");
+    ASSERT_TRUE(container_);
   }
   void TearDown() override {
     if (container_) {

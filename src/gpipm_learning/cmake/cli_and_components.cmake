@@ -3,7 +3,7 @@
 find_package(gpipm_runtime REQUIRED)
 
 add_executable(gpipm-learn src/cli/learn_main.cpp)
-target_link_libraries(gpipm-learn PRIVATE gpipm_learning)
+target_link_libraries(gpipm-learn PRIVATE gpipm_learning gpipm_learning_plots)
 install(TARGETS gpipm-learn DESTINATION lib/gpipm_learning)
 
 add_library(gpipm_learning_components SHARED src/components/object_classifier.cpp)

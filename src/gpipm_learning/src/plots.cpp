@@ -191,4 +191,12 @@ void write_png(const cv::Mat& image, const std::string& path) {
   if (!written) throw FileFormatError(path + ": cannot write PNG");
 }
 
+std::vector<std::string> write_evaluation_plots(const ClassificationMetrics& metrics, const std::string& title,
+                                                const std::string& path_stem) {
+  const std::vector<std::string> paths = {path_stem + "_confusion.png", path_stem + "_reliability.png"};
+  write_png(render_confusion_matrix(metrics.confusion, metrics.class_names, title), paths[0]);
+  write_png(render_reliability_diagram(metrics.reliability, metrics.expected_calibration_error, title), paths[1]);
+  return paths;
+}
+
 }  // namespace gpipm_learning

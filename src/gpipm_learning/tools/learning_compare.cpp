@@ -207,10 +207,7 @@ CrossValidationResult evaluate(Classifier& classifier, const Dataset& data, cons
   });
   std::ofstream(fs::path(o.work_dir) / (set + "_" + key + ".txt")) << format_cross_validation(r);
   const std::string title = set + ", " + classifier.name();
-  write_png(render_confusion_matrix(r.metrics.confusion, r.class_names, title),
-            (fs::path(o.plots_dir) / (set + "_" + key + "_confusion.png")).string());
-  write_png(render_reliability_diagram(r.metrics.reliability, r.metrics.expected_calibration_error, title),
-            (fs::path(o.plots_dir) / (set + "_" + key + "_reliability.png")).string());
+  write_evaluation_plots(r.metrics, title, (fs::path(o.plots_dir) / (set + "_" + key)).string());
   return r;
 }
 

@@ -29,4 +29,9 @@ cv::Mat render_reliability_diagram(const std::vector<ReliabilityBin>& bins, doub
 // Writes `image` as PNG; throws FileFormatError naming the path if it cannot be written.
 void write_png(const cv::Mat& image, const std::string& path);
 
+// Both pictures of one evaluation: `<path_stem>_confusion.png` and `<path_stem>_reliability.png`, titled
+// `title`. Returns the two paths written.
+std::vector<std::string> write_evaluation_plots(const ClassificationMetrics& metrics, const std::string& title,
+                                                const std::string& path_stem);
+
 }  // namespace gpipm_learning

@@ -1,19 +1,28 @@
 // gpipm-learn (run as `gpipm learn ...`): train, predict and evaluate classifiers on CSV files of descriptors.
 //   gpipm learn train DATA.csv -o MODEL [--label-column NAME] [--theta LOG_A2,LOG_B] [--restarts N] [--quiet]
 //   gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--samples N] [--seed S]
+//   gpipm learn evaluate DATA.csv [--classifier gp|svm] [--folds K | --grouped] [--plots DIR]
+//   gpipm learn evaluate MODEL DATA.csv [--plots DIR]
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "gpipm_learning/classification_metrics.hpp"
+#include "gpipm_learning/cross_validation.hpp"
 #include "gpipm_learning/csv_dataset.hpp"
 #include "gpipm_learning/errors.hpp"
+#include "gpipm_learning/evaluation_report.hpp"
 #include "gpipm_learning/gp_classifier.hpp"
+#include "gpipm_learning/gp_classifier_model.hpp"
 #include "gpipm_learning/model_file.hpp"
+#include "gpipm_learning/plots.hpp"
+#include "gpipm_learning/svm_classifier.hpp"
 
 namespace {
 
@@ -23,10 +32,16 @@ const char* kUsage =
     "usage: gpipm learn train DATA.csv -o MODEL [--label-column NAME] [--theta LOG_A2,LOG_B] [--restarts N]\n"
     "                        [--quiet]\n"
     "       gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--samples N] [--seed S]\n"
+    "       gpipm learn evaluate DATA.csv [--classifier gp|svm] [--folds K | --grouped] [--seed S] [--plots DIR]\n"
+    "       gpipm learn evaluate MODEL DATA.csv [--samples N] [--plots DIR]\n"
     "  train:   fits the multi-class GP classifier (Laplace approximation, RBF kernel) and saves it; the kernel's\n"
     "           hyper-parameters are found by maximising the marginal likelihood unless --theta gives them.\n"
     "  predict: class probabilities (Monte Carlo over the latent posterior), label and confidence per row, as CSV;\n"
-    "           prints the accuracy when DATA.csv has labels.\n";
+    "           prints the accuracy when DATA.csv has labels.\n"
+    "  evaluate: with one file, stratified K-fold cross-validation (default 5; --grouped leaves one object\n"
+    "           instance out per fold, from the file's group column) of the GP or the SVM baseline; with a model\n"
+    "           and a labelled file, that model on held-out data. Prints accuracy, NLPP, ECE, per-class rates,\n"
+    "           the confusion matrix and the reliability bins; --plots DIR writes both as PNG.\n";
 
 class UsageError : public std::runtime_error {
  public:
@@ -35,8 +50,9 @@ class UsageError : public std::runtime_error {
 
 struct Options {
   std::vector<std::string> positional;
-  std::string output, label_column, theta;
-  int restarts = -1, samples = 1000;
+  std::string output, label_column, theta, classifier = "gp", plots;
+  int restarts = -1, samples = 1000, folds = 5;
+  bool grouped = false;
   unsigned long long seed = 20160;
   bool quiet = false;
 };
@@ -62,6 +78,10 @@ Options parse(int argc, char** argv, int first) {
     else if (a == "--samples") o.samples = static_cast<int>(number(value()));
     else if (a == "--seed") o.seed = static_cast<unsigned long long>(number(value()));
     else if (a == "--quiet") o.quiet = true;
+    else if (a == "--classifier") o.classifier = value();
+    else if (a == "--folds") o.folds = static_cast<int>(number(value()));
+    else if (a == "--grouped") o.grouped = true;
+    else if (a == "--plots") o.plots = value();
     else if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a);
     else o.positional.push_back(a);
   }
@@ -142,6 +162,66 @@ int predict(const Options& o) {
   return 0;
 }
 
+// The report on stdout, the pictures under --plots (file names from the data file's stem and the classifier).
+void report(const ClassificationMetrics& metrics, const std::string& text, const std::string& title,
+            const std::string& data_path, const std::string& tag, const Options& o) {
+  std::cout << text << std::flush;
+  if (o.plots.empty()) return;
+  std::string stem = data_path.substr(data_path.find_last_of('/') + 1);
+  stem = stem.substr(0, stem.find('.'));
+  for (const auto& path : write_evaluation_plots(metrics, title, o.plots + "/" + stem + "_" + tag))
+    std::fprintf(stderr, "wrote %s\n", path.c_str());
+}
+
+int evaluate(const Options& o) {
+  CsvDatasetOptions csv;
+  csv.label_column = o.label_column;
+  if (o.positional.size() == 2) {  // a trained model on held-out data
+    const GpClassifier model = load_model(o.positional[0]);
+    const Dataset data = read_csv_dataset(o.positional[1], csv);
+    if (data.labels.empty()) throw UsageError(o.positional[1] + " has no labels to evaluate against");
+    ProbabilityOptions p;
+    p.samples = o.samples;
+    p.seed = o.seed;
+    const Prediction pred = model.predict(data.features, p);
+    const ClassificationMetrics m = evaluate_probabilities(pred.probabilities, model.model_labels(data),
+                                                           model.class_names());
+    report(m, "GP (Laplace) model " + o.positional[0] + " on " + o.positional[1] + "\n" + format_metrics(m),
+           "GP (Laplace), held out", o.positional[1], "model", o);
+    return 0;
+  }
+  if (o.positional.size() != 1) throw UsageError("evaluate expects DATA.csv, or MODEL DATA.csv");
+  const Dataset data = read_csv_dataset(o.positional[0], csv);
+  std::unique_ptr<Classifier> classifier;
+  if (o.classifier == "gp") {
+    FitOptions fit;
+    if (!o.theta.empty()) {
+      fit.optimise = false;
+      fit.theta = parse_theta(o.theta);
+    }
+    if (o.restarts >= 0) fit.search.restarts = o.restarts;
+    ProbabilityOptions p;
+    p.samples = o.samples;
+    p.seed = o.seed;
+    classifier = std::make_unique<GpClassifierModel>(fit, p);
+  } else if (o.classifier == "svm") {
+    classifier = std::make_unique<SvmClassifier>();
+  } else {
+    throw UsageError("--classifier expects gp or svm, got '" + o.classifier + "'");
+  }
+  const FoldPlan plan = o.grouped ? grouped_fold_plan(data) : stratified_fold_plan(data, o.folds, o.seed);
+  std::fprintf(stderr, "%s on %zu examples, %d features, %d classes from %s: %s\n", classifier->name().c_str(),
+               data.size(), data.dimension(), data.num_classes(), o.positional[0].c_str(), plan.description.c_str());
+  const CrossValidationResult r = cross_validate(*classifier, data, plan, [&](std::size_t f, const FoldOutcome& out) {
+    if (!o.quiet)
+      std::fprintf(stderr, "  %s (%zu/%zu): accuracy %.4f, fit %.2f s, %s\n", out.name.c_str(), f + 1, plan.size(),
+                   out.accuracy, out.fit_seconds, out.fit_summary.c_str());
+  });
+  report(r.metrics, format_cross_validation(r), classifier->name() + ", " + plan.description, o.positional[0],
+         o.classifier, o);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -159,6 +239,7 @@ int main(int argc, char** argv) {
     const Options o = parse(argc, argv, 2);
     if (verb == "train") return train(o);
     if (verb == "predict") return predict(o);
+    if (verb == "evaluate") return evaluate(o);
     throw UsageError("unknown verb '" + verb + "'");
   } catch (const UsageError& e) {
     std::cerr << "gpipm learn: " << e.what() << "\n" << kUsage;
