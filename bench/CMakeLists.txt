@@ -16,3 +16,11 @@ add_executable(transport_bench transport/transport_bench.cpp)
 target_link_libraries(transport_bench PRIVATE gpipm_runtime::gpipm_runtime)
 install(TARGETS transport_bench DESTINATION lib/${PROJECT_NAME})
 install(PROGRAMS transport/run.sh DESTINATION lib/${PROJECT_NAME} RENAME transport_run.sh)
+
+# The GP fit benchmark against scikit-learn (learning/fit_run.sh drives it).
+find_package(gpipm_learning REQUIRED)
+add_executable(learning_fit_bench learning/fit_bench.cpp)
+target_link_libraries(learning_fit_bench PRIVATE gpipm_learning::gpipm_learning)
+install(TARGETS learning_fit_bench DESTINATION lib/${PROJECT_NAME})
+install(PROGRAMS learning/fit_run.sh DESTINATION lib/${PROJECT_NAME} RENAME learning_fit_run.sh)
+install(PROGRAMS learning/digits256.py learning/fit_sklearn.py DESTINATION lib/${PROJECT_NAME})

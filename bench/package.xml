@@ -8,6 +8,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
   <depend>gpipm_runtime</depend>
+  <depend>gpipm_learning</depend>
   <exec_depend>cyclonedds-tools</exec_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -119,8 +119,6 @@ if(BUILD_TESTING)
     target_compile_definitions(${name} PRIVATE GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
-  add_executable(bench_fit test/bench_fit.cpp)
-  target_link_libraries(bench_fit PRIVATE gpipm_learning)
 endif()
 
 # The `gpipm learn` command and the ObjectClassifier component (they link the DDS runtime; the library does not).
