@@ -127,10 +127,11 @@ class ObjectClassifierSystem : public LearningSystem {
     }
     LearningSystem::TearDown();
   }
-  CommandResult load(const std::string& model) {
+  CommandResult load(const std::string& model, const std::string& probabilities = "mean") {
     return run_command({gpipm_exe(), "component", "load", "/classifier_container", "gpipm_learning",
-                        "gpipm_learning::ObjectClassifier", "-p", "model:=" + model, "-p", "samples:=2000", "-r",
-                        "descriptors:=/objects/descriptors", "-r", "hypotheses:=/objects/hypotheses"},
+                        "gpipm_learning::ObjectClassifier", "-p", "model:=" + model, "-p",
+                        "probabilities:=" + probabilities, "-r", "descriptors:=/objects/descriptors", "-r",
+                        "hypotheses:=/objects/hypotheses"},
                        30s);
   }
   std::unique_ptr<Background> container_;
@@ -216,10 +217,14 @@ TEST_F(ObjectClassifierSystem, LoadingWithAMissingModelFailsWithTheFileNamed) {
   const auto r = load(path("nowhere.gpm"));
   EXPECT_NE(r.exit_code, 0);
   EXPECT_TRUE(contains(r.output, "nowhere.gpm")) << r.output;
-  // The container keeps serving: the next load with a real model works.
+  // The container keeps serving: a bad method is refused by name, then a good load works.
   train_model();
-  const auto ok = load(path("objects.gpm"));
+  const auto bad = load(path("objects.gpm"), "median");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_TRUE(contains(bad.output, "'median'")) << bad.output;
+  const auto ok = load(path("objects.gpm"), "monte_carlo");
   EXPECT_EQ(ok.exit_code, 0) << ok.output << container_->output();
+  EXPECT_TRUE(container_->wait_for_text("probabilities: monte_carlo", 10s)) << container_->output();
 }
 
 }  // namespace

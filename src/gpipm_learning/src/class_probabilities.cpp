@@ -65,4 +65,14 @@ Eigen::MatrixXd class_probabilities(const LatentPrediction& latent, const Probab
   return probabilities;
 }
 
+ProbabilityMethod parse_probability_method(const std::string& name) {
+  if (name == "mean") return ProbabilityMethod::kSoftmaxMean;
+  if (name == "monte_carlo") return ProbabilityMethod::kMonteCarlo;
+  throw DataError("probability method must be 'mean' or 'monte_carlo', got '" + name + "'");
+}
+
+const char* probability_method_name(ProbabilityMethod method) {
+  return method == ProbabilityMethod::kSoftmaxMean ? "mean" : "monte_carlo";
+}
+
 }  // namespace gpipm_learning

@@ -103,6 +103,7 @@ TEST(Prediction, MonteCarloProbabilitiesSumToOneAndConverge) {
   std::vector<double> errors;
   for (int samples : {100, 10000, 400000}) {
     ProbabilityOptions options;
+    options.method = ProbabilityMethod::kMonteCarlo;
     options.samples = samples;
     const Eigen::MatrixXd p = class_probabilities(latent, options);
     double worst = 0.0;
@@ -120,17 +121,16 @@ TEST(Prediction, MonteCarloProbabilitiesSumToOneAndConverge) {
   EXPECT_LT(errors.back(), errors.front());
   // Same seed, same answer; another seed, a (slightly) different one.
   ProbabilityOptions a, b;
+  a.method = b.method = ProbabilityMethod::kMonteCarlo;
   b.seed = a.seed + 1;
   EXPECT_EQ(class_probabilities(latent, a), class_probabilities(latent, a));
   EXPECT_NE(class_probabilities(latent, a), class_probabilities(latent, b));
 }
 
-TEST(Prediction, SoftmaxOfMeanOptionAndLabels) {
+TEST(Prediction, SoftmaxOfMeanByDefaultAndLabels) {
   const GpClassifier model = small_model(10);
   const Eigen::MatrixXd points = test::random_clusters(20, 2, 3, 1.5, 10).features;
-  ProbabilityOptions options;
-  options.method = ProbabilityMethod::kSoftmaxMean;
-  const Prediction p = model.predict(points, options);
+  const Prediction p = model.predict(points);  // the default: softmax of the latent mean
   EXPECT_LT((p.probabilities - softmax_rows(p.latent.mean)).cwiseAbs().maxCoeff(), 1e-15);
   for (Eigen::Index j = 0; j < points.rows(); ++j) {
     Eigen::Index best;
@@ -138,13 +138,19 @@ TEST(Prediction, SoftmaxOfMeanOptionAndLabels) {
     EXPECT_EQ(p.labels[static_cast<std::size_t>(j)], best);
     EXPECT_EQ(p.confidence(j), top);
   }
-  // Far from all training data the prediction falls back to the prior: probabilities near uniform
-  // under Monte Carlo, latent variance near a^2.
+  // Far from all training data the prediction falls back to the prior: latent mean 0 and variance a^2, so
+  // uniform probabilities with either method.
   Eigen::MatrixXd far(1, 2);
   far << 1e3, -1e3;
-  const Prediction pf = model.predict(far);
-  EXPECT_NEAR(pf.latent.covariance[0](0, 0), std::exp(model.theta().log_signal_variance), 1e-9);
-  EXPECT_LT((pf.probabilities.array() - 1.0 / 3.0).abs().maxCoeff(), 0.05);
+  ProbabilityOptions monte_carlo;
+  monte_carlo.method = ProbabilityMethod::kMonteCarlo;
+  for (const ProbabilityOptions& o : {ProbabilityOptions{}, monte_carlo}) {
+    const Prediction pf = model.predict(far, o);
+    EXPECT_NEAR(pf.latent.covariance[0](0, 0), std::exp(model.theta().log_signal_variance), 1e-9);
+    EXPECT_LT((pf.probabilities.array() - 1.0 / 3.0).abs().maxCoeff(), 0.05) << probability_method_name(o.method);
+  }
+  EXPECT_THROW(parse_probability_method("median"), DataError);
+  EXPECT_EQ(parse_probability_method("monte_carlo"), ProbabilityMethod::kMonteCarlo);
 }
 
 }  // namespace

@@ -58,6 +58,7 @@ struct Options {
   std::string script;
   bool sklearn = true;
   bool ours_gp = true;
+  bool ours_gp_monte_carlo = false;
   bool ours_svm = true;
   std::size_t digits_subsample = 0;  // 0: all rows
   std::uint64_t seed = 1;
@@ -77,7 +78,8 @@ struct Options {
       "  --seed S               fold seed (default 1)\n"
       "  --python EXE           Python interpreter (default /usr/bin/python3)\n"
       "  --script PATH          compare.py (default $GPIPM_LEARNING_COMPARE_SCRIPT, else the source tree's)\n"
-      "  --no-sklearn | --no-gp | --no-svm   leave a method out\n";
+      "  --no-sklearn | --no-gp | --no-svm   leave a method out\n"
+      "  --gp-monte-carlo       also our GP with Monte Carlo probabilities (default: softmax of the latent mean)\n";
   std::exit(2);
 }
 
@@ -109,6 +111,7 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--script") o.script = value();
     else if (a == "--no-sklearn") o.sklearn = false;
     else if (a == "--no-gp") o.ours_gp = false;
+    else if (a == "--gp-monte-carlo") o.ours_gp_monte_carlo = true;
     else if (a == "--no-svm") o.ours_svm = false;
     else if (a == "--seed") o.seed = std::stoull(value());
     else if (a == "--digits-subsample") o.digits_subsample = std::stoul(value());
@@ -160,7 +163,7 @@ struct Row {
 };
 
 const std::vector<std::pair<std::string, std::string>> kMethods = {
-    {"ours_gp", "ours GP"}, {"ours_svm", "ours SVM"}, {"sklearn_gp_ovr", "sklearn GP (OvR)"}, {"sklearn_svc", "sklearn SVC"}};
+    {"ours_gp", "ours GP"}, {"ours_gp_mc", "ours GP (MC)"}, {"ours_svm", "ours SVM"}, {"sklearn_gp_ovr", "sklearn GP (OvR)"}, {"sklearn_svc", "sklearn SVC"}};
 
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
@@ -215,22 +218,22 @@ std::string cell(const Row& row, const std::string& key) {
   const auto it = row.scores.find(key);
   if (it == row.scores.end()) return "-";
   char s[64];
-  std::snprintf(s, sizeof s, "%.4f / %.4f", it->second.accuracy, it->second.nlpp);
+  std::snprintf(s, sizeof s, "%.4f / %.3f / %.3f", it->second.accuracy, it->second.nlpp, it->second.ece);
   return s;
 }
 
 void print_table(const std::vector<Row>& rows, const std::vector<DataSetSpec>& specs, const Options& o) {
   std::printf("\nCross-validated comparison, the same folds for every method (fold files in %s).\n",
               o.work_dir.c_str());
-  std::printf("Cells: accuracy / NLPP (mean -log p(true class), p clipped at 1e-15); accuracy from the most probable "
-              "class.\n\n");
+  std::printf("Cells: accuracy / NLPP (mean -log p(true class), p clipped at 1e-15) / ECE (10 bins); accuracy from the "
+              "most probable class.\n\n");
   std::printf("%-24s", "data set (rows, folds)");
-  for (const auto& m : kMethods) std::printf(" | %-17s", m.second.c_str());
-  std::printf("\n%s\n", std::string(24 + 4 * 20, '-').c_str());
+  for (const auto& m : kMethods) std::printf(" | %-22s", m.second.c_str());
+  std::printf("\n%s\n", std::string(24 + kMethods.size() * 25, '-').c_str());
   for (const Row& row : rows) {
     const std::string label = row.name + " (" + std::to_string(row.examples) + ", " + std::to_string(row.folds) + "-fold)";
     std::printf("%-24s", label.c_str());
-    for (const auto& m : kMethods) std::printf(" | %-17s", cell(row, m.first).c_str());
+    for (const auto& m : kMethods) std::printf(" | %-22s", cell(row, m.first).c_str());
     std::printf("\n");
   }
   std::printf("\nSeconds (all folds: fitting with hyper-parameter search, and predicting):\n");
@@ -238,8 +241,8 @@ void print_table(const std::vector<Row>& rows, const std::vector<DataSetSpec>& s
     std::printf("%-24s", row.name.c_str());
     for (const auto& m : kMethods) {
       const auto it = row.scores.find(m.first);
-      if (it == row.scores.end()) std::printf(" | %-17s", "-");
-      else std::printf(" | %-17.1f", it->second.seconds);
+      if (it == row.scores.end()) std::printf(" | %-22s", "-");
+      else std::printf(" | %-22.1f", it->second.seconds);
     }
     std::printf("\n");
   }
@@ -315,6 +318,12 @@ int main(int argc, char** argv) {
       if (o.ours_gp) {
         GpClassifierModel gp;
         row.scores["ours_gp"] = score_of(evaluate(gp, data, plan, "ours_gp", spec.name, o));
+      }
+      if (o.ours_gp_monte_carlo) {
+        ProbabilityOptions monte_carlo;
+        monte_carlo.method = ProbabilityMethod::kMonteCarlo;
+        GpClassifierModel gp({}, monte_carlo);
+        row.scores["ours_gp_mc"] = score_of(evaluate(gp, data, plan, "ours_gp_mc", spec.name, o));
       }
       if (o.ours_svm) {
         SvmClassifier svm;

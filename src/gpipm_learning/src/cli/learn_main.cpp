@@ -31,13 +31,16 @@ using namespace gpipm_learning;
 const char* kUsage =
     "usage: gpipm learn train DATA.csv -o MODEL [--label-column NAME] [--theta LOG_A2,LOG_B] [--restarts N]\n"
     "                        [--quiet]\n"
-    "       gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--samples N] [--seed S]\n"
+    "       gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--probabilities mean|monte_carlo]\n"
+    "                        [--samples N] [--seed S]\n"
     "       gpipm learn evaluate DATA.csv [--classifier gp|svm] [--folds K | --grouped] [--seed S] [--plots DIR]\n"
-    "       gpipm learn evaluate MODEL DATA.csv [--samples N] [--plots DIR]\n"
+    "                        [--probabilities mean|monte_carlo]\n"
+    "       gpipm learn evaluate MODEL DATA.csv [--probabilities mean|monte_carlo] [--plots DIR]\n"
     "  train:   fits the multi-class GP classifier (Laplace approximation, RBF kernel) and saves it; the kernel's\n"
     "           hyper-parameters are found by maximising the marginal likelihood unless --theta gives them.\n"
-    "  predict: class probabilities (Monte Carlo over the latent posterior), label and confidence per row, as CSV;\n"
-    "           prints the accuracy when DATA.csv has labels.\n"
+    "  predict: class probabilities, label and confidence per row, as CSV: the softmax of the latent mean\n"
+    "           (default, well calibrated) or the Monte Carlo average over the latent posterior (--samples,\n"
+    "           --seed); prints the accuracy when DATA.csv has labels.\n"
     "  evaluate: with one file, stratified K-fold cross-validation (default 5; --grouped leaves one object\n"
     "           instance out per fold, from the file's group column) of the GP or the SVM baseline; with a model\n"
     "           and a labelled file, that model on held-out data. Prints accuracy, NLPP, ECE, per-class rates,\n"
@@ -50,7 +53,7 @@ class UsageError : public std::runtime_error {
 
 struct Options {
   std::vector<std::string> positional;
-  std::string output, label_column, theta, classifier = "gp", plots;
+  std::string output, label_column, theta, classifier = "gp", plots, probabilities = "mean";
   int restarts = -1, samples = 1000, folds = 5;
   bool grouped = false;
   unsigned long long seed = 20160;
@@ -82,6 +85,7 @@ Options parse(int argc, char** argv, int first) {
     else if (a == "--folds") o.folds = static_cast<int>(number(value()));
     else if (a == "--grouped") o.grouped = true;
     else if (a == "--plots") o.plots = value();
+    else if (a == "--probabilities") o.probabilities = value();
     else if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a);
     else o.positional.push_back(a);
   }
@@ -95,6 +99,18 @@ RbfHyperparameters parse_theta(const std::string& text) {
   if (!(in >> a >> comma >> b) || comma != ',' || !(in >> std::ws).eof())
     throw UsageError("--theta expects LOG_A2,LOG_B (two numbers), got '" + text + "'");
   return RbfHyperparameters{a, b};
+}
+
+ProbabilityOptions probability_options(const Options& o) {
+  ProbabilityOptions p;
+  try {
+    p.method = parse_probability_method(o.probabilities);
+  } catch (const DataError& e) {
+    throw UsageError(std::string("--probabilities: ") + e.what());
+  }
+  p.samples = o.samples;
+  p.seed = o.seed;
+  return p;
 }
 
 int train(const Options& o) {
@@ -134,9 +150,7 @@ int predict(const Options& o) {
   CsvDatasetOptions csv;
   csv.label_column = o.label_column;
   const Dataset data = read_csv_dataset(o.positional[1], csv);
-  ProbabilityOptions p;
-  p.samples = o.samples;
-  p.seed = o.seed;
+  ProbabilityOptions p = probability_options(o);
   const Prediction pred = model.predict(data.features, p);
   std::ofstream file;
   if (!o.output.empty()) {
@@ -180,9 +194,7 @@ int evaluate(const Options& o) {
     const GpClassifier model = load_model(o.positional[0]);
     const Dataset data = read_csv_dataset(o.positional[1], csv);
     if (data.labels.empty()) throw UsageError(o.positional[1] + " has no labels to evaluate against");
-    ProbabilityOptions p;
-    p.samples = o.samples;
-    p.seed = o.seed;
+    ProbabilityOptions p = probability_options(o);
     const Prediction pred = model.predict(data.features, p);
     const ClassificationMetrics m = evaluate_probabilities(pred.probabilities, model.model_labels(data),
                                                            model.class_names());
@@ -200,9 +212,7 @@ int evaluate(const Options& o) {
       fit.theta = parse_theta(o.theta);
     }
     if (o.restarts >= 0) fit.search.restarts = o.restarts;
-    ProbabilityOptions p;
-    p.samples = o.samples;
-    p.seed = o.seed;
+    ProbabilityOptions p = probability_options(o);
     classifier = std::make_unique<GpClassifierModel>(fit, p);
   } else if (o.classifier == "svm") {
     classifier = std::make_unique<SvmClassifier>();

@@ -1,6 +1,6 @@
 // gpipm_learning::ObjectClassifier: object descriptors in (`descriptors`), class hypotheses out (`hypotheses`):
-// every class's probability, the latent mean and variance, the label and its confidence, from a model trained by
-// `gpipm learn train`. A message whose descriptors do not fit the model is rejected with a logged reason.
+// every class's probability (softmax of the latent mean by default, or Monte Carlo), the latent mean and variance,
+// the label and its confidence, from a model trained by `gpipm learn train`. A message whose descriptors do not fit the model is rejected with a logged reason.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/class_hypotheses.hpp>
@@ -21,6 +21,8 @@ class ObjectClassifier : public gpipm::Node {
   explicit ObjectClassifier(const gpipm::NodeOptions& options)
       : Node("object_classifier", options),
         model_(load_model(declare_parameter<std::string>("model", "", "model file written by `gpipm learn train`"))) {
+    probability_.method = parse_probability_method(declare_parameter<std::string>(
+        "probabilities", "mean", "mean (softmax of the latent mean, well calibrated) or monte_carlo"));
     probability_.samples = static_cast<int>(
         declare_parameter<int64_t>("samples", 1000, "Monte Carlo samples over the latent posterior per object"));
     probability_.seed = static_cast<uint64_t>(declare_parameter<int64_t>("seed", 20160, "Monte Carlo seed"));
@@ -28,8 +30,9 @@ class ObjectClassifier : public gpipm::Node {
     pub_ = create_publisher<msg::ClassHypotheses>("hypotheses", gpipm::QoS::reliable(10));
     sub_ = create_subscription<msg::ObjectDescriptors>(
         "descriptors", gpipm::QoS::reliable(10), [this](const msg::ObjectDescriptors& m) { classify(m); });
-    get_logger().info("model with %d classes, %d features, log a^2 = %.3f, log b = %.3f", model_.num_classes(),
-                      model_.dimension(), model_.theta().log_signal_variance, model_.theta().log_length_scale);
+    get_logger().info("model with %d classes, %d features, log a^2 = %.3f, log b = %.3f, probabilities: %s",
+                      model_.num_classes(), model_.dimension(), model_.theta().log_signal_variance,
+                      model_.theta().log_length_scale, probability_method_name(probability_.method));
   }
   ~ObjectClassifier() override { stop_callbacks(); }
 
