@@ -72,7 +72,7 @@ printf '%-34s %12s %14s %8s  %s\n' measure gpipm scikit-learn ratio note
 row() { printf '%-34s %12s %14s %8s  %s\n' "$1" "$2" "$3" "$(awk -v a="$2" -v b="$3" 'BEGIN{printf "%.1fx", b/a}')" "$4"; }
 row "fit with hyper-parameters, s" "$(field "$ours" fit_s)" "$(field "$theirs" fit_s)" \
     "target < 5 s and >= 10x faster; sklearn restarts $restarts"
-row "predict 1297 points, s" "$(field "$ours" predict_s)" "$(field "$theirs" predict_s)" "ours: 1000 Monte Carlo samples per point"
+row "predict 1297 points, s" "$(field "$ours" predict_s)" "$(field "$theirs" predict_s)" "ours: softmax of the latent mean"
 printf '%-34s %12s %14s %8s  %s\n' "test accuracy" "$(field "$ours" accuracy)" "$(field "$theirs" accuracy)" - "target: ours >= theirs"
 printf '%-34s %12s %14s %8s  %s\n' "test NLPP" "$(field "$ours" nlpp)" "$(field "$theirs" nlpp)" - "lower is better"
 echo "ours: theta (log a^2, log b) = ($(field "$ours" log_signal_variance), $(field "$ours" log_length_scale)), $(field "$ours" evaluations) evaluations, BLAS kernel $(field "$ours" blas_kernel)"
