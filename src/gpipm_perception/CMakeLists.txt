@@ -15,15 +15,31 @@ find_package(MPI QUIET COMPONENTS C)
 if(NOT TARGET MPI::MPI_C)
   add_library(MPI::MPI_C INTERFACE IMPORTED)
 endif()
-find_package(PCL 1.12 REQUIRED COMPONENTS common io)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io features filters kdtree search segmentation sample_consensus
+  surface)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# PCL's *OMP estimators are templates compiled here: without OpenMP they run on one thread.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # The algorithms: no DDS here, testable alone.
-add_library(gpipm_perception SHARED src/cloud_io.cpp src/synthetic_tabletop.cpp)
+add_library(gpipm_perception SHARED
+  src/cloud_io.cpp
+  src/synthetic_tabletop.cpp
+  src/pcl_conversion.cpp
+  src/table_segmenter.cpp
+  src/oriented_box.cpp
+  src/fpfh_features.cpp
+  src/codebook.cpp
+  src/bag_of_words.cpp
+  src/segmentation_image.cpp
+  src/grid_search.cpp)
 target_include_directories(gpipm_perception PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_include_directories(gpipm_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+# PCL and OpenCV types appear in the public headers (clouds, indices, cv::Mat), so users get them too.
+target_include_directories(gpipm_perception SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(gpipm_perception PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(gpipm_perception PUBLIC gpipm_interfaces::gpipm_interfaces Eigen3::Eigen
-  PRIVATE ${PCL_LIBRARIES})
+  ${PCL_LIBRARIES} ${OpenCV_LIBS} PRIVATE OpenMP::OpenMP_CXX)
 
 # The components: thin adapters from messages to the library.
 add_library(gpipm_perception_components SHARED
@@ -42,4 +58,11 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   set(GPIPM_TEST_DOMAIN_BASE 150)
   gpipm_add_gtest(test_cloud_io test/test_cloud_io.cpp LIBS gpipm_perception)
+  gpipm_add_gtest(test_pcl_conversion test/test_pcl_conversion.cpp LIBS gpipm_perception)
+  gpipm_add_gtest(test_table_segmenter test/test_table_segmenter.cpp LIBS gpipm_perception TIMEOUT 300)
+  gpipm_add_gtest(test_description test/test_description.cpp LIBS gpipm_perception TIMEOUT 300)
+  gpipm_add_gtest(test_segmentation_image test/test_segmentation_image.cpp LIBS gpipm_perception)
 endif()
+
+# The segmentation and description components and the `gpipm segment` command.
+include(cmake/components_and_command.cmake)

@@ -2,7 +2,7 @@
 <package format="3">
   <name>gpipm_perception</name>
   <version>0.1.0</version>
-  <description>Perception library and components: cloud I/O and checks (segmentation and description to come).</description>
+  <description>Perception library and components: table and object segmentation, FPFH bag-of-words description, cloud I/O; gpipm segment.</description>
   <maintainer email="dev@gpipm.invalid">gpipm developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
@@ -10,6 +10,7 @@
   <depend>gpipm_runtime</depend>
   <depend>libpcl-dev</depend>
   <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

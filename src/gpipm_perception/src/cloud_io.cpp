@@ -94,4 +94,18 @@ size_t count_finite_points(const msg::PointCloud2& c) {
   return n;
 }
 
+void set_xyz_color_layout(msg::PointCloud2& cloud, const char* color_name, uint8_t color_datatype) {
+  cloud.fields.clear();
+  const char* names[] = {"x", "y", "z", color_name};
+  for (uint32_t i = 0; i < 4; ++i) {
+    msg::PointField f;
+    f.name = names[i];
+    f.offset = 4 * i;
+    f.datatype = i < 3 ? msg::PointField::FLOAT32 : color_datatype;
+    f.count = 1;
+    cloud.fields.push_back(std::move(f));
+  }
+  cloud.point_step = 16;
+}
+
 }  // namespace gpipm_perception

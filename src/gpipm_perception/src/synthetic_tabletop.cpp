@@ -1,5 +1,7 @@
 #include "gpipm_perception/synthetic_tabletop.hpp"
 
+#include "gpipm_perception/cloud_io.hpp"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -105,16 +107,7 @@ msg::PointCloud2 make_synthetic_tabletop(const SyntheticTabletopOptions& opt) {
   m.header.frame_id = "camera_optical";
   m.width = opt.width;
   m.height = opt.height;
-  const char* names[] = {"x", "y", "z", "rgb"};
-  for (uint32_t i = 0; i < 4; ++i) {
-    msg::PointField f;
-    f.name = names[i];
-    f.offset = 4 * i;
-    f.datatype = msg::PointField::FLOAT32;
-    f.count = 1;
-    m.fields.push_back(f);
-  }
-  m.point_step = 16;
+  set_xyz_color_layout(m, "rgb", msg::PointField::FLOAT32);
   m.row_step = m.point_step * m.width;
   m.data.resize(static_cast<size_t>(m.row_step) * m.height);
   m.is_dense = false;

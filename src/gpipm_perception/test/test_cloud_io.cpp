@@ -4,17 +4,15 @@
 #include <filesystem>
 #include <fstream>
 
+#include "test_paths.hpp"
 #include "gpipm_perception/cloud_io.hpp"
 #include "gpipm_perception/synthetic_tabletop.hpp"
 
 using namespace gpipm_perception;
+using namespace gpipm_perception::test;
 namespace fs = std::filesystem;
 
 namespace {
-std::string data_dir() {
-  const char* d = std::getenv("GPIPM_DATA");
-  return d && *d ? d : "../shared/data";
-}
 fs::path temp_file(const std::string& name, const std::string& content) {
   const fs::path p = fs::temp_directory_path() / ("gpipm_test_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(p) << content;

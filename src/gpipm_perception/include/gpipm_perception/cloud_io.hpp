@@ -20,6 +20,10 @@ gpipm_interfaces::msg::PointCloud2 load_pcd(const std::string& path);
 // row_step, fields past the point end). `what` names the cloud in the message.
 void validate_cloud(const gpipm_interfaces::msg::PointCloud2& cloud, const std::string& what = "cloud");
 
+// The 16-byte point layout PCL uses for coloured clouds: x, y, z FLOAT32 at 0, 4, 8 and a 4-byte colour field
+// `color_name` ("rgb" or "rgba") of type `color_datatype` at 12. Sets fields and point_step, nothing else.
+void set_xyz_color_layout(gpipm_interfaces::msg::PointCloud2& cloud, const char* color_name, uint8_t color_datatype);
+
 // Points whose x, y and z are all finite (a PCL/ROS cloud marks missing depth with NaN).
 size_t count_finite_points(const gpipm_interfaces::msg::PointCloud2& cloud);
 

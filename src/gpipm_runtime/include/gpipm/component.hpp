@@ -25,7 +25,11 @@ struct gpipm_component_table_t {
 };
 }
 
-#define GPIPM_REGISTER_COMPONENT(Package, Class)                                                            \
+#define GPIPM_REGISTER_COMPONENT(Package, Class) GPIPM_REGISTER_COMPONENT_AS(Package, Class, Package::Class)
+
+// For a component whose C++ type is not Package::Class, e.g. because the package's algorithm class already has
+// that name: registers `Type` (a Node subclass) under the name Package::Class.
+#define GPIPM_REGISTER_COMPONENT_AS(Package, Class, Type)                                                   \
   extern "C" gpipm::Node* gpipm_component_create__##Package##__##Class(const gpipm::NodeOptions* options) { \
-    return new Package::Class(*options);                                                                   \
+    return new Type(*options);                                                                             \
   }

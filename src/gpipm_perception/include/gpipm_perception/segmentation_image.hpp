@@ -1,0 +1,23 @@
+#pragma once
+// A picture of a segmentation for people: the scene dimmed, the table shaded, each object in its own colour
+// with its index and box size written beside it.
+#include <opencv2/core.hpp>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <string>
+
+#include "gpipm_perception/table_segmenter.hpp"
+
+namespace gpipm_perception {
+
+// Organized cloud: one pixel per point, NaN pixels black. Unorganized cloud: a top-down orthographic view
+// (along the table normal when there is a plane, else along the camera's y axis), 640 pixels wide.
+// `segmentation` must come from segmenting this cloud (its indices are into it). BGR, 8 bits.
+cv::Mat render_segmentation(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const TableSegmentation& segmentation);
+
+// Throws std::runtime_error naming the path when the image cannot be written.
+void write_png(const cv::Mat& image, const std::string& path);
+
+}  // namespace gpipm_perception

@@ -1,0 +1,250 @@
+// gpipm-segment (run as `gpipm segment ...`): the perception library on PCD files, as the TableSegmenter and
+// ObjectDescriber components run it, with pictures and labelled clouds to look at and per-stage timings.
+#include <gpipm/parameter_file.hpp>
+#include <gpipm/parameter_store.hpp>
+
+#include <pcl/io/pcd_io.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "../components/perception_parameters.hpp"
+#include "gpipm_perception/cloud_io.hpp"
+#include "gpipm_perception/object_description.hpp"
+#include "gpipm_perception/pcl_conversion.hpp"
+#include "gpipm_perception/segmentation_image.hpp"
+#include "gpipm_perception/table_segmenter.hpp"
+
+namespace {
+
+using namespace gpipm_perception;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+const char* kUsage =
+    "usage: gpipm segment SCENE.pcd [SCENE.pcd ...] [--params FILE] [-o DIR] [--codebook FILE] [--repeat N] [--json]\n"
+    "       gpipm segment --learn-codebook OUT SCENE.pcd [...] [--words N] [--seed S] [--params FILE]\n"
+    "  Segments the table and the objects on it with the TableSegmenter's parameters (FILE's /table_segmenter\n"
+    "  entry, e.g. config/perception.params.yaml; defaults without --params) and prints each object and the time\n"
+    "  of every stage. Writes DIR/<scene>_segmentation.png (each object in its own colour, the table shaded) and\n"
+    "  DIR/<scene>_labels.pcd (x y z rgba label: 0 other, 1 table, 2, 3, ... the objects as printed); DIR defaults\n"
+    "  to the current directory. --codebook also describes every object as the ObjectDescriber does (FILE's\n"
+    "  /object_describer entry). --repeat N runs N times and reports median stage times; --json prints them as\n"
+    "  one JSON object per scene instead of the table.\n"
+    "  --learn-codebook: FPFH of every object of the scenes, k-means into N words (default 256), saved to OUT.\n";
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::vector<std::string> scenes;
+  std::string params, output_dir = ".", codebook, learn_codebook;
+  int repeat = 1, words = 256;
+  uint64_t seed = 1;
+  bool json = false;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
+      return argv[++i];
+    };
+    auto positive = [&](const std::string& v) {
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || n < 1) throw UsageError(a + " expects a positive whole number, got '" + v + "'");
+      return static_cast<int>(n);
+    };
+    if (a == "--params") o.params = value();
+    else if (a == "-o" || a == "--output") o.output_dir = value();
+    else if (a == "--codebook") o.codebook = value();
+    else if (a == "--learn-codebook") o.learn_codebook = value();
+    else if (a == "--repeat") o.repeat = positive(value());
+    else if (a == "--words") o.words = positive(value());
+    else if (a == "--seed") o.seed = static_cast<uint64_t>(positive(value()));
+    else if (a == "--json") o.json = true;
+    else if (a == "-h" || a == "--help") throw UsageError("");
+    else if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a);
+    else o.scenes.push_back(a);
+  }
+  if (o.scenes.empty()) throw UsageError("no scene given");
+  return o;
+}
+
+// A node's parameters from --params (or the defaults), refusing keys that node does not have.
+template <class Declare>
+auto parameters_of(const Options& o, const std::string& node, Declare declare) {
+  gpipm::ParameterStore store(node, o.params.empty() ? std::vector<gpipm::ParameterOverride>{}
+                                                     : gpipm::load_parameter_file(o.params, node));
+  auto p = declare(store);
+  store.check_no_unused_overrides();
+  return p;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+std::string stem_of(const std::string& path) { return fs::path(path).stem().string(); }
+
+void write_labels(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const TableSegmentation& s, const std::string& path) {
+  pcl::PointCloud<pcl::PointXYZRGBL> out;
+  out.width = cloud.width;
+  out.height = cloud.height;
+  out.is_dense = cloud.is_dense;
+  out.resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    auto& p = out[i];
+    p.getVector3fMap() = cloud[i].getVector3fMap();
+    p.rgba = cloud[i].rgba;
+    p.label = 0;
+  }
+  for (int i : s.table_indices) out[static_cast<std::size_t>(i)].label = 1;
+  for (std::size_t k = 0; k < s.objects.size(); ++k)
+    for (int i : s.objects[k].indices) out[static_cast<std::size_t>(i)].label = static_cast<uint32_t>(k + 2);
+  if (pcl::io::savePCDFileBinaryCompressed(path, out) != 0) throw std::runtime_error("cannot write " + path);
+}
+
+int segment_scenes(const Options& o) {
+  const SegmentationParameters sp = parameters_of(o, "/table_segmenter", declare_segmentation_parameters);
+  std::optional<DescriptionParameters> dp;
+  std::optional<Codebook> codebook;
+  if (!o.codebook.empty()) {
+    dp = parameters_of(o, "/object_describer", declare_description_parameters);
+    codebook = Codebook::load(o.codebook);
+  }
+  const TableSegmenter segmenter(sp);
+  if (!o.json) fs::create_directories(o.output_dir);
+  for (const std::string& scene : o.scenes) {
+    const auto cloud = to_pcl(load_pcd(scene));
+    TableSegmentation s;
+    std::map<std::string, std::vector<double>> stages;
+    std::vector<std::string> order;
+    std::vector<double> totals;
+    int fpfh_rows = 0;
+    for (int r = 0; r < o.repeat; ++r) {
+      const auto start = Clock::now();
+      s = segmenter.segment(*cloud);
+      for (const StageTime& t : s.stage_times) {
+        if (!stages.count(t.name)) order.push_back(t.name);
+        stages[t.name].push_back(t.milliseconds);
+      }
+      if (codebook) {
+        const FpfhFeatures features(dp->fpfh);
+        double fpfh_ms = 0, encode_ms = 0;
+        fpfh_rows = 0;
+        for (const SegmentedObject& obj : s.objects) {
+          const ObjectCode c = describe_object(pcl::PointCloud<pcl::PointXYZRGBA>(*cloud, obj.indices), dp->voxel_size,
+                                               features, *codebook, dp->pooling);
+          fpfh_ms += c.fpfh_milliseconds;
+          encode_ms += c.encode_milliseconds;
+          fpfh_rows += c.fpfh_rows;
+        }
+        for (const auto& [name, ms] : {std::pair<std::string, double>{"fpfh", fpfh_ms}, {"encode", encode_ms}}) {
+          if (!stages.count(name)) order.push_back(name);
+          stages[name].push_back(ms);
+        }
+      }
+      totals.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    }
+    if (o.json) {
+      std::printf("{\"scene\": \"%s\", \"input_points\": %zu, \"status\": \"%s\", \"objects\": %zu, \"object_sizes\": [",
+                  scene.c_str(), cloud->size(), to_string(s.status), s.objects.size());
+      for (std::size_t k = 0; k < s.objects.size(); ++k) {
+        const auto& e = s.objects[k].box.extents;
+        std::printf("%s[%.3f, %.3f, %.3f]", k ? ", " : "", e.x(), e.y(), e.z());
+      }
+      std::printf("], \"object_points\": [");
+      for (std::size_t k = 0; k < s.objects.size(); ++k) std::printf("%s%zu", k ? ", " : "", s.objects[k].indices.size());
+      std::printf("], \"fpfh_points\": %d, \"stages_ms\": {", fpfh_rows);
+      for (std::size_t k = 0; k < order.size(); ++k) std::printf("%s\"%s\": %.3f", k ? ", " : "", order[k].c_str(), median(stages[order[k]]));
+      std::printf("}, \"total_ms\": %.3f, \"repeat\": %d}\n", median(totals), o.repeat);
+      continue;
+    }
+    std::printf("%s: %zu points (%ux%u), %s: %s\n", scene.c_str(), cloud->size(), cloud->width, cloud->height,
+                to_string(s.status), s.message.c_str());
+    if (s.has_plane())
+      std::printf("  table: %.4f x + %.4f y + %.4f z + %.4f = 0, %zu points\n", s.plane[0], s.plane[1], s.plane[2],
+                  s.plane[3], s.table_indices.size());
+    for (std::size_t k = 0; k < s.objects.size(); ++k) {
+      const SegmentedObject& obj = s.objects[k];
+      std::printf("  object %zu (label %zu): %7zu points, centroid (%.3f, %.3f, %.3f) m, box %.3f x %.3f x %.3f m, "
+                  "height above table %.3f m\n",
+                  k + 1, k + 2, obj.indices.size(), obj.centroid.x(), obj.centroid.y(), obj.centroid.z(),
+                  obj.box.extents.x(), obj.box.extents.y(), obj.box.extents.z(), obj.height_above_table);
+    }
+    std::printf("  stages (ms%s):", o.repeat > 1 ? ", median" : "");
+    for (const auto& name : order) std::printf(" %s %.1f", name.c_str(), median(stages[name]));
+    std::printf(" | total %.1f\n", median(totals));
+    const std::string base = (fs::path(o.output_dir) / stem_of(scene)).string();
+    write_png(render_segmentation(*cloud, s), base + "_segmentation.png");
+    write_labels(*cloud, s, base + "_labels.pcd");
+    std::printf("  wrote %s_segmentation.png and %s_labels.pcd\n", base.c_str(), base.c_str());
+  }
+  return 0;
+}
+
+int learn_codebook(const Options& o) {
+  const SegmentationParameters sp = parameters_of(o, "/table_segmenter", declare_segmentation_parameters);
+  const DescriptionParameters dp = parameters_of(o, "/object_describer", declare_description_parameters);
+  const TableSegmenter segmenter(sp);
+  const FpfhFeatures features(dp.fpfh);
+  std::vector<Eigen::MatrixXf> parts;
+  Eigen::Index rows = 0;
+  for (const std::string& scene : o.scenes) {
+    const auto cloud = to_pcl(load_pcd(scene));
+    const TableSegmentation s = segmenter.segment(*cloud);
+    for (const SegmentedObject& obj : s.objects) {
+      parts.push_back(object_fpfh(pcl::PointCloud<pcl::PointXYZRGBA>(*cloud, obj.indices), dp.voxel_size, features));
+      rows += parts.back().rows();
+    }
+    std::fprintf(stderr, "%s: %zu objects, %lld FPFH rows so far\n", scene.c_str(), s.objects.size(),
+                 static_cast<long long>(rows));
+  }
+  Eigen::MatrixXf all(rows, kFpfhBins);
+  Eigen::Index at = 0;
+  for (const auto& p : parts) {
+    all.middleRows(at, p.rows()) = p;
+    at += p.rows();
+  }
+  const Codebook codebook = Codebook::learn(all, o.words, o.seed, [](int iteration, double inertia) {
+    std::fprintf(stderr, "  k-means iteration %3d: inertia %.6g\n", iteration, inertia);
+  });
+  codebook.save(o.learn_codebook);
+  std::printf("codebook %s: %d words from %lld FPFH rows of %zu objects\n", o.learn_codebook.c_str(), codebook.words(),
+              static_cast<long long>(rows), parts.size());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options o = parse(argc, argv);
+    return o.learn_codebook.empty() ? segment_scenes(o) : learn_codebook(o);
+  } catch (const UsageError& e) {
+    const std::string what = e.what();
+    if (what.empty()) {
+      std::cout << kUsage;
+      return 0;
+    }
+    std::cerr << "gpipm segment: " << what << "\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gpipm segment: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,468 @@
+#include "gpipm_perception/table_segmenter.hpp"
+
+#include <pcl/common/common.h>
+#include <pcl/common/io.h>
+#include <pcl/filters/crop_box.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/extract_polygonal_prism_data.h>
+#include <pcl/segmentation/lccp_segmentation.h>
+#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/segmentation/supervoxel_clustering.h>
+#include <pcl/surface/convex_hull.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "gpipm_perception/cloud_io.hpp"
+#include "gpipm_perception/grid_search.hpp"
+
+namespace gpipm_perception {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
+
+const char* to_string(SegmentationStatus status) {
+  switch (status) {
+    case SegmentationStatus::ok: return "ok";
+    case SegmentationStatus::empty_input: return "empty_input";
+    case SegmentationStatus::no_points_in_workspace: return "no_points_in_workspace";
+    case SegmentationStatus::no_plane: return "no_plane";
+    case SegmentationStatus::no_objects: return "no_objects";
+  }
+  return "unknown";
+}
+
+double TableSegmentation::total_milliseconds() const {
+  double total = 0;
+  for (const auto& s : stage_times) total += s.milliseconds;
+  return total;
+}
+
+namespace {
+
+template <typename T>
+std::string str(const T& value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+std::string str(const Eigen::Vector3f& v) {
+  std::ostringstream s;
+  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return s.str();
+}
+
+[[noreturn]] void reject(const std::string& name, const std::string& value, const std::string& rule) {
+  throw std::invalid_argument("segmentation parameter " + name + " = " + value + ": " + rule);
+}
+
+// Times consecutive stages into the result.
+class StageClock {
+ public:
+  explicit StageClock(std::vector<StageTime>& out) : out_(out), start_(std::chrono::steady_clock::now()) {}
+  void stage(const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    out_.push_back({name, std::chrono::duration<double, std::milli>(now - start_).count()});
+    start_ = now;
+  }
+
+ private:
+  std::vector<StageTime>& out_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// The voxel PCL's VoxelGrid puts a point in (same float arithmetic), packed into one key.
+struct VoxelKey {
+  float inverse_leaf;
+  uint64_t operator()(const pcl::PointXYZRGBA& p) const {
+    const auto cell = [this](float c) {
+      return static_cast<uint64_t>(static_cast<int64_t>(std::floor(c * inverse_leaf)) + (int64_t{1} << 20)) &
+             ((uint64_t{1} << 21) - 1);
+    };
+    return cell(p.x) | (cell(p.y) << 21) | (cell(p.z) << 42);
+  }
+};
+
+// Supervoxels of the points, joined into locally convex connected patches (LCCP). Each patch is returned as
+// indices into `cloud`; points left without a supervoxel are dropped.
+std::vector<pcl::Indices> split_by_convexity(const Cloud& cloud, const pcl::Indices& points,
+                                             const SegmentationParameters& P) {
+  auto subset = pcl::make_shared<Cloud>();
+  pcl::copyPointCloud(cloud, points, *subset);
+  pcl::SupervoxelClustering<pcl::PointXYZRGBA> supervoxels(P.supervoxel_resolution, P.supervoxel_seed_resolution);
+  supervoxels.setUseSingleCameraTransform(false);
+  supervoxels.setInputCloud(subset);
+  supervoxels.setColorImportance(0);  // geometry only: texture would cut printed boxes apart
+  supervoxels.setSpatialImportance(1);
+  supervoxels.setNormalImportance(4);
+  std::map<uint32_t, pcl::Supervoxel<pcl::PointXYZRGBA>::Ptr> patches;
+  supervoxels.extract(patches);
+  if (patches.size() < 2) return {};
+  std::multimap<uint32_t, uint32_t> adjacency;
+  supervoxels.getSupervoxelAdjacency(adjacency);
+  pcl::LCCPSegmentation<pcl::PointXYZRGBA> lccp;
+  lccp.setConcavityToleranceThreshold(P.concavity_tolerance_degrees);
+  lccp.setSanityCheck(true);
+  lccp.setSmoothnessCheck(true, P.supervoxel_resolution, P.supervoxel_seed_resolution, 0.1f);
+  lccp.setKFactor(0);
+  lccp.setMinSegmentSize(static_cast<uint32_t>(P.min_segment_supervoxels));
+  lccp.setInputSupervoxels(patches, adjacency);
+  lccp.segment();
+  const pcl::PointCloud<pcl::PointXYZL>::Ptr labelled = supervoxels.getLabeledCloud();
+  lccp.relabelCloud(*labelled);
+  std::map<uint32_t, pcl::Indices> by_label;  // label 0: points no supervoxel took
+  for (size_t k = 0; k < labelled->size() && k < points.size(); ++k) by_label[(*labelled)[k].label].push_back(points[k]);
+  uint32_t largest = 0;
+  size_t largest_size = 0;
+  for (const auto& [label, indices] : by_label)
+    if (label != 0 && indices.size() > largest_size) largest = label, largest_size = indices.size();
+  if (largest == 0) return {};
+  // Small patches and unassigned points stay with the largest patch.
+  const double min_points = P.min_segment_fraction * static_cast<double>(points.size());
+  std::vector<pcl::Indices> out;
+  pcl::Indices main_part;
+  for (auto& [label, indices] : by_label) {
+    if (label == largest || label == 0 || static_cast<double>(indices.size()) < min_points)
+      main_part.insert(main_part.end(), indices.begin(), indices.end());
+    else
+      out.push_back(std::move(indices));
+  }
+  out.push_back(std::move(main_part));
+  return out;
+}
+
+// A shared pointer that does not own: PCL's algorithms take their input that way.
+Cloud::ConstPtr borrow(const Cloud& cloud) { return Cloud::ConstPtr(&cloud, [](const Cloud*) {}); }
+
+}  // namespace
+
+void SegmentationParameters::validate() const {
+  for (int a = 0; a < 3; ++a) {
+    if (!std::isfinite(workspace_min[a]) || !std::isfinite(workspace_max[a]))
+      reject("workspace_min/workspace_max", str(workspace_min) + " / " + str(workspace_max), "must be finite");
+    if (workspace_min[a] >= workspace_max[a])
+      reject("workspace_min", str(workspace_min), "must be below workspace_max " + str(workspace_max) +
+                                                        " on every axis");
+  }
+  if (!camera_to_workspace.matrix().allFinite()) reject("camera_to_workspace", "(non-finite)", "must be finite");
+  if (!std::isfinite(voxel_size) || voxel_size < 0) reject("voxel_size", str(voxel_size), "must be >= 0 (0 = off)");
+  if (voxel_size > 0 && voxel_size < 0.001f)
+    reject("voxel_size", str(voxel_size), "must be 0 (off) or at least 0.001 m");
+  if (!(plane_distance > 0) || !std::isfinite(plane_distance))
+    reject("plane_distance", str(plane_distance), "must be > 0");
+  if (plane_max_iterations < 1) reject("plane_max_iterations", str(plane_max_iterations), "must be >= 1");
+  if (expected_plane_normal &&
+      (!expected_plane_normal->allFinite() || expected_plane_normal->norm() < 1e-6f))
+    reject("expected_plane_normal", str(*expected_plane_normal), "must be a finite non-zero direction");
+  if (!(max_plane_angle > 0) || max_plane_angle > static_cast<float>(M_PI / 2))
+    reject("max_plane_angle", str(max_plane_angle), "must be in (0, pi/2] radians");
+  if (!(min_plane_fraction >= 0) || min_plane_fraction > 1)
+    reject("min_plane_fraction", str(min_plane_fraction), "must be in [0, 1]");
+  if (!std::isfinite(min_object_height) || min_object_height < 0)
+    reject("min_object_height", str(min_object_height), "must be >= 0");
+  if (!std::isfinite(max_object_height) || max_object_height <= min_object_height)
+    reject("max_object_height", str(max_object_height),
+           "must be above min_object_height " + str(min_object_height));
+  if (!(cluster_tolerance > 0) || !std::isfinite(cluster_tolerance))
+    reject("cluster_tolerance", str(cluster_tolerance), "must be > 0");
+  if (convexity_split) {
+    if (!(supervoxel_resolution > 0) || !std::isfinite(supervoxel_resolution))
+      reject("supervoxel_resolution", str(supervoxel_resolution), "must be > 0");
+    if (!(supervoxel_seed_resolution > supervoxel_resolution) || !std::isfinite(supervoxel_seed_resolution))
+      reject("supervoxel_seed_resolution", str(supervoxel_seed_resolution),
+             "must exceed supervoxel_resolution " + str(supervoxel_resolution));
+    if (!(concavity_tolerance_degrees >= 0) || concavity_tolerance_degrees > 90)
+      reject("concavity_tolerance_degrees", str(concavity_tolerance_degrees), "must be in [0, 90]");
+    if (min_segment_supervoxels < 0)
+      reject("min_segment_supervoxels", str(min_segment_supervoxels), "must be >= 0");
+    if (!(min_segment_fraction >= 0) || min_segment_fraction >= 1)
+      reject("min_segment_fraction", str(min_segment_fraction), "must be in [0, 1)");
+  }
+  if (min_cluster_points < 1) reject("min_cluster_points", str(min_cluster_points), "must be >= 1");
+  if (max_cluster_points < min_cluster_points)
+    reject("max_cluster_points", str(max_cluster_points),
+           "must be >= min_cluster_points " + str(min_cluster_points));
+}
+
+TableSegmenter::TableSegmenter(SegmentationParameters parameters) : parameters_(std::move(parameters)) {
+  parameters_.validate();
+}
+
+TableSegmentation TableSegmenter::segment(const Cloud& cloud) const {
+  const SegmentationParameters& P = parameters_;
+  if (cloud.size() != static_cast<size_t>(cloud.width) * cloud.height)
+    throw CloudError("cloud has " + std::to_string(cloud.size()) + " points but width " +
+                     std::to_string(cloud.width) + " x height " + std::to_string(cloud.height));
+  TableSegmentation result;
+  result.downsampled = pcl::make_shared<Cloud>();
+  StageClock clock(result.stage_times);
+  const Cloud::ConstPtr input = borrow(cloud);
+
+  // 1. NaN removal (indices, so that everything stays addressable in the input cloud). Not
+  // pcl::removeNaNFromPointCloud: it trusts is_dense, and a cloud that claims it wrongly would pass its NaNs on.
+  auto finite = pcl::make_shared<pcl::Indices>();
+  finite->reserve(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const auto& p = cloud[i];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(static_cast<pcl::index_t>(i));
+  }
+  clock.stage("nan_removal");
+  if (finite->empty()) {
+    result.status = SegmentationStatus::empty_input;
+    result.message = cloud.empty() ? "the cloud has no points"
+                                   : "all " + std::to_string(cloud.size()) + " points of the cloud are NaN";
+    return result;
+  }
+
+  // 2. Workspace box, in the workspace frame.
+  auto workspace = pcl::make_shared<pcl::Indices>();
+  {
+    pcl::CropBox<pcl::PointXYZRGBA> crop;
+    crop.setInputCloud(input);
+    crop.setIndices(finite);
+    crop.setMin(P.workspace_min.homogeneous());
+    crop.setMax(P.workspace_max.homogeneous());
+    crop.setTransform(Eigen::Affine3f(P.camera_to_workspace.matrix()));
+    crop.filter(*workspace);
+  }
+  clock.stage("workspace_crop");
+  if (workspace->empty()) {
+    result.status = SegmentationStatus::no_points_in_workspace;
+    result.message = "none of the " + std::to_string(finite->size()) + " finite points lies in the workspace box " +
+                     str(P.workspace_min) + " - " + str(P.workspace_max);
+    return result;
+  }
+
+  // 3. Voxel grid (each output point is the centroid of the input points in one voxel).
+  Cloud& down = *result.downsampled;
+  if (P.voxel_size > 0) {
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D(cloud, *workspace, lo, hi);
+    const double cells = (std::floor((hi.x() - lo.x()) / P.voxel_size) + 1) *
+                         (std::floor((hi.y() - lo.y()) / P.voxel_size) + 1) *
+                         (std::floor((hi.z() - lo.z()) / P.voxel_size) + 1);
+    if (cells > static_cast<double>(std::numeric_limits<int32_t>::max()))
+      throw std::invalid_argument("segmentation parameter voxel_size = " + str(P.voxel_size) +
+                                  ": too small for the workspace points' extent (" +
+                                  str(Eigen::Vector3f((hi - lo).head<3>())) + " m), more than 2^31 voxels");
+    pcl::VoxelGrid<pcl::PointXYZRGBA> grid;
+    grid.setInputCloud(input);
+    grid.setIndices(workspace);
+    grid.setLeafSize(P.voxel_size, P.voxel_size, P.voxel_size);
+    grid.filter(down);
+  } else {
+    pcl::copyPointCloud(cloud, *workspace, down);
+  }
+  clock.stage("voxel_grid");
+  const Cloud::ConstPtr down_ptr = result.downsampled;
+
+  // 4. Table plane by RANSAC (optionally only planes near the expected orientation).
+  pcl::PointIndices plane_inliers;
+  pcl::ModelCoefficients coefficients;
+  if (down.size() >= 3) {
+    pcl::SACSegmentation<pcl::PointXYZRGBA> sac;
+    sac.setOptimizeCoefficients(true);
+    sac.setMethodType(pcl::SAC_RANSAC);
+    sac.setDistanceThreshold(P.plane_distance);
+    sac.setMaxIterations(P.plane_max_iterations);
+    if (P.expected_plane_normal) {
+      const Eigen::Vector3f axis = P.camera_to_workspace.linear().transpose() * P.expected_plane_normal->normalized();
+      sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+      sac.setAxis(axis);
+      sac.setEpsAngle(P.max_plane_angle);
+    } else {
+      sac.setModelType(pcl::SACMODEL_PLANE);
+    }
+    sac.setInputCloud(down_ptr);
+    sac.segment(plane_inliers, coefficients);
+  }
+  clock.stage("plane_ransac");
+  const size_t needed = std::max<size_t>(3, static_cast<size_t>(std::ceil(P.min_plane_fraction * down.size())));
+  if (coefficients.values.size() != 4 || plane_inliers.indices.size() < needed) {
+    result.status = SegmentationStatus::no_plane;
+    result.message = "no plane" + std::string(P.expected_plane_normal ? " near the expected normal" : "") +
+                     ": the best has " + std::to_string(plane_inliers.indices.size()) + " of " +
+                     std::to_string(down.size()) + " points within " + str(P.plane_distance) +
+                     " m, at least " + std::to_string(needed) + " needed (min_plane_fraction " +
+                     str(P.min_plane_fraction) + ")";
+    return result;
+  }
+  Eigen::Vector4f plane(coefficients.values[0], coefficients.values[1], coefficients.values[2],
+                        coefficients.values[3]);
+  plane /= plane.head<3>().norm();
+  if (plane[3] < 0) plane = -plane;  // the sensor (origin) is at distance d: make it positive
+  result.plane = plane;
+
+  // Table points at full resolution.
+  for (const auto i : *workspace) {
+    if (std::abs(cloud[i].getVector3fMap().dot(plane.head<3>()) + plane[3]) <= P.plane_distance)
+      result.table_indices.push_back(i);
+  }
+  clock.stage("table_points");
+
+  // 5. Convex hull of the inliers projected onto the plane.
+  auto hull = pcl::make_shared<Cloud>();
+  {
+    auto projected = pcl::make_shared<Cloud>();
+    pcl::copyPointCloud(down, plane_inliers, *projected);
+    for (auto& p : projected->points) {
+      const float h = p.getVector3fMap().dot(plane.head<3>()) + plane[3];
+      p.getVector3fMap() -= h * plane.head<3>();
+    }
+    pcl::ConvexHull<pcl::PointXYZRGBA> chull;
+    chull.setDimension(2);
+    chull.setInputCloud(projected);
+    chull.reconstruct(*hull);
+  }
+  clock.stage("convex_hull");
+  if (hull->size() < 3) {
+    result.status = SegmentationStatus::no_plane;
+    result.message = "the plane's " + std::to_string(plane_inliers.indices.size()) +
+                     " inliers do not span an area (convex hull of " + std::to_string(hull->size()) + " points)";
+    return result;
+  }
+  pcl::copyPointCloud(*hull, result.hull);
+
+  // 6. Points above the table inside the prism over the hull.
+  auto prism = pcl::make_shared<pcl::PointIndices>();
+  {
+    pcl::ExtractPolygonalPrismData<pcl::PointXYZRGBA> extract;
+    extract.setInputCloud(down_ptr);
+    extract.setInputPlanarHull(hull);
+    extract.setHeightLimits(P.min_object_height, P.max_object_height);
+    extract.setViewPoint(0, 0, 0);
+    extract.segment(*prism);
+  }
+  clock.stage("polygonal_prism");
+
+  // 7. Euclidean clusters of the prism points (sizes are checked at full resolution below).
+  std::vector<pcl::PointIndices> clusters;
+  if (!prism->indices.empty()) {
+    auto tree = pcl::make_shared<GridSearch>(P.cluster_tolerance);
+    tree->setInputCloud(down_ptr, pcl::make_shared<pcl::Indices>(prism->indices));
+    pcl::EuclideanClusterExtraction<pcl::PointXYZRGBA> ec;
+    ec.setClusterTolerance(P.cluster_tolerance);
+    ec.setMinClusterSize(1);
+    ec.setMaxClusterSize(std::numeric_limits<int>::max());
+    ec.setSearchMethod(tree);
+    ec.setInputCloud(down_ptr);
+    ec.setIndices(prism);
+    ec.extract(clusters);
+  }
+  clock.stage("clustering");
+
+  // 8. Back to full resolution: every workspace point in the height range whose voxel belongs to a cluster.
+  std::vector<SegmentedObject> candidates(clusters.size());
+  std::vector<std::vector<int>> point_voxels(clusters.size());  // the voxel of each of a candidate's points
+  const auto in_height = [&](const pcl::PointXYZRGBA& p) {
+    const float h = p.getVector3fMap().dot(plane.head<3>()) + plane[3];
+    return h >= P.min_object_height && h <= P.max_object_height;
+  };
+  if (P.voxel_size > 0) {
+    const VoxelKey key{1.0f / P.voxel_size};
+    std::unordered_map<uint64_t, std::pair<uint32_t, int>> voxel_by_key;  // -> (cluster, voxel)
+    for (size_t c = 0; c < clusters.size(); ++c)
+      for (const auto v : clusters[c].indices) voxel_by_key.emplace(key(down[v]), std::make_pair(uint32_t(c), int(v)));
+    for (const auto i : *workspace) {
+      if (!in_height(cloud[i])) continue;
+      const auto it = voxel_by_key.find(key(cloud[i]));
+      if (it == voxel_by_key.end()) continue;
+      candidates[it->second.first].indices.push_back(i);
+      point_voxels[it->second.first].push_back(it->second.second);
+    }
+  } else {
+    for (size_t c = 0; c < clusters.size(); ++c)
+      for (const auto v : clusters[c].indices) {
+        candidates[c].indices.push_back((*workspace)[v]);
+        point_voxels[c].push_back(v);
+      }
+  }
+  clock.stage("full_resolution");
+
+  // 8b. Convexity split of every cluster; a voxel goes with the segment that holds most of its points.
+  std::vector<SegmentedObject> segments;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    std::vector<pcl::Indices> parts;
+    if (P.convexity_split && candidates[c].indices.size() >= P.min_cluster_points &&
+        candidates[c].indices.size() <= P.max_cluster_points)
+      parts = split_by_convexity(cloud, candidates[c].indices, P);
+    if (parts.size() <= 1) {
+      std::vector<int> voxels = point_voxels[c];
+      std::sort(voxels.begin(), voxels.end());
+      voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+      candidates[c].voxel_indices.assign(voxels.begin(), voxels.end());
+      segments.push_back(std::move(candidates[c]));
+      continue;
+    }
+    std::unordered_map<pcl::index_t, size_t> part_of;
+    for (size_t k = 0; k < parts.size(); ++k)
+      for (const auto i : parts[k]) part_of.emplace(i, k);
+    std::unordered_map<int, std::vector<size_t>> votes;  // voxel -> points per part
+    for (size_t j = 0; j < candidates[c].indices.size(); ++j) {
+      const auto it = part_of.find(candidates[c].indices[j]);
+      if (it == part_of.end()) continue;
+      auto& v = votes[point_voxels[c][j]];
+      v.resize(parts.size(), 0);
+      ++v[it->second];
+    }
+    std::vector<SegmentedObject> split(parts.size());
+    for (size_t k = 0; k < parts.size(); ++k) split[k].indices = std::move(parts[k]);
+    for (const auto& [voxel, counts] : votes)
+      split[static_cast<size_t>(std::max_element(counts.begin(), counts.end()) - counts.begin())]
+          .voxel_indices.push_back(voxel);
+    for (auto& o : split) {
+      std::sort(o.indices.begin(), o.indices.end());
+      std::sort(o.voxel_indices.begin(), o.voxel_indices.end());
+      segments.push_back(std::move(o));
+    }
+  }
+  candidates = std::move(segments);
+  clock.stage("convexity_split");
+
+  // 9. Size limits, centroid, box; nearest first.
+  for (auto& o : candidates) {
+    if (o.indices.size() < P.min_cluster_points || o.indices.size() > P.max_cluster_points) continue;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const auto i : o.indices) sum += cloud[i].getVector3fMap().cast<double>();
+    o.centroid = (sum / static_cast<double>(o.indices.size())).cast<float>();
+    o.box = fit_oriented_box(cloud, o.indices, plane);
+    o.height_above_table = o.box.centre.dot(plane.head<3>()) + plane[3] + o.box.extents.z() / 2;
+    result.objects.push_back(std::move(o));
+  }
+  std::sort(result.objects.begin(), result.objects.end(), [](const SegmentedObject& a, const SegmentedObject& b) {
+    return a.centroid.squaredNorm() < b.centroid.squaredNorm();
+  });
+  // An object's lowest points (min_object_height up to plane_distance) are its own, not the table's.
+  std::vector<bool> in_object(cloud.size(), false);
+  for (const auto& o : result.objects)
+    for (const auto i : o.indices) in_object[i] = true;
+  result.table_indices.erase(std::remove_if(result.table_indices.begin(), result.table_indices.end(),
+                                            [&](pcl::index_t i) { return in_object[i]; }),
+                             result.table_indices.end());
+  clock.stage("object_boxes");
+
+  if (result.objects.empty()) {
+    result.status = SegmentationStatus::no_objects;
+    result.message = "table found (" + std::to_string(result.table_indices.size()) + " points), but no object: " +
+                     std::to_string(prism->indices.size()) + " voxels above it in " +
+                     std::to_string(clusters.size()) + " clusters, none with " +
+                     std::to_string(P.min_cluster_points) + " - " + std::to_string(P.max_cluster_points) + " points";
+  } else {
+    result.status = SegmentationStatus::ok;
+    result.message = std::to_string(result.objects.size()) + " object(s) on a table of " +
+                     std::to_string(result.table_indices.size()) + " points";
+  }
+  return result;
+}
+
+}  // namespace gpipm_perception

@@ -1,0 +1,126 @@
+// The perception chain across processes: a container with PcdPublisher (a real scene), TableSegmenter and
+// ObjectDescriber started by `gpipm launch`, this process receiving the objects and descriptors over DDS.
+// The codebook is learned first with `gpipm segment --learn-codebook`, as a user would.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <gpipm/executor.hpp>
+#include <gpipm/node.hpp>
+#include <gpipm_interfaces/msg/object_descriptors.hpp>
+#include <gpipm_interfaces/msg/segmented_objects.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "process_helpers.hpp"
+
+using namespace gpipm;
+using namespace gpipm::system_tests;
+using namespace std::chrono_literals;
+namespace msg = gpipm_interfaces::msg;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scene(const std::string& name) {
+  const char* d = std::getenv("GPIPM_DATA");
+  return fs::path(d && *d ? d : "../shared/data") / "scenes/pcl" / name;
+}
+
+class PerceptionSystem : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    mug_ = scene("table_scene_mug_stereo_textured.pcd");
+    if (!fs::exists(mug_)) GTEST_SKIP() << "GPIPM_DATA not available (" << mug_ << " missing)";
+    dir_ = fs::temp_directory_path() / ("gpipm_perception_system_" + std::to_string(getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+  CommandResult gpipm_cmd(std::vector<std::string> args, std::chrono::milliseconds timeout = 120s) {
+    args.insert(args.begin(), gpipm_exe());
+    return run_command(args, timeout);
+  }
+  fs::path mug_, dir_;
+};
+
+TEST_F(PerceptionSystem, SegmentCommandWritesPictureAndLabels) {
+  const auto r = gpipm_cmd({"segment", mug_.string(), "--params", workspace_file("config/perception.params.yaml"), "-o",
+                            dir_.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "object 1 (label 2)")) << r.output;
+  EXPECT_FALSE(contains(r.output, "object 2 (label 3)")) << r.output;
+  EXPECT_TRUE(contains(r.output, "stages (ms)")) << r.output;
+  EXPECT_GT(fs::file_size(dir_ / "table_scene_mug_stereo_textured_segmentation.png"), 1000u);
+  EXPECT_GT(fs::file_size(dir_ / "table_scene_mug_stereo_textured_labels.pcd"), 1000u);
+
+  const auto bad = gpipm_cmd({"segment", (dir_ / "missing.pcd").string()});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_TRUE(contains(bad.output, "missing.pcd")) << bad.output;
+  std::ofstream(dir_ / "typo.params.yaml") << "/table_segmenter:\n  ros__parameters:\n    voxel_sise: 0.01\n";
+  const auto typo = gpipm_cmd({"segment", mug_.string(), "--params", (dir_ / "typo.params.yaml").string()});
+  EXPECT_EQ(typo.exit_code, 1);
+  EXPECT_TRUE(contains(typo.output, "voxel_sise")) << typo.output;
+  EXPECT_TRUE(contains(typo.output, "voxel_size")) << typo.output;  // did you mean
+}
+
+TEST_F(PerceptionSystem, ComponentsSegmentAndDescribeAPublishedScene) {
+  const fs::path codebook = dir_ / "codebook.txt";
+  auto r = gpipm_cmd({"segment", "--learn-codebook", codebook.string(), "--words", "64", "--params",
+                      workspace_file("config/perception.params.yaml"), mug_.string(),
+                      scene("milk_cartoon_all_small_clorox.pcd").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_TRUE(fs::exists(codebook));
+
+  Background launch({gpipm_exe(), "launch", data_file("perception.launch.yaml"), "scene:=" + mug_.string(),
+                     "codebook:=" + codebook.string(), "params:=" + workspace_file("config/perception.params.yaml")},
+                    "launch");
+  NodeOptions o;
+  o.publish_logs = false;
+  Node n("perception_test_peer", "/", o);
+  SingleThreadedExecutor ex;
+  ex.add_node(n);
+  std::vector<msg::SegmentedObjects> objects;
+  std::vector<msg::ObjectDescriptors> descriptors;
+  auto s1 = n.create_subscription<msg::SegmentedObjects>("/perception/objects", QoS::reliable(5),
+                                                         [&](const msg::SegmentedObjects& m) { objects.push_back(m); });
+  auto s2 = n.create_subscription<msg::ObjectDescriptors>(
+      "/perception/descriptors", QoS::reliable(5), [&](const msg::ObjectDescriptors& m) { descriptors.push_back(m); });
+  ASSERT_TRUE(ex.spin_until([&] { return !descriptors.empty() && !objects.empty(); }, 60s)) << launch.output();
+
+  const msg::SegmentedObjects& seg = objects.front();
+  ASSERT_EQ(seg.objects.size(), 1u) << "the mug scene has one object";
+  const msg::SegmentedObject& mug = seg.objects.front();
+  EXPECT_GT(mug.indices.size(), 1000u);
+  EXPECT_EQ(mug.points.width * mug.points.height, mug.indices.size());
+  // A mug: about 8-15 cm across and 8-12 cm tall.
+  EXPECT_GT(mug.bbox.size.z, 0.06);
+  EXPECT_LT(mug.bbox.size.z, 0.15);
+  EXPECT_LT(mug.bbox.size.x, 0.2);
+  EXPECT_NEAR(std::hypot(seg.table_plane.a, seg.table_plane.b, seg.table_plane.c), 1.0, 1e-6);
+  EXPECT_GE(seg.table_hull.size(), 3u);
+
+  const msg::ObjectDescriptors& d = descriptors.front();
+  ASSERT_EQ(d.descriptors.size(), 1u);
+  EXPECT_EQ(d.descriptors[0].object_id, mug.id);
+  ASSERT_EQ(d.descriptors[0].values.size(), 64u);
+  double norm = 0;
+  for (float v : d.descriptors[0].values) norm += double(v) * v;
+  EXPECT_NEAR(norm, 1.0, 1e-5);
+  // Every stage reports its time, the segmenter's passed on by the describer.
+  std::vector<std::string> stages;
+  for (const auto& t : d.timings) {
+    stages.push_back(t.stage);
+    EXPECT_GE(t.milliseconds, 0.0) << t.stage;
+  }
+  for (const char* s : {"convert_input", "plane_ransac", "clustering", "segmenter_total", "fpfh", "encode", "describer_total"})
+    EXPECT_NE(std::find(stages.begin(), stages.end(), s), stages.end()) << s << " missing";
+
+  EXPECT_EQ(launch.stop(SIGINT, 15s), 0) << launch.output();
+}
+
+}  // namespace
