@@ -27,6 +27,7 @@ add_library(gpipm_perception SHARED
   src/synthetic_tabletop.cpp
   src/pcl_conversion.cpp
   src/table_segmenter.cpp
+  src/convexity_split.cpp
   src/oriented_box.cpp
   src/fpfh_features.cpp
   src/codebook.cpp
