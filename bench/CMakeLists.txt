@@ -24,3 +24,9 @@ target_link_libraries(learning_fit_bench PRIVATE gpipm_learning::gpipm_learning)
 install(TARGETS learning_fit_bench DESTINATION lib/${PROJECT_NAME})
 install(PROGRAMS learning/fit_run.sh DESTINATION lib/${PROJECT_NAME} RENAME learning_fit_run.sh)
 install(PROGRAMS learning/digits256.py learning/fit_sklearn.py DESTINATION lib/${PROJECT_NAME})
+
+# The MCAP writer's throughput against a plain write (gpipm_bag).
+find_package(gpipm_bag REQUIRED)
+add_executable(mcap_write_bench bag/mcap_write_bench.cpp)
+target_link_libraries(mcap_write_bench PRIVATE gpipm_bag::gpipm_bag)
+install(TARGETS mcap_write_bench DESTINATION lib/${PROJECT_NAME})

@@ -9,6 +9,7 @@
   <buildtool_depend>cmake</buildtool_depend>
   <depend>gpipm_runtime</depend>
   <depend>gpipm_learning</depend>
+  <depend>gpipm_bag</depend>
   <exec_depend>cyclonedds-tools</exec_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.16)
+project(gpipm_bag LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+
+add_library(gpipm_bag SHARED
+  src/compression.cpp
+  src/crc32.cpp
+  src/data_section_scanner.cpp
+  src/mcap_reader.cpp
+  src/mcap_records.cpp
+  src/mcap_recover.cpp
+  src/mcap_writer.cpp
+  src/posix_file.cpp
+)
+target_include_directories(gpipm_bag PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(gpipm_bag PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
+
+install(TARGETS gpipm_bag EXPORT gpipm_bagTargets LIBRARY DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT gpipm_bagTargets NAMESPACE gpipm_bag:: DESTINATION share/gpipm_bag/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_bagConfig.cmake"
+"include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_bagTargets.cmake\")
+")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_bagConfig.cmake" DESTINATION share/gpipm_bag/cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  foreach(name test_crc32 test_mcap_round_trip test_mcap_bad_input test_mcap_recover)
+    add_executable(${name} test/${name}.cpp)
+    target_link_libraries(${name} PRIVATE gpipm_bag GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+  endforeach()
+
+  # libFuzzer target for the reader, only with clang (which ships libFuzzer); the library sources
+  # are compiled into it so they carry the fuzzer's instrumentation. A bounded run is a test.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    get_target_property(bag_sources gpipm_bag SOURCES)
+    add_executable(fuzz_mcap_reader test/fuzz_mcap_reader.cpp ${bag_sources})
+    target_include_directories(fuzz_mcap_reader PRIVATE include)
+    target_compile_options(fuzz_mcap_reader PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_mcap_reader PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(fuzz_mcap_reader PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
+    add_test(NAME fuzz_mcap_reader_bounded
+      COMMAND fuzz_mcap_reader -max_total_time=60 -max_len=65536 -rss_limit_mb=2048)
+  endif()
+endif()
