@@ -32,6 +32,11 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_bagConfig.cmake"
 ")
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_bagConfig.cmake" DESTINATION share/gpipm_bag/cmake)
 
+# `gpipm bag info|recover` (lib/gpipm_bag/gpipm-bag, found by the gpipm command).
+add_executable(gpipm-bag src/cli/bag_main.cpp)
+target_link_libraries(gpipm-bag PRIVATE gpipm_bag)
+install(TARGETS gpipm-bag DESTINATION lib/gpipm_bag)
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
@@ -41,6 +46,10 @@ if(BUILD_TESTING)
     target_link_libraries(${name} PRIVATE gpipm_bag GTest::gtest_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
   endforeach()
+  add_executable(test_bag_command test/test_bag_command.cpp)
+  target_link_libraries(test_bag_command PRIVATE gpipm_bag GTest::gtest_main)
+  target_compile_definitions(test_bag_command PRIVATE GPIPM_BAG_COMMAND="$<TARGET_FILE:gpipm-bag>")
+  gtest_discover_tests(test_bag_command DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
   # libFuzzer target for the reader, only with clang (which ships libFuzzer); the library sources
   # are compiled into it so they carry the fuzzer's instrumentation. A bounded run is a test.

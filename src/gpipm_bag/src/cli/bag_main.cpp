@@ -1,0 +1,175 @@
+// gpipm-bag (run as `gpipm bag ...`): what is in an MCAP file, and repairing one a killed recorder left behind.
+//   gpipm bag info FILE [--json]
+//   gpipm bag recover FILE -o OUT [--compression zstd|lz4|none]
+// (record and play, which need DDS, come with the recorder.)
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gpipm_bag/compression.hpp"
+#include "gpipm_bag/mcap_error.hpp"
+#include "gpipm_bag/mcap_reader.hpp"
+#include "gpipm_bag/mcap_recover.hpp"
+
+namespace {
+
+using namespace gpipm::bag;
+
+const char* kUsage =
+    "usage: gpipm bag info FILE [--json]\n"
+    "       gpipm bag recover FILE -o OUT [--compression zstd|lz4|none]\n"
+    "  info:    topics, types, message counts and rates, duration, size, compression, metadata records.\n"
+    "  recover: a file without footer (a recorder killed with SIGKILL) rewritten as a valid file holding every\n"
+    "           message of its complete chunks.\n";
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// JSON string literal (the topics and types are ours, but metadata values may hold anything).
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const unsigned char c : s) {
+    if (c == '"' || c == '\\') out += '\\', out += static_cast<char>(c);
+    else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else out += static_cast<char>(c);
+  }
+  return out + "\"";
+}
+
+int info(const std::string& path, bool json) {
+  const McapReader reader(path);
+  const Statistics& st = reader.statistics();
+  const double duration = st.message_count ? (st.message_end_time - st.message_start_time) * 1e-9 : 0.0;
+  const auto schema_name = [&](uint16_t id) {
+    const auto it = reader.schemas().find(id);
+    return it == reader.schemas().end() ? std::string("(no schema)") : it->second.name;
+  };
+  const auto count_of = [&](uint16_t id) {
+    const auto it = st.channel_message_counts.find(id);
+    return it == st.channel_message_counts.end() ? uint64_t{0} : it->second;
+  };
+  std::map<std::string, uint64_t> compressions;
+  for (const ChunkIndex& c : reader.chunk_indexes()) compressions[c.compression.empty() ? "none" : c.compression]++;
+  if (json) {
+    std::printf("{\"path\": %s, \"size\": %llu, \"profile\": %s, \"library\": %s, \"messages\": %llu, "
+                "\"start_ns\": %llu, \"end_ns\": %llu, \"duration_s\": %.9f, \"chunks\": %u, \"compression\": {",
+                quoted(path).c_str(), static_cast<unsigned long long>(reader.file_size()),
+                quoted(reader.header().profile).c_str(), quoted(reader.header().library).c_str(),
+                static_cast<unsigned long long>(st.message_count), static_cast<unsigned long long>(st.message_start_time),
+                static_cast<unsigned long long>(st.message_end_time), duration, st.chunk_count);
+    bool first = true;
+    for (const auto& [name, n] : compressions) {
+      std::printf("%s%s: %llu", first ? "" : ", ", quoted(name).c_str(), static_cast<unsigned long long>(n));
+      first = false;
+    }
+    std::printf("}, \"topics\": [");
+    first = true;
+    for (const auto& [id, ch] : reader.channels()) {
+      const uint64_t n = count_of(id);
+      std::printf("%s{\"topic\": %s, \"type\": %s, \"encoding\": %s, \"messages\": %llu, \"rate_hz\": %.3f}",
+                  first ? "" : ", ", quoted(ch.topic).c_str(), quoted(schema_name(ch.schema_id)).c_str(),
+                  quoted(ch.message_encoding).c_str(), static_cast<unsigned long long>(n),
+                  duration > 0 ? static_cast<double>(n) / duration : 0.0);
+      first = false;
+    }
+    std::printf("], \"metadata\": [");
+    first = true;
+    for (const Metadata& m : reader.read_metadata()) {
+      std::printf("%s{\"name\": %s, \"entries\": {", first ? "" : ", ", quoted(m.name).c_str());
+      bool first_entry = true;
+      for (const auto& [k, v] : m.metadata) {
+        std::printf("%s%s: %s", first_entry ? "" : ", ", quoted(k).c_str(), quoted(v).c_str());
+        first_entry = false;
+      }
+      std::printf("}}");
+      first = false;
+    }
+    std::printf("]}\n");
+    return 0;
+  }
+  std::printf("file:        %s\nsize:        %.1f MB\nprofile:     %s (written by %s)\n", path.c_str(),
+              static_cast<double>(reader.file_size()) / 1e6, reader.header().profile.c_str(),
+              reader.header().library.c_str());
+  std::printf("messages:    %llu in %.3f s\nchunks:      %u (", static_cast<unsigned long long>(st.message_count), duration,
+              st.chunk_count);
+  bool first = true;
+  for (const auto& [name, n] : compressions) {
+    std::printf("%s%llu %s", first ? "" : ", ", static_cast<unsigned long long>(n), name.c_str());
+    first = false;
+  }
+  std::printf(")\n\n%-32s %-44s %10s %10s\n", "topic", "type", "messages", "rate Hz");
+  for (const auto& [id, ch] : reader.channels()) {
+    const uint64_t n = count_of(id);
+    std::printf("%-32s %-44s %10llu %10.2f\n", ch.topic.c_str(), schema_name(ch.schema_id).c_str(),
+                static_cast<unsigned long long>(n), duration > 0 ? static_cast<double>(n) / duration : 0.0);
+  }
+  for (const Metadata& m : reader.read_metadata()) {
+    std::printf("\nmetadata %s:\n", m.name.c_str());
+    for (const auto& [k, v] : m.metadata) std::printf("  %s: %s\n", k.c_str(), v.c_str());
+  }
+  return 0;
+}
+
+int recover_file(const std::string& in, const std::string& out, const std::string& compression) {
+  RecoverOptions options;
+  options.compression = compression_from_option(compression);
+  const RecoverReport r = recover(in, out, options);
+  std::printf("%s: %llu of %llu bytes valid%s%s\nwrote %s: %llu messages in %llu chunks, %llu channels, %llu schemas\n",
+              in.c_str(), static_cast<unsigned long long>(r.valid_bytes), static_cast<unsigned long long>(r.input_size),
+              r.input_complete ? " (the file was complete)" : "; stopped: ", r.input_complete ? "" : r.stop_reason.c_str(),
+              out.c_str(), static_cast<unsigned long long>(r.messages), static_cast<unsigned long long>(r.chunks),
+              static_cast<unsigned long long>(r.channels), static_cast<unsigned long long>(r.schemas));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string verb = args[0];
+  try {
+    std::vector<std::string> positional;
+    std::string output, compression = "zstd";
+    bool json = false;
+    for (size_t i = 1; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
+        return args[++i];
+      };
+      if (a == "--json") json = true;
+      else if (a == "-o" || a == "--output") output = value();
+      else if (a == "--compression") compression = value();
+      else if (a == "-h" || a == "--help") {
+        std::cout << kUsage;
+        return 0;
+      } else if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a);
+      else positional.push_back(a);
+    }
+    if (positional.size() != 1) throw UsageError(verb + " expects one FILE");
+    if (verb == "info") return info(positional[0], json);
+    if (verb == "recover") {
+      if (output.empty()) throw UsageError("recover needs -o OUT");
+      return recover_file(positional[0], output, compression);
+    }
+    throw UsageError("unknown verb '" + verb + "' (record and play come with the recorder)");
+  } catch (const UsageError& e) {
+    std::cerr << "gpipm bag: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gpipm bag " << verb << ": " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,107 @@
+// `gpipm-bag info|recover` on files this test writes: the table and JSON a user reads, a killed writer's file
+// repaired, and bad input reported with the file named.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "gpipm_bag/mcap_reader.hpp"
+#include "gpipm_bag/mcap_writer.hpp"
+
+using namespace gpipm::bag;
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string command = std::string(GPIPM_BAG_COMMAND) + " " + args + " 2>&1";
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer;
+  for (size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) r.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string temp_path(const std::string& name) {
+  return "/tmp/gpipm_bag_command_" + std::to_string(::getpid()) + "_" + name;
+}
+
+// Two topics over one second: 100 small messages and 10 of 1 MB (several chunks), with session metadata.
+void write_session(const std::string& path, Compression compression) {
+  McapWriterOptions options;
+  options.compression = compression;
+  options.chunk_size = 1 << 20;
+  options.profile = "gpipm";
+  McapWriter writer(path, options);
+  const uint16_t s = writer.add_schema("gpipm_interfaces::msg::String", "omgidl", std::string("struct String { string data; };"));
+  const uint16_t a = writer.add_channel(s, "/chatter", "cdr");
+  const uint16_t b = writer.add_channel(s, "/big", "cdr");
+  writer.add_metadata("session", {{"launch", "bringup/demo.launch.yaml"}, {"host", "test"}});
+  const std::vector<uint8_t> small(40, 7), big(1 << 20, 3);
+  for (uint32_t i = 0; i <= 100; ++i) {
+    const uint64_t t = 1'000'000'000ull + i * 10'000'000ull;
+    writer.write_message(a, i, t, t, small);
+    if (i % 10 == 0 && i < 100) writer.write_message(b, i / 10, t, t, big);
+  }
+}
+
+TEST(BagCommand, InfoPrintsTopicsCountsRatesAndMetadata) {
+  const std::string path = temp_path("info.mcap");
+  write_session(path, Compression::zstd);
+  Result r = run("info " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("messages:    111 in 1.000 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("zstd"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/chatter"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("101     101.00"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("launch: bringup/demo.launch.yaml"), std::string::npos) << r.output;
+  r = run("info " + path + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"topic\": \"/big\", \"type\": \"gpipm_interfaces::msg::String\", \"encoding\": \"cdr\", "
+                          "\"messages\": 10"),
+            std::string::npos)
+      << r.output;
+  std::remove(path.c_str());
+}
+
+TEST(BagCommand, RecoverRepairsATruncatedFile) {
+  const std::string path = temp_path("cut.mcap"), fixed = temp_path("fixed.mcap");
+  write_session(path, Compression::lz4);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 2 / 3));
+  Result r = run("info " + path);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find(path), std::string::npos) << r.output;
+  r = run("recover " + path + " -o " + fixed);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("stopped"), std::string::npos) << r.output;
+  const McapReader reader(fixed);
+  EXPECT_GT(reader.statistics().message_count, 0u);
+  EXPECT_LT(reader.statistics().message_count, 111u);
+  r = run("info " + fixed);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::remove(path.c_str());
+  std::remove(fixed.c_str());
+}
+
+TEST(BagCommand, UsageErrors) {
+  EXPECT_EQ(run("info").exit_code, 2);
+  EXPECT_EQ(run("recover x.mcap").exit_code, 2);
+  const Result r = run("info /nonexistent/file.mcap");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("/nonexistent/file.mcap"), std::string::npos) << r.output;
+}
+
+}  // namespace
