@@ -97,32 +97,35 @@ void symmetric_multiply(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eige
   dsymm_("L", "L", &m, &n, &one, a.data(), &m, b.data(), &m, &zero, c.data(), &m);
 }
 
-void multiply_by_transpose(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
-  if (a.cols() != b.cols()) throw NumericalError("multiply_by_transpose: inner dimensions differ");
-  const int m = to_int(a.rows(), "multiply_by_transpose"), n = to_int(b.rows(), "multiply_by_transpose"),
-            k = to_int(a.cols(), "multiply_by_transpose");
+namespace {
+
+// c = op(a) op(b) with op(x) = x or x' as `transpose_a` / `transpose_b` say; m x n result, inner dimension k.
+void general_multiply(bool transpose_a, bool transpose_b, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                      Eigen::MatrixXd& c, const char* what) {
+  const Eigen::Index inner_a = transpose_a ? a.rows() : a.cols(), inner_b = transpose_b ? b.cols() : b.rows();
+  if (inner_a != inner_b) throw NumericalError(std::string(what) + ": inner dimensions differ");
+  const int m = to_int(transpose_a ? a.cols() : a.rows(), what), n = to_int(transpose_b ? b.rows() : b.cols(), what),
+            k = to_int(inner_a, what);
   c.resize(m, n);
   if (m == 0 || n == 0) return;
   if (k == 0) {
     c.setZero();
     return;
   }
+  const int lda = to_int(a.rows(), what), ldb = to_int(b.rows(), what);
   const double one = 1.0, zero = 0.0;
-  dgemm_("N", "T", &m, &n, &k, &one, a.data(), &m, b.data(), &n, &zero, c.data(), &m);
+  dgemm_(transpose_a ? "T" : "N", transpose_b ? "T" : "N", &m, &n, &k, &one, a.data(), &lda, b.data(), &ldb, &zero,
+         c.data(), &m);
+}
+
+}  // namespace
+
+void multiply_by_transpose(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
+  general_multiply(false, true, a, b, c, "multiply_by_transpose");
 }
 
 void multiply_transposed(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
-  if (a.rows() != b.rows()) throw NumericalError("multiply_transposed: inner dimensions differ");
-  const int m = to_int(a.cols(), "multiply_transposed"), n = to_int(b.cols(), "multiply_transposed"),
-            k = to_int(a.rows(), "multiply_transposed");
-  c.resize(m, n);
-  if (m == 0 || n == 0) return;
-  if (k == 0) {
-    c.setZero();
-    return;
-  }
-  const double one = 1.0, zero = 0.0;
-  dgemm_("T", "N", &m, &n, &k, &one, a.data(), &k, b.data(), &k, &zero, c.data(), &m);
+  general_multiply(true, false, a, b, c, "multiply_transposed");
 }
 
 void symmetric_multiply_vector(const Eigen::MatrixXd& a, const double* x, double* y) {
