@@ -1,37 +1,21 @@
 // `gpipm-bag info|recover` on files this test writes: the table and JSON a user reads, a killed writer's file
 // repaired, and bad input reported with the file named.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cstdio>
 #include <fstream>
 #include <string>
 
 #include "gpipm_bag/mcap_reader.hpp"
 #include "gpipm_bag/mcap_writer.hpp"
+#include "shell_command.hpp"
 
 using namespace gpipm::bag;
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  Result r;
-  const std::string command = std::string(GPIPM_BAG_COMMAND) + " " + args + " 2>&1";
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer;
-  for (size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) r.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+test::ShellResult run(const std::string& args) { return test::run_shell(std::string(GPIPM_BAG_COMMAND) + " " + args); }
 
 std::string temp_path(const std::string& name) {
   return "/tmp/gpipm_bag_command_" + std::to_string(::getpid()) + "_" + name;
@@ -59,7 +43,7 @@ void write_session(const std::string& path, Compression compression) {
 TEST(BagCommand, InfoPrintsTopicsCountsRatesAndMetadata) {
   const std::string path = temp_path("info.mcap");
   write_session(path, Compression::zstd);
-  Result r = run("info " + path);
+  auto r = run("info " + path);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("messages:    111 in 1.000 s"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("zstd"), std::string::npos) << r.output;
@@ -81,7 +65,7 @@ TEST(BagCommand, RecoverRepairsATruncatedFile) {
   std::ifstream in(path, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 2 / 3));
-  Result r = run("info " + path);
+  auto r = run("info " + path);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find(path), std::string::npos) << r.output;
   r = run("recover " + path + " -o " + fixed);
@@ -99,7 +83,7 @@ TEST(BagCommand, RecoverRepairsATruncatedFile) {
 TEST(BagCommand, UsageErrors) {
   EXPECT_EQ(run("info").exit_code, 2);
   EXPECT_EQ(run("recover x.mcap").exit_code, 2);
-  const Result r = run("info /nonexistent/file.mcap");
+  const auto r = run("info /nonexistent/file.mcap");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("/nonexistent/file.mcap"), std::string::npos) << r.output;
 }
