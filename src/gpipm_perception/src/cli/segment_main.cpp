@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -122,9 +123,11 @@ int segment_scenes(const Options& o) {
   const SegmentationParameters sp = parameters_of(o, "/table_segmenter", declare_segmentation_parameters);
   std::optional<DescriptionParameters> dp;
   std::optional<Codebook> codebook;
+  std::optional<FpfhFeatures> features;
   if (!o.codebook.empty()) {
     dp = parameters_of(o, "/object_describer", declare_description_parameters);
     codebook = Codebook::load(o.codebook);
+    features.emplace(dp->fpfh);
   }
   const TableSegmenter segmenter(sp);
   if (!o.json) fs::create_directories(o.output_dir);
@@ -143,12 +146,11 @@ int segment_scenes(const Options& o) {
         stages[t.name].push_back(t.milliseconds);
       }
       if (codebook) {
-        const FpfhFeatures features(dp->fpfh);
         double fpfh_ms = 0, encode_ms = 0;
         fpfh_rows = 0;
         for (const SegmentedObject& obj : s.objects) {
           const ObjectCode c = describe_object(pcl::PointCloud<pcl::PointXYZRGBA>(*cloud, obj.indices), dp->voxel_size,
-                                               features, *codebook, dp->pooling);
+                                               *features, *codebook, dp->pooling);
           fpfh_ms += c.fpfh_milliseconds;
           encode_ms += c.encode_milliseconds;
           fpfh_rows += c.fpfh_rows;
