@@ -8,6 +8,7 @@
   <buildtool_depend>cmake</buildtool_depend>
   <depend>gpipm_container</depend>
   <depend>gpipm_cli</depend>
+  <depend>gpipm_bag</depend>
   <depend>gpipm_perception</depend>
   <depend>gpipm_learning</depend>
   <test_depend>gtest</test_depend>

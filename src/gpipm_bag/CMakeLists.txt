@@ -19,6 +19,8 @@ add_library(gpipm_bag SHARED
   src/mcap_recover.cpp
   src/mcap_writer.cpp
   src/posix_file.cpp
+  src/split_bag_writer.cpp
+  src/topic_selection.cpp
 )
 target_include_directories(gpipm_bag PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
@@ -28,13 +30,39 @@ install(TARGETS gpipm_bag EXPORT gpipm_bagTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
 install(EXPORT gpipm_bagTargets NAMESPACE gpipm_bag:: DESTINATION share/gpipm_bag/cmake)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_bagConfig.cmake"
-"include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_bagTargets.cmake\")
+"include(CMakeFindDependencyMacro)
+find_dependency(gpipm_interfaces)
+find_dependency(gpipm_runtime)
+include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_bagTargets.cmake\")
 ")
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_bagConfig.cmake" DESTINATION share/gpipm_bag/cmake)
 
-# `gpipm bag info|recover` (lib/gpipm_bag/gpipm-bag, found by the gpipm command).
-add_executable(gpipm-bag src/cli/bag_main.cpp)
-target_link_libraries(gpipm-bag PRIVATE gpipm_bag)
+# Recorder and player: the DDS side, kept out of the file library.
+find_package(gpipm_interfaces REQUIRED)
+find_package(gpipm_runtime REQUIRED)
+find_package(Git QUIET)
+set(GPIPM_GIT_REVISION "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    OUTPUT_VARIABLE rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rev_rc)
+  if(rev_rc EQUAL 0 AND rev)
+    set(GPIPM_GIT_REVISION "${rev}")
+  endif()
+endif()
+add_library(gpipm_bag_dds SHARED
+  src/dds/player.cpp
+  src/dds/raw_cdr_type.cpp
+  src/dds/recorder.cpp
+  src/dds/session_metadata.cpp
+)
+target_link_libraries(gpipm_bag_dds PUBLIC gpipm_bag gpipm_runtime::gpipm_runtime gpipm_interfaces::gpipm_interfaces)
+set_source_files_properties(src/dds/session_metadata.cpp PROPERTIES
+  COMPILE_DEFINITIONS GPIPM_GIT_REVISION="${GPIPM_GIT_REVISION}")
+install(TARGETS gpipm_bag_dds EXPORT gpipm_bagTargets LIBRARY DESTINATION lib)
+
+# `gpipm bag record|play|export|info|recover` (lib/gpipm_bag/gpipm-bag, found by the gpipm command).
+add_executable(gpipm-bag src/cli/bag_main.cpp src/cli/record_command.cpp src/cli/play_command.cpp)
+target_link_libraries(gpipm-bag PRIVATE gpipm_bag_dds)
 install(TARGETS gpipm-bag DESTINATION lib/gpipm_bag)
 
 include(CTest)
@@ -73,4 +101,14 @@ if(BUILD_TESTING)
     add_test(NAME fuzz_mcap_reader_bounded
       COMMAND fuzz_mcap_reader -max_total_time=60 -max_len=65536 -rss_limit_mb=2048)
   endif()
+endif()
+
+# System tests of the recorder and player: real processes over DDS.
+if(BUILD_TESTING)
+  add_executable(bag_test_publisher test/bag_test_publisher.cpp)
+  target_link_libraries(bag_test_publisher PRIVATE gpipm_runtime::gpipm_runtime gpipm_interfaces::gpipm_interfaces)
+  add_executable(bag_test_subscriber test/bag_test_subscriber.cpp)
+  target_link_libraries(bag_test_subscriber PRIVATE gpipm_runtime::gpipm_runtime gpipm_interfaces::gpipm_interfaces)
+  # Installed beside gpipm-bag, where the system tests (test/src/test_bag_system.cpp) find them.
+  install(TARGETS bag_test_publisher bag_test_subscriber DESTINATION lib/gpipm_bag)
 endif()

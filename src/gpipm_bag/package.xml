@@ -8,6 +8,8 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
   <buildtool_depend>pkg-config</buildtool_depend>
+  <depend>gpipm_interfaces</depend>
+  <depend>gpipm_runtime</depend>
   <depend>libzstd-dev</depend>
   <depend>liblz4-dev</depend>
   <test_depend>gtest</test_depend>

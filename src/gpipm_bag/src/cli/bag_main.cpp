@@ -1,7 +1,9 @@
 // gpipm-bag (run as `gpipm bag ...`): what is in an MCAP file, and repairing one a killed recorder left behind.
 //   gpipm bag info FILE [--json]
 //   gpipm bag recover FILE -o OUT [--compression zstd|lz4|none]
-// (record and play, which need DDS, come with the recorder.)
+//   gpipm bag record [TOPIC...] [options]
+//   gpipm bag play FILE [options]
+//   gpipm bag export FILE --topic T --format csv|jsonl [options]
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -9,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "command_args.hpp"
 #include "gpipm_bag/compression.hpp"
 #include "gpipm_bag/mcap_error.hpp"
 #include "gpipm_bag/mcap_reader.hpp"
@@ -19,16 +22,16 @@ namespace {
 using namespace gpipm::bag;
 
 const char* kUsage =
-    "usage: gpipm bag info FILE [--json]\n"
+    "usage: gpipm bag record [TOPIC...] [-o FILE] [options]   (gpipm bag record --help)\n"
+    "       gpipm bag play FILE [options]                      (gpipm bag play --help)\n"
+    "       gpipm bag export FILE --topic T --format csv|jsonl (gpipm bag export --help)\n"
+    "       gpipm bag info FILE [--json]\n"
     "       gpipm bag recover FILE -o OUT [--compression zstd|lz4|none]\n"
     "  info:    topics, types, message counts and rates, duration, size, compression, metadata records.\n"
     "  recover: a file without footer (a recorder killed with SIGKILL) rewritten as a valid file holding every\n"
     "           message of its complete chunks.\n";
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using gpipm::bag::cli::UsageError;
 
 // JSON string literal (the topics and types are ours, but metadata values may hold anything).
 std::string quoted(const std::string& s) {
@@ -140,6 +143,9 @@ int main(int argc, char** argv) {
   }
   const std::string verb = args[0];
   try {
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (verb == "record") return gpipm::bag::cli::run_record_command(rest);
+    if (verb == "play") return gpipm::bag::cli::run_play_command(rest);
     std::vector<std::string> positional;
     std::string output, compression = "zstd";
     bool json = false;
@@ -164,7 +170,7 @@ int main(int argc, char** argv) {
       if (output.empty()) throw UsageError("recover needs -o OUT");
       return recover_file(positional[0], output, compression);
     }
-    throw UsageError("unknown verb '" + verb + "' (record and play come with the recorder)");
+    throw UsageError("unknown verb '" + verb + "'");
   } catch (const UsageError& e) {
     std::cerr << "gpipm bag: " << e.what() << "\n" << kUsage;
     return 2;

@@ -1,0 +1,100 @@
+// A publisher for the recorder's system tests: publishes COUNT messages at RATE Hz (String "<seq>" or a
+// 640x480 PointCloud2 whose bytes encode the sequence number), prints "published N" on stdout when the
+// last one is written, then stays alive (writers keep their history) for --linger seconds.
+//   bag_test_publisher --topic T --kind string|cloud --rate HZ --count N [--best-effort] [--latched]
+//                      [--wait-subscribers K] [--linger S]
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <thread>
+
+#include "gpipm/node.hpp"
+#include "gpipm/publisher.hpp"
+#include "gpipm_interfaces/msg/point_cloud2.hpp"
+#include "gpipm_interfaces/msg/string.hpp"
+
+namespace msg = gpipm_interfaces::msg;
+
+int main(int argc, char** argv) {
+  std::string topic = "/chatter", kind = "string";
+  double rate = 100, linger = 5;
+  long count = 100, wait_subscribers = 1;
+  bool best_effort = false, latched = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--topic") topic = next();
+    else if (a == "--kind") kind = next();
+    else if (a == "--rate") rate = std::stod(next());
+    else if (a == "--count") count = std::stol(next());
+    else if (a == "--linger") linger = std::stod(next());
+    else if (a == "--wait-subscribers") wait_subscribers = std::stol(next());
+    else if (a == "--best-effort") best_effort = true;
+    else if (a == "--latched") latched = true;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  gpipm::QoS qos = latched ? gpipm::QoS::latched(static_cast<int32_t>(count)) : gpipm::QoS::keep_all();
+  if (best_effort) qos = gpipm::QoS::sensor_data().keep_last(1000);
+  gpipm::Node node("bag_test_publisher_" + std::to_string(::getpid()));
+  auto strings = kind == "string" ? node.create_publisher<msg::String>(topic, qos) : nullptr;
+  auto clouds = kind == "cloud" ? node.create_publisher<msg::PointCloud2>(topic, qos) : nullptr;
+  if (!strings && !clouds) {
+    std::fprintf(stderr, "--kind must be string or cloud\n");
+    return 2;
+  }
+  if (wait_subscribers > 0) {
+    const bool matched = strings ? strings->wait_for_subscriptions(wait_subscribers, std::chrono::seconds(20))
+                                 : clouds->wait_for_subscriptions(wait_subscribers, std::chrono::seconds(20));
+    if (!matched) {
+      std::fprintf(stderr, "no subscriber matched %s within 20 s\n", topic.c_str());
+      return 1;
+    }
+  }
+  std::printf("matched\n");
+  std::fflush(stdout);
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate));
+  auto next = std::chrono::steady_clock::now();
+  for (long seq = 0; seq < count; ++seq) {
+    if (strings) {
+      msg::String m;
+      m.data = std::to_string(seq);
+      strings->publish(std::move(m));
+    } else {
+      auto m = std::make_shared<msg::PointCloud2>();
+      m->header.frame_id = "camera";
+      m->header.stamp.sec = static_cast<int32_t>(seq);
+      m->height = 480;
+      m->width = 640;
+      m->point_step = 16;
+      m->row_step = 640 * 16;
+      m->is_dense = true;
+      for (const char* f : {"x", "y", "z", "rgb"}) {
+        msg::PointField pf;
+        pf.name = f;
+        pf.offset = static_cast<uint32_t>(4 * m->fields.size());
+        pf.datatype = 7;
+        pf.count = 1;
+        m->fields.push_back(pf);
+      }
+      m->data.resize(size_t{m->row_step} * m->height);
+      for (size_t i = 0; i + 8 <= m->data.size(); i += 4096) std::memcpy(&m->data[i], &seq, sizeof seq);
+      clouds->publish(std::shared_ptr<const msg::PointCloud2>(std::move(m)));
+    }
+    next += period;
+    std::this_thread::sleep_until(next);
+  }
+  std::printf("published %ld\n", count);
+  std::fflush(stdout);
+  std::this_thread::sleep_for(std::chrono::duration<double>(linger));
+  return 0;
+}
