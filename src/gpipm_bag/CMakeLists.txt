@@ -59,6 +59,10 @@ target_link_libraries(gpipm_bag_dds PUBLIC gpipm_bag gpipm_runtime::gpipm_runtim
 set_source_files_properties(src/dds/session_metadata.cpp PROPERTIES
   COMPILE_DEFINITIONS GPIPM_GIT_REVISION="${GPIPM_GIT_REVISION}")
 install(TARGETS gpipm_bag_dds EXPORT gpipm_bagTargets LIBRARY DESTINATION lib)
+add_library(gpipm_bag_components SHARED src/components/bag_recorder.cpp)
+target_link_libraries(gpipm_bag_components PRIVATE gpipm_bag_dds)
+gpipm_register_component(gpipm_bag_components "gpipm_bag::BagRecorder")
+install(TARGETS gpipm_bag_components LIBRARY DESTINATION lib)
 
 # `gpipm bag record|play|export|info|recover` (lib/gpipm_bag/gpipm-bag, found by the gpipm command).
 add_executable(gpipm-bag src/cli/bag_main.cpp src/cli/record_command.cpp src/cli/play_command.cpp)
@@ -112,3 +116,6 @@ if(BUILD_TESTING)
   # Installed beside gpipm-bag, where the system tests (test/src/test_bag_system.cpp) find them.
   install(TARGETS bag_test_publisher bag_test_subscriber DESTINATION lib/gpipm_bag)
 endif()
+
+# `gpipm bag export`: decoding with the stored schema (after the fuzz target, which must not get these sources).
+include(cmake/export.cmake)

@@ -2,6 +2,7 @@
 // publishers and subscribers in other processes, DDS between them, files on disk.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -231,6 +232,32 @@ TEST(BagSystem, PlayGivesTypedSubscribersTheRecordedBytes) {
   ASSERT_EQ(got.size(), 500u);
   for (size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i], recorded.at("/chatter")[i]) << "message " << i;
 
+  // Export decodes with the stored schema: one JSON row and one PCD file per recorded cloud.
+  const std::string pcd_dir = temp_path("pcd");
+  const std::string rows = temp_path("points.jsonl");
+  ASSERT_EQ(::mkdir(pcd_dir.c_str(), 0755), 0);
+  const CommandResult exported = run_command(
+      {gpipm_exe(), "bag", "export", out, "--topic", "/points", "--format", "jsonl", "-o", rows, "--pcd-dir", pcd_dir}, 60s);
+  ASSERT_EQ(exported.exit_code, 0) << exported.output;
+  std::ifstream lines(rows);
+  size_t n_rows = 0;
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_TRUE(contains(line, "\"width\": 640")) << line.substr(0, 300);
+    ++n_rows;
+  }
+  EXPECT_EQ(n_rows, 10u);
+  for (int i = 0; i < 10; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/points_%06d.pcd", i);
+    std::ifstream pcd(pcd_dir + name);
+    std::string header;
+    std::getline(pcd, header);
+    EXPECT_TRUE(contains(header, "PCD")) << pcd_dir + name << ": " << header;
+    std::remove((pcd_dir + name).c_str());
+  }
+  ::rmdir(pcd_dir.c_str());
+  std::remove(rows.c_str());
+
   // From an offset: the first second of a ~1 s recording is skipped, so few or none are left.
   const CommandResult late = run_command({gpipm_exe(), "bag", "play", out, "--start", "100"}, 30s);
   EXPECT_EQ(late.exit_code, 0) << late.output;
@@ -255,6 +282,30 @@ TEST(BagSystem, BadArgumentsAndFilesAreNamed) {
                                            20s);
   EXPECT_EQ(attach.exit_code, 1) << attach.output;
   EXPECT_TRUE(contains(attach.output, "/nonexistent/launch.yaml")) << attach.output;
+}
+
+}  // namespace
+}  // namespace gpipm::system_tests
+
+namespace gpipm::system_tests {
+namespace {
+
+TEST(BagSystem, RecorderComponentRecordsUntilUnloaded) {
+  const std::string out = temp_path("component.mcap");
+  auto container = start_container("bag_container");
+  ASSERT_TRUE(container);
+  const CommandResult load = run_command({gpipm_exe(), "component", "load", "/bag_container", "gpipm_bag",
+                                          "gpipm_bag::BagRecorder", "-p", "output:=" + out, "-p", "regex:=^/chatter$"},
+                                         30s);
+  ASSERT_EQ(load.exit_code, 0) << load.output;
+  auto small = start_publisher({"--topic", "/chatter", "--kind", "string", "--rate", "1000", "--count", "1000"}, "small");
+  ASSERT_TRUE(small->wait_for_text("published 1000", 30s)) << small->output() << container->output();
+  const CommandResult unload = run_command({gpipm_exe(), "component", "unload", "/bag_container", "1"}, 30s);
+  ASSERT_EQ(unload.exit_code, 0) << unload.output;
+  const auto got = payloads(out);
+  ASSERT_EQ(got.count("/chatter"), 1u) << container->output();
+  EXPECT_TRUE(strings_are_sequence(got.at("/chatter"), 1000)) << got.at("/chatter").size();
+  std::remove(out.c_str());
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "command_args.hpp"
+#include "export_command.hpp"
 #include "gpipm_bag/compression.hpp"
 #include "gpipm_bag/mcap_error.hpp"
 #include "gpipm_bag/mcap_reader.hpp"
@@ -146,6 +147,7 @@ int main(int argc, char** argv) {
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (verb == "record") return gpipm::bag::cli::run_record_command(rest);
     if (verb == "play") return gpipm::bag::cli::run_play_command(rest);
+    if (verb == "export") return run_export_command(rest);
     std::vector<std::string> positional;
     std::string output, compression = "zstd";
     bool json = false;

@@ -1,0 +1,52 @@
+# `gpipm bag export`: omgidl schema parser, CDR decoder, JSONL/CSV/PCD/PNG writers (all DDS-free).
+# Included from gpipm_bag's CMakeLists.txt after the gpipm_bag target (and gpipm-bag, if it exists)
+# is defined; tests are added when BUILD_TESTING is on.
+set(_bag_export_root "${CMAKE_CURRENT_LIST_DIR}/..")
+
+find_package(ZLIB REQUIRED)
+target_sources(gpipm_bag PRIVATE
+  ${_bag_export_root}/src/export/cdr_decoder.cpp
+  ${_bag_export_root}/src/export/json_text.cpp
+  ${_bag_export_root}/src/export/media_files.cpp
+  ${_bag_export_root}/src/export/message_export.cpp
+  ${_bag_export_root}/src/export/omgidl_schema.cpp
+  ${_bag_export_root}/src/export/png_writer.cpp
+)
+target_link_libraries(gpipm_bag PRIVATE ZLIB::ZLIB)
+
+# The command-line verb; bag_main.cpp calls run_export_command().
+if(TARGET gpipm-bag)
+  target_sources(gpipm-bag PRIVATE ${_bag_export_root}/src/cli/export_command.cpp)
+endif()
+
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # Real CDR comes from Cyclone's serializer for our generated types; without gpipm_interfaces those
+  # tests are compiled out (they say so when run).
+  find_package(gpipm_interfaces QUIET)
+  # PCL reads the exported PCD files back independently of our writer.
+  # (Debian 12's PCL config loads VTK, whose VTK::mpi needs an MPI::MPI_C target; see gpipm_perception.)
+  find_package(MPI QUIET COMPONENTS C)
+  if(NOT TARGET MPI::MPI_C)
+    add_library(MPI::MPI_C INTERFACE IMPORTED)
+  endif()
+  find_package(PCL 1.10 QUIET COMPONENTS common io)
+
+  foreach(name test_omgidl_schema test_cdr_decoder test_bag_export)
+    add_executable(${name} ${_bag_export_root}/test/${name}.cpp)
+    target_include_directories(${name} PRIVATE ${_bag_export_root}/src)
+    target_link_libraries(${name} PRIVATE gpipm_bag GTest::gtest_main)
+    if(gpipm_interfaces_FOUND)
+      target_link_libraries(${name} PRIVATE gpipm_interfaces::gpipm_interfaces CycloneDDS::ddsc)
+      target_compile_definitions(${name} PRIVATE GPIPM_BAG_HAVE_INTERFACES=1)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+  endforeach()
+  target_sources(test_bag_export PRIVATE ${_bag_export_root}/src/cli/export_command.cpp)
+  if(PCL_FOUND)
+    target_include_directories(test_bag_export SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+    target_link_libraries(test_bag_export PRIVATE ${PCL_LIBRARIES})
+    target_compile_definitions(test_bag_export PRIVATE GPIPM_BAG_HAVE_PCL=1)
+  endif()
+endif()

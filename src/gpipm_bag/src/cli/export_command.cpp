@@ -1,0 +1,150 @@
+#include "export_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <system_error>
+
+#include "gpipm_bag/message_export.hpp"
+
+namespace {
+
+using namespace gpipm::bag;
+
+const char* const kUsage =
+    "usage: gpipm bag export FILE --topic T --format csv|jsonl [-o OUT] [--pcd-dir DIR] [--png-dir DIR]\n"
+    "                        [--no-media] [--full-bytes] [--bytes-limit N]\n"
+    "  Decodes every message of topic T with the schema stored in FILE (omgidl) and writes one JSON\n"
+    "  object (jsonl) or one row (csv) per message to OUT (default: standard output).\n"
+    "  PointCloud2 messages are also written as DIR/<topic>_<index>.pcd and Image messages as\n"
+    "  DIR/<topic>_<index>.png; DIR defaults to the directory of OUT (none when writing to stdout).\n"
+    "  --no-media       write no PCD / PNG files\n"
+    "  --full-bytes     write byte sequences in full (default: longer than N bytes as {bytes, fnv1a})\n"
+    "  --bytes-limit N  the N above (default 64)\n";
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::size_t parse_count(const std::string& option, const std::string& text) {
+  std::size_t used = 0;
+  unsigned long long v = 0;
+  try {
+    v = std::stoull(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || text[0] == '-')
+    throw UsageError(option + " needs a non-negative integer, not '" + text + "'");
+  return static_cast<std::size_t>(v);
+}
+
+}  // namespace
+
+const char* export_command_usage() { return kUsage; }
+
+int run_export_command(const std::vector<std::string>& args) {
+  ExportOptions options;
+  std::string file, output, pcd_dir, png_dir;
+  bool no_media = false, have_format = false;
+  try {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      const auto value = [&]() -> std::string {
+        if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
+        return args[++i];
+      };
+      if (a == "-h" || a == "--help") {
+        std::cout << kUsage;
+        return 0;
+      } else if (a == "--topic" || a == "-t") {
+        options.topic = value();
+      } else if (a == "--format" || a == "-f") {
+        const std::string name = value();
+        try {
+          options.format = export_format_from_name(name);
+        } catch (const std::invalid_argument& e) {
+          throw UsageError(e.what());
+        }
+        have_format = true;
+      } else if (a == "-o" || a == "--output") {
+        output = value();
+      } else if (a == "--pcd-dir") {
+        pcd_dir = value();
+      } else if (a == "--png-dir") {
+        png_dir = value();
+      } else if (a == "--no-media") {
+        no_media = true;
+      } else if (a == "--full-bytes") {
+        options.full_bytes = true;
+      } else if (a == "--bytes-limit") {
+        options.byte_summary_limit = parse_count(a, value());
+      } else if (a.size() > 1 && a[0] == '-') {
+        throw UsageError("unknown option " + a);
+      } else if (file.empty()) {
+        file = a;
+      } else {
+        throw UsageError("export expects one FILE (got '" + file + "' and '" + a + "')");
+      }
+    }
+    if (file.empty()) throw UsageError("export needs a FILE");
+    if (options.topic.empty()) throw UsageError("export needs --topic T");
+    if (!have_format) throw UsageError("export needs --format csv|jsonl");
+  } catch (const UsageError& e) {
+    std::cerr << "gpipm bag export: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+
+  bool printed = false;  // a progress line is open on stderr
+  try {
+    const std::string next_to_output =
+        output.empty() ? std::string() : std::filesystem::absolute(output).parent_path().string();
+    if (!no_media) {
+      options.pcd_dir = pcd_dir.empty() ? next_to_output : pcd_dir;
+      options.png_dir = png_dir.empty() ? next_to_output : png_dir;
+    }
+    // Progress about once a second, only for exports that take that long.
+    const auto start = std::chrono::steady_clock::now();
+    auto last = start;
+    options.progress = [&](std::uint64_t done, std::uint64_t total) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last < std::chrono::seconds(1)) return;
+      last = now;
+      printed = true;
+      if (total) std::fprintf(stderr, "\rexport %s: %llu / %llu messages", options.topic.c_str(),
+                              static_cast<unsigned long long>(done), static_cast<unsigned long long>(total));
+      else std::fprintf(stderr, "\rexport %s: %llu messages", options.topic.c_str(), static_cast<unsigned long long>(done));
+    };
+
+    const McapReader reader(file);
+    ExportSummary summary;
+    if (output.empty()) {
+      summary = export_topic(reader, options, std::cout);
+    } else {
+      std::error_code ec;
+      std::filesystem::create_directories(next_to_output, ec);  // a failure shows when the file is opened
+      std::ofstream out(output, std::ios::binary | std::ios::trunc);
+      if (!out) throw std::runtime_error("cannot create " + output);
+      summary = export_topic(reader, options, out);
+      out.close();
+      if (!out) throw std::runtime_error("cannot write " + output);
+    }
+    if (printed) std::fprintf(stderr, "\n");
+    std::fprintf(stderr, "exported %llu %s messages of %s%s", static_cast<unsigned long long>(summary.messages),
+                 summary.type_name.c_str(), options.topic.c_str(),
+                 output.empty() ? "" : (" to " + output).c_str());
+    if (summary.pcd_files) std::fprintf(stderr, ", %llu PCD files in %s", static_cast<unsigned long long>(summary.pcd_files),
+                                        options.pcd_dir.c_str());
+    if (summary.png_files) std::fprintf(stderr, ", %llu PNG files in %s", static_cast<unsigned long long>(summary.png_files),
+                                        options.png_dir.c_str());
+    std::fprintf(stderr, "\n");
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << (printed ? "\n" : "") << "gpipm bag export: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,221 @@
+#include "media_files.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "byte_order.hpp"
+#include "png_writer.hpp"
+
+namespace gpipm::bag::detail {
+
+namespace {
+
+
+const DecodedValue& member(const DecodedValue& msg, const char* name, const char* type) {
+  const DecodedValue* v = msg.field(name);
+  if (v == nullptr) throw std::runtime_error(std::string(type) + " has no member '" + name + "'");
+  return *v;
+}
+
+std::uint64_t unsigned_member(const DecodedValue& msg, const char* name, const char* type) {
+  const DecodedValue& v = member(msg, name, type);
+  if (v.kind != DecodedValue::Kind::unsigned_integer && v.kind != DecodedValue::Kind::signed_integer &&
+      v.kind != DecodedValue::Kind::boolean)
+    throw std::runtime_error(std::string(type) + " member '" + name + "' is not an integer");
+  return v.as_uint64();
+}
+
+const DecodedValue& bytes_member(const DecodedValue& msg, const char* name, const char* type) {
+  const DecodedValue& v = member(msg, name, type);
+  if (v.kind != DecodedValue::Kind::bytes)
+    throw std::runtime_error(std::string(type) + " member '" + name + "' is not a sequence of octets");
+  return v;
+}
+
+struct PcdField {
+  std::string name;
+  std::uint64_t offset;
+  std::size_t size;
+  char type;
+  std::uint64_t count;
+};
+
+void write_file(const std::string& path, const std::string& header, const std::vector<std::uint8_t>& body) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
+  bool ok = std::fwrite(header.data(), 1, header.size(), f) == header.size();
+  if (!body.empty()) ok = ok && std::fwrite(body.data(), 1, body.size(), f) == body.size();
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
+std::size_t write_point_cloud_pcd(const DecodedValue& cloud, const std::string& path) {
+  const char* type = "PointCloud2";
+  const std::uint64_t width = unsigned_member(cloud, "width", type);
+  const std::uint64_t height = unsigned_member(cloud, "height", type);
+  const std::uint64_t point_step = unsigned_member(cloud, "point_step", type);
+  const std::uint64_t row_step = unsigned_member(cloud, "row_step", type);
+  const bool big_endian = unsigned_member(cloud, "is_bigendian", type) != 0;
+  const DecodedValue& data = bytes_member(cloud, "data", type);
+  const DecodedValue& fields = member(cloud, "fields", type);
+  if (fields.kind != DecodedValue::Kind::list) throw std::runtime_error("PointCloud2 member 'fields' is not a sequence");
+
+  std::vector<PcdField> out_fields;
+  for (std::size_t i = 0; i < fields.items.size(); ++i) {
+    const DecodedValue& f = fields.items[i];
+    const std::string where = "PointCloud2 fields[" + std::to_string(i) + "]";
+    const DecodedValue* name = f.field("name");
+    if (name == nullptr || name->kind != DecodedValue::Kind::text) throw std::runtime_error(where + " has no name");
+    PcdField pf;
+    pf.name = std::string(name->text);
+    for (char& c : pf.name)
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = '_';
+    pf.offset = unsigned_member(f, "offset", where.c_str());
+    pf.count = unsigned_member(f, "count", where.c_str());
+    const std::uint64_t datatype = unsigned_member(f, "datatype", where.c_str());
+    static const struct {
+      std::size_t size;
+      char type;
+    } kinds[] = {{0, '?'}, {1, 'I'}, {1, 'U'}, {2, 'I'}, {2, 'U'}, {4, 'I'}, {4, 'U'}, {4, 'F'}, {8, 'F'}};
+    if (datatype < 1 || datatype > 8)
+      throw std::runtime_error(where + " ('" + pf.name + "') has datatype " + std::to_string(datatype) +
+                               " (expected 1..8, INT8..FLOAT64)");
+    pf.size = kinds[datatype].size;
+    pf.type = kinds[datatype].type;
+    if (pf.count == 0) continue;  // occupies no bytes; PCD has no way to say COUNT 0
+    if (pf.offset + pf.size * pf.count > point_step)
+      throw std::runtime_error(where + " ('" + pf.name + "') at offset " + std::to_string(pf.offset) + " with " +
+                               std::to_string(pf.count) + " x " + std::to_string(pf.size) +
+                               " bytes does not fit in point_step " + std::to_string(point_step));
+    out_fields.push_back(std::move(pf));
+  }
+  if (out_fields.empty()) throw std::runtime_error("PointCloud2 has no fields to write to " + path);
+  if (width > 0 && row_step < width * point_step)
+    throw std::runtime_error("PointCloud2 row_step " + std::to_string(row_step) + " is less than width " +
+                             std::to_string(width) + " x point_step " + std::to_string(point_step));
+  if (height > 0 && width > 0 && data.count < row_step * (height - 1) + width * point_step)
+    throw std::runtime_error("PointCloud2 data holds " + std::to_string(data.count) + " bytes, less than the " +
+                             std::to_string(row_step * height) + " that height " + std::to_string(height) +
+                             " x row_step " + std::to_string(row_step) + " need");
+
+  std::string header = "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS";
+  std::string sizes = "SIZE", types = "TYPE", counts = "COUNT";
+  std::size_t packed_step = 0;
+  for (const PcdField& f : out_fields) {
+    header += " " + f.name;
+    sizes += " " + std::to_string(f.size);
+    types += std::string(" ") + f.type;
+    counts += " " + std::to_string(f.count);
+    packed_step += f.size * f.count;
+  }
+  const std::uint64_t points = width * height;
+  header += "\n" + sizes + "\n" + types + "\n" + counts + "\nWIDTH " + std::to_string(width) + "\nHEIGHT " +
+            std::to_string(height) + "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(points) + "\nDATA binary\n";
+
+  // PCD binary data is the fields packed point after point, in host (little-endian) byte order.
+  const bool swap = big_endian == host_is_little_endian();
+  std::vector<std::uint8_t> body(static_cast<std::size_t>(points) * packed_step);
+  std::uint8_t* out = body.data();
+  for (std::uint64_t row = 0; row < height; ++row) {
+    for (std::uint64_t col = 0; col < width; ++col) {
+      const std::uint8_t* point = data.data + row * row_step + col * point_step;
+      for (const PcdField& f : out_fields) {
+        const std::size_t bytes = f.size * f.count;
+        std::memcpy(out, point + f.offset, bytes);
+        if (swap && f.size > 1)
+          for (std::size_t e = 0; e < f.count; ++e)
+            for (std::size_t k = 0; k < f.size / 2; ++k) std::swap(out[e * f.size + k], out[e * f.size + f.size - 1 - k]);
+        out += bytes;
+      }
+    }
+  }
+  write_file(path, header, body);
+  return static_cast<std::size_t>(points);
+}
+
+void write_image_png(const DecodedValue& image, const std::string& path) {
+  const char* type = "Image";
+  const std::uint64_t width = unsigned_member(image, "width", type);
+  const std::uint64_t height = unsigned_member(image, "height", type);
+  const std::uint64_t step = unsigned_member(image, "step", type);
+  const bool big_endian = unsigned_member(image, "is_bigendian", type) != 0;
+  const DecodedValue& data = bytes_member(image, "data", type);
+  const DecodedValue& encoding_value = member(image, "encoding", type);
+  if (encoding_value.kind != DecodedValue::Kind::text) throw std::runtime_error("Image member 'encoding' is not a string");
+  const std::string encoding(encoding_value.text);
+
+  PngImage png;
+  png.width = static_cast<std::uint32_t>(width);
+  png.height = static_cast<std::uint32_t>(height);
+  std::size_t in_pixel = 0;  // bytes per source pixel
+  enum class Convert { copy, swap_red_blue, mono16, depth_float } convert = Convert::copy;
+  if (encoding == "rgb8") png.color = PngColor::rgb, in_pixel = 3;
+  else if (encoding == "bgr8") png.color = PngColor::rgb, in_pixel = 3, convert = Convert::swap_red_blue;
+  else if (encoding == "rgba8") png.color = PngColor::rgba, in_pixel = 4;
+  else if (encoding == "bgra8") png.color = PngColor::rgba, in_pixel = 4, convert = Convert::swap_red_blue;
+  else if (encoding == "mono8" || encoding == "8UC1") png.color = PngColor::gray, in_pixel = 1;
+  else if (encoding == "mono16" || encoding == "16UC1")
+    png.color = PngColor::gray, png.bit_depth = 16, in_pixel = 2, convert = Convert::mono16;
+  else if (encoding == "32FC1")
+    png.color = PngColor::gray, png.bit_depth = 16, in_pixel = 4, convert = Convert::depth_float;
+  else
+    throw std::runtime_error("Image encoding '" + encoding +
+                             "' cannot be written as PNG (supported: rgb8, bgr8, rgba8, bgra8, mono8, 8UC1, mono16, "
+                             "16UC1, 32FC1)");
+  if (width == 0 || height == 0 || width > 0x7fffffff || height > 0x7fffffff)
+    throw std::runtime_error("Image of " + std::to_string(width) + "x" + std::to_string(height) +
+                             " cannot be written as PNG");
+  if (step < width * in_pixel)
+    throw std::runtime_error("Image step " + std::to_string(step) + " is less than width " + std::to_string(width) +
+                             " x " + std::to_string(in_pixel) + " bytes of " + encoding);
+  if (data.count < step * (height - 1) + width * in_pixel)
+    throw std::runtime_error("Image data holds " + std::to_string(data.count) + " bytes, less than height " +
+                             std::to_string(height) + " x step " + std::to_string(step));
+
+  const std::size_t out_pixel = png_channels(png.color) * static_cast<std::size_t>(png.bit_depth / 8);
+  png.pixels.resize(static_cast<std::size_t>(width * height) * out_pixel);
+  const bool host_little = host_is_little_endian();
+  for (std::uint64_t y = 0; y < height; ++y) {
+    const std::uint8_t* in = data.data + y * step;
+    std::uint8_t* out = png.pixels.data() + y * width * out_pixel;
+    switch (convert) {
+      case Convert::copy: std::memcpy(out, in, width * in_pixel); break;
+      case Convert::swap_red_blue:
+        for (std::uint64_t x = 0; x < width; ++x) {
+          const std::uint8_t* p = in + x * in_pixel;
+          std::uint8_t* q = out + x * out_pixel;
+          q[0] = p[2], q[1] = p[1], q[2] = p[0];
+          if (in_pixel == 4) q[3] = p[3];
+        }
+        break;
+      case Convert::mono16:  // PNG wants big-endian samples
+        for (std::uint64_t x = 0; x < width; ++x) {
+          const std::uint8_t* p = in + 2 * x;
+          out[2 * x] = big_endian ? p[0] : p[1];
+          out[2 * x + 1] = big_endian ? p[1] : p[0];
+        }
+        break;
+      case Convert::depth_float:
+        for (std::uint64_t x = 0; x < width; ++x) {
+          std::uint8_t b[4];
+          std::memcpy(b, in + 4 * x, 4);
+          if (big_endian == host_little) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
+          float metres = 0;
+          std::memcpy(&metres, b, 4);
+          const double mm = std::isfinite(metres) && metres > 0 ? std::round(static_cast<double>(metres) * 1000.0) : 0.0;
+          const std::uint16_t v = mm > 65535.0 ? 0 : static_cast<std::uint16_t>(mm);
+          out[2 * x] = static_cast<std::uint8_t>(v >> 8);
+          out[2 * x + 1] = static_cast<std::uint8_t>(v);
+        }
+        break;
+    }
+  }
+  write_png_file(path, png);
+}
+
+}  // namespace gpipm::bag::detail

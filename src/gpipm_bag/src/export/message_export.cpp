@@ -1,0 +1,246 @@
+#include "gpipm_bag/message_export.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <system_error>
+
+#include "gpipm_bag/cdr_decoder.hpp"
+#include "json_text.hpp"
+#include "media_files.hpp"
+
+namespace gpipm::bag {
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The IDL name's last component.
+std::string short_name(const std::string& qualified) {
+  const std::size_t at = qualified.rfind("::");
+  return at == std::string::npos ? qualified : qualified.substr(at + 2);
+}
+
+void flatten_columns(const StructDef& type, const std::string& prefix, std::vector<std::string>& out, int depth) {
+  for (const MemberDef& m : type.members) {
+    if (m.type->kind == TypeNode::Kind::structure && depth < 32)
+      flatten_columns(*m.type->structure, prefix + m.name + ".", out, depth + 1);
+    else
+      out.push_back(prefix + m.name);
+  }
+}
+
+void append_csv_cell(std::string& row, const std::string& cell) {
+  if (cell.find_first_of(",\"\r\n") == std::string::npos) {
+    row += cell;
+    return;
+  }
+  row += '"';
+  for (const char c : cell) {
+    if (c == '"') row += '"';
+    row += c;
+  }
+  row += '"';
+}
+
+std::string csv_number(double value, bool is_float32) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  std::string s;
+  detail::append_json_number(s, value, is_float32);
+  return s;
+}
+
+// Cells in the order csv_columns() names them: structures are walked, everything else is one cell.
+void flatten_cells(const DecodedValue& value, std::string& row, const detail::JsonOptions& json, int depth) {
+  for (const DecodedValue::Field& f : value.fields) {
+    const DecodedValue& v = f.value;
+    if (v.kind == DecodedValue::Kind::structure && depth < 32) {
+      flatten_cells(v, row, json, depth + 1);
+      continue;
+    }
+    row += ',';
+    std::string cell;
+    switch (v.kind) {
+      case DecodedValue::Kind::boolean: cell = v.boolean ? "true" : "false"; break;
+      case DecodedValue::Kind::signed_integer: cell = std::to_string(v.signed_integer); break;
+      case DecodedValue::Kind::unsigned_integer: cell = std::to_string(v.unsigned_integer); break;
+      case DecodedValue::Kind::real: cell = csv_number(v.real, v.is_float32); break;
+      case DecodedValue::Kind::text: cell = std::string(v.text); break;
+      case DecodedValue::Kind::enumerator:
+        cell = v.text.empty() ? std::to_string(v.signed_integer) : std::string(v.text);
+        break;
+      default: detail::append_json(cell, v, json); break;
+    }
+    append_csv_cell(row, cell);
+  }
+}
+
+struct TopicSchema {
+  OmgIdlSchema schema;
+  const StructDef* root;
+};
+
+std::string index_name(const std::string& slug, std::uint64_t index, const char* extension) {
+  char digits[24];
+  std::snprintf(digits, sizeof digits, "%06llu", static_cast<unsigned long long>(index));
+  return slug + "_" + digits + extension;
+}
+
+void make_directory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw ExportError("cannot create directory " + dir + ": " + ec.message());
+}
+
+}  // namespace
+
+ExportFormat export_format_from_name(const std::string& name) {
+  if (name == "jsonl") return ExportFormat::jsonl;
+  if (name == "csv") return ExportFormat::csv;
+  throw std::invalid_argument("unknown export format '" + name + "' (expected csv or jsonl)");
+}
+
+std::string topic_slug(const std::string& topic) {
+  std::string slug;
+  for (const char c : topic) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-';
+    if (keep) slug += c;
+    else if (!slug.empty() && slug.back() != '_') slug += '_';
+  }
+  while (!slug.empty() && slug.back() == '_') slug.pop_back();
+  return slug.empty() ? "topic" : slug;
+}
+
+std::vector<std::string> csv_columns(const StructDef& type) {
+  std::vector<std::string> columns;
+  flatten_columns(type, "", columns, 0);
+  return columns;
+}
+
+ExportSummary export_topic(const McapReader& reader, const ExportOptions& options, std::ostream& out) {
+  // The topic's channels and their schemas, parsed once each.
+  std::map<std::uint16_t, std::shared_ptr<TopicSchema>> by_channel;
+  std::map<std::uint16_t, std::shared_ptr<TopicSchema>> by_schema;
+  std::uint64_t total = 0;
+  std::string type_name;
+  std::string topics;
+  for (const auto& [id, channel] : reader.channels()) {
+    topics += (topics.empty() ? "" : ", ") + channel.topic;
+    if (channel.topic != options.topic) continue;
+    if (channel.message_encoding != "cdr")
+      throw ExportError(options.topic + ": message encoding '" + channel.message_encoding + "' (only cdr is decoded)");
+    const auto schema_it = reader.schemas().find(channel.schema_id);
+    if (schema_it == reader.schemas().end())
+      throw ExportError(options.topic + ": channel " + std::to_string(id) + " has no schema to decode with");
+    const Schema& schema = schema_it->second;
+    if (schema.encoding != "omgidl")
+      throw ExportError(options.topic + ": schema '" + schema.name + "' has encoding '" + schema.encoding +
+                        "' (only omgidl is decoded)");
+    if (!type_name.empty() && type_name != schema.name)
+      throw ExportError(options.topic + ": channels carry different types (" + type_name + " and " + schema.name + ")");
+    type_name = schema.name;
+    auto& parsed = by_schema[schema.id];
+    if (!parsed) {
+      try {
+        OmgIdlSchema model =
+            OmgIdlSchema::parse(std::string_view(reinterpret_cast<const char*>(schema.data.data()), schema.data.size()));
+        const StructDef* root = &model.root(schema.name);
+        parsed = std::make_shared<TopicSchema>(TopicSchema{std::move(model), root});
+      } catch (const SchemaError& e) {
+        throw ExportError(options.topic + ": schema '" + schema.name + "': " + e.what());
+      }
+    }
+    by_channel[id] = parsed;
+    const auto count = reader.statistics().channel_message_counts.find(id);
+    if (count != reader.statistics().channel_message_counts.end()) total += count->second;
+  }
+  if (by_channel.empty())
+    throw ExportError("topic '" + options.topic + "' is not in " + reader.path() +
+                      " (topics: " + (topics.empty() ? std::string("none") : topics) + ")");
+
+  const std::string short_type = short_name(type_name);
+  const bool is_cloud = ends_with(short_type, "PointCloud2") && !options.pcd_dir.empty();
+  const bool is_image = short_type == "Image" && !options.png_dir.empty();
+  if (is_cloud) make_directory(options.pcd_dir);
+  if (is_image) make_directory(options.png_dir);
+  const std::string slug = topic_slug(options.topic);
+
+  detail::JsonOptions json;
+  json.byte_summary_limit = options.byte_summary_limit;
+  json.full_bytes = options.full_bytes;
+  ExportSummary summary;
+  summary.type_name = type_name;
+
+  std::string line;
+  if (options.format == ExportFormat::csv) {
+    line = "log_time,publish_time";
+    for (const std::string& c : csv_columns(*by_channel.begin()->second->root)) {
+      line += ',';
+      append_csv_cell(line, c);
+    }
+    line += "\r\n";
+    out << line;
+  }
+
+  reader.read_messages(
+      [&](const MessageView& m) {
+        const auto it = by_channel.find(m.channel->id);
+        if (it == by_channel.end()) return true;
+        const std::uint64_t index = summary.messages;
+        const auto where = [&]() {
+          return options.topic + " message " + std::to_string(index) + " (log_time " + std::to_string(m.log_time) + ")";
+        };
+        DecodedValue value;
+        try {
+          value = decode_cdr(*it->second->root, m.data, m.size);
+        } catch (const CdrDecodeError& e) {
+          throw ExportError(where() + ": " + e.what());
+        }
+        std::string media_file;
+        try {
+          if (is_cloud) {
+            media_file = index_name(slug, index, ".pcd");
+            detail::write_point_cloud_pcd(value, (std::filesystem::path(options.pcd_dir) / media_file).string());
+            ++summary.pcd_files;
+          } else if (is_image) {
+            media_file = index_name(slug, index, ".png");
+            detail::write_image_png(value, (std::filesystem::path(options.png_dir) / media_file).string());
+            ++summary.png_files;
+          }
+        } catch (const std::runtime_error& e) {
+          throw ExportError(where() + ": " + e.what());
+        }
+        line.clear();
+        if (options.format == ExportFormat::jsonl) {
+          line += "{\"log_time\": " + std::to_string(m.log_time) + ", \"publish_time\": " +
+                  std::to_string(m.publish_time) + ", \"topic\": ";
+          detail::append_json_string(line, options.topic);
+          line += ", \"message\": ";
+          detail::append_json(line, value, json);
+          if (!media_file.empty()) {
+            line += ", \"file\": ";
+            detail::append_json_string(line, media_file);
+          }
+          line += "}\n";
+        } else {
+          line += std::to_string(m.log_time) + "," + std::to_string(m.publish_time);
+          flatten_cells(value, line, json, 0);
+          line += "\r\n";
+        }
+        out << line;
+        if (!out) throw ExportError(where() + ": writing the output failed");
+        ++summary.messages;
+        if (options.progress) options.progress(summary.messages, total);
+        return true;
+      },
+      ReadOrder::log_time);
+  out.flush();
+  return summary;
+}
+
+}  // namespace gpipm::bag

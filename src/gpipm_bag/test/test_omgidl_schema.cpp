@@ -1,0 +1,170 @@
+// The omgidl parser: every schema our interfaces install, the IDL constructs the brief lists, and
+// malformed schemas rejected with line:column and the offending token.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "gpipm_bag/omgidl_schema.hpp"
+
+#if GPIPM_BAG_HAVE_INTERFACES
+#include "gpipm_interfaces/type_support.hpp"
+#endif
+
+using namespace gpipm::bag;
+
+namespace {
+
+SchemaError parse_error(const std::string& text) {
+  try {
+    OmgIdlSchema::parse(text);
+  } catch (const SchemaError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "schema parsed but should not have:\n" << text;
+  return SchemaError("", 0, 0, "");
+}
+
+const MemberDef& member(const StructDef& s, const std::string& name) {
+  for (const MemberDef& m : s.members)
+    if (m.name == name) return m;
+  throw std::runtime_error("no member " + name);
+}
+
+}  // namespace
+
+TEST(OmgIdlSchema, ParsesEveryInstalledType) {
+#if GPIPM_BAG_HAVE_INTERFACES
+  std::size_t parsed = 0;
+  for (const gpipm_interfaces::TypeSupport* type : gpipm_interfaces::all_types()) {
+    SCOPED_TRACE(type->type_name);
+    const std::string text = gpipm_interfaces::idl_schema_text(type->type_name);
+    const OmgIdlSchema schema = OmgIdlSchema::parse(text);
+    const StructDef& root = schema.root(type->type_name);
+    EXPECT_EQ(root.name, type->type_name);
+    EXPECT_FALSE(root.members.empty());
+    for (const MemberDef& m : root.members) ASSERT_NE(m.type, nullptr) << m.name;
+    ++parsed;
+  }
+  EXPECT_GE(parsed, 40u);
+#else
+  GTEST_SKIP() << "built without gpipm_interfaces: the installed schemas are not available";
+#endif
+}
+
+#if GPIPM_BAG_HAVE_INTERFACES
+TEST(OmgIdlSchema, InstalledCameraInfoHasItsFixedArraysAndNestedStructs) {
+  const OmgIdlSchema schema = OmgIdlSchema::parse(gpipm_interfaces::idl_schema_text("gpipm_interfaces::msg::CameraInfo"));
+  const StructDef& info = schema.root("gpipm_interfaces::msg::CameraInfo");
+  ASSERT_EQ(info.members.size(), 11u);
+  EXPECT_EQ(info.members[0].name, "header");
+  EXPECT_EQ(info.members[0].type->spelling(), "gpipm_interfaces::msg::Header");
+  EXPECT_EQ(member(info, "d").type->spelling(), "sequence<double>");
+  EXPECT_EQ(member(info, "p").type->spelling(), "double[12]");
+  EXPECT_EQ(member(info, "distortion_model").type->kind, TypeNode::Kind::string);
+  EXPECT_EQ(member(info, "roi").type->structure->members.back().name, "do_rectify");
+  // The ROS spelling of the name finds the same struct.
+  EXPECT_EQ(schema.find_struct("gpipm_interfaces/msg/CameraInfo"), &info);
+}
+#endif
+
+TEST(OmgIdlSchema, ModelsTheIdlConstructsOfTheBrief) {
+  const std::string text = R"idl(
+    #include "other.idl"
+    /* a block
+       comment */
+    module outer {
+      const long N = 2 * (3 + 1);          // 8
+      const string NAME = "x";
+      typedef double Mat3[3][3];
+      typedef sequence<long, 5> Five;
+      enum Color { RED, @value(5) GREEN, BLUE };
+      module inner {
+        @final struct Item { @key unsigned long id; string<16> label; };
+      };
+      @appendable
+      struct Everything : inner::Item {
+        boolean b; octet o; char c; int8 i8; uint8 u8; short s; unsigned short us;
+        long l; unsigned long ul; long long ll; unsigned long long ull; float f; double d;
+        int16 i16; uint16 u16; int32 i32; uint32 u32; int64 i64; uint64 u64;
+        Color color;
+        Mat3 rotation;
+        Mat3 two[2];
+        long grid[N][2];
+        Five five;
+        sequence<sequence<inner::Item>> nested;
+        ::outer::inner::Item absolute;
+        sequence<Everything> recursive;
+      };
+    };
+  )idl";
+  const OmgIdlSchema schema = OmgIdlSchema::parse(text);
+  const StructDef& e = schema.root("outer::Everything");
+  EXPECT_EQ(e.extensibility, Extensibility::appendable);
+  EXPECT_EQ(schema.root("::outer::inner::Item").extensibility, Extensibility::final_type);
+  // Inherited members first.
+  ASSERT_GE(e.members.size(), 2u);
+  EXPECT_EQ(e.members[0].name, "id");
+  EXPECT_TRUE(e.members[0].key);
+  EXPECT_EQ(e.members[1].type->spelling(), "string<16>");
+  EXPECT_EQ(member(e, "us").type->primitive, PrimitiveKind::uint16);
+  EXPECT_EQ(member(e, "l").type->primitive, PrimitiveKind::int32);
+  EXPECT_EQ(member(e, "ull").type->primitive, PrimitiveKind::uint64);
+  EXPECT_EQ(member(e, "f").type->primitive, PrimitiveKind::float32);
+  EXPECT_EQ(member(e, "c").type->primitive, PrimitiveKind::char8);
+  EXPECT_EQ(member(e, "rotation").type->spelling(), "double[3][3]");
+  EXPECT_EQ(member(e, "two").type->spelling(), "double[2][3][3]");
+  EXPECT_EQ(member(e, "grid").type->spelling(), "int32[8][2]");
+  EXPECT_EQ(member(e, "five").type->spelling(), "sequence<int32, 5>");
+  EXPECT_EQ(member(e, "nested").type->spelling(), "sequence<sequence<outer::inner::Item>>");
+  EXPECT_EQ(member(e, "absolute").type->structure, &schema.root("outer::inner::Item"));
+  EXPECT_EQ(member(e, "recursive").type->element->structure, &e);
+  const EnumDef* color = schema.find_enum("outer::Color");
+  ASSERT_NE(color, nullptr);
+  ASSERT_EQ(color->enumerators.size(), 3u);
+  EXPECT_EQ(color->enumerators[1].second, 5);
+  EXPECT_EQ(color->enumerators[2].second, 6);
+  EXPECT_EQ(*color->name_of(6), "BLUE");
+}
+
+TEST(OmgIdlSchema, SyntaxErrorNamesLineColumnAndToken) {
+  const SchemaError e = parse_error("module m {\n  struct S {\n    double x\n    long y;\n  };\n};\n");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_EQ(e.column(), 5);
+  EXPECT_EQ(e.token(), "long");
+  EXPECT_NE(std::string(e.what()).find("line 4:5"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("'long'"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("member 'x'"), std::string::npos) << e.what();
+}
+
+TEST(OmgIdlSchema, UnknownTypeReferenceIsNamed) {
+  const SchemaError e = parse_error("module m { struct S { Missing field; }; };");
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_EQ(e.column(), 23);
+  EXPECT_EQ(e.token(), "Missing");
+  EXPECT_NE(std::string(e.what()).find("unknown type"), std::string::npos) << e.what();
+}
+
+TEST(OmgIdlSchema, RejectsWhatItCannotModel) {
+  EXPECT_NE(std::string(parse_error("union U switch (long) { case 1: long a; };").what()).find("not supported"),
+            std::string::npos);
+  EXPECT_NE(std::string(parse_error("struct S { wstring w; };").what()).find("wstring"), std::string::npos);
+  EXPECT_NE(std::string(parse_error("struct S { long a[0]; };").what()).find("positive"), std::string::npos);
+  EXPECT_NE(std::string(parse_error("struct S { long a; long a; };").what()).find("two members"), std::string::npos);
+  EXPECT_NE(std::string(parse_error("struct S; struct T { sequence<S> s; };").what()).find("never defined"),
+            std::string::npos);
+  EXPECT_NE(std::string(parse_error("struct S { long a; }").what()).find("end of schema"), std::string::npos);
+  EXPECT_NE(std::string(parse_error("struct S { long a; }; /* open").what()).find("never closed"), std::string::npos);
+  const SchemaError e = parse_error("const string X = \"a\"; struct S { long a[X]; };");
+  EXPECT_NE(std::string(e.what()).find("integer constant"), std::string::npos) << e.what();
+}
+
+TEST(OmgIdlSchema, UnknownRootListsTheDefinedStructs) {
+  const OmgIdlSchema schema = OmgIdlSchema::parse("module m { struct A { long x; }; struct B { A a; }; };");
+  try {
+    schema.root("m::C");
+    FAIL() << "no error";
+  } catch (const SchemaError& e) {
+    EXPECT_NE(std::string(e.what()).find("'m::C'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("m::A, m::B"), std::string::npos) << e.what();
+  }
+}
