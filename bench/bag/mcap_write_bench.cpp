@@ -6,6 +6,10 @@
 
 #include <unistd.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -67,33 +71,48 @@ int main(int argc, char** argv) {
   const double megabytes = static_cast<double>(message_size) * message_count / 1e6;
   const std::string path = dir + "/mcap_write_bench_" + std::to_string(getpid()) + ".mcap";
   try {
+    // Both sides end with fdatasync, so the figures are what reached the disk, not the page cache (whose
+    // state otherwise swings a plain write between 0.9 and 5 GB/s here); each is the best of 3 rounds.
+    const int rounds = 3;
     double plain_mb_s = 0;
-    {
+    for (int round = 0; round < rounds; ++round) {
+      std::remove(path.c_str());
       const auto start = std::chrono::steady_clock::now();
       std::FILE* file = std::fopen(path.c_str(), "wb");
       if (file == nullptr) throw std::runtime_error("cannot write " + path);
       for (int i = 0; i < message_count; ++i)
         if (std::fwrite(clouds[i % 4].data(), 1, message_size, file) != message_size) throw std::runtime_error("short write");
+      std::fflush(file);
+      ::fdatasync(fileno(file));
       std::fclose(file);
-      plain_mb_s = megabytes / seconds_since(start);
-      std::printf("plain fwrite          %8.0f MB/s\n", plain_mb_s);
+      plain_mb_s = std::max(plain_mb_s, megabytes / seconds_since(start));
     }
+    std::printf("plain fwrite + fdatasync %8.0f MB/s\n", plain_mb_s);
     for (Compression compression : {Compression::none, Compression::zstd, Compression::lz4}) {
       McapWriterOptions options;
       options.compression = compression;
-      const auto start = std::chrono::steady_clock::now();
-      {
-        McapWriter writer(path, options);
-        const std::uint16_t channel = writer.add_channel(0, "/cloud", "cdr");
-        for (int i = 0; i < message_count; ++i)
-          writer.write_message(channel, static_cast<std::uint32_t>(i), static_cast<std::uint64_t>(i), 0, clouds[i % 4]);
-        writer.close();
+      double mb_s = 0;
+      for (int round = 0; round < rounds; ++round) {
+        std::remove(path.c_str());
+        const auto start = std::chrono::steady_clock::now();
+        {
+          McapWriter writer(path, options);
+          const std::uint16_t channel = writer.add_channel(0, "/cloud", "cdr");
+          for (int i = 0; i < message_count; ++i)
+            writer.write_message(channel, static_cast<std::uint32_t>(i), static_cast<std::uint64_t>(i), 0, clouds[i % 4]);
+          writer.close();
+        }
+        const int fd = ::open(path.c_str(), O_WRONLY);
+        if (fd >= 0) {
+          ::fdatasync(fd);
+          ::close(fd);
+        }
+        mb_s = std::max(mb_s, megabytes / seconds_since(start));
       }
-      const double mb_s = megabytes / seconds_since(start);
       McapReader reader(path);
       if (reader.statistics().message_count != static_cast<std::uint64_t>(message_count))
         throw std::runtime_error("message count mismatch");
-      std::printf("McapWriter %-4s       %8.0f MB/s  (%.2fx the plain write's time), file size ratio %.2f\n",
+      std::printf("McapWriter %-4s + fdatasync %6.0f MB/s  (%.2fx the plain write's time), file size ratio %.2f\n",
                   compression == Compression::none ? "none" : std::string(compression_name(compression)).c_str(), mb_s,
                   plain_mb_s / mb_s, static_cast<double>(reader.file_size()) / 1e6 / megabytes);
     }

@@ -9,6 +9,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(ZLIB REQUIRED)
 
 add_library(gpipm_bag SHARED
   src/compression.cpp
@@ -24,7 +25,7 @@ add_library(gpipm_bag SHARED
 )
 target_include_directories(gpipm_bag PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(gpipm_bag PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
+target_link_libraries(gpipm_bag PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
 
 install(TARGETS gpipm_bag EXPORT gpipm_bagTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
@@ -93,17 +94,37 @@ if(BUILD_TESTING)
   target_compile_definitions(test_bag_command PRIVATE GPIPM_BAG_COMMAND="$<TARGET_FILE:gpipm-bag>")
   gtest_discover_tests(test_bag_command DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
-  # libFuzzer target for the reader, only with clang (which ships libFuzzer); the library sources
-  # are compiled into it so they carry the fuzzer's instrumentation. A bounded run is a test.
+  # The reader's libFuzzer target. libFuzzer ships with clang, so when the workspace builds with another
+  # compiler, clang++ (if installed) compiles it directly from the file library's sources, which then carry
+  # the fuzzer's instrumentation. A bounded run from a seed corpus of valid files is a test; bench/bag/
+  # fuzz_run.sh runs it longer.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    get_target_property(bag_sources gpipm_bag SOURCES)
-    add_executable(fuzz_mcap_reader test/fuzz_mcap_reader.cpp ${bag_sources})
-    target_include_directories(fuzz_mcap_reader PRIVATE include)
-    target_compile_options(fuzz_mcap_reader PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(fuzz_mcap_reader PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(fuzz_mcap_reader PRIVATE PkgConfig::ZSTD PkgConfig::LZ4)
+    set(fuzz_cxx ${CMAKE_CXX_COMPILER})
+  else()
+    find_program(fuzz_cxx NAMES clang++ clang++-14)
+  endif()
+  if(fuzz_cxx)
+    set(fuzz_sources src/compression.cpp src/crc32.cpp src/data_section_scanner.cpp src/mcap_reader.cpp
+      src/mcap_records.cpp src/mcap_recover.cpp src/mcap_writer.cpp src/posix_file.cpp test/fuzz_mcap_reader.cpp)
+    list(TRANSFORM fuzz_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+    set(fuzz_exe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_mcap_reader)
+    add_custom_command(OUTPUT ${fuzz_exe}
+      COMMAND ${fuzz_cxx} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I${CMAKE_CURRENT_SOURCE_DIR}/include
+              ${fuzz_sources} -o ${fuzz_exe} -lzstd -llz4 -lz
+      DEPENDS ${fuzz_sources} VERBATIM COMMENT "Building the MCAP reader's libFuzzer target with ${fuzz_cxx}")
+    add_custom_target(fuzz_mcap_reader ALL DEPENDS ${fuzz_exe})
+    install(PROGRAMS ${fuzz_exe} DESTINATION lib/gpipm_bag)
+    add_executable(make_fuzz_seeds test/make_fuzz_seeds.cpp)
+    target_link_libraries(make_fuzz_seeds PRIVATE gpipm_bag)
+    install(TARGETS make_fuzz_seeds DESTINATION lib/gpipm_bag)
+    set(fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+    add_test(NAME fuzz_mcap_reader_seeds COMMAND make_fuzz_seeds ${fuzz_corpus})
+    set_tests_properties(fuzz_mcap_reader_seeds PROPERTIES FIXTURES_SETUP fuzz_corpus)
     add_test(NAME fuzz_mcap_reader_bounded
-      COMMAND fuzz_mcap_reader -max_total_time=60 -max_len=65536 -rss_limit_mb=2048)
+      COMMAND ${fuzz_exe} ${fuzz_corpus} -max_total_time=30 -max_len=65536 -rss_limit_mb=2048 -print_final_stats=1)
+    set_tests_properties(fuzz_mcap_reader_bounded PROPERTIES FIXTURES_REQUIRED fuzz_corpus TIMEOUT 180)
+  else()
+    message(STATUS "gpipm_bag: no clang++, so no libFuzzer target for the MCAP reader")
   endif()
 endif()
 

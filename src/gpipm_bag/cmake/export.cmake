@@ -3,7 +3,6 @@
 # is defined; tests are added when BUILD_TESTING is on.
 set(_bag_export_root "${CMAKE_CURRENT_LIST_DIR}/..")
 
-find_package(ZLIB REQUIRED)
 target_sources(gpipm_bag PRIVATE
   ${_bag_export_root}/src/export/cdr_decoder.cpp
   ${_bag_export_root}/src/export/json_text.cpp
@@ -12,7 +11,6 @@ target_sources(gpipm_bag PRIVATE
   ${_bag_export_root}/src/export/omgidl_schema.cpp
   ${_bag_export_root}/src/export/png_writer.cpp
 )
-target_link_libraries(gpipm_bag PRIVATE ZLIB::ZLIB)
 
 # The command-line verb; bag_main.cpp calls run_export_command().
 if(TARGET gpipm-bag)

@@ -246,9 +246,9 @@ void append_record(ByteBuffer& out, const Channel& record) {
   finish_record(out, at);
 }
 
-void append_message(ByteBuffer& out, const MessageHeader& header, const std::uint8_t* data, std::size_t size) {
+void append_message_header(ByteBuffer& out, const MessageHeader& header, std::size_t size) {
   const std::size_t at = out.size();
-  out.resize(at + kRecordPrefixSize + kMessageFixedSize + size);
+  out.resize(at + kRecordPrefixSize + kMessageFixedSize);
   std::size_t p = at;
   out[p++] = static_cast<std::uint8_t>(Opcode::message);
   patch_le<std::uint64_t>(out, p, kMessageFixedSize + size);
@@ -260,8 +260,12 @@ void append_message(ByteBuffer& out, const MessageHeader& header, const std::uin
   patch_le(out, p, header.log_time);
   p += 8;
   patch_le(out, p, header.publish_time);
-  p += 8;
-  if (size > 0) std::memcpy(out.data() + p, data, size);
+}
+
+void append_message(ByteBuffer& out, const MessageHeader& header, const std::uint8_t* data, std::size_t size) {
+  append_message_header(out, header, size);
+  // insert, not resize + memcpy: the payload is written once, not zeroed first.
+  if (size > 0) out.insert(out.end(), data, data + size);
 }
 
 void append_record(ByteBuffer& out, const MessageIndex& record) {

@@ -49,8 +49,14 @@ void McapWriter::require_open(const char* operation) const {
   if (!file_) fail(operation, "the writer is closed");
 }
 
-void McapWriter::write_data(const iovec* buffers, int count, const char* what) {
-  for (int i = 0; i < count; ++i) data_crc_.update(buffers[i].iov_base, buffers[i].iov_len);
+void McapWriter::write_data(const iovec* buffers, int count, const char* what, int known_first, int known_count,
+                            std::uint32_t known_crc) {
+  std::size_t known_size = 0;
+  for (int i = 0; i < count; ++i) {
+    if (i >= known_first && i < known_first + known_count) known_size += buffers[i].iov_len;
+    else data_crc_.update(buffers[i].iov_base, buffers[i].iov_len);
+    if (i == known_first + known_count - 1) data_crc_.append(known_crc, known_size);
+  }
   file_->write_all(buffers, count, what);
 }
 
@@ -130,14 +136,24 @@ void McapWriter::write_message(std::uint16_t channel_id, std::uint32_t sequence,
     chunk_start_time_ = std::min(chunk_start_time_, log_time);
     chunk_end_time_ = std::max(chunk_end_time_, log_time);
   }
+  const MessageHeader message{channel_id, sequence, log_time, publish_time};
+  if (!compressor_ && size >= options_.chunk_size) {
+    write_message_as_chunk(message, data, size);
+    return;
+  }
   const std::size_t offset = chunk_records_.size();
-  append_message(chunk_records_, MessageHeader{channel_id, sequence, log_time, publish_time}, data, size);
+  append_message(chunk_records_, message, data, size);
   chunk_crc_.update(chunk_records_.data() + offset, chunk_records_.size() - offset);
   MessageIndex& index = chunk_indexes_by_channel_[channel_id];
   index.channel_id = channel_id;
   index.records.emplace_back(log_time, offset);
   ++chunk_message_count_;
+  count_message(message);
+  if (chunk_records_.size() >= options_.chunk_size) flush_chunk();
+}
 
+void McapWriter::count_message(const MessageHeader& message) {
+  const std::uint64_t log_time = message.log_time;
   if (statistics_.message_count == 0) {
     statistics_.message_start_time = log_time;
     statistics_.message_end_time = log_time;
@@ -146,31 +162,53 @@ void McapWriter::write_message(std::uint16_t channel_id, std::uint32_t sequence,
     statistics_.message_end_time = std::max(statistics_.message_end_time, log_time);
   }
   ++statistics_.message_count;
-  ++statistics_.channel_message_counts[channel_id];
+  ++statistics_.channel_message_counts[message.channel_id];
+}
 
-  if (chunk_records_.size() >= options_.chunk_size) flush_chunk();
+// Uncompressed, a message as large as a chunk becomes a chunk of its own, written straight from the
+// caller's buffer: its bytes are read once (for the CRC) and copied once (by the kernel).
+void McapWriter::write_message_as_chunk(const MessageHeader& message, const std::uint8_t* data, std::size_t size) {
+  flush_chunk();
+  single_message_.clear();
+  append_message_header(single_message_, message, size);
+  chunk_crc_.reset();
+  chunk_crc_.update(single_message_.data(), single_message_.size());
+  chunk_crc_.update(data, size);
+  chunk_start_time_ = chunk_end_time_ = message.log_time;
+  chunk_message_count_ = 1;
+  MessageIndex& index = chunk_indexes_by_channel_[message.channel_id];
+  index.channel_id = message.channel_id;
+  index.records.emplace_back(message.log_time, 0);
+  count_message(message);
+  const iovec records[2] = {buffer_of(single_message_.data(), single_message_.size()), buffer_of(data, size)};
+  write_chunk(records, 2, single_message_.size() + size, true);
 }
 
 void McapWriter::flush_chunk() {
   require_open("flush_chunk");
   if (chunk_records_.empty()) return;
-
-  const std::uint8_t* stored = chunk_records_.data();
-  std::size_t stored_size = chunk_records_.size();
   if (compressor_) {
     try {
       compressor_->compress(chunk_records_.data(), chunk_records_.size(), compressed_);
     } catch (const McapError& error) {
       fail("flush_chunk", error.what());
     }
-    stored = compressed_.data();
-    stored_size = compressed_.size();
+    const iovec stored = buffer_of(compressed_.data(), compressed_.size());
+    write_chunk(&stored, 1, chunk_records_.size(), false);
+  } else {
+    const iovec stored = buffer_of(chunk_records_.data(), chunk_records_.size());
+    write_chunk(&stored, 1, chunk_records_.size(), true);
   }
+  chunk_records_.clear();
+}
 
+void McapWriter::write_chunk(const iovec* stored, int pieces, std::size_t uncompressed_size, bool stored_uncompressed) {
+  std::size_t stored_size = 0;
+  for (int i = 0; i < pieces; ++i) stored_size += stored[i].iov_len;
   ChunkHeader header;
   header.message_start_time = chunk_start_time_;
   header.message_end_time = chunk_end_time_;
-  header.uncompressed_size = chunk_records_.size();
+  header.uncompressed_size = uncompressed_size;
   header.uncompressed_crc = chunk_crc_.value();
   header.compression = std::string(compression_name(options_.compression));
   header.records_size = stored_size;
@@ -197,13 +235,16 @@ void McapWriter::flush_chunk() {
   }
   chunk_index.message_index_length = scratch_.size() - prefix_size;
 
-  const iovec buffers[3] = {buffer_of(scratch_.data(), prefix_size), buffer_of(stored, stored_size),
-                            buffer_of(scratch_.data() + prefix_size, scratch_.size() - prefix_size)};
-  write_data(buffers, 3, "chunk");
+  iovec buffers[4];
+  buffers[0] = buffer_of(scratch_.data(), prefix_size);
+  for (int i = 0; i < pieces; ++i) buffers[1 + i] = stored[i];
+  buffers[1 + pieces] = buffer_of(scratch_.data() + prefix_size, scratch_.size() - prefix_size);
+  // Uncompressed, the stored records are the bytes chunk_crc_ already covers: no second pass over them.
+  if (stored_uncompressed) write_data(buffers, pieces + 2, "chunk", 1, pieces, header.uncompressed_crc);
+  else write_data(buffers, pieces + 2, "chunk");
 
   chunk_indexes_.push_back(std::move(chunk_index));
   ++statistics_.chunk_count;
-  chunk_records_.clear();
   chunk_crc_.reset();
   chunk_message_count_ = 0;
   chunk_indexes_by_channel_.clear();

@@ -64,3 +64,15 @@ TEST(Crc32, IncrementalUpdatesEqualOneShot) {
   bytes[5000] ^= 1;
   EXPECT_NE(crc32(bytes.data(), bytes.size()), whole);
 }
+
+TEST(Crc32, AppendingAKnownBlockCrcEqualsReadingTheBlock) {
+  std::vector<unsigned char> a(1000), b(77777);
+  for (size_t i = 0; i < a.size(); ++i) a[i] = static_cast<unsigned char>(i * 7);
+  for (size_t i = 0; i < b.size(); ++i) b[i] = static_cast<unsigned char>(i * 13 + 5);
+  gpipm::bag::Crc32 read, appended;
+  read.update(a.data(), a.size());
+  read.update(b.data(), b.size());
+  appended.update(a.data(), a.size());
+  appended.append(gpipm::bag::crc32(b.data(), b.size()), b.size());
+  EXPECT_EQ(appended.value(), read.value());
+}

@@ -54,7 +54,8 @@ std::map<std::string, Expected> write_file(const std::string& path, Compression 
     e.bytes += small.size();
     e.fnv = fnv1a(small, e.fnv);
     if (i % 10 == 0) {
-      std::vector<uint8_t> payload(300000);
+      // One payload larger than a chunk: uncompressed, it becomes a chunk of its own (the zero-copy path).
+      std::vector<uint8_t> payload(i == 50 ? 1600000 : 300000);
       for (size_t k = 0; k < payload.size(); ++k) payload[k] = static_cast<uint8_t>((k * 7 + i) % 251);
       writer.write_message(big, i, 1000 + i, 1000 + i, payload);
       auto& b = expected["/big"];

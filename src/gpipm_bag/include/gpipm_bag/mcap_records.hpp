@@ -169,6 +169,8 @@ void append_record(ByteBuffer& out, const Footer& record);
 void append_record(ByteBuffer& out, const Schema& record);
 void append_record(ByteBuffer& out, const Channel& record);
 void append_message(ByteBuffer& out, const MessageHeader& header, const std::uint8_t* data, std::size_t size);
+// The Message record without its payload: opcode, length (counting `size` payload bytes) and fixed fields.
+void append_message_header(ByteBuffer& out, const MessageHeader& header, std::size_t size);
 void append_record(ByteBuffer& out, const MessageIndex& record);
 void append_record(ByteBuffer& out, const ChunkIndex& record);
 // The attachment's crc field is computed here (the value in `record` is ignored).

@@ -74,8 +74,14 @@ class McapWriter {
 
  private:
   void require_open(const char* operation) const;
-  // Writes data-section bytes, keeping the data section CRC.
-  void write_data(const iovec* buffers, int count, const char* what);
+  // Writes data-section bytes, keeping the data section CRC; buffers [known_first, known_first +
+  // known_count) together have CRC `known_crc` already.
+  void write_data(const iovec* buffers, int count, const char* what, int known_first = -1, int known_count = 0,
+                  std::uint32_t known_crc = 0);
+  void count_message(const MessageHeader& message);
+  void write_message_as_chunk(const MessageHeader& message, const std::uint8_t* data, std::size_t size);
+  // Writes the open chunk's prefix, its stored records (1 to 2 pieces) and its message indexes, in one call.
+  void write_chunk(const iovec* stored, int pieces, std::size_t uncompressed_size, bool stored_uncompressed);
   [[noreturn]] void fail(const char* operation, const std::string& detail) const;
 
   std::string path_;
@@ -98,6 +104,7 @@ class McapWriter {
   std::unique_ptr<Compressor> compressor_;
   ByteBuffer compressed_;
   ByteBuffer scratch_;
+  ByteBuffer single_message_;
 
   Statistics statistics_;
   std::vector<ChunkIndex> chunk_indexes_;
