@@ -51,8 +51,24 @@ gpipm_register_component(gpipm_perception_components
   "gpipm_perception::PcdPublisher"
   "gpipm_perception::CloudMonitor")
 
-install(TARGETS gpipm_perception gpipm_perception_components LIBRARY DESTINATION lib)
+install(TARGETS gpipm_perception EXPORT gpipm_perceptionTargets LIBRARY DESTINATION lib)
+install(TARGETS gpipm_perception_components LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
+# find_package(gpipm_perception) gives gpipm_perception::gpipm_perception (the simulation's tests use it).
+install(EXPORT gpipm_perceptionTargets NAMESPACE gpipm_perception:: DESTINATION share/gpipm_perception/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_perceptionConfig.cmake"
+"include(CMakeFindDependencyMacro)
+find_dependency(gpipm_interfaces)
+find_dependency(Eigen3 3.3 NO_MODULE)
+find_package(MPI QUIET COMPONENTS C)
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
+find_dependency(PCL 1.12 COMPONENTS common io features filters kdtree search segmentation sample_consensus surface)
+find_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
+include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_perceptionTargets.cmake\")
+")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_perceptionConfig.cmake" DESTINATION share/gpipm_perception/cmake)
 
 if(BUILD_TESTING)
   enable_testing()

@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.16)
+project(gpipm_sim LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# The whole simulator is one plain library: no DDS, so it can be built and tested alone.
+add_library(gpipm_sim SHARED
+  src/random.cpp
+  src/triangle_mesh.cpp
+  src/convex_hull.cpp
+  src/mesh_builders.cpp
+  src/parametric_models.cpp
+  src/mesh_io.cpp
+  src/ycb_catalog.cpp
+  src/stable_poses.cpp
+  src/footprint.cpp
+  src/world.cpp
+  src/world_yaml.cpp
+  src/world_generator.cpp
+  src/camera.cpp
+  src/rasteriser.cpp
+  src/depth_noise.cpp
+  src/rgbd_camera.cpp
+  src/sim_operator.cpp
+  src/png_writer.cpp)
+target_include_directories(gpipm_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(gpipm_sim PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ZLIB::ZLIB)
+
+add_executable(gpipm_sim_render_bench bench/render_bench.cpp)
+target_link_libraries(gpipm_sim_render_bench PRIVATE gpipm_sim)
+get_filename_component(GPIPM_SIM_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
+target_compile_definitions(gpipm_sim_render_bench PRIVATE GPIPM_SIM_BENCH_DATA="${GPIPM_SIM_DEFAULT_DATA}")
+add_executable(gpipm_sim_render_png bench/render_png.cpp)
+target_link_libraries(gpipm_sim_render_png PRIVATE gpipm_sim)
+
+install(TARGETS gpipm_sim LIBRARY DESTINATION lib)
+install(TARGETS gpipm_sim_render_bench gpipm_sim_render_png RUNTIME DESTINATION lib/gpipm_sim)
+install(DIRECTORY include/ DESTINATION include)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # Default data folder: the workspace's ../shared/data; GPIPM_DATA overrides it at run time.
+  foreach(name test_mesh test_stable_poses test_mesh_io test_world test_camera test_operator)
+    add_executable(${name} test/${name}.cpp)
+    target_compile_definitions(${name} PRIVATE GPIPM_SIM_DEFAULT_DATA="${GPIPM_SIM_DEFAULT_DATA}")
+    target_link_libraries(${name} PRIVATE gpipm_sim GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
+
+# The perception library's segmentation run on rendered worlds (a test dependency only: the library itself needs
+# no PCL). Skipped, with a message, when gpipm_perception is not installed.
+if(BUILD_TESTING)
+  find_package(gpipm_perception QUIET)
+  if(gpipm_perception_FOUND)
+    add_executable(test_perception_on_rendered test/test_perception_on_rendered.cpp)
+    target_link_libraries(test_perception_on_rendered PRIVATE gpipm_sim gpipm_perception::gpipm_perception
+      GTest::gtest_main)
+    gtest_discover_tests(test_perception_on_rendered DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  else()
+    message(STATUS "gpipm_sim: gpipm_perception not found; the segmentation test on rendered worlds is not built")
+  endif()
+endif()

@@ -1,0 +1,28 @@
+#pragma once
+// Pinhole camera model and where the camera is: the optical frame has z forward, x right, y down (as PCL clouds).
+#include <Eigen/Geometry>
+
+#include "gpipm_sim/world.hpp"
+
+namespace gpipm::sim {
+
+struct CameraIntrinsics {
+  int width = 640;
+  int height = 480;
+  double fx = 525.0, fy = 525.0;  // Kinect-class focal length in pixels
+  double cx = 319.5, cy = 239.5;  // principal point; pixel (u, v) has its centre at (u, v)
+  double near_plane = 0.05;       // metres: closer surfaces are clipped
+  // Throws std::invalid_argument naming the first bad value.
+  void validate() const;
+};
+
+// world_T_camera for a camera at `eye` looking at `target`, with `up` (world) pointing up in the image.
+Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                          const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());
+
+// The default viewpoint: `distance` metres from the table centre, on the -y side, `elevation_degrees` above the
+// table plane, looking at the centre of the table top (like a robot's head camera or a Kinect on a tripod).
+Eigen::Isometry3d default_camera_pose(const Table& table, double distance = 0.9, double elevation_degrees = 50.0,
+                                      double azimuth_degrees = 0.0);
+
+}  // namespace gpipm::sim

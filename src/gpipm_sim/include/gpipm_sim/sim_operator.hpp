@@ -1,0 +1,59 @@
+#pragma once
+// The simulated operator (or arm): takes an object off the table into a named bin, moves one to a free spot
+// away from the others (isolates it), or does nothing. Invalid actions are refused with a reason and leave the
+// world as it was; accepted ones leave it consistent (check_world finds nothing).
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gpipm_sim/random.hpp"
+#include "gpipm_sim/world.hpp"
+
+namespace gpipm::sim {
+
+struct Action {
+  enum class Type { noop, remove, move };
+  Type type = Type::noop;
+  int object_id = 0;
+  std::string bin;  // remove only
+
+  static Action noop() { return {}; }
+  static Action remove(int id, std::string bin) { return {Type::remove, id, std::move(bin)}; }
+  static Action move(int id) { return {Type::move, id, {}}; }
+};
+const char* to_string(Action::Type type);
+
+struct ActionResult {
+  Action action;
+  bool accepted = false;
+  std::string reason;                        // why it was refused; empty when accepted
+  std::optional<Eigen::Isometry3d> new_pose; // move: where the object went
+  std::size_t step = 0;                      // 1 for the operator's first action
+};
+
+struct OperatorOptions {
+  double isolation_clearance = 0.06;  // a moved object keeps at least this gap to every other (metres)
+  double edge_margin = 0.03;          // and this far from the table edges
+  int candidates = 600;               // random spots tried; the one furthest from the others wins
+};
+
+class SimOperator {
+ public:
+  explicit SimOperator(uint64_t seed = 1, OperatorOptions options = {});
+
+  // Objects of the world must be prepared. Never throws for a bad action: it is refused in the result.
+  ActionResult apply(World& world, const Action& action);
+
+  const std::vector<ActionResult>& log() const { return log_; }
+
+ private:
+  ActionResult move(World& world, const Action& action);
+  OperatorOptions options_;
+  Random random_;
+  std::vector<ActionResult> log_;
+};
+
+}  // namespace gpipm::sim

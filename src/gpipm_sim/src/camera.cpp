@@ -1,0 +1,41 @@
+#include "gpipm_sim/camera.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace gpipm::sim {
+
+void CameraIntrinsics::validate() const {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("camera intrinsics: " + what); };
+  if (width < 1 || height < 1 || width > 16384 || height > 16384) {
+    bad("image size " + std::to_string(width) + "x" + std::to_string(height) + " out of range 1..16384");
+  }
+  if (!(fx > 0) || !(fy > 0) || !std::isfinite(fx) || !std::isfinite(fy)) bad("focal lengths must be positive");
+  if (!std::isfinite(cx) || !std::isfinite(cy)) bad("principal point must be finite");
+  if (!(near_plane > 0)) bad("near_plane must be positive, got " + std::to_string(near_plane));
+}
+
+Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
+  const Eigen::Vector3d forward = (target - eye).normalized();
+  Eigen::Vector3d right = forward.cross(up);
+  if (right.norm() < 1e-9) right = forward.unitOrthogonal();  // looking straight along `up`
+  right.normalize();
+  const Eigen::Vector3d down = forward.cross(right);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear().col(0) = right;
+  pose.linear().col(1) = down;
+  pose.linear().col(2) = forward;
+  pose.translation() = eye;
+  return pose;
+}
+
+Eigen::Isometry3d default_camera_pose(const Table& table, double distance, double elevation_degrees,
+                                      double azimuth_degrees) {
+  const double el = elevation_degrees * M_PI / 180.0, az = azimuth_degrees * M_PI / 180.0;
+  const Eigen::Vector3d target(0.0, 0.0, table.height);
+  const Eigen::Vector3d from(std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el));
+  return look_at(target + distance * from, target);
+}
+
+}  // namespace gpipm::sim

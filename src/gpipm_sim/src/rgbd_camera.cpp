@@ -1,0 +1,133 @@
+#include "gpipm_sim/rgbd_camera.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace gpipm::sim {
+
+RgbdCamera::RgbdCamera(CameraIntrinsics intrinsics, Eigen::Isometry3d world_T_camera, DepthNoiseOptions noise,
+                       uint64_t seed)
+    : intrinsics_(intrinsics), pose_(world_T_camera), noise_(noise), random_(seed), rasteriser_(intrinsics) {}
+
+namespace {
+
+struct DrawnMesh {
+  const TriangleMesh* mesh;
+  int32_t object_id;
+  int32_t first_triangle;
+  std::vector<Eigen::Vector3f> camera_vertices;
+  // Mesh files without colours (the YCB scans) are painted in the object's colour.
+  bool use_object_colour = false;
+  Rgb8 object_colour;
+};
+
+}  // namespace
+
+RgbdFrame RgbdCamera::render(const World& input) {
+  const auto start = std::chrono::steady_clock::now();
+  const World* world = &input;
+  World prepared;
+  if (std::any_of(input.objects.begin(), input.objects.end(), [](const WorldObject& o) { return !o.mesh; })) {
+    prepared = input;
+    prepare(prepared);
+    world = &prepared;
+  }
+  const int w = intrinsics_.width, h = intrinsics_.height;
+  const Eigen::Isometry3d camera_T_world = pose_.inverse();
+  const TriangleMesh table = table_mesh(world->table);
+
+  std::vector<DrawnMesh> drawn;
+  drawn.reserve(world->objects.size() + 1);
+  int32_t next = 0;
+  auto add = [&](const TriangleMesh& mesh, int32_t id, const Eigen::Isometry3d& world_T_model,
+                 const WorldObject* object) {
+    DrawnMesh d{&mesh, id, next, {}, false, {}};
+    if (object && !object->mesh_file.empty() && mesh.face_colours.empty()) {
+      d.use_object_colour = true;
+      d.object_colour = object->model.colour;
+    }
+    const Eigen::Isometry3f camera_T_model = (camera_T_world * world_T_model).cast<float>();
+    d.camera_vertices.resize(mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) d.camera_vertices[i] = camera_T_model * mesh.vertices[i];
+    next += static_cast<int32_t>(mesh.faces.size());
+    drawn.push_back(std::move(d));
+  };
+  add(table, kTableId, Eigen::Isometry3d::Identity(), nullptr);
+  for (const auto& o : world->objects) add(*o.mesh, o.id, o.pose, &o);
+
+  buffer_.reset(w, h);
+  for (const auto& d : drawn) rasteriser_.draw(d.camera_vertices, d.mesh->faces, d.first_triangle, buffer_);
+
+  RgbdFrame frame;
+  frame.intrinsics = intrinsics_;
+  frame.world_T_camera = pose_;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  frame.depth.assign(n, nan);
+  frame.colour.assign(n, Rgb8{0, 0, 0});
+  frame.object_id.assign(n, kNoObject);
+  std::vector<float> cos_incidence(n, 1.0f);
+
+  // Light from above and behind the viewer, in the camera frame.
+  const Eigen::Vector3f light = (camera_T_world.linear() * Eigen::Vector3d(0.3, -0.6, 1.0).normalized()).cast<float>();
+  const float fx = static_cast<float>(intrinsics_.fx), fy = static_cast<float>(intrinsics_.fy);
+  const float cx = static_cast<float>(intrinsics_.cx), cy = static_cast<float>(intrinsics_.cy);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      const int32_t t = buffer_.triangle[i];
+      if (t < 0) continue;
+      // The mesh the triangle belongs to: the last one starting at or before t.
+      const auto it = std::upper_bound(drawn.begin(), drawn.end(), t,
+                                       [](int32_t id, const DrawnMesh& d) { return id < d.first_triangle; }) - 1;
+      const std::size_t f = static_cast<std::size_t>(t - it->first_triangle);
+      const Face& face = it->mesh->faces[f];
+      const Eigen::Vector3f& a = it->camera_vertices[face[0]];
+      Eigen::Vector3f normal = (it->camera_vertices[face[1]] - a).cross(it->camera_vertices[face[2]] - a);
+      const float len = normal.norm();
+      normal = len > 0 ? Eigen::Vector3f(normal / len) : Eigen::Vector3f(0, 0, -1);
+      const Eigen::Vector3f ray = Eigen::Vector3f((u - cx) / fx, (v - cy) / fy, 1.0f).normalized();
+      if (normal.dot(ray) > 0) normal = -normal;  // the side facing the camera
+      cos_incidence[i] = -normal.dot(ray);
+      const float shade = 0.3f + 0.7f * std::max(0.0f, normal.dot(light));
+      const Rgb8 base = it->use_object_colour ? it->object_colour : it->mesh->face_colour(f);
+      frame.colour[i] = {static_cast<uint8_t>(std::min(255.0f, base.r * shade)),
+                         static_cast<uint8_t>(std::min(255.0f, base.g * shade)),
+                         static_cast<uint8_t>(std::min(255.0f, base.b * shade))};
+      frame.object_id[i] = it->object_id;
+      frame.depth[i] = 1.0f / buffer_.inverse_depth[i];
+    }
+  }
+  apply_depth_noise(noise_, w, h, frame.depth, cos_incidence, random_);
+
+  frame.cloud.width = static_cast<uint32_t>(w);
+  frame.cloud.height = static_cast<uint32_t>(h);
+  frame.cloud.points.resize(n);
+  bool dense = true;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      CloudPoint& p = frame.cloud.points[i];
+      const float z = frame.depth[i];
+      p.r = frame.colour[i].r;
+      p.g = frame.colour[i].g;
+      p.b = frame.colour[i].b;
+      if (std::isnan(z)) {
+        p.x = p.y = p.z = nan;
+        dense = false;
+        continue;
+      }
+      p.x = (u - cx) * z / fx;
+      p.y = (v - cy) * z / fy;
+      p.z = z;
+    }
+  }
+  frame.cloud.is_dense = dense;
+  frame.render_milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return frame;
+}
+
+}  // namespace gpipm::sim

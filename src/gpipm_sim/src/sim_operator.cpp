@@ -1,0 +1,107 @@
+#include "gpipm_sim/sim_operator.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace gpipm::sim {
+
+const char* to_string(Action::Type type) {
+  switch (type) {
+    case Action::Type::noop: return "noop";
+    case Action::Type::remove: return "remove";
+    case Action::Type::move: return "move";
+  }
+  return "?";
+}
+
+SimOperator::SimOperator(uint64_t seed, OperatorOptions options) : options_(options), random_(seed) {}
+
+ActionResult SimOperator::apply(World& world, const Action& action) {
+  ActionResult result;
+  result.action = action;
+  result.step = log_.size() + 1;
+  const WorldObject* object = action.type == Action::Type::noop ? nullptr : world.find(action.object_id);
+  if (action.type != Action::Type::noop && !object) {
+    std::ostringstream s;
+    s << to_string(action.type) << ": no object with id " << action.object_id << " on the table";
+    for (const auto& r : world.removed) {
+      if (r.object.id == action.object_id) s << " (it is in bin '" << r.bin << "')";
+    }
+    result.reason = s.str();
+  } else if (action.type == Action::Type::noop) {
+    result.accepted = true;
+  } else if (action.type == Action::Type::remove) {
+    if (action.bin.empty()) {
+      result.reason = "remove: object " + std::to_string(action.object_id) + ": no bin name given";
+    } else {
+      for (auto it = world.objects.begin(); it != world.objects.end(); ++it) {
+        if (it->id == action.object_id) {
+          world.removed.push_back({*it, action.bin});
+          world.objects.erase(it);
+          break;
+        }
+      }
+      result.accepted = true;
+    }
+  } else {
+    result = move(world, action);
+    result.step = log_.size() + 1;
+  }
+  log_.push_back(result);
+  return result;
+}
+
+ActionResult SimOperator::move(World& world, const Action& action) {
+  ActionResult result;
+  result.action = action;
+  WorldObject& object = *world.find(action.object_id);
+  if (!object.hull) {
+    result.reason = "move: object " + std::to_string(action.object_id) + " is not prepared (no mesh)";
+    return result;
+  }
+  std::vector<Polygon2> others;
+  for (const auto& o : world.objects) {
+    if (o.id != object.id && o.hull) others.push_back(object_footprint(o));
+  }
+  const Eigen::Vector2d half = 0.5 * world.table.size;
+  // The object keeps its resting orientation and height: a horizontal translation keeps it resting.
+  const Polygon2 here = object_footprint(object);
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (const auto& p : here) {
+    lo = lo.cwiseMax(-half - p + object.pose.translation().head<2>());
+    hi = hi.cwiseMin(half - p + object.pose.translation().head<2>());
+  }
+  lo += Eigen::Vector2d::Constant(options_.edge_margin);
+  hi -= Eigen::Vector2d::Constant(options_.edge_margin);
+  double best_gap = -std::numeric_limits<double>::infinity();
+  Eigen::Vector2d best = Eigen::Vector2d::Zero();
+  if (lo.x() <= hi.x() && lo.y() <= hi.y()) {
+    for (int k = 0; k < options_.candidates; ++k) {
+      const Eigen::Vector2d xy(random_.uniform(lo.x(), hi.x()), random_.uniform(lo.y(), hi.y()));
+      Polygon2 moved = here;
+      for (auto& p : moved) p += xy - object.pose.translation().head<2>();
+      double gap = std::numeric_limits<double>::infinity();
+      for (const auto& o : others) gap = std::min(gap, polygon_gap(o, moved));
+      if (gap > best_gap) {
+        best_gap = gap;
+        best = xy;
+      }
+    }
+  }
+  if (best_gap < options_.isolation_clearance) {
+    std::ostringstream s;
+    s << "move: no free spot for object " << object.id << " (" << object.model.category << "): the best of "
+      << options_.candidates << " spots is " << best_gap << " m from its nearest neighbour, "
+      << options_.isolation_clearance << " m needed";
+    result.reason = s.str();
+    return result;
+  }
+  object.pose.translation().head<2>() = best;
+  result.accepted = true;
+  result.new_pose = object.pose;
+  return result;
+}
+
+}  // namespace gpipm::sim

@@ -1,0 +1,94 @@
+// The simulated operator: remove into bins, move to a free spot, refuse what cannot be done.
+#include <gtest/gtest.h>
+
+#include "gpipm_sim/sim_operator.hpp"
+#include "gpipm_sim/world_generator.hpp"
+#include "gpipm_sim/world_yaml.hpp"
+
+using namespace gpipm::sim;
+
+namespace {
+
+double nearest_gap(const World& world, int id) {
+  const Polygon2 mine = object_footprint(*world.find(id));
+  double gap = 1e9;
+  for (const auto& o : world.objects) {
+    if (o.id != id) gap = std::min(gap, polygon_gap(object_footprint(o), mine));
+  }
+  return gap;
+}
+
+}  // namespace
+
+TEST(SimOperator, RemoveSortsIntoABin) {
+  World world = generate_world(21, 6);
+  SimOperator op(1);
+  const ActionResult r = op.apply(world, Action::remove(3, "cans"));
+  EXPECT_TRUE(r.accepted) << r.reason;
+  EXPECT_EQ(r.step, 1u);
+  EXPECT_EQ(world.objects.size(), 5u);
+  EXPECT_EQ(world.find(3), nullptr);
+  ASSERT_EQ(world.removed.size(), 1u);
+  EXPECT_EQ(world.removed[0].bin, "cans");
+  EXPECT_EQ(world.removed[0].object.id, 3);
+  EXPECT_TRUE(check_world(world).empty());
+  // Removing it again is refused and says where it went; the bin survives a YAML round trip.
+  const ActionResult again = op.apply(world, Action::remove(3, "cans"));
+  EXPECT_FALSE(again.accepted);
+  EXPECT_NE(again.reason.find("bin 'cans'"), std::string::npos) << again.reason;
+  const World back = parse_world(world_to_yaml(world));
+  ASSERT_EQ(back.removed.size(), 1u);
+  EXPECT_EQ(back.removed[0].bin, "cans");
+  EXPECT_EQ(back.next_id(), 7);
+}
+
+TEST(SimOperator, MoveIsolatesTheObject) {
+  World world = generate_world(22, 8);
+  SimOperator op(2);
+  // The object with the nearest neighbour.
+  int target = world.objects.front().id;
+  for (const auto& o : world.objects) {
+    if (nearest_gap(world, o.id) < nearest_gap(world, target)) target = o.id;
+  }
+  const Eigen::Isometry3d before = world.find(target)->pose;
+  const ActionResult r = op.apply(world, Action::move(target));
+  ASSERT_TRUE(r.accepted) << r.reason;
+  ASSERT_TRUE(r.new_pose.has_value());
+  EXPECT_FALSE(r.new_pose->translation().isApprox(before.translation()));
+  EXPECT_TRUE(r.new_pose->linear().isApprox(before.linear()));
+  EXPECT_GE(nearest_gap(world, target), OperatorOptions{}.isolation_clearance);
+  const auto problems = check_world(world);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
+TEST(SimOperator, InvalidActionsAreRefusedAndChangeNothing) {
+  World world = generate_world(23, 5);
+  const std::string before = world_to_yaml(world);
+  SimOperator op(3);
+  ActionResult r = op.apply(world, Action::remove(99, "bin"));
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.reason.find("no object with id 99"), std::string::npos) << r.reason;
+  r = op.apply(world, Action::move(-4));
+  EXPECT_FALSE(r.accepted);
+  r = op.apply(world, Action::remove(1, ""));
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.reason.find("bin"), std::string::npos);
+  r = op.apply(world, Action::noop());
+  EXPECT_TRUE(r.accepted);
+  EXPECT_EQ(world_to_yaml(world), before);
+  ASSERT_EQ(op.log().size(), 4u);
+  EXPECT_EQ(op.log().back().step, 4u);
+}
+
+TEST(SimOperator, NoFreeSpotOnACrowdedTable) {
+  // Ten objects on a 1.2 x 0.8 m table and a wish for 80 cm of free space around the moved one.
+  World world = generate_world(24, 10);
+  const std::string before = world_to_yaml(world);
+  OperatorOptions options;
+  options.isolation_clearance = 0.8;
+  SimOperator op(4, options);
+  const ActionResult r = op.apply(world, Action::move(1));
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.reason.find("no free spot"), std::string::npos) << r.reason;
+  EXPECT_EQ(world_to_yaml(world), before);
+}
