@@ -44,7 +44,14 @@ target_compile_definitions(gpipm_sim_render_bench PRIVATE GPIPM_SIM_BENCH_DATA="
 add_executable(gpipm_sim_render_png bench/render_png.cpp)
 target_link_libraries(gpipm_sim_render_png PRIVATE gpipm_sim)
 
-install(TARGETS gpipm_sim LIBRARY DESTINATION lib)
+install(TARGETS gpipm_sim EXPORT gpipm_simTargets LIBRARY DESTINATION lib)
+install(EXPORT gpipm_simTargets NAMESPACE gpipm_sim:: DESTINATION share/gpipm_sim/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_simConfig.cmake"
+"include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.3 NO_MODULE)
+include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_simTargets.cmake\")
+")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_simConfig.cmake" DESTINATION share/gpipm_sim/cmake)
 install(TARGETS gpipm_sim_render_bench gpipm_sim_render_png RUNTIME DESTINATION lib/gpipm_sim)
 install(DIRECTORY include/ DESTINATION include)
 
