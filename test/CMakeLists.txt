@@ -33,6 +33,11 @@ if(BUILD_TESTING)
     gpipm_add_gtest(${t} src/${t}.cpp src/process_helpers.cpp LIBS gpipm_container::gpipm_container TIMEOUT 300)
     target_compile_definitions(${t} PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
   endforeach()
+  # The simulation's components driven over DDS.
+  find_package(yaml-cpp REQUIRED)
+  gpipm_add_gtest(test_sim_system src/test_sim_system.cpp src/process_helpers.cpp
+    LIBS gpipm_container::gpipm_container yaml-cpp TIMEOUT 300)
+  target_compile_definitions(test_sim_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
   # Recorder and player as processes: record, SIGINT and SIGKILL, split, QoS, play byte for byte.
   find_package(gpipm_bag REQUIRED)
   gpipm_add_gtest(test_bag_system src/test_bag_system.cpp src/process_helpers.cpp

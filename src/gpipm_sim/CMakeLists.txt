@@ -55,6 +55,17 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_simConfig.cmake" DESTINATION sh
 install(TARGETS gpipm_sim_render_bench gpipm_sim_render_png RUNTIME DESTINATION lib/gpipm_sim)
 install(DIRECTORY include/ DESTINATION include)
 
+# The components (RgbdSensor, SimOperator): thin adapters from the library to messages.
+find_package(gpipm_interfaces REQUIRED)
+find_package(gpipm_runtime REQUIRED)
+add_library(gpipm_sim_components SHARED
+  src/components/frame_messages.cpp
+  src/components/rgbd_sensor.cpp
+  src/components/sim_operator_node.cpp)
+target_link_libraries(gpipm_sim_components PRIVATE gpipm_sim gpipm_runtime::gpipm_runtime gpipm_interfaces::gpipm_interfaces)
+gpipm_register_component(gpipm_sim_components "gpipm_sim::RgbdSensor" "gpipm_sim::SimOperator")
+install(TARGETS gpipm_sim_components LIBRARY DESTINATION lib)
+
 if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)

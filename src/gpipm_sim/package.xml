@@ -7,6 +7,8 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
   <depend>eigen</depend>
+  <depend>gpipm_interfaces</depend>
+  <depend>gpipm_runtime</depend>
   <depend>yaml-cpp</depend>
   <depend>zlib</depend>
   <test_depend>gtest</test_depend>

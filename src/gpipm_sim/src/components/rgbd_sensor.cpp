@@ -1,0 +1,112 @@
+// gpipm_sim::RgbdSensor: the simulated RGB-D camera as a driver node. It renders the world it last received on
+// `world` (the YAML the SimOperator publishes, latched) and publishes `points` (organized xyz+rgba cloud, camera
+// frame), `image` (rgb8), `depth` (32FC1), `camera_info`, `ground_truth` (32SC1 object ids, for evaluation) and
+// the camera's pose on /tf_static. It renders on each message on `trigger` (what the sorting coordinator sends
+// when it wants an observation) and, when `rate` > 0, periodically.
+#include <gpipm/component.hpp>
+#include <gpipm/node.hpp>
+#include <gpipm/transforms.hpp>
+#include <gpipm_interfaces/msg/string.hpp>
+
+#include <mutex>
+#include <optional>
+
+#include "frame_messages.hpp"
+#include "gpipm_sim/camera.hpp"
+#include "gpipm_sim/world_yaml.hpp"
+
+namespace gpipm_sim {
+
+namespace msg = gpipm_interfaces::msg;
+namespace sim = gpipm::sim;
+
+class RgbdSensor : public gpipm::Node {
+ public:
+  explicit RgbdSensor(const gpipm::NodeOptions& options) : Node("rgbd_sensor", options) {
+    const double rate = declare_parameter<double>("rate", 0.0, "frames per second; 0: only when triggered");
+    distance_ = declare_parameter<double>("distance", 0.9, "camera distance from the table centre, metres");
+    elevation_ = declare_parameter<double>("elevation", 50.0, "camera elevation above the table plane, degrees");
+    azimuth_ = declare_parameter<double>("azimuth", 0.0, "camera azimuth around the table, degrees");
+    const bool noise = declare_parameter<bool>("noise", true, "Kinect-like depth noise on (false: exact depth)");
+    const int64_t seed = declare_parameter<int64_t>("seed", 1, "seed of the noise");
+    frame_id_ = declare_parameter<std::string>("frame_id", "camera", "frame of the cloud and images");
+    world_frame_ = declare_parameter<std::string>("world_frame", "world", "frame of the world (table) coordinates");
+    if (rate < 0 || rate > 60) throw std::invalid_argument("parameter rate must be in [0, 60] Hz");
+    sim::DepthNoiseOptions noise_options;
+    noise_options.enabled = noise;
+    camera_.emplace(sim::CameraIntrinsics{}, Eigen::Isometry3d::Identity(), noise_options, static_cast<uint64_t>(seed));
+    points_ = create_publisher<msg::PointCloud2>("points", gpipm::QoS::reliable(2));
+    image_ = create_publisher<msg::Image>("image", gpipm::QoS::reliable(2));
+    depth_ = create_publisher<msg::Image>("depth", gpipm::QoS::reliable(2));
+    ids_ = create_publisher<msg::Image>("ground_truth", gpipm::QoS::reliable(2));
+    info_ = create_publisher<msg::CameraInfo>("camera_info", gpipm::QoS::latched());
+    tf_ = std::make_unique<gpipm::StaticTransformBroadcaster>(*this);
+    world_sub_ = create_subscription<msg::String>("world", gpipm::QoS::latched(), [this](const msg::String& m) {
+      on_world(m.data);
+    });
+    trigger_sub_ = create_subscription<msg::String>("trigger", gpipm::QoS::reliable(10),
+                                                    [this](const msg::String&) { publish_frame(); });
+    if (rate > 0)
+      timer_ = create_wall_timer(std::chrono::nanoseconds(static_cast<int64_t>(1e9 / rate)), [this] { publish_frame(); });
+  }
+
+ private:
+  void on_world(const std::string& yaml) {
+    try {
+      sim::World world = sim::parse_world(yaml, "topic " + world_sub_->topic_name());
+      for (auto& object : world.objects) sim::prepare(object);
+      const bool first = !world_;
+      if (first || world.table.height != world_->table.height || world.table.size != world_->table.size) {
+        camera_->set_pose(sim::default_camera_pose(world.table, distance_, elevation_, azimuth_));
+        announce_camera();
+      }
+      world_ = std::move(world);
+    } catch (const std::exception& e) {
+      get_logger().error("ignoring a world I cannot use: %s", e.what());
+    }
+  }
+
+  void announce_camera() {
+    gpipm::StampedTransform t;
+    t.parent = world_frame_;
+    t.child = frame_id_;
+    t.stamp = now();
+    t.transform = camera_->pose();
+    tf_->send(t);
+    msg::Header h;
+    h.frame_id = frame_id_;
+    info_->publish(sim::messages::to_camera_info(camera_->intrinsics(), h));
+  }
+
+  void publish_frame() {
+    if (!world_) {
+      get_logger().warn("no world received on %s yet: nothing to render", world_sub_->topic_name().c_str());
+      return;
+    }
+    const sim::RgbdFrame frame = camera_->render(*world_);
+    msg::Header h;
+    h.frame_id = frame_id_;
+    const auto [sec, nsec] = now().to_sec_nanosec();
+    h.stamp.sec = sec;
+    h.stamp.nanosec = nsec;
+    image_->publish(sim::messages::to_colour_image(frame, h));
+    depth_->publish(sim::messages::to_depth_image(frame, h));
+    ids_->publish(sim::messages::to_id_image(frame, h));
+    points_->publish(sim::messages::to_cloud(frame, h));
+  }
+
+  double distance_ = 0.9, elevation_ = 50, azimuth_ = 0;
+  std::string frame_id_, world_frame_;
+  std::optional<sim::RgbdCamera> camera_;
+  std::optional<sim::World> world_;
+  std::shared_ptr<gpipm::Publisher<msg::PointCloud2>> points_;
+  std::shared_ptr<gpipm::Publisher<msg::Image>> image_, depth_, ids_;
+  std::shared_ptr<gpipm::Publisher<msg::CameraInfo>> info_;
+  std::unique_ptr<gpipm::StaticTransformBroadcaster> tf_;
+  std::shared_ptr<gpipm::Subscription<msg::String>> world_sub_, trigger_sub_;
+  std::shared_ptr<gpipm::Timer> timer_;
+};
+
+}  // namespace gpipm_sim
+
+GPIPM_REGISTER_COMPONENT(gpipm_sim, RgbdSensor)

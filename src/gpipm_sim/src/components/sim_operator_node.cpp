@@ -1,0 +1,145 @@
+// gpipm_sim::SimOperator: owns the simulated world and changes it as an arm (or a person) would. It publishes the
+// world as YAML on `world` (latched: every RgbdSensor renders the latest), executes each SortingAction received on
+// `action` on the object nearest to the action's target point (SORT: into the named bin; ISOLATE: to a free spot;
+// LOOK_AGAIN / NONE: nothing) and answers on `result`, with the reason when it refuses. A message on `disturb`
+// ("move <id>" or "remove <id>") changes the world without being asked, to test how the rest notices.
+#include <gpipm/component.hpp>
+#include <gpipm/node.hpp>
+#include <gpipm_interfaces/msg/action_result.hpp>
+#include <gpipm_interfaces/msg/sorting_action.hpp>
+#include <gpipm_interfaces/msg/string.hpp>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "gpipm_sim/sim_operator.hpp"
+#include "gpipm_sim/world_generator.hpp"
+#include "gpipm_sim/world_yaml.hpp"
+
+namespace gpipm_sim {
+
+namespace msg = gpipm_interfaces::msg;
+namespace sim = gpipm::sim;
+
+class SimOperatorNode : public gpipm::Node {
+ public:
+  explicit SimOperatorNode(const gpipm::NodeOptions& options) : Node("sim_operator", options) {
+    const auto file = declare_parameter<std::string>("world_file", "", "world YAML; empty: generate from seed");
+    const int64_t seed = declare_parameter<int64_t>("seed", 1, "seed of the generated world and of the operator");
+    const int64_t objects = declare_parameter<int64_t>("objects", 6, "objects in a generated world");
+    const auto categories = declare_parameter<std::vector<std::string>>(
+        "categories", {}, "categories of a generated world (equal shares); empty: all built-in ones");
+    pick_radius_ = declare_parameter<double>("pick_radius", 0.08, "an action's target must be this close (m)");
+    if (objects < 1 || objects > 30) throw std::invalid_argument("parameter objects must be in [1, 30]");
+    if (file.empty()) {
+      sim::CategoryMix mix;
+      for (const auto& c : categories) mix[c] = 1.0;
+      world_ = sim::generate_world(static_cast<uint64_t>(seed), static_cast<int>(objects), mix);
+    } else {
+      world_ = sim::load_world(file);
+    }
+    operator_.emplace(static_cast<uint64_t>(seed));
+    world_pub_ = create_publisher<msg::String>("world", gpipm::QoS::latched());
+    result_pub_ = create_publisher<msg::ActionResult>("result", gpipm::QoS::reliable(10));
+    action_sub_ = create_subscription<msg::SortingAction>("action", gpipm::QoS::reliable(10),
+                                                          [this](const msg::SortingAction& a) { on_action(a); });
+    disturb_sub_ = create_subscription<msg::String>("disturb", gpipm::QoS::reliable(10),
+                                                    [this](const msg::String& m) { on_disturb(m.data); });
+    publish_world();
+    get_logger().info("world '%s' with %zu objects on a %.2f x %.2f m table", world_.name.c_str(),
+                      world_.objects.size(), world_.table.size.x(), world_.table.size.y());
+  }
+
+ private:
+  void publish_world() {
+    msg::String m;
+    m.data = sim::world_to_yaml(world_);
+    world_pub_->publish(std::move(m));
+  }
+
+  // The object on the table whose footprint centre is nearest to the target, within pick_radius.
+  int object_at(const msg::Point& target, std::string& why) const {
+    int best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (const auto& o : world_.objects) {
+      const double d = std::hypot(o.pose.translation().x() - target.x, o.pose.translation().y() - target.y);
+      if (d < best_d) best_d = d, best = o.id;
+    }
+    if (best == 0 || best_d > pick_radius_) {
+      std::ostringstream s;
+      s << "no object within " << pick_radius_ << " m of the target (" << target.x << ", " << target.y << ")";
+      if (best != 0) s << "; the nearest is " << best_d << " m away";
+      why = s.str();
+      return 0;
+    }
+    return best;
+  }
+
+  void on_action(const msg::SortingAction& a) {
+    msg::ActionResult r;
+    r.header = a.header;
+    r.action_id = a.action_id;
+    r.track_id = a.track_id;
+    using K = msg::SortingAction;
+    if (a.kind == K::LOOK_AGAIN || a.kind == K::NONE) {
+      r.success = true;
+      r.message = "nothing to do";
+      result_pub_->publish(std::move(r));
+      return;
+    }
+    if (a.kind != K::SORT && a.kind != K::ISOLATE) {
+      r.success = false;
+      r.message = "unknown action kind " + std::to_string(a.kind);
+      result_pub_->publish(std::move(r));
+      return;
+    }
+    std::string why;
+    const int id = object_at(a.target, why);
+    if (id == 0) {
+      r.success = false;
+      r.message = why;
+    } else {
+      const sim::WorldObject* o = world_.find(id);
+      const std::string category = o->model.category;
+      const auto result = operator_->apply(world_, a.kind == K::SORT ? sim::Action::remove(id, a.bin) : sim::Action::move(id));
+      r.success = result.accepted;
+      r.message = result.accepted ? (a.kind == K::SORT ? "sorted object " + std::to_string(id) + " (" + category +
+                                                             ") into bin " + a.bin
+                                                       : "isolated object " + std::to_string(id) + " (" + category + ")")
+                                  : result.reason;
+      if (result.accepted) publish_world();
+    }
+    get_logger().info("action %llu: %s", static_cast<unsigned long long>(a.action_id), r.message.c_str());
+    result_pub_->publish(std::move(r));
+  }
+
+  void on_disturb(const std::string& command) {
+    std::istringstream in(command);
+    std::string verb;
+    int id = 0;
+    if (!(in >> verb >> id) || (verb != "move" && verb != "remove")) {
+      get_logger().error("disturb: expected 'move <id>' or 'remove <id>', got '%s'", command.c_str());
+      return;
+    }
+    const auto result = operator_->apply(world_, verb == "move" ? sim::Action::move(id) : sim::Action::remove(id, "elsewhere"));
+    if (!result.accepted) {
+      get_logger().error("disturb '%s' refused: %s", command.c_str(), result.reason.c_str());
+      return;
+    }
+    get_logger().info("disturbed the world: %s", command.c_str());
+    publish_world();
+  }
+
+  sim::World world_;
+  std::optional<sim::SimOperator> operator_;
+  double pick_radius_ = 0.08;
+  std::shared_ptr<gpipm::Publisher<msg::String>> world_pub_;
+  std::shared_ptr<gpipm::Publisher<msg::ActionResult>> result_pub_;
+  std::shared_ptr<gpipm::Subscription<msg::SortingAction>> action_sub_;
+  std::shared_ptr<gpipm::Subscription<msg::String>> disturb_sub_;
+};
+
+}  // namespace gpipm_sim
+
+GPIPM_REGISTER_COMPONENT_AS(gpipm_sim, SimOperator, gpipm_sim::SimOperatorNode)
