@@ -59,6 +59,7 @@ install(EXPORT gpipm_perceptionTargets NAMESPACE gpipm_perception:: DESTINATION 
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_perceptionConfig.cmake"
 "include(CMakeFindDependencyMacro)
 find_dependency(gpipm_interfaces)
+find_dependency(gpipm_runtime)
 find_dependency(Eigen3 3.3 NO_MODULE)
 find_package(MPI QUIET COMPONENTS C)
 if(NOT TARGET MPI::MPI_C)

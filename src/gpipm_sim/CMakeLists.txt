@@ -66,6 +66,13 @@ target_link_libraries(gpipm_sim_components PRIVATE gpipm_sim gpipm_runtime::gpip
 gpipm_register_component(gpipm_sim_components "gpipm_sim::RgbdSensor" "gpipm_sim::SimOperator")
 install(TARGETS gpipm_sim_components LIBRARY DESTINATION lib)
 
+# `gpipm sim render|dataset` (lib/gpipm_sim/gpipm-sim): the dataset runs the perception library on rendered views.
+find_package(gpipm_perception REQUIRED)
+add_executable(gpipm-sim src/cli/sim_main.cpp)
+target_link_libraries(gpipm-sim PRIVATE gpipm_sim gpipm_perception::gpipm_perception
+  gpipm_perception::gpipm_perception_parameters)
+install(TARGETS gpipm-sim DESTINATION lib/gpipm_sim)
+
 if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -9,11 +9,11 @@
   <depend>eigen</depend>
   <depend>gpipm_interfaces</depend>
   <depend>gpipm_runtime</depend>
+  <depend>gpipm_perception</depend>
   <depend>yaml-cpp</depend>
   <depend>zlib</depend>
   <test_depend>gtest</test_depend>
   <!-- optional: the segmentation test on rendered worlds is built only when these are found -->
-  <test_depend>gpipm_perception</test_depend>
   <test_depend>libpcl-dev</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -14,6 +14,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <algorithm>
+#include <fstream>
+#include <map>
 #include <set>
 
 #include "process_helpers.hpp"
@@ -139,6 +142,49 @@ TEST_F(SimSystem, RendersOnTriggerAndExecutesActions) {
     still_seen |= id == placed[0].id;
   }
   EXPECT_FALSE(still_seen);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SimCommand, DatasetWritesOneLabelledRowPerViewThatLearnCanEvaluate) {
+  const std::string csv = "/tmp/gpipm_sim_dataset_" + std::to_string(::getpid()) + ".csv";
+  const CommandResult r = run_command({gpipm_exe(), "sim", "dataset", "-o", csv, "--categories", "can,bowl", "--instances",
+                                       "2", "--elevations", "45", "--azimuths", "3", "--words", "16"},
+                                      240s);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "[dataset] 12 / 12 views")) << r.output;  // progress is shown
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.substr(header.size() - 12), ",label,group");
+  std::map<std::string, int> per_group;
+  for (std::string line; std::getline(in, line);) {
+    const auto comma = line.rfind(',');
+    per_group[line.substr(comma + 1)]++;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 17) << line;  // 16 words, label, group
+  }
+  EXPECT_EQ(per_group.size(), 4u);  // can_0, can_1, bowl_0, bowl_1
+  for (const auto& [g, n] : per_group) EXPECT_EQ(n, 3) << g;
+  const CommandResult e = run_command({gpipm_exe(), "learn", "evaluate", csv, "--grouped"}, 120s);
+  EXPECT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_TRUE(contains(e.output, "leave-one-group-out (4 groups)")) << e.output;
+  std::remove(csv.c_str());
+}
+
+TEST(SimCommand, BadInputIsNamed) {
+  const CommandResult category = run_command({gpipm_exe(), "sim", "dataset", "-o", "/tmp/x.csv", "--categories", "teapot"}, 30s);
+  EXPECT_EQ(category.exit_code, 2);
+  EXPECT_TRUE(contains(category.output, "unknown category 'teapot'")) << category.output;
+  EXPECT_TRUE(contains(category.output, "mug")) << category.output;
+  const std::string bad = "/tmp/gpipm_bad_world_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(bad) << "name: x\ntable: {size: [1.2, 0.8], height: 0.75}\nobjects:\n  - id: 1\n    category: teapot\n";
+  const CommandResult world = run_command({gpipm_exe(), "sim", "render", "--world", bad, "-o", "/tmp/never"}, 30s);
+  EXPECT_EQ(world.exit_code, 1);
+  EXPECT_TRUE(contains(world.output, bad)) << world.output;
+  EXPECT_TRUE(contains(world.output, "teapot")) << world.output;
+  std::remove(bad.c_str());
 }
 
 }  // namespace

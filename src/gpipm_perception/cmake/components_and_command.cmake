@@ -3,9 +3,11 @@
 # CMakeLists.txt.
 target_sources(gpipm_perception PRIVATE src/object_description.cpp src/segmentation_message.cpp)
 
-# Parameter names, defaults and descriptions, declared the same way by the components and the command.
-add_library(gpipm_perception_parameters STATIC src/components/perception_parameters.cpp)
+# Parameter names, defaults and descriptions, declared the same way by the components, the command and other
+# packages' tools (gpipm sim dataset); exported as gpipm_perception::gpipm_perception_parameters.
+add_library(gpipm_perception_parameters SHARED src/components/perception_parameters.cpp)
 target_link_libraries(gpipm_perception_parameters PUBLIC gpipm_perception gpipm_runtime::gpipm_runtime)
+install(TARGETS gpipm_perception_parameters EXPORT gpipm_perceptionTargets LIBRARY DESTINATION lib)
 
 target_sources(gpipm_perception_components PRIVATE src/components/table_segmenter.cpp src/components/object_describer.cpp)
 target_link_libraries(gpipm_perception_components PRIVATE gpipm_perception_parameters)

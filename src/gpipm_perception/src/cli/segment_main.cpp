@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "../components/perception_parameters.hpp"
+#include "gpipm_perception/perception_parameters.hpp"
 #include "gpipm_perception/cloud_io.hpp"
 #include "gpipm_perception/object_description.hpp"
 #include "gpipm_perception/pcl_conversion.hpp"
@@ -87,11 +87,7 @@ Options parse(int argc, char** argv) {
 // A node's parameters from --params (or the defaults), refusing keys that node does not have.
 template <class Declare>
 auto parameters_of(const Options& o, const std::string& node, Declare declare) {
-  gpipm::ParameterStore store(node, o.params.empty() ? std::vector<gpipm::ParameterOverride>{}
-                                                     : gpipm::load_parameter_file(o.params, node));
-  auto p = declare(store);
-  store.check_no_unused_overrides();
-  return p;
+  return parameters_from_file(o.params, node, declare);
 }
 
 double median(std::vector<double> v) {

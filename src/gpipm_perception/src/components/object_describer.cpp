@@ -12,7 +12,7 @@
 #include "gpipm_perception/cloud_io.hpp"
 #include "gpipm_perception/object_description.hpp"
 #include "gpipm_perception/pcl_conversion.hpp"
-#include "perception_parameters.hpp"
+#include "gpipm_perception/perception_parameters.hpp"
 
 namespace gpipm_perception::components {
 

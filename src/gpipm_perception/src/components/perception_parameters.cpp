@@ -1,4 +1,4 @@
-#include "perception_parameters.hpp"
+#include "gpipm_perception/perception_parameters.hpp"
 
 #include <cmath>
 #include <stdexcept>

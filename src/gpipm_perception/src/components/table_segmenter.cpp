@@ -14,7 +14,7 @@
 #include "gpipm_perception/pcl_conversion.hpp"
 #include "gpipm_perception/segmentation_message.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
-#include "perception_parameters.hpp"
+#include "gpipm_perception/perception_parameters.hpp"
 
 namespace gpipm_perception::components {
 

@@ -2,6 +2,7 @@
 // The perception parameters, declared once for both the components (on their node's store, so files, launch and
 // `gpipm param` see them) and `gpipm segment` (on a store filled from a params file), with the same names,
 // defaults and descriptions. Nested YAML maps give the dotted names (workspace.min, plane.distance, ...).
+#include <gpipm/parameter_file.hpp>
 #include <gpipm/parameter_store.hpp>
 
 #include <string>
@@ -27,5 +28,16 @@ struct DescriptionParameters {
 DescriptionParameters declare_description_parameters(gpipm::ParameterStore& store);
 
 Pooling parse_pooling(const std::string& name);  // "max" or "sum"; std::invalid_argument otherwise
+
+// `declare` (one of the above) on a store filled from the params file's section for `node` (or the defaults
+// when `file` is empty), refusing keys that node does not have: what tools outside a container use.
+template <class Declare>
+auto parameters_from_file(const std::string& file, const std::string& node, Declare declare) {
+  gpipm::ParameterStore store(node, file.empty() ? std::vector<gpipm::ParameterOverride>{}
+                                                 : gpipm::load_parameter_file(file, node));
+  auto p = declare(store);
+  store.check_no_unused_overrides();
+  return p;
+}
 
 }  // namespace gpipm_perception

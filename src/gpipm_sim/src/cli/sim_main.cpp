@@ -1,0 +1,268 @@
+// gpipm-sim (run as `gpipm sim ...`):
+//   gpipm sim render [--seed S] [--objects N] [--categories a,b,..] [--world FILE] [-o OUT]
+//       a world (generated or read) rendered by the default camera: OUT.png (colour | depth | ids) and OUT.yaml
+//   gpipm sim dataset -o DESCRIPTORS.csv [--categories a,b,..] [--instances N] [--elevations 35,55]
+//       [--azimuths K] [--seed S] [--params FILE] [--codebook FILE | --save-codebook FILE] [--words N] [--no-noise]
+//       every instance alone on the table seen from K azimuths at each elevation (a turntable capture), segmented
+//       and described by gpipm_perception; one row per view: the code, the label, the instance (group) for
+//       leave-one-instance-out evaluation (`gpipm learn evaluate DESCRIPTORS.csv --grouped`).
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gpipm_perception/bag_of_words.hpp"
+#include "gpipm_perception/codebook.hpp"
+#include "gpipm_perception/object_description.hpp"
+#include "gpipm_perception/perception_parameters.hpp"
+#include "gpipm_perception/table_segmenter.hpp"
+#include "gpipm_sim/camera.hpp"
+#include "gpipm_sim/parametric_models.hpp"
+#include "gpipm_sim/pcl_cloud.hpp"
+#include "gpipm_sim/png_writer.hpp"
+#include "gpipm_sim/rgbd_camera.hpp"
+#include "gpipm_sim/world_generator.hpp"
+#include "gpipm_sim/world_yaml.hpp"
+
+namespace {
+
+using namespace gpipm::sim;
+namespace gp = gpipm_perception;
+using Clock = std::chrono::steady_clock;
+
+const char* kUsage =
+    "usage: gpipm sim render [--seed S] [--objects N] [--categories a,b,..] [--world FILE] [-o OUT]\n"
+    "       gpipm sim dataset -o DESCRIPTORS.csv [--categories a,b,..] [--instances N] [--elevations 35,55]\n"
+    "                         [--azimuths K] [--seed S] [--params FILE] [--codebook FILE | --save-codebook FILE]\n"
+    "                         [--words N] [--no-noise] [--png-dir DIR]\n"
+    "  render:  a generated (or --world) scene seen by the default camera: OUT.png (colour | depth | ids), OUT.yaml.\n"
+    "  dataset: every instance of each category alone on the table, K azimuths at each elevation (a turntable\n"
+    "           capture), segmented and described by gpipm_perception (--params: the perception params file);\n"
+    "           one CSV row per view (code, label, group = instance). Without --codebook a codebook is learnt\n"
+    "           from these views' FPFH features (k-means, --words, default 256) and saved to --save-codebook.\n";
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+double number(const std::string& option, const std::string& v) {
+  try {
+    std::size_t used = 0;
+    const double d = std::stod(v, &used);
+    if (used == v.size()) return d;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(option + " expects a number, got '" + v + "'");
+}
+
+struct Options {
+  std::string verb, output, world_file, params, codebook, save_codebook, png_dir;
+  std::vector<std::string> categories;
+  std::vector<double> elevations = {35, 55};
+  int azimuths = 8, instances = 4, objects = 8, words = 256;
+  uint64_t seed = 1;
+  bool noise = true;
+};
+
+Options parse(const std::vector<std::string>& args) {
+  if (args.empty()) throw UsageError("no verb given");
+  Options o;
+  o.verb = args[0];
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
+      return args[++i];
+    };
+    if (a == "-o" || a == "--output") o.output = value();
+    else if (a == "--seed") o.seed = static_cast<uint64_t>(number(a, value()));
+    else if (a == "--objects") o.objects = static_cast<int>(number(a, value()));
+    else if (a == "--categories") o.categories = split_list(value());
+    else if (a == "--world") o.world_file = value();
+    else if (a == "--instances") o.instances = static_cast<int>(number(a, value()));
+    else if (a == "--azimuths") o.azimuths = static_cast<int>(number(a, value()));
+    else if (a == "--elevations") {
+      o.elevations.clear();
+      for (const auto& e : split_list(value())) o.elevations.push_back(number(a, e));
+    } else if (a == "--params") o.params = value();
+    else if (a == "--codebook") o.codebook = value();
+    else if (a == "--save-codebook") o.save_codebook = value();
+    else if (a == "--words") o.words = static_cast<int>(number(a, value()));
+    else if (a == "--png-dir") o.png_dir = value();
+    else if (a == "--no-noise") o.noise = false;
+    else throw UsageError("unknown option " + a);
+  }
+  if (o.objects < 1 || o.objects > 30) throw UsageError("--objects must be in [1, 30]");
+  if (o.instances < 1 || o.azimuths < 1 || o.elevations.empty())
+    throw UsageError("--instances, --azimuths and --elevations need at least one each");
+  for (const auto& c : o.categories) {
+    bool known = false;
+    for (const auto& k : model_categories()) known |= k == c;
+    if (!known) {
+      std::string all;
+      for (const auto& k : model_categories()) all += (all.empty() ? "" : ", ") + k;
+      throw UsageError("unknown category '" + c + "' (built-in: " + all + ")");
+    }
+  }
+  return o;
+}
+
+int render(const Options& o) {
+  const std::string out = o.output.empty() ? "sim_world" : o.output;
+  CategoryMix mix;
+  for (const auto& c : o.categories) mix[c] = 1.0;
+  World world = o.world_file.empty() ? generate_world(o.seed, o.objects, mix) : load_world(o.world_file);
+  RgbdCamera camera(CameraIntrinsics{}, default_camera_pose(world.table));
+  camera.noise().enabled = o.noise;
+  const RgbdFrame frame = camera.render(world);
+  write_frame_png(frame, out + ".png");
+  save_world(world, out + ".yaml");
+  std::printf("wrote %s.png and %s.yaml (%zu objects, rendered in %.1f ms)\n", out.c_str(), out.c_str(),
+              world.objects.size(), frame.render_milliseconds);
+  return 0;
+}
+
+// One view of one instance: the FPFH rows of the segmented object that covers most of the instance's pixels.
+struct View {
+  std::string label, group;
+  Eigen::MatrixXf fpfh;
+};
+
+int dataset(const Options& o) {
+  if (o.output.empty()) throw UsageError("dataset needs -o DESCRIPTORS.csv");
+  const auto sp = gp::parameters_from_file(o.params, "/table_segmenter", gp::declare_segmentation_parameters);
+  const auto dp = gp::parameters_from_file(o.params, "/object_describer", gp::declare_description_parameters);
+  const gp::TableSegmenter segmenter(sp);
+  const gp::FpfhFeatures features(dp.fpfh);
+  const std::vector<std::string> categories = o.categories.empty() ? model_categories() : o.categories;
+  const std::size_t total = categories.size() * o.instances * o.elevations.size() * o.azimuths;
+  std::vector<View> views;
+  std::size_t done = 0, missed = 0;
+  const auto start = Clock::now();
+  auto last_report = start;
+  const bool tty = isatty(2);
+  for (std::size_t c = 0; c < categories.size(); ++c) {
+    for (int i = 0; i < o.instances; ++i) {
+      // One instance alone, upright, near the table centre: generate_world with a one-category mix.
+      WorldGeneratorOptions g;
+      g.upright_share = 1.0;
+      g.placement_half_size = {0.02, 0.02};
+      const uint64_t seed = o.seed * 1000003 + c * 1009 + static_cast<uint64_t>(i);
+      const World world = generate_world(seed, 1, {{categories[c], 1.0}}, g);
+      const std::string group = categories[c] + "_" + std::to_string(i);
+      RgbdCamera camera;
+      camera.noise().enabled = o.noise;
+      camera.reseed(seed);
+      for (double elevation : o.elevations) {
+        for (int k = 0; k < o.azimuths; ++k) {
+          camera.set_pose(default_camera_pose(world.table, 0.9, elevation, 360.0 * k / o.azimuths));
+          const RgbdFrame frame = camera.render(world);
+          const auto cloud = to_pcl_cloud(frame.cloud);
+          const gp::TableSegmentation s = segmenter.segment(cloud);
+          // The segment with the most pixels of the instance (ground truth); a view where none is found is
+          // counted and left out, as a real capture's failed view would be.
+          std::size_t best = 0, best_hits = 0;
+          for (std::size_t j = 0; j < s.objects.size(); ++j) {
+            std::size_t hits = 0;
+            for (int idx : s.objects[j].indices) hits += frame.object_id[static_cast<std::size_t>(idx)] == 1;
+            if (hits > best_hits) best_hits = hits, best = j;
+          }
+          if (best_hits == 0) {
+            ++missed;
+          } else {
+            const pcl::PointCloud<pcl::PointXYZRGBA> points(cloud, s.objects[best].indices);
+            views.push_back({categories[c], group, gp::object_fpfh(points, dp.voxel_size, features)});
+            if (!o.png_dir.empty() && k == 0)
+              write_frame_png(frame, o.png_dir + "/" + group + "_e" + std::to_string(static_cast<int>(elevation)) + ".png");
+          }
+          ++done;
+          if (Clock::now() - last_report > std::chrono::seconds(1) || done == total) {
+            const double secs = std::chrono::duration<double>(Clock::now() - start).count();
+            std::fprintf(stderr, "%s[dataset] %zu / %zu views (%s), %zu without the object, %.0f s, ~%.0f s left%s",
+                         tty ? "\r" : "", done, total, group.c_str(), missed, secs,
+                         secs / static_cast<double>(done) * static_cast<double>(total - done), tty ? "" : "\n");
+            last_report = Clock::now();
+          }
+        }
+      }
+    }
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  if (views.empty()) throw std::runtime_error("no view produced a segmented object: check the perception parameters");
+  gp::Codebook codebook;
+  if (!o.codebook.empty()) {
+    codebook = gp::Codebook::load(o.codebook);
+  } else {
+    // k-means on a sample of at most 100 000 FPFH rows from all views (the codebook's inputs, not its outputs).
+    Eigen::Index rows = 0;
+    for (const View& v : views) rows += v.fpfh.rows();
+    const Eigen::Index keep = std::min<Eigen::Index>(rows, 100000);
+    Eigen::MatrixXf sample(keep, gp::kFpfhBins);
+    std::mt19937_64 rng(o.seed);
+    Eigen::Index at = 0, seen = 0;
+    for (const View& v : views)
+      for (Eigen::Index r = 0; r < v.fpfh.rows(); ++r, ++seen) {
+        if (at < keep) sample.row(at++) = v.fpfh.row(r);
+        else {
+          const auto j = std::uniform_int_distribution<Eigen::Index>(0, seen)(rng);  // reservoir sampling
+          if (j < keep) sample.row(j) = v.fpfh.row(r);
+        }
+      }
+    codebook = gp::Codebook::learn(sample, o.words, o.seed, [](int iteration, double inertia) {
+      std::fprintf(stderr, "  k-means iteration %3d: inertia %.6g\n", iteration, inertia);
+    });
+    if (!o.save_codebook.empty()) codebook.save(o.save_codebook);
+  }
+  std::ofstream csv(o.output);
+  if (!csv) throw std::runtime_error("cannot write " + o.output);
+  for (int w = 0; w < codebook.words(); ++w) csv << "w" << w << ",";
+  csv << "label,group\n";
+  for (const View& v : views) {
+    const Eigen::VectorXf code = gp::encode(codebook, v.fpfh, dp.pooling);
+    for (Eigen::Index w = 0; w < code.size(); ++w) csv << code[w] << ",";
+    csv << v.label << "," << v.group << "\n";
+  }
+  if (!csv) throw std::runtime_error("writing " + o.output + " failed");
+  std::printf("wrote %zu views of %zu categories x %d instances to %s (%zu views without the object)%s%s\n",
+              views.size(), categories.size(), o.instances, o.output.c_str(), missed,
+              o.save_codebook.empty() ? "" : ", codebook ", o.save_codebook.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  try {
+    const Options o = parse(args);
+    if (o.verb == "render") return render(o);
+    if (o.verb == "dataset") return dataset(o);
+    throw UsageError("unknown verb '" + o.verb + "'");
+  } catch (const UsageError& e) {
+    std::cerr << "gpipm sim: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gpipm sim " << args[0] << ": " << e.what() << "\n";
+    return 1;
+  }
+}
