@@ -32,3 +32,9 @@ target_link_libraries(mcap_write_bench PRIVATE gpipm_bag::gpipm_bag)
 install(TARGETS mcap_write_bench DESTINATION lib/${PROJECT_NAME})
 install(PROGRAMS bag/record_bench.sh DESTINATION lib/${PROJECT_NAME} RENAME bag_record_run.sh)
 install(PROGRAMS bag/fuzz_run.sh DESTINATION lib/${PROJECT_NAME} RENAME bag_fuzz_run.sh)
+
+# The simulated RGB-D camera's render time (gpipm_sim).
+find_package(gpipm_sim REQUIRED)
+add_executable(render_bench sim/render_bench.cpp)
+target_link_libraries(render_bench PRIVATE gpipm_sim::gpipm_sim)
+install(TARGETS render_bench DESTINATION lib/${PROJECT_NAME})

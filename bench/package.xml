@@ -10,6 +10,7 @@
   <depend>gpipm_runtime</depend>
   <depend>gpipm_learning</depend>
   <depend>gpipm_bag</depend>
+  <depend>gpipm_sim</depend>
   <exec_depend>cyclonedds-tools</exec_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -37,10 +37,7 @@ target_include_directories(gpipm_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gpipm_sim PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ZLIB::ZLIB)
 
-add_executable(gpipm_sim_render_bench bench/render_bench.cpp)
-target_link_libraries(gpipm_sim_render_bench PRIVATE gpipm_sim)
 get_filename_component(GPIPM_SIM_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
-target_compile_definitions(gpipm_sim_render_bench PRIVATE GPIPM_SIM_BENCH_DATA="${GPIPM_SIM_DEFAULT_DATA}")
 add_executable(gpipm_sim_render_png bench/render_png.cpp)
 target_link_libraries(gpipm_sim_render_png PRIVATE gpipm_sim)
 
@@ -52,7 +49,7 @@ find_dependency(Eigen3 3.3 NO_MODULE)
 include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_simTargets.cmake\")
 ")
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_simConfig.cmake" DESTINATION share/gpipm_sim/cmake)
-install(TARGETS gpipm_sim_render_bench gpipm_sim_render_png RUNTIME DESTINATION lib/gpipm_sim)
+install(TARGETS gpipm_sim_render_png RUNTIME DESTINATION lib/gpipm_sim)
 install(DIRECTORY include/ DESTINATION include)
 
 # The components (RgbdSensor, SimOperator): thin adapters from the library to messages.

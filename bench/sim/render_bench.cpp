@@ -1,6 +1,9 @@
-// Render time of the virtual RGB-D camera: 10 objects of ~16k faces at 640x480, noise off and on.
-// The figure next to it is the requirement (50 ms per frame). Not part of the test run.
+// Render time of the virtual RGB-D camera: 10 YCB objects of ~16k faces at 640x480, noise off and on, beside
+// the requirement (50 ms per frame). There is no peer figure: Open3D 0.16.1's RaycastingScene (Debian 12) returns
+// no hit on this machine even for a unit box, and its offscreen renderer needs a GPU.
+//   render_bench [YCB_DIR]   (default: $GPIPM_DATA/models/ycb)
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -52,7 +55,8 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string directory = argc > 1 ? argv[1] : ycb_directory(GPIPM_SIM_BENCH_DATA);
+  const char* data = std::getenv("GPIPM_DATA");
+  const std::string directory = argc > 1 ? argv[1] : ycb_directory(data ? data : "../shared/data");
   const bool have_ycb = std::filesystem::exists(std::filesystem::path(directory) / "categories.csv");
   World world = have_ycb ? ycb_world(directory) : sphere_world();
   prepare(world);
