@@ -151,7 +151,7 @@ namespace {
 TEST(SimCommand, DatasetWritesOneLabelledRowPerViewThatLearnCanEvaluate) {
   const std::string csv = "/tmp/gpipm_sim_dataset_" + std::to_string(::getpid()) + ".csv";
   const CommandResult r = run_command({gpipm_exe(), "sim", "dataset", "-o", csv, "--categories", "can,bowl", "--instances",
-                                       "2", "--elevations", "45", "--azimuths", "3", "--words", "16"},
+                                       "2", "--poses", "1", "--elevations", "45", "--azimuths", "3", "--words", "16"},
                                       240s);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "[dataset] 12 / 12 views")) << r.output;  // progress is shown

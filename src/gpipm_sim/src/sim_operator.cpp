@@ -104,4 +104,32 @@ ActionResult SimOperator::move(World& world, const Action& action) {
   return result;
 }
 
+int object_near(const World& world, const Eigen::Vector2d& xy, double radius, std::string* why) {
+  // Distance from the point to each object's footprint (the xy box of its hull in the world frame; 0 inside):
+  // a grasp aims at what the camera saw of the object, not at its model origin.
+  int best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const auto& o : world.objects) {
+    double d = (o.pose.translation().head<2>() - xy).norm();
+    if (o.hull && !o.hull->vertices.empty()) {
+      Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+      for (const auto& v : o.hull->vertices) {
+        const Eigen::Vector2d p = (o.pose * v.cast<double>()).head<2>();
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      d = (xy.cwiseMax(lo).cwiseMin(hi) - xy).norm();
+    }
+    if (d < best_d) best_d = d, best = o.id;
+  }
+  if (best != 0 && best_d <= radius) return best;
+  if (why) {
+    std::ostringstream s;
+    s << "no object within " << radius << " m of (" << xy.x() << ", " << xy.y() << ")";
+    if (best != 0) s << "; the nearest is " << best_d << " m away";
+    *why = s.str();
+  }
+  return 0;
+}
+
 }  // namespace gpipm::sim

@@ -56,4 +56,9 @@ class SimOperator {
   std::vector<ActionResult> log_;
 };
 
+// What an arm told "the object at this point" grasps: the object on the table whose footprint (the xy box of its
+// hull in the world frame) is nearest to `xy` (world frame, metres) and within `radius`, or 0 (and `why`, if
+// given, says what was there instead). Objects need prepare() for their hull; without one, their position counts.
+int object_near(const World& world, const Eigen::Vector2d& xy, double radius, std::string* why = nullptr);
+
 }  // namespace gpipm::sim

@@ -8,7 +8,10 @@
 //       leave-one-instance-out evaluation (`gpipm learn evaluate DESCRIPTORS.csv --grouped`).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+
+#include <gpipm/command_line.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -28,6 +31,7 @@
 #include "gpipm_sim/pcl_cloud.hpp"
 #include "gpipm_sim/png_writer.hpp"
 #include "gpipm_sim/rgbd_camera.hpp"
+#include "gpipm_sim/stable_poses.hpp"
 #include "gpipm_sim/world_generator.hpp"
 #include "gpipm_sim/world_yaml.hpp"
 
@@ -41,41 +45,23 @@ const char* kUsage =
     "usage: gpipm sim render [--seed S] [--objects N] [--categories a,b,..] [--world FILE] [-o OUT]\n"
     "       gpipm sim dataset -o DESCRIPTORS.csv [--categories a,b,..] [--instances N] [--elevations 35,55]\n"
     "                         [--azimuths K] [--seed S] [--params FILE] [--codebook FILE | --save-codebook FILE]\n"
-    "                         [--words N] [--no-noise] [--png-dir DIR]\n"
+    "                         [--words N] [--poses P] [--no-noise] [--png-dir DIR]\n"
     "  render:  a generated (or --world) scene seen by the default camera: OUT.png (colour | depth | ids), OUT.yaml.\n"
-    "  dataset: every instance of each category alone on the table, K azimuths at each elevation (a turntable\n"
+    "  dataset: every instance of each category alone on the table in P stable poses (default 2: its base, then the\n"
+    "           likeliest other), K azimuths at each elevation (a turntable\n"
     "           capture), segmented and described by gpipm_perception (--params: the perception params file);\n"
     "           one CSV row per view (code, label, group = instance). Without --codebook a codebook is learnt\n"
     "           from these views' FPFH features (k-means, --words, default 256) and saved to --save-codebook.\n";
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-double number(const std::string& option, const std::string& v) {
-  try {
-    std::size_t used = 0;
-    const double d = std::stod(v, &used);
-    if (used == v.size()) return d;
-  } catch (const std::exception&) {
-  }
-  throw UsageError(option + " expects a number, got '" + v + "'");
-}
+using gpipm::command_line::number;
+using gpipm::command_line::split_list;
+using gpipm::command_line::UsageError;
 
 struct Options {
   std::string verb, output, world_file, params, codebook, save_codebook, png_dir;
   std::vector<std::string> categories;
   std::vector<double> elevations = {35, 55};
-  int azimuths = 8, instances = 4, objects = 8, words = 256;
+  int azimuths = 8, instances = 4, objects = 8, words = 256, poses = 2;
   uint64_t seed = 1;
   bool noise = true;
 };
@@ -97,6 +83,7 @@ Options parse(const std::vector<std::string>& args) {
     else if (a == "--world") o.world_file = value();
     else if (a == "--instances") o.instances = static_cast<int>(number(a, value()));
     else if (a == "--azimuths") o.azimuths = static_cast<int>(number(a, value()));
+    else if (a == "--poses") o.poses = static_cast<int>(number(a, value()));
     else if (a == "--elevations") {
       o.elevations.clear();
       for (const auto& e : split_list(value())) o.elevations.push_back(number(a, e));
@@ -109,8 +96,8 @@ Options parse(const std::vector<std::string>& args) {
     else throw UsageError("unknown option " + a);
   }
   if (o.objects < 1 || o.objects > 30) throw UsageError("--objects must be in [1, 30]");
-  if (o.instances < 1 || o.azimuths < 1 || o.elevations.empty())
-    throw UsageError("--instances, --azimuths and --elevations need at least one each");
+  if (o.instances < 1 || o.azimuths < 1 || o.poses < 1 || o.elevations.empty())
+    throw UsageError("--instances, --poses, --azimuths and --elevations need at least one each");
   for (const auto& c : o.categories) {
     bool known = false;
     for (const auto& k : model_categories()) known |= k == c;
@@ -138,6 +125,31 @@ int render(const Options& o) {
   return 0;
 }
 
+// The instance alone at the table centre, in up to `poses` stable poses: its own base first (when stable), then
+// the others by probability, as a dropped object would land.
+std::vector<World> instance_alone(const std::string& category, uint64_t seed, int poses) {
+  WorldObject object;
+  object.id = 1;
+  object.model = random_instance(category, seed);
+  prepare(object);
+  std::vector<StablePose> all = stable_poses(*object.mesh, {1e-4, 2e-3, 0.01});
+  if (all.empty()) throw std::runtime_error(category + " instance " + std::to_string(seed) + " has no stable pose");
+  std::stable_sort(all.begin(), all.end(), [](const StablePose& a, const StablePose& b) {
+    return (a.support_normal.z() < -0.95) > (b.support_normal.z() < -0.95);
+  });
+  std::vector<World> out;
+  for (int p = 0; p < poses && p < static_cast<int>(all.size()); ++p) {
+    World w;
+    w.name = category + "_" + std::to_string(seed) + "_pose" + std::to_string(p);
+    w.seed = seed;
+    WorldObject placed = object;
+    placed.pose = resting_pose(*object.mesh, all[static_cast<std::size_t>(p)].rotation, 0.0, {0.0, 0.0}, w.table.height);
+    w.objects.push_back(placed);
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
 // One view of one instance: the FPFH rows of the segmented object that covers most of the instance's pixels.
 struct View {
   std::string label, group;
@@ -151,7 +163,7 @@ int dataset(const Options& o) {
   const gp::TableSegmenter segmenter(sp);
   const gp::FpfhFeatures features(dp.fpfh);
   const std::vector<std::string> categories = o.categories.empty() ? model_categories() : o.categories;
-  const std::size_t total = categories.size() * o.instances * o.elevations.size() * o.azimuths;
+  const std::size_t total = categories.size() * o.instances * o.poses * o.elevations.size() * o.azimuths;
   std::vector<View> views;
   std::size_t done = 0, missed = 0;
   const auto start = Clock::now();
@@ -159,13 +171,11 @@ int dataset(const Options& o) {
   const bool tty = isatty(2);
   for (std::size_t c = 0; c < categories.size(); ++c) {
     for (int i = 0; i < o.instances; ++i) {
-      // One instance alone, upright, near the table centre: generate_world with a one-category mix.
-      WorldGeneratorOptions g;
-      g.upright_share = 1.0;
-      g.placement_half_size = {0.02, 0.02};
       const uint64_t seed = o.seed * 1000003 + c * 1009 + static_cast<uint64_t>(i);
-      const World world = generate_world(seed, 1, {{categories[c], 1.0}}, g);
       const std::string group = categories[c] + "_" + std::to_string(i);
+      const std::vector<World> posed = instance_alone(categories[c], seed, o.poses);
+      for (std::size_t pose = 0; pose < posed.size(); ++pose) {
+      const World& world = posed[pose];
       RgbdCamera camera;
       camera.noise().enabled = o.noise;
       camera.reseed(seed);
@@ -189,7 +199,8 @@ int dataset(const Options& o) {
             const pcl::PointCloud<pcl::PointXYZRGBA> points(cloud, s.objects[best].indices);
             views.push_back({categories[c], group, gp::object_fpfh(points, dp.voxel_size, features)});
             if (!o.png_dir.empty() && k == 0)
-              write_frame_png(frame, o.png_dir + "/" + group + "_e" + std::to_string(static_cast<int>(elevation)) + ".png");
+              write_frame_png(frame, o.png_dir + "/" + group + "_p" + std::to_string(pose) + "_e" +
+                                         std::to_string(static_cast<int>(elevation)) + ".png");
           }
           ++done;
           if (Clock::now() - last_report > std::chrono::seconds(1) || done == total) {
@@ -200,6 +211,7 @@ int dataset(const Options& o) {
             last_report = Clock::now();
           }
         }
+      }
       }
     }
   }

@@ -58,24 +58,6 @@ class SimOperatorNode : public gpipm::Node {
     world_pub_->publish(std::move(m));
   }
 
-  // The object on the table whose footprint centre is nearest to the target, within pick_radius.
-  int object_at(const msg::Point& target, std::string& why) const {
-    int best = 0;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (const auto& o : world_.objects) {
-      const double d = std::hypot(o.pose.translation().x() - target.x, o.pose.translation().y() - target.y);
-      if (d < best_d) best_d = d, best = o.id;
-    }
-    if (best == 0 || best_d > pick_radius_) {
-      std::ostringstream s;
-      s << "no object within " << pick_radius_ << " m of the target (" << target.x << ", " << target.y << ")";
-      if (best != 0) s << "; the nearest is " << best_d << " m away";
-      why = s.str();
-      return 0;
-    }
-    return best;
-  }
-
   void on_action(const msg::SortingAction& a) {
     msg::ActionResult r;
     r.header = a.header;
@@ -95,7 +77,7 @@ class SimOperatorNode : public gpipm::Node {
       return;
     }
     std::string why;
-    const int id = object_at(a.target, why);
+    const int id = sim::object_near(world_, {a.target.x, a.target.y}, pick_radius_, &why);
     if (id == 0) {
       r.success = false;
       r.message = why;

@@ -1,0 +1,107 @@
+# The interactive sorting demo (thesis chapter 5) on the simulated table: a world of household objects is seen by
+# the simulated RGB-D camera, segmented, described and classified (GP, calibrated probabilities); the scene model
+# fuses the views; the coordinator sorts the object it is surest of into its bin, or isolates one it is unsure of
+# and looks again, until the table is empty. Everything is recorded to `record`. The launch ends when sorting does.
+#   gpipm launch bringup/sorting_demo.launch.yaml model:=out/objects.gpm codebook:=out/codebook.txt
+launch:
+  - arg: {name: model, description: "GP model (gpipm learn train on gpipm sim dataset's descriptors)"}
+  - arg: {name: codebook, description: "codebook the model's descriptors were made with"}
+  - arg: {name: seed, default: "3", description: "seed of the generated world"}
+  - arg: {name: objects, default: "6", description: "objects on the table"}
+  - arg: {name: world, default: "", description: "world YAML; empty: generate one from the seed"}
+  - arg: {name: policy, default: "gp_ipm", description: "gp_ipm, greedy or random"}
+  - arg: {name: threshold, default: "0.8", description: "confidence needed to sort (gp_ipm)"}
+  - arg: {name: record, default: "sorting_session.mcap", description: "MCAP file of the session"}
+  - arg: {name: map, default: "", description: "write the scene's octree (.bt) here at the end"}
+  - node_container:
+      pkg: gpipm_container
+      exec: component_container
+      name: sim_container
+      namespace: ""
+      composable_node:
+        - pkg: gpipm_sim
+          plugin: gpipm_sim::SimOperator
+          name: sim_operator
+          namespace: /sim
+          param:
+            - {name: seed, value: "$(var seed)"}
+            - {name: objects, value: "$(var objects)"}
+            - {name: world_file, value: "$(var world)"}
+        - pkg: gpipm_sim
+          plugin: gpipm_sim::RgbdSensor
+          name: rgbd_sensor
+          namespace: /sensor
+          param:
+            - {name: rate, value: 0.0}
+          remap:
+            - {from: world, to: /sim/world}
+  - node_container:
+      pkg: gpipm_container
+      exec: component_container_mt
+      name: perception_container
+      namespace: ""
+      composable_node:
+        - pkg: gpipm_perception
+          plugin: gpipm_perception::TableSegmenter
+          name: table_segmenter
+          namespace: /perception
+          param:
+            - {from: config/perception.params.yaml}
+          remap:
+            - {from: cloud, to: /sensor/points}
+        - pkg: gpipm_perception
+          plugin: gpipm_perception::ObjectDescriber
+          name: object_describer
+          namespace: /perception
+          param:
+            - {from: config/perception.params.yaml}
+            - {name: codebook, value: "$(var codebook)"}
+        - pkg: gpipm_learning
+          plugin: gpipm_learning::ObjectClassifier
+          name: object_classifier
+          namespace: /perception
+          param:
+            - {name: model, value: "$(var model)"}
+  - node_container:
+      pkg: gpipm_container
+      exec: component_container
+      name: sorting_container
+      namespace: ""
+      composable_node:
+        - pkg: gpipm_sorting
+          plugin: gpipm_sorting::SceneModel
+          name: scene_model
+          namespace: /scene
+          param:
+            - {name: save_map, value: "$(var map)"}
+          remap:
+            - {from: points, to: /sensor/points}
+            - {from: objects, to: /perception/objects}
+            - {from: hypotheses, to: /perception/hypotheses}
+            - {from: action, to: /sim/action}
+            - {from: result, to: /sim/result}
+        - pkg: gpipm_sorting
+          plugin: gpipm_sorting::SortingCoordinator
+          name: sorting_coordinator
+          namespace: /sorting
+          param:
+            - {name: policy, value: "$(var policy)"}
+            - {name: confidence_threshold, value: "$(var threshold)"}
+            - {name: exit_when_done, value: true}
+          remap:
+            - {from: trigger, to: /sensor/trigger}
+            - {from: action, to: /sim/action}
+            - {from: result, to: /sim/result}
+            - {from: state, to: /scene/state}
+  - node_container:
+      pkg: gpipm_container
+      exec: component_container
+      name: recorder_container
+      namespace: ""
+      composable_node:
+        - pkg: gpipm_bag
+          plugin: gpipm_bag::BagRecorder
+          name: recorder
+          param:
+            - {name: output, value: "$(var record)"}
+            - {name: exclude, value: "^/rosout$"}

@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.16)
+project(gpipm_calibration LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d OPTIONAL_COMPONENTS aruco)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(yaml-cpp REQUIRED)
+# AprilTag (eye-to-hand target): optional, Debian's libapriltag-dev ships a pkg-config file.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(APRILTAG QUIET IMPORTED_TARGET apriltag)
+endif()
+
+# The whole calibration is one plain library: no DDS, so it can be built and tested alone.
+add_library(gpipm_calibration SHARED
+  src/calibration_target.cpp
+  src/target_views.cpp
+  src/camera_info.cpp
+  src/camera_info_yaml.cpp
+  src/intrinsic_calibration.cpp
+  src/rigid_transform.cpp
+  src/stereo_calibration.cpp
+  src/stereo_evaluation.cpp
+  src/error_table.cpp
+  src/error_plot.cpp
+  src/pose_conversions.cpp
+  src/handeye_dataset.cpp
+  src/visp_dataset.cpp
+  src/handeye_motions.cpp
+  src/handeye_linear.cpp
+  src/handeye_cost_functions.cpp
+  src/handeye_problem.cpp
+  src/solver_options.cpp
+  src/handeye_refinement.cpp
+  src/handeye_calibration.cpp
+  src/handeye_synthetic.cpp
+  src/handeye_observations.cpp
+  src/handeye_evaluation.cpp
+  src/apriltag_detector.cpp)
+target_include_directories(gpipm_calibration PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(gpipm_calibration PUBLIC ${OpenCV_LIBS} Eigen3::Eigen PRIVATE Ceres::ceres yaml-cpp)
+target_include_directories(gpipm_calibration SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+if(OpenCV_aruco_FOUND)
+  target_compile_definitions(gpipm_calibration PRIVATE GPIPM_CALIBRATION_HAVE_ARUCO)
+endif()
+if(APRILTAG_FOUND)
+  target_compile_definitions(gpipm_calibration PRIVATE GPIPM_CALIBRATION_HAVE_APRILTAG)
+  target_link_libraries(gpipm_calibration PRIVATE PkgConfig::APRILTAG)
+else()
+  message(STATUS "gpipm_calibration: apriltag not found; AprilTag targets are not supported")
+endif()
+
+add_executable(gpipm-calibrate tools/gpipm_calibrate.cpp)
+target_link_libraries(gpipm-calibrate PRIVATE gpipm_calibration)
+
+install(TARGETS gpipm_calibration EXPORT gpipm_calibrationTargets LIBRARY DESTINATION lib)
+install(EXPORT gpipm_calibrationTargets NAMESPACE gpipm_calibration:: DESTINATION share/gpipm_calibration/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_calibrationConfig.cmake"
+"include(CMakeFindDependencyMacro)
+find_dependency(OpenCV COMPONENTS core imgproc imgcodecs calib3d)
+find_dependency(Eigen3 3.3 NO_MODULE)
+include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_calibrationTargets.cmake\")
+")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_calibrationConfig.cmake" DESTINATION share/gpipm_calibration/cmake)
+install(TARGETS gpipm-calibrate RUNTIME DESTINATION lib/gpipm_calibration)
+install(DIRECTORY include/ DESTINATION include)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # Default data folder: the workspace's ../shared/data; GPIPM_DATA overrides it at run time.
+  get_filename_component(GPIPM_CALIBRATION_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
+  foreach(name test_camera_info_yaml test_intrinsic test_stereo test_handeye test_handeye_synthetic test_cli)
+    add_executable(${name} test/${name}.cpp)
+    target_compile_definitions(${name} PRIVATE GPIPM_CALIBRATION_DEFAULT_DATA="${GPIPM_CALIBRATION_DEFAULT_DATA}"
+      GPIPM_CALIBRATE_EXE="$<TARGET_FILE:gpipm-calibrate>")
+    target_link_libraries(${name} PRIVATE gpipm_calibration GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()

@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "test_data.hpp"
+
+namespace {
+
+struct CommandRun {
+  int code;
+  std::string out;
+};
+
+CommandRun run(const std::string& args) {
+  const std::string cmd = std::string(GPIPM_CALIBRATE_EXE) + " " + args + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace
+
+using namespace gpipm::calibration;
+
+TEST(Cli, UsageAndErrorsExitCodes) {
+  EXPECT_EQ(run("--help").code, 0);
+  EXPECT_NE(run("--help").out.find("usage: gpipm calibrate"), std::string::npos);
+  EXPECT_EQ(run("").code, 2);
+  EXPECT_EQ(run("frobnicate").code, 2);
+  EXPECT_EQ(run("intrinsic --bogus x").code, 2);
+  EXPECT_EQ(run("intrinsic").code, 2);
+  EXPECT_EQ(run("intrinsic /nonexistent.png").code, 1);
+  EXPECT_EQ(run("handeye --visp /nonexistent").code, 1);
+}
+
+TEST(Cli, IntrinsicStereoHandeyeEvaluate) {
+  GPIPM_REQUIRE_DATA(test::stereo_dir());
+  std::string left, right;
+  for (const auto& p : test::stereo_images("left")) left += " " + p;
+  for (const auto& p : test::stereo_images("right")) right += " " + p;
+  const auto yaml = test::temp_path("left.yaml").string(), png = test::temp_path("left.png").string();
+  const CommandRun i = run("intrinsic -o " + yaml + " --png " + png + left);
+  EXPECT_EQ(i.code, 0) << i.out;
+  EXPECT_NE(i.out.find("RMS 0."), std::string::npos) << i.out;
+  EXPECT_TRUE(std::filesystem::exists(yaml));
+  EXPECT_TRUE(std::filesystem::exists(png));
+  const auto stereo_yaml = test::temp_path("stereo.yaml").string();
+  const CommandRun s = run("stereo --left-info " + yaml + " -o " + stereo_yaml + " --left" + left + " --right" + right);
+  EXPECT_EQ(s.code, 0) << s.out;
+  EXPECT_NE(s.out.find("Overall"), std::string::npos) << s.out;
+  for (const auto& f : {yaml, png, stereo_yaml, test::temp_path("stereo_left.yaml").string(),
+                        test::temp_path("stereo_right.yaml").string()})
+    std::filesystem::remove(f);
+
+  GPIPM_REQUIRE_DATA(test::eye_in_hand_dir());
+  const auto he = test::temp_path("handeye.yaml").string();
+  const CommandRun h = run("handeye --visp " + test::eye_in_hand_dir().string() + " -o " + he);
+  EXPECT_EQ(h.code, 0) << h.out;
+  EXPECT_NE(h.out.find("ceres"), std::string::npos) << h.out;
+  const CommandRun e = run("evaluate --visp " + test::eye_in_hand_dir().string() + " --result " + he);
+  EXPECT_EQ(e.code, 0) << e.out;
+  EXPECT_NE(e.out.find("Overall"), std::string::npos) << e.out;
+  std::filesystem::remove(he);
+}

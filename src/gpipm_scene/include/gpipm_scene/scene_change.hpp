@@ -1,0 +1,22 @@
+#pragma once
+// A change the robot did not cause, found by one observation: an object moved or vanished without an action.
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "gpipm_scene/track.hpp"
+
+namespace gpipm::scene {
+
+struct UnexpectedChange {
+  int track_id = 0;
+  TrackStatus kind = TrackStatus::moved;  // moved or vanished
+  uint64_t cycle = 0;
+  Eigen::Vector3d from = Eigen::Vector3d::Zero();  // where the object was
+  std::optional<Eigen::Vector3d> to;               // where it is now (moved only)
+  std::string description;  // one sentence: "track 3 moved without an action from (x, y, z) to (x, y, z)"
+};
+
+}  // namespace gpipm::scene

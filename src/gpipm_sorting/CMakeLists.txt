@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.16)
+project(gpipm_sorting LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(gpipm_perception REQUIRED)
+find_package(gpipm_learning REQUIRED)
+find_package(gpipm_sim REQUIRED)
+find_package(gpipm_scene REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+# Policies, the DDS-free sorting session and its picture.
+add_library(gpipm_sorting SHARED
+  src/policies.cpp
+  src/recogniser.cpp
+  src/scene_observation.cpp
+  src/sorting_session.cpp
+  src/session_plot.cpp)
+target_include_directories(gpipm_sorting PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(gpipm_sorting PUBLIC Eigen3::Eigen gpipm_perception::gpipm_perception
+  gpipm_perception::gpipm_perception_parameters gpipm_learning::gpipm_learning gpipm_sim::gpipm_sim
+  gpipm_scene::gpipm_scene PRIVATE ${OpenCV_LIBS})
+install(TARGETS gpipm_sorting EXPORT gpipm_sortingTargets LIBRARY DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT gpipm_sortingTargets NAMESPACE gpipm_sorting:: DESTINATION share/gpipm_sorting/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_sortingConfig.cmake"
+"include(CMakeFindDependencyMacro)
+find_dependency(gpipm_perception)
+find_dependency(gpipm_learning)
+find_dependency(gpipm_sim)
+find_dependency(gpipm_scene)
+include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_sortingTargets.cmake\")
+")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_sortingConfig.cmake" DESTINATION share/gpipm_sorting/cmake)
+
+# The SceneModel and SortingCoordinator components.
+find_package(gpipm_interfaces REQUIRED)
+find_package(gpipm_runtime REQUIRED)
+add_library(gpipm_sorting_components SHARED
+  src/components/scene_model_node.cpp
+  src/components/sorting_coordinator.cpp)
+target_link_libraries(gpipm_sorting_components PRIVATE gpipm_sorting gpipm_runtime::gpipm_runtime
+  gpipm_interfaces::gpipm_interfaces)
+gpipm_register_component(gpipm_sorting_components "gpipm_sorting::SceneModel" "gpipm_sorting::SortingCoordinator")
+install(TARGETS gpipm_sorting_components LIBRARY DESTINATION lib)
+
+# `gpipm sort evaluate` (lib/gpipm_sorting/gpipm-sort).
+add_executable(gpipm-sort src/cli/sort_main.cpp)
+target_link_libraries(gpipm-sort PRIVATE gpipm_sorting)
+install(TARGETS gpipm-sort DESTINATION lib/gpipm_sorting)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  foreach(name test_policies)
+    add_executable(${name} test/${name}.cpp)
+    target_link_libraries(${name} PRIVATE gpipm_sorting GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()

@@ -1,0 +1,53 @@
+#pragma once
+// Which action a perception-action cycle ends with (thesis chapter 5): sort the object the classifier is surest
+// of into its category's bin, or isolate one it is unsure of and look again. A policy sees only what the scene
+// model holds about each object (its fused class belief), never the ground truth.
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace gpipm::sorting {
+
+// One object on the table as the scene model tracks it.
+struct TrackView {
+  std::uint32_t track_id = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world frame
+  Eigen::VectorXd belief;                              // fused class probabilities, parallel to the class names
+  int investigations = 0;                              // times it was isolated and looked at again
+  int label() const;                                   // argmax of belief
+  double confidence() const;                           // max of belief
+};
+
+struct Decision {
+  enum class Kind { sort, isolate, none };
+  Kind kind = Kind::none;
+  std::uint32_t track_id = 0;
+  int bin = -1;            // class index of the destination bin (sort)
+  std::string reason;      // why, for the cycle report
+};
+
+struct PolicyOptions {
+  double confidence_threshold = 0.8;  // gp_ipm / svm: sort only above this
+  int max_investigations = 2;         // an object is isolated at most this often, then sorted anyway
+  std::uint64_t seed = 1;             // random
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  virtual std::string name() const = 0;
+  // `tracks` are the objects still on the table (none: Kind::none); `classes` the number of bins.
+  virtual Decision choose(const std::vector<TrackView>& tracks, int classes) = 0;
+};
+
+// "gp_ipm" and "svm" (the interactive policy; which classifier feeds it is the caller's choice), "greedy"
+// (always sort the most confident, never investigate), "random" (a random object into a random bin, the
+// thesis's baseline). Throws std::invalid_argument listing the names for anything else.
+std::unique_ptr<Policy> make_policy(const std::string& name, const PolicyOptions& options = {});
+const std::vector<std::string>& policy_names();
+
+}  // namespace gpipm::sorting

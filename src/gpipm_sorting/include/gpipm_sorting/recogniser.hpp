@@ -1,0 +1,53 @@
+#pragma once
+// The perception half of a cycle without DDS: segment the cloud, describe every object (FPFH bag of words) and
+// classify it with calibrated probabilities. What the TableSegmenter, ObjectDescriber and ObjectClassifier
+// components do over DDS, in one call, for evaluations that run hundreds of sessions.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include "gpipm_learning/classifier.hpp"
+#include "gpipm_perception/codebook.hpp"
+#include "gpipm_perception/fpfh_features.hpp"
+#include "gpipm_perception/perception_parameters.hpp"
+#include "gpipm_perception/table_segmenter.hpp"
+
+namespace gpipm::sorting {
+
+struct RecognisedObject {
+  pcl::Indices indices;            // into the input cloud
+  Eigen::Vector3f centroid;        // input cloud frame
+  Eigen::VectorXd probabilities;   // parallel to the classifier's classes
+};
+
+struct StageTime {
+  std::string stage;
+  double milliseconds = 0;
+};
+
+struct Recognition {
+  std::vector<RecognisedObject> objects;
+  std::vector<StageTime> stages;  // segment, describe, classify
+};
+
+class Recogniser {
+ public:
+  // `classifier` must be fitted on codes of `codebook`'s length; it is shared, not copied.
+  Recogniser(gpipm_perception::SegmentationParameters segmentation, gpipm_perception::DescriptionParameters description,
+             gpipm_perception::Codebook codebook, std::shared_ptr<const gpipm_learning::Classifier> classifier);
+  Recognition recognise(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud) const;
+
+ private:
+  gpipm_perception::TableSegmenter segmenter_;
+  gpipm_perception::DescriptionParameters description_;
+  gpipm_perception::FpfhFeatures features_;
+  gpipm_perception::Codebook codebook_;
+  std::shared_ptr<const gpipm_learning::Classifier> classifier_;
+};
+
+}  // namespace gpipm::sorting

@@ -1,0 +1,59 @@
+#pragma once
+// One sorting session on the simulated table without DDS: look (render), recognise, update the scene model,
+// choose an action with the policy, let the simulated operator execute it, repeat until the table is empty or
+// the cycle limit. The evaluation runs many of these; the SortingCoordinator component runs the same cycle
+// over DDS.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gpipm_scene/scene_parameters.hpp"
+#include "gpipm_sim/world.hpp"
+#include "gpipm_sorting/policy.hpp"
+#include "gpipm_sorting/recogniser.hpp"
+
+namespace gpipm::sorting {
+
+struct SessionOptions {
+  int max_cycles = 40;
+  PolicyOptions policy;
+  double pick_radius = 0.08;  // the operator grasps the object within this distance of the track's position
+  bool noise = true;
+  double camera_distance = 0.9, camera_elevation = 50, camera_azimuth = 0;
+  scene::SceneParameters scene;
+  std::uint64_t seed = 1;
+};
+
+struct CycleRecord {
+  int cycle = 0;
+  std::size_t segmented = 0;       // objects the segmentation found
+  std::size_t tracks = 0;          // objects on the table as the scene model holds them
+  Decision decision;
+  bool executed = false;           // the operator accepted the action
+  std::string outcome;             // what happened, or why it was refused
+  int object_id = 0;               // the world object acted on (0: none)
+  std::string true_category;       // its category (ground truth, for the evaluation only)
+  std::string bin;                 // sort: the bin it went to
+  bool correct = false;            // sort: bin == true category
+  std::vector<StageTime> stages;   // render, segment, describe, classify, scene, policy
+  double perception_ms = 0;        // from the observation to the chosen action
+  std::vector<double> confidences;  // of every track on the table, this cycle
+};
+
+struct SessionResult {
+  std::string policy;
+  std::string world;
+  std::size_t objects = 0;   // on the table at the start
+  std::size_t correct = 0;   // sorted into their category's bin
+  std::size_t wrong = 0;     // sorted into another bin
+  std::size_t left = 0;      // still on the table at the end
+  int investigations = 0;
+  std::vector<CycleRecord> cycles;
+  double accuracy() const { return objects ? static_cast<double>(correct) / static_cast<double>(objects) : 0.0; }
+};
+
+// `classes` are the bins, parallel to the classifier's probabilities. The world is copied and changed.
+SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy& policy,
+                          const std::vector<std::string>& classes, const SessionOptions& options);
+
+}  // namespace gpipm::sorting

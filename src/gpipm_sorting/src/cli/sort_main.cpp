@@ -1,0 +1,217 @@
+// gpipm-sort (run as `gpipm sort ...`):
+//   gpipm sort evaluate --dataset DESCRIPTORS.csv --codebook FILE [--worlds N] [--min-objects A] [--max-objects B]
+//       [--policies gp_ipm,svm,greedy,random] [--threshold T] [--max-investigations K] [--max-cycles C] [--seed S]
+//       [--params FILE] [--no-noise] [--png-dir DIR] [-o SESSIONS.csv]
+//   N generated worlds of A..B objects of the dataset's categories, each sorted once by every policy (the same
+//   world, camera and noise seed for all), with the GP (gp_ipm, greedy, random) or the SVM (svm) trained on the
+//   dataset; prints the share of objects in the right bin per policy, cycles, isolations and per-stage timings.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include <gpipm/command_line.hpp>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gpipm_learning/csv_dataset.hpp"
+#include "gpipm_learning/gp_classifier_model.hpp"
+#include "gpipm_learning/svm_classifier.hpp"
+#include "gpipm_perception/perception_parameters.hpp"
+#include "gpipm_sim/parametric_models.hpp"
+#include "gpipm_sim/world_generator.hpp"
+#include "gpipm_sorting/session_plot.hpp"
+#include "gpipm_sorting/sorting_session.hpp"
+
+namespace {
+
+using namespace gpipm::sorting;
+namespace gp = gpipm_perception;
+namespace gl = gpipm_learning;
+using Clock = std::chrono::steady_clock;
+
+const char* kUsage =
+    "usage: gpipm sort evaluate --dataset DESCRIPTORS.csv --codebook FILE [--worlds N] [--min-objects A]\n"
+    "                           [--max-objects B] [--policies gp_ipm,svm,greedy,random] [--threshold T]\n"
+    "                           [--max-investigations K] [--max-cycles C] [--seed S] [--params FILE] [--no-noise]\n"
+    "                           [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]\n"
+    "  N generated worlds (default 50) of A..B objects (4..10) of the dataset's categories, each sorted by every\n"
+    "  policy on the same world, camera and noise; the classifiers (GP for gp_ipm, greedy and random; SVM for svm)\n"
+    "  are trained on DESCRIPTORS.csv (`gpipm sim dataset`) whose codes were made with the codebook FILE.\n";
+
+using gpipm::command_line::number;
+using gpipm::command_line::split_list;
+using gpipm::command_line::UsageError;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int evaluate(const std::vector<std::string>& args) {
+  std::string dataset_path, codebook_path, params, png_dir, output;
+  int worlds = 50, min_objects = 4, max_objects = 10;
+  std::vector<std::string> policies = {"gp_ipm", "svm", "greedy", "random"};
+  SessionOptions options;
+  bool log_cycles = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--dataset") dataset_path = value();
+    else if (a == "--codebook") codebook_path = value();
+    else if (a == "--params") params = value();
+    else if (a == "--worlds") worlds = static_cast<int>(number(a, value()));
+    else if (a == "--min-objects") min_objects = static_cast<int>(number(a, value()));
+    else if (a == "--max-objects") max_objects = static_cast<int>(number(a, value()));
+    else if (a == "--policies") policies = split_list(value());
+    else if (a == "--threshold") options.policy.confidence_threshold = number(a, value());
+    else if (a == "--max-investigations") options.policy.max_investigations = static_cast<int>(number(a, value()));
+    else if (a == "--max-cycles") options.max_cycles = static_cast<int>(number(a, value()));
+    else if (a == "--seed") options.seed = static_cast<std::uint64_t>(number(a, value()));
+    else if (a == "--no-noise") options.noise = false;
+    else if (a == "--log-cycles") log_cycles = true;
+    else if (a == "--png-dir") png_dir = value();
+    else if (a == "-o" || a == "--output") output = value();
+    else throw UsageError("unknown option " + a);
+  }
+  if (dataset_path.empty() || codebook_path.empty()) throw UsageError("evaluate needs --dataset and --codebook");
+  if (worlds < 1 || min_objects < 1 || max_objects < min_objects || max_objects > 30)
+    throw UsageError("need --worlds >= 1 and 1 <= --min-objects <= --max-objects <= 30");
+  for (const auto& p : policies) make_policy(p);  // unknown names fail here, before any training
+
+  const gl::Dataset data = gl::read_csv_dataset(dataset_path);
+  for (const auto& c : data.class_names) {
+    const auto& known = gpipm::sim::model_categories();
+    if (std::find(known.begin(), known.end(), c) == known.end())
+      throw std::runtime_error(dataset_path + ": class '" + c + "' is not a category the simulator can place");
+  }
+  std::fprintf(stderr, "[evaluate] training the GP and the SVM on %zu views of %d classes from %s\n", data.size(),
+               data.num_classes(), dataset_path.c_str());
+  auto gp_model = std::make_shared<gl::GpClassifierModel>();
+  gp_model->fit(data);
+  auto svm_model = std::make_shared<gl::SvmClassifier>();
+  const bool need_svm = std::find(policies.begin(), policies.end(), "svm") != policies.end();
+  if (need_svm) svm_model->fit(data);
+  std::fprintf(stderr, "[evaluate] GP: %s\n", gp_model->fit_summary().c_str());
+  if (need_svm) std::fprintf(stderr, "[evaluate] SVM: %s\n", svm_model->fit_summary().c_str());
+  const auto sp = gp::parameters_from_file(params, "/table_segmenter", gp::declare_segmentation_parameters);
+  const auto dp = gp::parameters_from_file(params, "/object_describer", gp::declare_description_parameters);
+  const gp::Codebook codebook = gp::Codebook::load(codebook_path);
+  const Recogniser with_gp(sp, dp, codebook, gp_model);
+  std::unique_ptr<Recogniser> with_svm;
+  if (need_svm) with_svm = std::make_unique<Recogniser>(sp, dp, codebook, svm_model);
+
+  gpipm::sim::CategoryMix mix;
+  for (const auto& c : data.class_names) mix[c] = 1.0;
+  std::mt19937_64 rng(options.seed);
+  std::ofstream sessions_csv;
+  if (!output.empty()) {
+    sessions_csv.open(output);
+    if (!sessions_csv) throw std::runtime_error("cannot write " + output);
+    sessions_csv << "world,objects,policy,correct,wrong,left,cycles,investigations,accuracy\n";
+  }
+  struct Totals {
+    std::size_t objects = 0, correct = 0, wrong = 0, left = 0, sessions = 0;
+    int cycles = 0, investigations = 0;
+    std::vector<double> accuracies;
+  };
+  std::map<std::string, Totals> totals;
+  std::map<std::string, std::vector<double>> stage_ms;
+  std::vector<double> perception_ms;
+  const auto start = Clock::now();
+  for (int w = 0; w < worlds; ++w) {
+    const int n = std::uniform_int_distribution<int>(min_objects, max_objects)(rng);
+    const gpipm::sim::World world = gpipm::sim::generate_world(options.seed * 7919 + static_cast<std::uint64_t>(w), n, mix);
+    for (const std::string& name : policies) {
+      PolicyOptions po = options.policy;
+      po.seed = options.seed + static_cast<std::uint64_t>(w);
+      auto policy = make_policy(name, po);
+      SessionOptions so = options;
+      so.seed = options.seed * 31 + static_cast<std::uint64_t>(w);
+      const SessionResult r =
+          run_session(world, name == "svm" ? *with_svm : with_gp, *policy, data.class_names, so);
+      if (log_cycles)
+        for (const CycleRecord& c : r.cycles)
+          std::fprintf(stderr, "  %s %s cycle %d: %zu segmented, %zu tracks; %s track %u (%s): %s\n", r.world.c_str(),
+                       name.c_str(), c.cycle, c.segmented, c.tracks,
+                       c.decision.kind == Decision::Kind::sort ? "sort" : c.decision.kind == Decision::Kind::isolate ? "isolate" : "none",
+                       c.decision.track_id, c.decision.reason.c_str(),
+                       (c.outcome + (c.object_id ? " [object " + std::to_string(c.object_id) + ", a " + c.true_category + "]" : "")).c_str());
+      Totals& t = totals[name];
+      t.objects += r.objects;
+      t.correct += r.correct;
+      t.wrong += r.wrong;
+      t.left += r.left;
+      t.cycles += static_cast<int>(r.cycles.size());
+      t.investigations += r.investigations;
+      t.accuracies.push_back(r.accuracy());
+      ++t.sessions;
+      for (const CycleRecord& c : r.cycles) {
+        if (name == "gp_ipm" || policies.size() == 1) {
+          for (const StageTime& st : c.stages) stage_ms[st.stage].push_back(st.milliseconds);
+          perception_ms.push_back(c.perception_ms);
+        }
+      }
+      if (sessions_csv)
+        sessions_csv << r.world << "," << r.objects << "," << name << "," << r.correct << "," << r.wrong << ","
+                     << r.left << "," << r.cycles.size() << "," << r.investigations << "," << r.accuracy() << "\n";
+      if (!png_dir.empty() && w < 5)
+        write_session_png(r, png_dir + "/session_" + std::to_string(w) + "_" + name + ".png",
+                          options.policy.confidence_threshold);
+    }
+    const double secs = std::chrono::duration<double>(Clock::now() - start).count();
+    std::fprintf(stderr, "%s[evaluate] world %d / %d (%d objects)", isatty(2) ? "\r" : "", w + 1, worlds, n);
+    for (const auto& name : policies)
+      std::fprintf(stderr, "  %s %.2f", name.c_str(),
+                   totals[name].objects ? double(totals[name].correct) / double(totals[name].objects) : 0.0);
+    std::fprintf(stderr, "  %.0f s, ~%.0f s left%s", secs, secs / (w + 1) * (worlds - w - 1), isatty(2) ? "" : "\n");
+  }
+  if (isatty(2)) std::fprintf(stderr, "\n");
+  std::printf("%d worlds of %d-%d objects, %d categories (%s), threshold %.2f, at most %d isolations per object\n\n",
+              worlds, min_objects, max_objects, data.num_classes(), dataset_path.c_str(),
+              options.policy.confidence_threshold, options.policy.max_investigations);
+  std::printf("| policy | objects | right bin | wrong bin | left | right-bin share | cycles per object | isolations |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  for (const auto& name : policies) {
+    const Totals& t = totals[name];
+    std::printf("| %s | %zu | %zu | %zu | %zu | **%.1f %%** | %.2f | %d |\n", name.c_str(), t.objects, t.correct,
+                t.wrong, t.left, 100.0 * double(t.correct) / double(std::max<std::size_t>(1, t.objects)),
+                double(t.cycles) / double(std::max<std::size_t>(1, t.objects)), t.investigations);
+  }
+  std::printf("\nper cycle (median ms, %s sessions):", policies.size() == 1 ? policies[0].c_str() : "gp_ipm");
+  for (const auto& [stage, v] : stage_ms) std::printf(" %s %.1f", stage.c_str(), median(v));
+  std::printf(" | observation to action chosen %.1f\n", median(perception_ms));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  try {
+    if (args[0] == "evaluate") return evaluate({args.begin() + 1, args.end()});
+    throw UsageError("unknown verb '" + args[0] + "'");
+  } catch (const UsageError& e) {
+    std::cerr << "gpipm sort: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gpipm sort " << args[0] << ": " << e.what() << "\n";
+    return 1;
+  }
+}

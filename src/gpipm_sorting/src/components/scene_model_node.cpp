@@ -1,0 +1,194 @@
+// gpipm_sorting::SceneModel: the OctoMap scene model as a component. For every view it pairs the cloud
+// (`points`), its segmentation (`objects`) and their classification (`hypotheses`) by the cloud's stamp, moves
+// the cloud into the world frame (transform from /tf_static), integrates it, and publishes `state`: every track
+// with its status and fused class belief, and the unexpected changes of this view. Sorting actions seen on
+// `action` are announced to the model (expected removal or move); a refused one (on `result`) is withdrawn.
+// The octree is written to `save_map` (.bt) when the component is unloaded, if a path is given.
+#include <gpipm/component.hpp>
+#include <gpipm/node.hpp>
+#include <gpipm/transform_buffer.hpp>
+#include <gpipm/transforms.hpp>
+#include <gpipm_interfaces/msg/action_result.hpp>
+#include <gpipm_interfaces/msg/class_hypotheses.hpp>
+#include <gpipm_interfaces/msg/point_cloud2.hpp>
+#include <gpipm_interfaces/msg/scene_state.hpp>
+#include <gpipm_interfaces/msg/segmented_objects.hpp>
+#include <gpipm_interfaces/msg/sorting_action.hpp>
+
+#include <deque>
+#include <map>
+
+#include "gpipm_perception/pcl_conversion.hpp"
+#include "gpipm_scene/scene_model.hpp"
+#include "gpipm_sorting/scene_observation.hpp"
+
+namespace gpipm_sorting {
+
+namespace msg = gpipm_interfaces::msg;
+namespace scene = gpipm::scene;
+
+namespace {
+
+int64_t stamp_key(const msg::Time& t) { return int64_t{t.sec} * 1000000000 + t.nanosec; }
+
+uint8_t status_code(scene::TrackStatus s) {
+  switch (s) {
+    case scene::TrackStatus::present: return msg::ObjectTrack::STATUS_PRESENT;
+    case scene::TrackStatus::investigating: return msg::ObjectTrack::STATUS_INVESTIGATING;
+    case scene::TrackStatus::removed: return msg::ObjectTrack::STATUS_REMOVED;
+    case scene::TrackStatus::moved: return msg::ObjectTrack::STATUS_MOVED;
+    case scene::TrackStatus::vanished: return msg::ObjectTrack::STATUS_VANISHED;
+  }
+  return msg::ObjectTrack::STATUS_PRESENT;
+}
+
+}  // namespace
+
+class SceneModelNode : public gpipm::Node {
+ public:
+  explicit SceneModelNode(const gpipm::NodeOptions& options) : Node("scene_model", options), tf_(*this, buffer_) {
+    world_frame_ = declare_parameter<std::string>("world_frame", "world", "frame the scene is kept in");
+    save_map_ = declare_parameter<std::string>("save_map", "", "write the octree (.bt) here when unloaded");
+    scene::SceneParameters p;
+    p.resolution = declare_parameter<double>("resolution", p.resolution, "voxel edge, metres");
+    p.gate_distance = declare_parameter<double>("gate_distance", p.gate_distance, "association gate, metres");
+    model_.emplace(p);
+    state_pub_ = create_publisher<msg::SceneState>("state", gpipm::QoS::reliable(10));
+    points_sub_ = create_subscription<msg::PointCloud2>("points", gpipm::QoS::reliable(3), [this](const msg::PointCloud2& m) {
+      keep(clouds_, stamp_key(m.header.stamp), m);
+    });
+    objects_sub_ = create_subscription<msg::SegmentedObjects>(
+        "objects", gpipm::QoS::reliable(5),
+        [this](const msg::SegmentedObjects& m) { keep(objects_, stamp_key(m.header.stamp), m); });
+    hypotheses_sub_ = create_subscription<msg::ClassHypotheses>(
+        "hypotheses", gpipm::QoS::reliable(5), [this](const msg::ClassHypotheses& m) { on_hypotheses(m); });
+    action_sub_ = create_subscription<msg::SortingAction>("action", gpipm::QoS::reliable(10),
+                                                          [this](const msg::SortingAction& a) { on_action(a); });
+    result_sub_ = create_subscription<msg::ActionResult>("result", gpipm::QoS::reliable(10),
+                                                         [this](const msg::ActionResult& r) { on_result(r); });
+  }
+
+  ~SceneModelNode() override {
+    if (save_map_.empty()) return;
+    try {
+      model_->save(save_map_);
+      std::fprintf(stderr, "[scene_model] wrote the octree to %s\n", save_map_.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "[scene_model] %s\n", e.what());
+    }
+  }
+
+ private:
+  template <class T>
+  static void keep(std::map<int64_t, T>& by_stamp, int64_t key, const T& m) {
+    by_stamp[key] = m;
+    while (by_stamp.size() > 4) by_stamp.erase(by_stamp.begin());
+  }
+
+  void on_hypotheses(const msg::ClassHypotheses& h) {
+    const int64_t key = stamp_key(h.header.stamp);
+    const auto cloud = clouds_.find(key);
+    const auto objects = objects_.find(key);
+    if (cloud == clouds_.end() || objects == objects_.end()) {
+      get_logger().warn("hypotheses of a view whose %s did not arrive: view skipped",
+                        cloud == clouds_.end() ? "cloud" : "segmentation");
+      return;
+    }
+    try {
+      integrate(cloud->second, objects->second, h);
+    } catch (const std::exception& e) {
+      get_logger().error("view at %d.%09u rejected: %s", h.header.stamp.sec, h.header.stamp.nanosec, e.what());
+    }
+    clouds_.erase(clouds_.begin(), std::next(cloud));
+    objects_.erase(objects_.begin(), std::next(objects));
+  }
+
+  void integrate(const msg::PointCloud2& cloud_msg, const msg::SegmentedObjects& seg, const msg::ClassHypotheses& h) {
+    const auto cloud = gpipm_perception::to_pcl(cloud_msg);
+    const gpipm::StampedTransform t = buffer_.lookup(world_frame_, cloud_msg.header.frame_id, gpipm::Time{});
+    std::map<uint32_t, const msg::ClassHypothesis*> by_object;
+    for (const auto& x : h.hypotheses) by_object[x.object_id] = &x;
+    std::vector<gpipm::sorting::ObjectEvidence> evidence;
+    for (const auto& o : seg.objects) {
+      const auto it = by_object.find(o.id);
+      if (it == by_object.end()) continue;  // not classified (no usable points): nothing to fuse
+      if (class_names_.empty()) class_names_ = it->second->class_names;
+      gpipm::sorting::ObjectEvidence e;
+      e.indices.assign(o.indices.begin(), o.indices.end());
+      e.probabilities = Eigen::Map<const Eigen::VectorXd>(it->second->probabilities.data(),
+                                                          static_cast<Eigen::Index>(it->second->probabilities.size()));
+      evidence.push_back(std::move(e));
+    }
+    const auto result = model_->integrate(gpipm::sorting::make_observation(*cloud, t.transform, evidence));
+    msg::SceneState s;
+    s.header = cloud_msg.header;
+    s.header.frame_id = world_frame_;
+    s.cycle = static_cast<uint32_t>(result.cycle);
+    for (const scene::Track& k : model_->tracks()) {
+      msg::ObjectTrack o;
+      o.track_id = static_cast<uint32_t>(k.id);
+      o.status = status_code(k.status);
+      o.position.x = k.position.x();
+      o.position.y = k.position.y();
+      o.position.z = k.position.z();
+      o.extent.x = k.box.size.x();
+      o.extent.y = k.box.size.y();
+      o.extent.z = k.box.size.z();
+      o.occupied_voxels = static_cast<uint32_t>(k.voxels.size());
+      o.class_names = class_names_;
+      o.belief = k.belief.probabilities();
+      const int best = k.belief.most_likely();
+      o.label = best >= 0 && best < static_cast<int>(class_names_.size()) ? class_names_[best] : "";
+      o.confidence = k.belief.confidence();
+      o.observations = static_cast<uint32_t>(k.views());
+      s.tracks.push_back(std::move(o));
+    }
+    for (const auto& c : model_->unexpected_changes()) {
+      s.unexpected_changes.push_back(static_cast<uint32_t>(c.track_id));
+      get_logger().warn("unexpected change: %s", c.description.c_str());
+    }
+    state_pub_->publish(std::move(s));
+  }
+
+  void on_action(const msg::SortingAction& a) {
+    try {
+      if (a.kind == msg::SortingAction::SORT) model_->expect_removal(static_cast<int>(a.track_id));
+      else if (a.kind == msg::SortingAction::ISOLATE) model_->expect_move(static_cast<int>(a.track_id));
+      else return;
+      pending_[a.action_id] = static_cast<int>(a.track_id);
+    } catch (const std::exception& e) {
+      get_logger().error("action %llu: %s", static_cast<unsigned long long>(a.action_id), e.what());
+    }
+  }
+
+  void on_result(const msg::ActionResult& r) {
+    const auto it = pending_.find(r.action_id);
+    if (it == pending_.end()) return;
+    if (!r.success) {
+      try {
+        model_->clear_expectation(it->second);
+      } catch (const std::exception&) {
+      }
+    }
+    pending_.erase(it);
+  }
+
+  std::string world_frame_, save_map_;
+  gpipm::TransformBuffer buffer_;
+  gpipm::TransformListener tf_;
+  std::optional<scene::SceneModel> model_;
+  std::vector<std::string> class_names_;
+  std::map<int64_t, msg::PointCloud2> clouds_;
+  std::map<int64_t, msg::SegmentedObjects> objects_;
+  std::map<uint64_t, int> pending_;  // action id -> track id
+  std::shared_ptr<gpipm::Publisher<msg::SceneState>> state_pub_;
+  std::shared_ptr<gpipm::Subscription<msg::PointCloud2>> points_sub_;
+  std::shared_ptr<gpipm::Subscription<msg::SegmentedObjects>> objects_sub_;
+  std::shared_ptr<gpipm::Subscription<msg::ClassHypotheses>> hypotheses_sub_;
+  std::shared_ptr<gpipm::Subscription<msg::SortingAction>> action_sub_;
+  std::shared_ptr<gpipm::Subscription<msg::ActionResult>> result_sub_;
+};
+
+}  // namespace gpipm_sorting
+
+GPIPM_REGISTER_COMPONENT_AS(gpipm_sorting, SceneModel, gpipm_sorting::SceneModelNode)

@@ -1,0 +1,205 @@
+// gpipm_sorting::SortingCoordinator: runs the perception-action cycles over DDS. Each cycle it asks the sensor
+// for an observation (`trigger`), waits for the scene model's `state` of that view, chooses an action with the
+// policy (parameter `policy`: gp_ipm, greedy, random; svm = gp_ipm fed by an SVM classifier), sends it on
+// `action` (target = the track's position; the executor picks the object there), waits for its `result`, and
+// publishes a CycleReport on `report`. It stops when the table is seen empty twice, at `max_cycles`, or when a
+// wait times out; the reason is logged, and with `exit_when_done` the process shuts down (the demo ends).
+#include <gpipm/component.hpp>
+#include <gpipm/node.hpp>
+#include <gpipm_interfaces/msg/action_result.hpp>
+#include <gpipm_interfaces/msg/cycle_report.hpp>
+#include <gpipm_interfaces/msg/scene_state.hpp>
+#include <gpipm_interfaces/msg/sorting_action.hpp>
+#include <gpipm_interfaces/msg/string.hpp>
+
+#include <chrono>
+#include <map>
+#include <optional>
+
+#include "gpipm_sorting/policy.hpp"
+
+namespace gpipm_sorting {
+
+namespace msg = gpipm_interfaces::msg;
+namespace so = gpipm::sorting;
+using Clock = std::chrono::steady_clock;
+
+class SortingCoordinator : public gpipm::Node {
+ public:
+  explicit SortingCoordinator(const gpipm::NodeOptions& options) : Node("sorting_coordinator", options) {
+    const auto policy = declare_parameter<std::string>("policy", "gp_ipm", "gp_ipm, svm, greedy or random");
+    so::PolicyOptions po;
+    po.confidence_threshold = declare_parameter<double>("confidence_threshold", po.confidence_threshold,
+                                                        "sort only above this confidence (gp_ipm, svm)");
+    po.max_investigations = static_cast<int>(declare_parameter<int64_t>(
+        "max_investigations", po.max_investigations, "isolate an object at most this often"));
+    po.seed = static_cast<uint64_t>(declare_parameter<int64_t>("seed", 1, "seed of the random policy"));
+    policy_ = so::make_policy(policy, po);
+    max_cycles_ = static_cast<int>(declare_parameter<int64_t>("max_cycles", 40, "stop after this many cycles"));
+    observation_timeout_ = std::chrono::duration<double>(
+        declare_parameter<double>("observation_timeout", 20.0, "seconds to wait for the scene state of a view"));
+    action_timeout_ = std::chrono::duration<double>(
+        declare_parameter<double>("action_timeout", 20.0, "seconds to wait for an action's result"));
+    start_delay_ = std::chrono::duration<double>(
+        declare_parameter<double>("start_delay", 2.0, "seconds before the first cycle (discovery settles)"));
+    exit_when_done_ = declare_parameter<bool>("exit_when_done", false, "shut the process down when finished");
+    trigger_ = create_publisher<msg::String>("trigger", gpipm::QoS::reliable(10));
+    action_ = create_publisher<msg::SortingAction>("action", gpipm::QoS::reliable(10));
+    report_ = create_publisher<msg::CycleReport>("report", gpipm::QoS::reliable(50));
+    state_sub_ = create_subscription<msg::SceneState>("state", gpipm::QoS::reliable(10),
+                                                      [this](const msg::SceneState& s) { on_state(s); });
+    result_sub_ = create_subscription<msg::ActionResult>("result", gpipm::QoS::reliable(10),
+                                                         [this](const msg::ActionResult& r) { on_result(r); });
+    phase_started_ = Clock::now();
+    timer_ = create_wall_timer(std::chrono::milliseconds(20), [this] { tick(); });
+    get_logger().info("policy %s, at most %d cycles", policy_->name().c_str(), max_cycles_);
+  }
+
+ private:
+  enum class Phase { starting, observing, acting, done };
+
+  void tick() {
+    const auto waited = Clock::now() - phase_started_;
+    switch (phase_) {
+      case Phase::starting:
+        if (waited >= start_delay_) observe();
+        break;
+      case Phase::observing:
+        if (waited > observation_timeout_)
+          finish("no scene state within " + seconds(observation_timeout_) + " s of cycle " + std::to_string(cycle_) +
+                 "'s trigger on " + trigger_->topic_name() + ": is the sensor, perception or scene model running?");
+        break;
+      case Phase::acting:
+        if (waited > action_timeout_)
+          finish("no result for action " + std::to_string(action_id_) + " within " + seconds(action_timeout_) +
+                 " s on " + result_sub_->topic_name() + ": is the executor running?");
+        break;
+      case Phase::done:
+        break;
+    }
+  }
+
+  static std::string seconds(std::chrono::duration<double> d) { return std::to_string(static_cast<int>(d.count())); }
+
+  void observe() {
+    if (cycle_ >= max_cycles_) return finish("cycle limit " + std::to_string(max_cycles_) + " reached");
+    ++cycle_;
+    phase_ = Phase::observing;
+    phase_started_ = Clock::now();
+    trigger_time_ = now();
+    msg::String t;
+    t.data = "cycle " + std::to_string(cycle_);
+    trigger_->publish(std::move(t));
+  }
+
+  void on_state(const msg::SceneState& s) {
+    if (phase_ != Phase::observing) return;
+    const gpipm::Time stamp = gpipm::Time::from_sec_nanosec(s.header.stamp.sec, s.header.stamp.nanosec);
+    if (stamp < trigger_time_) return;  // a view from before this cycle's trigger
+    const auto observed = Clock::now();
+    std::vector<so::TrackView> tracks;
+    std::map<uint32_t, const msg::ObjectTrack*> by_id;
+    for (const auto& t : s.tracks) {
+      by_id[t.track_id] = &t;
+      const bool on_table = t.status == msg::ObjectTrack::STATUS_PRESENT ||
+                            t.status == msg::ObjectTrack::STATUS_INVESTIGATING ||
+                            t.status == msg::ObjectTrack::STATUS_MOVED;
+      if (!on_table || t.belief.empty() || refusals_[t.track_id] >= 2) continue;
+      so::TrackView v;
+      v.track_id = t.track_id;
+      v.position = {t.position.x, t.position.y, t.position.z};
+      v.belief = Eigen::Map<const Eigen::VectorXd>(t.belief.data(), static_cast<Eigen::Index>(t.belief.size()));
+      v.investigations = investigations_[t.track_id];
+      tracks.push_back(std::move(v));
+      if (class_names_.empty()) class_names_ = t.class_names;
+    }
+    for (uint32_t id : s.unexpected_changes)
+      get_logger().warn("cycle %d: track %u changed without an action", cycle_, id);
+    const so::Decision d = policy_->choose(tracks, static_cast<int>(class_names_.size()));
+    report_msg_ = msg::CycleReport{};
+    report_msg_.header = s.header;
+    report_msg_.cycle = static_cast<uint32_t>(cycle_);
+    report_msg_.object_count = static_cast<uint32_t>(tracks.size());
+    report_msg_.policy = policy_->name();
+    msg::StageTiming wait;
+    wait.stage = "observation";
+    wait.milliseconds = std::chrono::duration<double, std::milli>(observed - phase_started_).count();
+    report_msg_.timings = {wait};
+    if (d.kind == so::Decision::Kind::none) {
+      if (++empty_views_ >= 2) return finish("the table is empty after " + std::to_string(cycle_) + " cycles");
+      return observe();  // look once more before concluding
+    }
+    empty_views_ = 0;
+    msg::SortingAction a;
+    a.header = s.header;
+    a.action_id = ++action_id_;
+    a.cycle = static_cast<uint32_t>(cycle_);
+    a.kind = d.kind == so::Decision::Kind::sort ? msg::SortingAction::SORT : msg::SortingAction::ISOLATE;
+    a.track_id = d.track_id;
+    if (d.kind == so::Decision::Kind::sort) a.bin = class_names_.at(static_cast<std::size_t>(d.bin));
+    const msg::ObjectTrack* track = by_id.at(d.track_id);
+    a.target.x = track->position.x;
+    a.target.y = track->position.y;
+    a.target.z = track->position.z;
+    if (d.kind == so::Decision::Kind::isolate) ++investigations_[d.track_id];
+    get_logger().info("cycle %d: %zu objects; %s track %u%s (%s)", cycle_, tracks.size(),
+                      d.kind == so::Decision::Kind::sort ? "sort" : "isolate", d.track_id,
+                      d.kind == so::Decision::Kind::sort ? (" into " + a.bin).c_str() : "", d.reason.c_str());
+    msg::StageTiming decide;
+    decide.stage = "decide";
+    decide.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - observed).count();
+    report_msg_.timings.push_back(decide);
+    report_msg_.action = a;
+    phase_ = Phase::acting;
+    phase_started_ = Clock::now();
+    action_->publish(std::move(a));
+  }
+
+  void on_result(const msg::ActionResult& r) {
+    if (phase_ != Phase::acting || r.action_id != action_id_) return;
+    report_msg_.result = r;
+    msg::StageTiming act;
+    act.stage = "act";
+    act.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - phase_started_).count();
+    report_msg_.timings.push_back(act);
+    if (!r.success) {
+      ++refusals_[r.track_id];  // twice refused: a phantom of the segmentation, not offered again
+      get_logger().warn("cycle %d: action refused: %s", cycle_, r.message.c_str());
+    } else {
+      get_logger().info("cycle %d: %s", cycle_, r.message.c_str());
+      if (report_msg_.action.kind == msg::SortingAction::SORT) ++sorted_;
+    }
+    report_->publish(report_msg_);
+    observe();
+  }
+
+  void finish(const std::string& reason) {
+    if (phase_ == Phase::done) return;
+    phase_ = Phase::done;
+    get_logger().info("sorting finished: %s; %d cycles, %d objects sorted", reason.c_str(), cycle_, sorted_);
+    if (exit_when_done_) context()->shutdown("sorting finished: " + reason);
+  }
+
+  std::unique_ptr<so::Policy> policy_;
+  int max_cycles_ = 40;
+  std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2};
+  bool exit_when_done_ = false;
+  Phase phase_ = Phase::starting;
+  Clock::time_point phase_started_;
+  gpipm::Time trigger_time_;
+  int cycle_ = 0, empty_views_ = 0, sorted_ = 0;
+  uint64_t action_id_ = 0;
+  std::vector<std::string> class_names_;
+  std::map<uint32_t, int> investigations_, refusals_;
+  msg::CycleReport report_msg_;
+  std::shared_ptr<gpipm::Publisher<msg::String>> trigger_;
+  std::shared_ptr<gpipm::Publisher<msg::SortingAction>> action_;
+  std::shared_ptr<gpipm::Publisher<msg::CycleReport>> report_;
+  std::shared_ptr<gpipm::Subscription<msg::SceneState>> state_sub_;
+  std::shared_ptr<gpipm::Subscription<msg::ActionResult>> result_sub_;
+  std::shared_ptr<gpipm::Timer> timer_;
+};
+
+}  // namespace gpipm_sorting
+
+GPIPM_REGISTER_COMPONENT(gpipm_sorting, SortingCoordinator)

@@ -1,0 +1,105 @@
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+#include "gpipm_sorting/policy.hpp"
+
+namespace gpipm::sorting {
+
+int TrackView::label() const {
+  if (belief.size() == 0) return -1;
+  Eigen::Index i = 0;
+  belief.maxCoeff(&i);
+  return static_cast<int>(i);
+}
+
+double TrackView::confidence() const { return belief.size() ? belief.maxCoeff() : 0.0; }
+
+namespace {
+
+std::string percent(double p) {
+  std::ostringstream s;
+  s.precision(3);
+  s << p;
+  return s.str();
+}
+
+const TrackView& most_confident(const std::vector<TrackView>& tracks) {
+  return *std::max_element(tracks.begin(), tracks.end(),
+                           [](const TrackView& a, const TrackView& b) { return a.confidence() < b.confidence(); });
+}
+
+Decision sort(const TrackView& t, const std::string& why) {
+  return {Decision::Kind::sort, t.track_id, t.label(), why};
+}
+
+// Sorts the most confident object when it passes the threshold; otherwise isolates the least certain object
+// that may still be investigated, and looks again; when every uncertain one has been investigated enough,
+// sorts the most confident after all.
+class InteractivePolicy : public Policy {
+ public:
+  InteractivePolicy(std::string name, PolicyOptions o) : name_(std::move(name)), options_(o) {}
+  std::string name() const override { return name_; }
+  Decision choose(const std::vector<TrackView>& tracks, int) override {
+    if (tracks.empty()) return {Decision::Kind::none, 0, -1, "the table is empty"};
+    const TrackView& best = most_confident(tracks);
+    if (best.confidence() >= options_.confidence_threshold)
+      return sort(best, "confidence " + percent(best.confidence()) + " >= threshold " +
+                            percent(options_.confidence_threshold));
+    const TrackView* unsure = nullptr;
+    for (const TrackView& t : tracks)
+      if (t.investigations < options_.max_investigations && (!unsure || t.confidence() < unsure->confidence()))
+        unsure = &t;
+    if (unsure)
+      return {Decision::Kind::isolate, unsure->track_id, -1,
+              "least certain (confidence " + percent(unsure->confidence()) + "): isolate and look again"};
+    return sort(best, "every uncertain object investigated " + std::to_string(options_.max_investigations) +
+                          " times: sort the most confident (" + percent(best.confidence()) + ")");
+  }
+
+ private:
+  std::string name_;
+  PolicyOptions options_;
+};
+
+class GreedyPolicy : public Policy {
+ public:
+  std::string name() const override { return "greedy"; }
+  Decision choose(const std::vector<TrackView>& tracks, int) override {
+    if (tracks.empty()) return {Decision::Kind::none, 0, -1, "the table is empty"};
+    const TrackView& best = most_confident(tracks);
+    return sort(best, "most confident (" + percent(best.confidence()) + ")");
+  }
+};
+
+class RandomPolicy : public Policy {
+ public:
+  explicit RandomPolicy(std::uint64_t seed) : rng_(seed) {}
+  std::string name() const override { return "random"; }
+  Decision choose(const std::vector<TrackView>& tracks, int classes) override {
+    if (tracks.empty()) return {Decision::Kind::none, 0, -1, "the table is empty"};
+    if (classes < 1) throw std::invalid_argument("random policy: no bins to choose from");
+    const auto& t = tracks[std::uniform_int_distribution<std::size_t>(0, tracks.size() - 1)(rng_)];
+    const int bin = std::uniform_int_distribution<int>(0, classes - 1)(rng_);
+    return {Decision::Kind::sort, t.track_id, bin, "random object, random bin"};
+  }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& policy_names() {
+  static const std::vector<std::string> names = {"gp_ipm", "svm", "greedy", "random"};
+  return names;
+}
+
+std::unique_ptr<Policy> make_policy(const std::string& name, const PolicyOptions& options) {
+  if (name == "gp_ipm" || name == "svm") return std::make_unique<InteractivePolicy>(name, options);
+  if (name == "greedy") return std::make_unique<GreedyPolicy>();
+  if (name == "random") return std::make_unique<RandomPolicy>(options.seed);
+  throw std::invalid_argument("unknown policy '" + name + "' (gp_ipm, svm, greedy, random)");
+}
+
+}  // namespace gpipm::sorting

@@ -1,0 +1,120 @@
+#include "gpipm_sorting/sorting_session.hpp"
+
+#include <chrono>
+#include <map>
+
+#include "gpipm_scene/scene_model.hpp"
+#include "gpipm_sim/camera.hpp"
+#include "gpipm_sim/pcl_cloud.hpp"
+#include "gpipm_sim/rgbd_camera.hpp"
+#include "gpipm_sim/sim_operator.hpp"
+#include "gpipm_sorting/scene_observation.hpp"
+
+namespace gpipm::sorting {
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+}  // namespace
+
+SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy& policy,
+                          const std::vector<std::string>& classes, const SessionOptions& options) {
+  SessionResult result;
+  result.policy = policy.name();
+  result.world = world.name;
+  result.objects = world.objects.size();
+  sim::prepare(world);
+  sim::DepthNoiseOptions noise;
+  noise.enabled = options.noise;
+  sim::RgbdCamera camera(sim::CameraIntrinsics{},
+                         sim::default_camera_pose(world.table, options.camera_distance, options.camera_elevation,
+                                                  options.camera_azimuth),
+                         noise, options.seed);
+  scene::SceneParameters scene_parameters = options.scene;
+  scene_parameters.class_count = static_cast<int>(classes.size());
+  scene::SceneModel model(scene_parameters);
+  sim::SimOperator arm(options.seed);
+  std::map<int, int> investigations;
+  // Tracks the operator found nothing at, twice: phantoms of the segmentation, not offered to the policy again.
+  std::map<int, int> refusals;
+  for (int cycle = 1; cycle <= options.max_cycles && !world.objects.empty(); ++cycle) {
+    CycleRecord rec;
+    rec.cycle = cycle;
+    const auto start = Clock::now();
+    auto t = Clock::now();
+    const sim::RgbdFrame frame = camera.render(world);
+    rec.stages.push_back({"render", ms_since(t)});
+    const auto perception_start = Clock::now();  // the observation exists: from here to the chosen action
+    const pcl::PointCloud<pcl::PointXYZRGBA> cloud = sim::to_pcl_cloud(frame.cloud);
+    const Recognition recognition = recogniser.recognise(cloud);
+    rec.stages.insert(rec.stages.end(), recognition.stages.begin(), recognition.stages.end());
+    rec.segmented = recognition.objects.size();
+    t = Clock::now();
+    std::vector<ObjectEvidence> evidence;
+    for (const RecognisedObject& r : recognition.objects) evidence.push_back({r.indices, r.probabilities});
+    model.integrate(make_observation(cloud, frame.world_T_camera, evidence));
+    rec.stages.push_back({"scene", ms_since(t)});
+    t = Clock::now();
+    std::vector<TrackView> tracks;
+    for (const scene::Track& k : model.tracks()) {
+      if (!scene::is_active(k.status) || k.views() == 0 || refusals[k.id] >= 2) continue;
+      TrackView v;
+      v.track_id = static_cast<std::uint32_t>(k.id);
+      v.position = k.position;
+      const auto& b = k.belief.probabilities();
+      v.belief = Eigen::Map<const Eigen::VectorXd>(b.data(), static_cast<Eigen::Index>(b.size()));
+      v.investigations = investigations[k.id];
+      rec.confidences.push_back(v.confidence());
+      tracks.push_back(std::move(v));
+    }
+    rec.tracks = tracks.size();
+    rec.decision = policy.choose(tracks, static_cast<int>(classes.size()));
+    rec.stages.push_back({"policy", ms_since(t)});
+    rec.perception_ms = ms_since(perception_start);
+    (void)start;
+    if (rec.decision.kind == Decision::Kind::none) {
+      // The model sees nothing on a table that is not empty: look again (the cycle limit ends a blind session).
+      rec.outcome = rec.decision.reason;
+      result.cycles.push_back(std::move(rec));
+      continue;
+    }
+    const int track_id = static_cast<int>(rec.decision.track_id);
+    const scene::Track& track = model.track(track_id);
+    std::string why;
+    const int object = sim::object_near(world, track.position.head<2>(), options.pick_radius, &why);
+    if (object == 0) {
+      rec.outcome = "refused: " + why;
+      refusals[track_id]++;
+      result.cycles.push_back(std::move(rec));
+      continue;
+    }
+    rec.object_id = object;
+    rec.true_category = world.find(object)->model.category;
+    if (rec.decision.kind == Decision::Kind::sort) {
+      rec.bin = classes.at(static_cast<std::size_t>(rec.decision.bin));
+      model.expect_removal(track_id);
+      const sim::ActionResult r = arm.apply(world, sim::Action::remove(object, rec.bin));
+      rec.executed = r.accepted;
+      if (!r.accepted) model.clear_expectation(track_id);
+      rec.correct = r.accepted && rec.bin == rec.true_category;
+      rec.outcome = r.accepted ? "sorted into " + rec.bin : "refused: " + r.reason;
+      if (r.accepted) (rec.correct ? result.correct : result.wrong)++;
+    } else {
+      model.expect_move(track_id);
+      const sim::ActionResult r = arm.apply(world, sim::Action::move(object));
+      rec.executed = r.accepted;
+      if (!r.accepted) model.clear_expectation(track_id);
+      investigations[track_id]++;
+      result.investigations++;
+      rec.outcome = r.accepted ? "isolated" : "refused: " + r.reason;
+    }
+    result.cycles.push_back(std::move(rec));
+  }
+  result.left = world.objects.size();
+  return result;
+}
+
+}  // namespace gpipm::sorting
