@@ -43,4 +43,8 @@ if(BUILD_TESTING)
   gpipm_add_gtest(test_bag_system src/test_bag_system.cpp src/process_helpers.cpp
     LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 600)
   target_compile_definitions(test_bag_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+  # The sorting demo end to end, and the scene model's unexpected changes.
+  gpipm_add_gtest(test_sorting_system src/test_sorting_system.cpp src/process_helpers.cpp
+    LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 900)
+  target_compile_definitions(test_sorting_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
 endif()

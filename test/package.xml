@@ -10,6 +10,7 @@
   <depend>gpipm_cli</depend>
   <depend>gpipm_bag</depend>
   <depend>gpipm_sim</depend>
+  <depend>gpipm_sorting</depend>
   <depend>gpipm_perception</depend>
   <depend>gpipm_learning</depend>
   <test_depend>gtest</test_depend>

@@ -54,14 +54,22 @@ class SceneModelNode : public gpipm::Node {
     p.gate_distance = declare_parameter<double>("gate_distance", p.gate_distance, "association gate, metres");
     model_.emplace(p);
     state_pub_ = create_publisher<msg::SceneState>("state", gpipm::QoS::reliable(10));
+    // The three parts of a view arrive in any order (the 5 MB cloud often after the small hypotheses computed
+    // from it): each is kept by its stamp until the view is complete.
     points_sub_ = create_subscription<msg::PointCloud2>("points", gpipm::QoS::reliable(3), [this](const msg::PointCloud2& m) {
       keep(clouds_, stamp_key(m.header.stamp), m);
+      try_integrate(stamp_key(m.header.stamp));
     });
-    objects_sub_ = create_subscription<msg::SegmentedObjects>(
-        "objects", gpipm::QoS::reliable(5),
-        [this](const msg::SegmentedObjects& m) { keep(objects_, stamp_key(m.header.stamp), m); });
-    hypotheses_sub_ = create_subscription<msg::ClassHypotheses>(
-        "hypotheses", gpipm::QoS::reliable(5), [this](const msg::ClassHypotheses& m) { on_hypotheses(m); });
+    objects_sub_ = create_subscription<msg::SegmentedObjects>("objects", gpipm::QoS::reliable(5),
+                                                              [this](const msg::SegmentedObjects& m) {
+                                                                keep(objects_, stamp_key(m.header.stamp), m);
+                                                                try_integrate(stamp_key(m.header.stamp));
+                                                              });
+    hypotheses_sub_ = create_subscription<msg::ClassHypotheses>("hypotheses", gpipm::QoS::reliable(5),
+                                                                [this](const msg::ClassHypotheses& m) {
+                                                                  keep(hypotheses_, stamp_key(m.header.stamp), m);
+                                                                  try_integrate(stamp_key(m.header.stamp));
+                                                                });
     action_sub_ = create_subscription<msg::SortingAction>("action", gpipm::QoS::reliable(10),
                                                           [this](const msg::SortingAction& a) { on_action(a); });
     result_sub_ = create_subscription<msg::ActionResult>("result", gpipm::QoS::reliable(10),
@@ -85,22 +93,20 @@ class SceneModelNode : public gpipm::Node {
     while (by_stamp.size() > 4) by_stamp.erase(by_stamp.begin());
   }
 
-  void on_hypotheses(const msg::ClassHypotheses& h) {
-    const int64_t key = stamp_key(h.header.stamp);
+  void try_integrate(int64_t key) {
     const auto cloud = clouds_.find(key);
     const auto objects = objects_.find(key);
-    if (cloud == clouds_.end() || objects == objects_.end()) {
-      get_logger().warn("hypotheses of a view whose %s did not arrive: view skipped",
-                        cloud == clouds_.end() ? "cloud" : "segmentation");
-      return;
-    }
+    const auto hypotheses = hypotheses_.find(key);
+    if (cloud == clouds_.end() || objects == objects_.end() || hypotheses == hypotheses_.end()) return;
     try {
-      integrate(cloud->second, objects->second, h);
+      integrate(cloud->second, objects->second, hypotheses->second);
     } catch (const std::exception& e) {
-      get_logger().error("view at %d.%09u rejected: %s", h.header.stamp.sec, h.header.stamp.nanosec, e.what());
+      get_logger().error("view at %lld ns rejected: %s", static_cast<long long>(key), e.what());
     }
+    // This view and every older, incomplete one are done with.
     clouds_.erase(clouds_.begin(), std::next(cloud));
     objects_.erase(objects_.begin(), std::next(objects));
+    hypotheses_.erase(hypotheses_.begin(), std::next(hypotheses));
   }
 
   void integrate(const msg::PointCloud2& cloud_msg, const msg::SegmentedObjects& seg, const msg::ClassHypotheses& h) {
@@ -180,6 +186,7 @@ class SceneModelNode : public gpipm::Node {
   std::vector<std::string> class_names_;
   std::map<int64_t, msg::PointCloud2> clouds_;
   std::map<int64_t, msg::SegmentedObjects> objects_;
+  std::map<int64_t, msg::ClassHypotheses> hypotheses_;
   std::map<uint64_t, int> pending_;  // action id -> track id
   std::shared_ptr<gpipm::Publisher<msg::SceneState>> state_pub_;
   std::shared_ptr<gpipm::Subscription<msg::PointCloud2>> points_sub_;

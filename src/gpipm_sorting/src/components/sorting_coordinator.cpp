@@ -40,6 +40,9 @@ class SortingCoordinator : public gpipm::Node {
         declare_parameter<double>("observation_timeout", 20.0, "seconds to wait for the scene state of a view"));
     action_timeout_ = std::chrono::duration<double>(
         declare_parameter<double>("action_timeout", 20.0, "seconds to wait for an action's result"));
+    retrigger_after_ = std::chrono::duration<double>(declare_parameter<double>(
+        "retrigger_after", 4.0, "seconds without a scene state before the view is requested again"));
+    max_retries_ = static_cast<int>(declare_parameter<int64_t>("max_retries", 3, "view requests per cycle beyond the first"));
     start_delay_ = std::chrono::duration<double>(
         declare_parameter<double>("start_delay", 2.0, "seconds before the first cycle (discovery settles)"));
     exit_when_done_ = declare_parameter<bool>("exit_when_done", false, "shut the process down when finished");
@@ -65,7 +68,15 @@ class SortingCoordinator : public gpipm::Node {
         if (waited >= start_delay_) observe();
         break;
       case Phase::observing:
-        if (waited > observation_timeout_)
+        // A best-effort camera may lose a 5 MB frame: ask again a few times before concluding the chain is down.
+        if (waited > retrigger_after_ && retries_ < max_retries_ && waited <= observation_timeout_) {
+          ++retries_;
+          get_logger().warn("cycle %d: no scene state %.1f s after the trigger (a lost view?): triggering again (%d of %d)",
+                            cycle_, retrigger_after_.count(), retries_, max_retries_);
+          send_trigger();
+          break;
+        }
+        if (Clock::now() - cycle_started_ > observation_timeout_)
           finish("no scene state within " + seconds(observation_timeout_) + " s of cycle " + std::to_string(cycle_) +
                  "'s trigger on " + trigger_->topic_name() + ": is the sensor, perception or scene model running?");
         break;
@@ -85,6 +96,12 @@ class SortingCoordinator : public gpipm::Node {
     if (cycle_ >= max_cycles_) return finish("cycle limit " + std::to_string(max_cycles_) + " reached");
     ++cycle_;
     phase_ = Phase::observing;
+    retries_ = 0;
+    cycle_started_ = Clock::now();
+    send_trigger();
+  }
+
+  void send_trigger() {
     phase_started_ = Clock::now();
     trigger_time_ = now();
     msg::String t;
@@ -182,7 +199,9 @@ class SortingCoordinator : public gpipm::Node {
 
   std::unique_ptr<so::Policy> policy_;
   int max_cycles_ = 40;
-  std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2};
+  std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2}, retrigger_after_{4};
+  int max_retries_ = 3, retries_ = 0;
+  Clock::time_point cycle_started_;
   bool exit_when_done_ = false;
   Phase phase_ = Phase::starting;
   Clock::time_point phase_started_;

@@ -1,0 +1,146 @@
+// The interactive sorting system as a user runs it: a classifier trained on simulated turntable views, then the
+// demo launch (simulated sensor and operator, perception, classifier, scene model, coordinator, recorder, each
+// container a process) sorting a fixed world until the table is empty; and the scene model noticing a change
+// nobody announced.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <gpipm/executor.hpp>
+#include <gpipm/node.hpp>
+#include <gpipm_interfaces/msg/scene_state.hpp>
+#include <gpipm_interfaces/msg/string.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "gpipm_bag/mcap_reader.hpp"
+#include "process_helpers.hpp"
+
+using namespace gpipm;
+using namespace gpipm::system_tests;
+using namespace std::chrono_literals;
+namespace msg = gpipm_interfaces::msg;
+namespace fs = std::filesystem;
+
+namespace {
+
+class SortingSystem : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("gpipm_sorting_system_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    // A small classifier: 4 categories, 2 instances each, 4 views.
+    const CommandResult d = run_command(
+        {gpipm_exe(), "sim", "dataset", "-o", path("d.csv"), "--categories", "can,bowl,box,ball", "--instances", "2",
+         "--poses", "1", "--azimuths", "4", "--elevations", "45", "--words", "32", "--save-codebook", path("cb.txt")},
+        300s);
+    ASSERT_EQ(d.exit_code, 0) << d.output;
+    const CommandResult t = run_command({gpipm_exe(), "learn", "train", path("d.csv"), "-o", path("m.gpm"), "--quiet"}, 120s);
+    ASSERT_EQ(t.exit_code, 0) << t.output;
+    // A fixed world of those categories.
+    const CommandResult w = run_command({gpipm_exe(), "sim", "render", "--seed", "4", "--objects", "4", "--categories",
+                                         "can,bowl,box,ball", "-o", path("world")},
+                                        60s);
+    ASSERT_EQ(w.exit_code, 0) << w.output;
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static std::string path(const std::string& name) { return (dir_ / name).string(); }
+  // gpipm launch from the workspace root, where the launch files' config/ paths are.
+  static std::vector<std::string> launch(const std::vector<std::string>& args) {
+    std::string cmd = "cd '" + workspace_file("") + "' && exec '" + gpipm_exe() + "' launch";
+    for (const auto& a : args) cmd += " '" + a + "'";
+    return {"/bin/sh", "-c", cmd};
+  }
+  static fs::path dir_;
+};
+fs::path SortingSystem::dir_;
+
+std::map<std::string, uint64_t> counts(const std::string& file) {
+  std::map<std::string, uint64_t> n;
+  bag::McapReader r(file);
+  for (const auto& [id, c] : r.channels()) {
+    const auto it = r.statistics().channel_message_counts.find(id);
+    n[c.topic] += it == r.statistics().channel_message_counts.end() ? 0 : it->second;
+  }
+  return n;
+}
+
+TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
+  const CommandResult r = run_command(launch({"bringup/sorting_demo.launch.yaml", "model:=" + path("m.gpm"),
+                                              "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml"),
+                                              "record:=" + path("session.mcap"), "map:=" + path("scene.bt")}),
+                                      240s);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "sorting finished: the table is empty")) << r.output;
+  EXPECT_TRUE(contains(r.output, "all processes ended cleanly")) << r.output;
+  EXPECT_GT(fs::file_size(path("scene.bt")), 0u);
+
+  // Every topic of every cycle is in the recording: each request made a frame on every sensor topic, and each
+  // view the segmenter received went through the whole chain (a best-effort camera frame may be lost on the way:
+  // the coordinator then asks again, so there can be more frames than scene states, never fewer).
+  const auto n = counts(path("session.mcap"));
+  const auto count = [&](const char* topic) { return n.count(topic) ? n.at(topic) : 0; };
+  const uint64_t requests = count("/sensor/trigger");
+  for (const char* topic : {"/sensor/points", "/sensor/image", "/sensor/depth", "/sensor/ground_truth"})
+    EXPECT_EQ(count(topic), requests) << topic;
+  const uint64_t views = count("/scene/state");
+  for (const char* topic : {"/perception/objects", "/perception/descriptors", "/perception/hypotheses"})
+    EXPECT_EQ(count(topic), views) << topic;
+  EXPECT_LE(views, requests);
+  const uint64_t actions = count("/sim/action");
+  EXPECT_GE(actions, 4u);
+  EXPECT_GE(views, actions + 2) << "a view before every action, and the empty table seen twice";
+  EXPECT_EQ(count("/sim/result"), actions);
+  EXPECT_EQ(count("/sorting/report"), actions);
+  EXPECT_EQ(count("/sim/world"), 5u) << "the world at the start and after each of the 4 sorts";
+  EXPECT_EQ(count("/tf_static"), 1u);
+
+  // The last scene state: every sorted object's track is removed (its voxels were seen free).
+  const CommandResult e = run_command({gpipm_exe(), "bag", "export", path("session.mcap"), "--topic", "/scene/state",
+                                       "--format", "jsonl", "-o", path("state.jsonl")},
+                                      60s);
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  std::ifstream in(path("state.jsonl"));
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  size_t removed = 0;
+  for (size_t at = 0; (at = last.find("\"status\": 2", at)) != std::string::npos; ++at) ++removed;
+  EXPECT_GE(removed, 4u) << last.substr(0, 2000);
+}
+
+TEST_F(SortingSystem, SceneModelReportsAChangeNobodyAnnounced) {
+  Background system(launch({"test/data/scene_change.launch.yaml", "model:=" + path("m.gpm"),
+                            "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml")}),
+                    "launch");
+  ASSERT_TRUE(system.wait_for_text("loaded gpipm_sorting::SceneModel", 60s)) << system.output();
+  NodeOptions o;
+  o.publish_logs = false;
+  Node n("scene_change_test", "/", o);
+  SingleThreadedExecutor ex;
+  ex.add_node(n);
+  std::vector<msg::SceneState> states;
+  auto sub = n.create_subscription<msg::SceneState>("/scene/state", QoS::reliable(10),
+                                                    [&](const msg::SceneState& s) { states.push_back(s); });
+  auto trigger = n.create_publisher<msg::String>("/sensor/trigger", QoS::reliable(10));
+  auto disturb = n.create_publisher<msg::String>("/sim/disturb", QoS::reliable(10));
+  ASSERT_TRUE(trigger->wait_for_subscriptions(1, 20s));
+  ASSERT_TRUE(disturb->wait_for_subscriptions(1, 20s));
+  ASSERT_TRUE(ex.spin_until([&] { return sub->remote_publisher_count() > 0; }, 20s));
+  trigger->publish(msg::String{"look"});
+  ASSERT_TRUE(ex.spin_until([&] { return !states.empty(); }, 30s)) << system.output();
+  EXPECT_TRUE(states.back().unexpected_changes.empty());
+  const size_t tracks = states.back().tracks.size();
+  EXPECT_GE(tracks, 3u);
+  // The operator moves object 1 without anyone asking; the next view shows it elsewhere.
+  disturb->publish(msg::String{"move 1"});
+  ASSERT_TRUE(system.wait_for_text("disturbed the world: move 1", 10s)) << system.output();
+  std::this_thread::sleep_for(300ms);  // the new world reaches the sensor
+  trigger->publish(msg::String{"look again"});
+  ASSERT_TRUE(ex.spin_until([&] { return states.size() >= 2; }, 30s)) << system.output();
+  EXPECT_FALSE(states.back().unexpected_changes.empty()) << system.output();
+  EXPECT_TRUE(system.wait_for_text("unexpected change", 5s)) << system.output();
+  system.stop(SIGINT, 30s);
+}
+
+}  // namespace
