@@ -105,3 +105,5 @@ launch:
           param:
             - {name: output, value: "$(var record)"}
             - {name: exclude, value: "^/rosout$"}
+            # The session's own description goes into the recording (paths from the workspace root).
+            - {name: attach, value: [bringup/sorting_demo.launch.yaml, config/perception.params.yaml]}

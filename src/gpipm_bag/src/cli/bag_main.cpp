@@ -28,7 +28,7 @@ const char* kUsage =
     "       gpipm bag export FILE --topic T --format csv|jsonl (gpipm bag export --help)\n"
     "       gpipm bag info FILE [--json]\n"
     "       gpipm bag recover FILE -o OUT [--compression zstd|lz4|none]\n"
-    "  info:    topics, types, message counts and rates, duration, size, compression, metadata records.\n"
+    "  info:    topics, types, message counts and rates, duration, size, compression, metadata, attachments.\n"
     "  recover: a file without footer (a recorder killed with SIGKILL) rewritten as a valid file holding every\n"
     "           message of its complete chunks.\n";
 
@@ -96,6 +96,13 @@ int info(const std::string& path, bool json) {
       std::printf("}}");
       first = false;
     }
+    std::printf("], \"attachments\": [");
+    first = true;
+    for (const AttachmentIndex& a : reader.attachment_indexes()) {
+      std::printf("%s{\"name\": %s, \"media_type\": %s, \"bytes\": %llu}", first ? "" : ", ", quoted(a.name).c_str(),
+                  quoted(a.media_type).c_str(), static_cast<unsigned long long>(a.data_size));
+      first = false;
+    }
     std::printf("]}\n");
     return 0;
   }
@@ -119,6 +126,10 @@ int info(const std::string& path, bool json) {
     std::printf("\nmetadata %s:\n", m.name.c_str());
     for (const auto& [k, v] : m.metadata) std::printf("  %s: %s\n", k.c_str(), v.c_str());
   }
+  if (!reader.attachment_indexes().empty()) std::printf("\nattachments:\n");
+  for (const AttachmentIndex& a : reader.attachment_indexes())
+    std::printf("  %s (%s, %llu bytes)\n", a.name.c_str(), a.media_type.c_str(),
+                static_cast<unsigned long long>(a.data_size));
   return 0;
 }
 
