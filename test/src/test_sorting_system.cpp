@@ -3,11 +3,15 @@
 // container a process) sorting a fixed world until the table is empty; and the scene model noticing a change
 // nobody announced.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
+#include <gpipm_interfaces/msg/class_hypotheses.hpp>
+#include <gpipm_interfaces/msg/point_cloud2.hpp>
 #include <gpipm_interfaces/msg/scene_state.hpp>
+#include <gpipm_interfaces/msg/segmented_objects.hpp>
 #include <gpipm_interfaces/msg/string.hpp>
 
 #include <filesystem>
@@ -140,6 +144,77 @@ TEST_F(SortingSystem, SceneModelReportsAChangeNobodyAnnounced) {
   ASSERT_TRUE(ex.spin_until([&] { return states.size() >= 2; }, 30s)) << system.output();
   EXPECT_FALSE(states.back().unexpected_changes.empty()) << system.output();
   EXPECT_TRUE(system.wait_for_text("unexpected change", 5s)) << system.output();
+  system.stop(SIGINT, 30s);
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(SortingSystem, KillingThePerceptionContainerEndsTheSessionWithTheReason) {
+  Background demo(launch({"bringup/sorting_demo.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
+                          "world:=" + path("world.yaml"), "record:=" + path("killed.mcap")}),
+                  "launch");
+  ASSERT_TRUE(demo.wait_for_text("cycle 1:", 60s)) << demo.output();
+  // The launcher names each container's pid when it starts it.
+  const std::string out = demo.output();
+  const std::string marker = "started container 'perception_container' (pid ";
+  const auto at = out.find(marker);
+  ASSERT_NE(at, std::string::npos) << out;
+  const pid_t pid = static_cast<pid_t>(std::stol(out.substr(at + marker.size())));
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  double seconds = 0;
+  const int rc = demo.stop(0, 60s, &seconds);  // no signal: wait for the launch to end by itself
+  EXPECT_NE(rc, 0) << demo.output();
+  EXPECT_LT(seconds, 30.0) << "no hang";
+  EXPECT_TRUE(contains(demo.output(), "required process 'perception_container' failed")) << demo.output();
+  EXPECT_TRUE(contains(demo.output(), "process 'sorting_container' exited with status 0")) << demo.output();
+  // What was recorded before is a valid file.
+  EXPECT_NO_THROW(bag::McapReader{path("killed.mcap")});
+}
+
+TEST_F(SortingSystem, AMalformedViewIsRejectedWithTheReason) {
+  Background system(launch({"test/data/scene_change.launch.yaml", "model:=" + path("m.gpm"),
+                            "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml")}),
+                    "launch");
+  ASSERT_TRUE(system.wait_for_text("loaded gpipm_sorting::SceneModel", 60s)) << system.output();
+  NodeOptions o;
+  o.publish_logs = false;
+  Node n("malformed_view_test", "/", o);
+  SingleThreadedExecutor ex;
+  ex.add_node(n);
+  // A cloud whose data is shorter than width x height x point_step, with a segmentation and hypotheses of the
+  // same stamp: the scene model must refuse the view and say why, and keep running.
+  auto points = n.create_publisher<msg::PointCloud2>("/sensor/points", QoS::reliable(3));
+  auto objects = n.create_publisher<msg::SegmentedObjects>("/perception/objects", QoS::reliable(5));
+  auto hypotheses = n.create_publisher<msg::ClassHypotheses>("/perception/hypotheses", QoS::reliable(5));
+  ASSERT_TRUE(points->wait_for_subscriptions(2, 20s));  // the segmenter and the scene model
+  ASSERT_TRUE(hypotheses->wait_for_subscriptions(1, 20s));
+  msg::PointCloud2 c;
+  c.header.frame_id = "camera";
+  c.header.stamp.sec = 42;
+  c.width = 640;
+  c.height = 480;
+  c.point_step = 16;
+  c.row_step = 640 * 16;
+  for (const char* f : {"x", "y", "z"}) {
+    msg::PointField pf;
+    pf.name = f;
+    pf.offset = static_cast<uint32_t>(4 * c.fields.size());
+    pf.datatype = 7;
+    pf.count = 1;
+    c.fields.push_back(pf);
+  }
+  c.data.resize(1000);
+  msg::SegmentedObjects s;
+  s.header = c.header;
+  msg::ClassHypotheses h;
+  h.header = c.header;
+  points->publish(c);
+  objects->publish(s);
+  hypotheses->publish(h);
+  EXPECT_TRUE(system.wait_for_text("view at 42000000000 ns rejected", 20s)) << system.output();
+  EXPECT_TRUE(system.running());
   system.stop(SIGINT, 30s);
 }
 
