@@ -44,7 +44,10 @@ add_library(gpipm_calibration SHARED
   src/handeye_synthetic.cpp
   src/handeye_observations.cpp
   src/handeye_evaluation.cpp
-  src/apriltag_detector.cpp)
+  src/apriltag_detector.cpp
+  src/pan_tilt_head.cpp
+  src/pan_tilt_calibration.cpp
+  src/pan_tilt_synthetic.cpp)
 target_include_directories(gpipm_calibration PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gpipm_calibration PUBLIC ${OpenCV_LIBS} Eigen3::Eigen PRIVATE Ceres::ceres yaml-cpp)
@@ -74,13 +77,38 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_calibrationConfig.cmake" DESTIN
 install(TARGETS gpipm-calibrate RUNTIME DESTINATION lib/gpipm_calibration)
 install(DIRECTORY include/ DESTINATION include)
 
+# The component (CameraExtrinsics): the calibrated extrinsics on /tf and /tf_static. Needs the workspace runtime;
+# without it the library and the command still build alone.
+find_package(gpipm_runtime QUIET)
+find_package(gpipm_interfaces QUIET)
+if(gpipm_runtime_FOUND AND gpipm_interfaces_FOUND)
+  add_library(gpipm_calibration_components SHARED src/components/camera_extrinsics.cpp)
+  target_link_libraries(gpipm_calibration_components PRIVATE gpipm_calibration gpipm_runtime::gpipm_runtime
+    gpipm_interfaces::gpipm_interfaces)
+  gpipm_register_component(gpipm_calibration_components "gpipm_calibration::CameraExtrinsics")
+  install(TARGETS gpipm_calibration_components LIBRARY DESTINATION lib)
+  if(BUILD_TESTING)
+    # Over DDS: its own domains (ids from 175), away from the other packages' tests.
+    find_package(GTest REQUIRED)
+    set(GPIPM_TEST_DOMAIN_BASE 190)
+    gpipm_add_gtest(test_camera_extrinsics test/test_camera_extrinsics.cpp LIBS gpipm_calibration
+      gpipm_runtime::gpipm_runtime gpipm_interfaces::gpipm_interfaces TIMEOUT 120)
+    target_compile_definitions(test_camera_extrinsics PRIVATE
+      GPIPM_CAMERA_EXTRINSICS_LIBRARY="$<TARGET_FILE:gpipm_calibration_components>")
+    add_dependencies(test_camera_extrinsics gpipm_calibration_components)
+  endif()
+else()
+  message(STATUS "gpipm_calibration: gpipm_runtime or gpipm_interfaces not found; the CameraExtrinsics component is not built")
+endif()
+
 if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # Default data folder: the workspace's ../shared/data; GPIPM_DATA overrides it at run time.
   get_filename_component(GPIPM_CALIBRATION_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
-  foreach(name test_camera_info_yaml test_intrinsic test_stereo test_handeye test_handeye_synthetic test_cli)
+  foreach(name test_camera_info_yaml test_intrinsic test_stereo test_handeye test_handeye_synthetic test_cli
+      test_pan_tilt_head)
     add_executable(${name} test/${name}.cpp)
     target_compile_definitions(${name} PRIVATE GPIPM_CALIBRATION_DEFAULT_DATA="${GPIPM_CALIBRATION_DEFAULT_DATA}"
       GPIPM_CALIBRATE_EXE="$<TARGET_FILE:gpipm-calibrate>")

@@ -13,7 +13,8 @@ void write_session_png(const SessionResult& s, const std::string& path, double t
   const int cycles = std::max<int>(1, static_cast<int>(s.cycles.size()));
   const int left = 70, right = 20, top = 50, plot_h = 260, bar_h = 26, bottom = 60;
   const int step = std::max(18, std::min(60, 900 / cycles));
-  const int width = left + right + step * cycles, height = top + plot_h + bar_h + bottom;
+  // Wide enough for the title and the legend even when the session is short.
+  const int width = std::max(left + right + step * cycles, 900), height = top + plot_h + bar_h + bottom;
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   const auto y_of = [&](double c) { return top + static_cast<int>((1.0 - c) * plot_h); };
   cv::rectangle(img, {left, top}, {left + step * cycles, top + plot_h}, {0, 0, 0}, 1);
