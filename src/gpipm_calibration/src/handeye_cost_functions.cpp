@@ -18,12 +18,7 @@ ChainReprojectionCost::ChainReprojectionCost(const Eigen::Isometry3d& h, const c
   point[2] = target_point.z;
   observed[0] = obs.x;
   observed[1] = obs.y;
-  fx = camera.camera_matrix(0, 0);
-  fy = camera.camera_matrix(1, 1);
-  cx = camera.camera_matrix(0, 2);
-  cy = camera.camera_matrix(1, 2);
-  for (int i = 0; i < camera.distortion_coefficients.cols && i < 8; ++i)
-    k[i] = camera.distortion_coefficients.at<double>(0, i);
+  projection = CameraProjection(camera);
 }
 
 template <typename T>
@@ -43,14 +38,7 @@ bool ChainReprojectionCost::operator()(const T* x, const T* w, const T* d, T* re
   const T inverse_rotation[3] = {-x[0], -x[1], -x[2]};
   T pc[3];
   ceres::AngleAxisRotatePoint(inverse_rotation, ph, pc);
-  // Pinhole with OpenCV's rational / plumb_bob distortion (k4..k6 are zero for plumb_bob).
-  const T xn = pc[0] / pc[2], yn = pc[1] / pc[2];
-  const T r2 = xn * xn + yn * yn, r4 = r2 * r2, r6 = r4 * r2;
-  const T radial = (T(1) + T(k[0]) * r2 + T(k[1]) * r4 + T(k[4]) * r6) / (T(1) + T(k[5]) * r2 + T(k[6]) * r4 + T(k[7]) * r6);
-  const T xd = xn * radial + T(2 * k[2]) * xn * yn + T(k[3]) * (r2 + T(2) * xn * xn);
-  const T yd = yn * radial + T(k[2]) * (r2 + T(2) * yn * yn) + T(2 * k[3]) * xn * yn;
-  residual[0] = T(fx) * xd + T(cx) - T(observed[0]);
-  residual[1] = T(fy) * yd + T(cy) - T(observed[1]);
+  projection.residual(pc, observed, residual);
   return true;
 }
 

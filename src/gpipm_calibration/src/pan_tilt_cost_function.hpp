@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include "gpipm_calibration/camera_info.hpp"
+#include "gpipm_calibration/camera_projection.hpp"
 
 namespace gpipm::calibration::detail {
 
@@ -57,12 +58,7 @@ struct HeadReprojectionCost {
     point[2] = target_point.z;
     pixel[0] = observed.x;
     pixel[1] = observed.y;
-    fx = camera.camera_matrix(0, 0);
-    fy = camera.camera_matrix(1, 1);
-    cx = camera.camera_matrix(0, 2);
-    cy = camera.camera_matrix(1, 2);
-    for (int i = 0; i < camera.distortion_coefficients.cols && i < 8; ++i)
-      k[i] = camera.distortion_coefficients.at<double>(0, i);
+    projection = CameraProjection(camera);
   }
 
   // target: base_T_target [theta-u, t]; pan_tilt_correction, camera_correction: [w, v].
@@ -77,15 +73,7 @@ struct HeadReprojectionCost {
     apply_corrected_link_inverse(pan_tilt, pan_tilt_correction, in_pan, in_tilt_link);
     to_tilt.apply(in_tilt_link, in_tilt);  // Ry(tilt)^-1
     apply_corrected_link_inverse(tilt_camera, camera_correction, in_tilt, in_camera);
-    // Pinhole with OpenCV's plumb_bob / rational distortion (k4..k6 zero for plumb_bob).
-    const T xn = in_camera[0] / in_camera[2], yn = in_camera[1] / in_camera[2];
-    const T r2 = xn * xn + yn * yn, r4 = r2 * r2, r6 = r4 * r2;
-    const T radial = (T(1) + T(k[0]) * r2 + T(k[1]) * r4 + T(k[4]) * r6) /
-                     (T(1) + T(k[5]) * r2 + T(k[6]) * r4 + T(k[7]) * r6);
-    const T xd = xn * radial + T(2 * k[2]) * xn * yn + T(k[3]) * (r2 + T(2) * xn * xn);
-    const T yd = yn * radial + T(k[2]) * (r2 + T(2) * yn * yn) + T(2 * k[3]) * xn * yn;
-    residual[0] = T(fx) * xd + T(cx) - T(pixel[0]);
-    residual[1] = T(fy) * yd + T(cy) - T(pixel[1]);
+    projection.residual(in_camera, pixel, residual);
     return true;
   }
 
@@ -95,8 +83,7 @@ struct HeadReprojectionCost {
 
   FixedPose to_pan, pan_tilt, to_tilt, tilt_camera;
   double point[3], pixel[2];
-  double fx, fy, cx, cy;
-  double k[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  CameraProjection projection;
 };
 
 }  // namespace gpipm::calibration::detail

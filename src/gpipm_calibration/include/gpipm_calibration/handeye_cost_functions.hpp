@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "gpipm_calibration/camera_info.hpp"
+#include "gpipm_calibration/camera_projection.hpp"
 
 namespace gpipm::calibration {
 
@@ -25,8 +26,7 @@ struct ChainReprojectionCost {
   double h_rotation[3], h_translation[3];  // H_i as theta-u + translation
   double point[3];
   double observed[2];
-  double fx, fy, cx, cy;
-  double k[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // k1 k2 p1 p2 k3 [k4 k5 k6]
+  CameraProjection projection;
 };
 
 // Gaussian prior on a robot pose correction D_i: residual = D_i / sigma * pixel_sigma, so that it weighs like a
