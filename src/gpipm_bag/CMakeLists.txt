@@ -112,7 +112,7 @@ if(BUILD_TESTING)
       COMMAND ${fuzz_cxx} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -I${CMAKE_CURRENT_SOURCE_DIR}/include
               ${fuzz_sources} -o ${fuzz_exe} -lzstd -llz4 -lz
       DEPENDS ${fuzz_sources} VERBATIM COMMENT "Building the MCAP reader's libFuzzer target with ${fuzz_cxx}")
-    add_custom_target(fuzz_mcap_reader ALL DEPENDS ${fuzz_exe})
+    add_custom_target(gpipm_bag_fuzzer ALL DEPENDS ${fuzz_exe})  # not the file's name: make would see a cycle
     install(PROGRAMS ${fuzz_exe} DESTINATION lib/gpipm_bag)
     add_executable(make_fuzz_seeds test/make_fuzz_seeds.cpp)
     target_link_libraries(make_fuzz_seeds PRIVATE gpipm_bag)
