@@ -1,6 +1,8 @@
 #pragma once
 // What the `gpipm <verb>` tools share when reading their arguments: a usage error (exit code 2, with the usage
 // text), comma-separated lists, and numbers that must be numbers ("--rate fast" is an error naming both).
+#include <functional>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -30,6 +32,27 @@ inline double number(const std::string& option, const std::string& value) {
   } catch (const std::exception&) {
   }
   throw UsageError(option + " expects a number, got '" + value + "'");
+}
+
+// The main() of a `gpipm <tool> VERB ...` executable: no arguments or --help print `usage` (exit 2 / 0); `run`
+// gets every argument (the verb first) and returns the exit code; a UsageError prints the message and the usage
+// (exit 2), any other exception "gpipm <tool> <verb>: what" (exit 1).
+inline int run_tool(int argc, char** argv, const std::string& tool, const char* usage,
+                    const std::function<int(const std::vector<std::string>&)>& run) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
+    std::cout << usage;
+    return args.empty() ? 2 : 0;
+  }
+  try {
+    return run(args);
+  } catch (const UsageError& e) {
+    std::cerr << "gpipm " << tool << ": " << e.what() << "\n" << usage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gpipm " << tool << " " << args[0] << ": " << e.what() << "\n";
+    return 1;
+  }
 }
 
 }  // namespace gpipm::command_line

@@ -260,21 +260,10 @@ int dataset(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
-    std::cout << kUsage;
-    return args.empty() ? 2 : 0;
-  }
-  try {
+  return gpipm::command_line::run_tool(argc, argv, "sim", kUsage, [](const std::vector<std::string>& args) {
     const Options o = parse(args);
     if (o.verb == "render") return render(o);
     if (o.verb == "dataset") return dataset(o);
     throw UsageError("unknown verb '" + o.verb + "'");
-  } catch (const UsageError& e) {
-    std::cerr << "gpipm sim: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "gpipm sim " << args[0] << ": " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

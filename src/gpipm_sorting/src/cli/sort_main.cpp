@@ -199,19 +199,8 @@ int evaluate(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "-h" || args[0] == "--help") {
-    std::cout << kUsage;
-    return args.empty() ? 2 : 0;
-  }
-  try {
+  return gpipm::command_line::run_tool(argc, argv, "sort", kUsage, [](const std::vector<std::string>& args) {
     if (args[0] == "evaluate") return evaluate({args.begin() + 1, args.end()});
     throw UsageError("unknown verb '" + args[0] + "'");
-  } catch (const UsageError& e) {
-    std::cerr << "gpipm sort: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "gpipm sort " << args[0] << ": " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
