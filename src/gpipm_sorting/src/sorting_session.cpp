@@ -43,7 +43,6 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
   for (int cycle = 1; cycle <= options.max_cycles && !world.objects.empty(); ++cycle) {
     CycleRecord rec;
     rec.cycle = cycle;
-    const auto start = Clock::now();
     auto t = Clock::now();
     const sim::RgbdFrame frame = camera.render(world);
     rec.stages.push_back({"render", ms_since(t)});
@@ -74,7 +73,6 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
     rec.decision = policy.choose(tracks, static_cast<int>(classes.size()));
     rec.stages.push_back({"policy", ms_since(t)});
     rec.perception_ms = ms_since(perception_start);
-    (void)start;
     if (rec.decision.kind == Decision::Kind::none) {
       // The model sees nothing on a table that is not empty: look again (the cycle limit ends a blind session).
       rec.outcome = rec.decision.reason;

@@ -3,15 +3,12 @@
 #include <dds/ddsi/ddsi_serdata.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
-#include <ctime>
-#include <fstream>
-#include <iterator>
-#include <algorithm>
 #include <map>
-#include <set>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
