@@ -56,6 +56,11 @@ class SortingSystem : public ::testing::Test {
     for (const auto& a : args) cmd += " '" + a + "'";
     return {"/bin/sh", "-c", cmd};
   }
+  // Sensor, perception and scene model without a coordinator: the test drives the views itself.
+  static std::vector<std::string> scene_change_launch() {
+    return launch({"test/data/scene_change.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
+                   "world:=" + path("world.yaml")});
+  }
   static fs::path dir_;
 };
 fs::path SortingSystem::dir_;
@@ -114,9 +119,7 @@ TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
 }
 
 TEST_F(SortingSystem, SceneModelReportsAChangeNobodyAnnounced) {
-  Background system(launch({"test/data/scene_change.launch.yaml", "model:=" + path("m.gpm"),
-                            "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml")}),
-                    "launch");
+  Background system(scene_change_launch(), "launch");
   ASSERT_TRUE(system.wait_for_text("loaded gpipm_sorting::SceneModel", 60s)) << system.output();
   NodeOptions o;
   o.publish_logs = false;
@@ -174,9 +177,7 @@ TEST_F(SortingSystem, KillingThePerceptionContainerEndsTheSessionWithTheReason) 
 }
 
 TEST_F(SortingSystem, AMalformedViewIsRejectedWithTheReason) {
-  Background system(launch({"test/data/scene_change.launch.yaml", "model:=" + path("m.gpm"),
-                            "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml")}),
-                    "launch");
+  Background system(scene_change_launch(), "launch");
   ASSERT_TRUE(system.wait_for_text("loaded gpipm_sorting::SceneModel", 60s)) << system.output();
   NodeOptions o;
   o.publish_logs = false;

@@ -1,15 +1,13 @@
 #pragma once
 // The small argument reader the `gpipm bag` verbs share.
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <gpipm/command_line.hpp>
+
 namespace gpipm::bag::cli {
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using gpipm::command_line::UsageError;
 
 class CommandArgs {
  public:
@@ -21,16 +19,7 @@ class CommandArgs {
     if (done()) throw UsageError("option " + option + " needs a value");
     return next();
   }
-  double number(const std::string& option) {
-    const std::string v = value(option);
-    try {
-      std::size_t used = 0;
-      const double d = std::stod(v, &used);
-      if (used == v.size()) return d;
-    } catch (const std::exception&) {
-    }
-    throw UsageError("option " + option + " expects a number, got '" + v + "'");
-  }
+  double number(const std::string& option) { return gpipm::command_line::number(option, value(option)); }
 
  private:
   std::vector<std::string> args_;
