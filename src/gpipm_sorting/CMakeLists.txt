@@ -19,7 +19,9 @@ add_library(gpipm_sorting SHARED
   src/recogniser.cpp
   src/scene_observation.cpp
   src/sorting_session.cpp
-  src/session_plot.cpp)
+  src/session_plot.cpp
+  src/evaluation_plot.cpp
+  src/operator_dialogue.cpp)
 target_include_directories(gpipm_sorting PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gpipm_sorting PUBLIC Eigen3::Eigen gpipm_perception::gpipm_perception
@@ -41,26 +43,36 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_sortingConfig.cmake" DESTINATIO
 # The SceneModel and SortingCoordinator components.
 find_package(gpipm_interfaces REQUIRED)
 find_package(gpipm_runtime REQUIRED)
+find_package(gpipm_viz REQUIRED)
 add_library(gpipm_sorting_components SHARED
   src/components/scene_model_node.cpp
   src/components/sorting_coordinator.cpp)
 target_link_libraries(gpipm_sorting_components PRIVATE gpipm_sorting gpipm_runtime::gpipm_runtime
-  gpipm_interfaces::gpipm_interfaces)
+  gpipm_interfaces::gpipm_interfaces gpipm_viz::gpipm_viz)
 gpipm_register_component(gpipm_sorting_components "gpipm_sorting::SceneModel" "gpipm_sorting::SortingCoordinator")
 install(TARGETS gpipm_sorting_components LIBRARY DESTINATION lib)
 
-# `gpipm sort evaluate` (lib/gpipm_sorting/gpipm-sort).
-add_executable(gpipm-sort src/cli/sort_main.cpp)
-target_link_libraries(gpipm-sort PRIVATE gpipm_sorting)
+# `gpipm sort evaluate|report|compare` (lib/gpipm_sorting/gpipm-sort).
+find_package(gpipm_bag REQUIRED)
+add_executable(gpipm-sort src/cli/sort_main.cpp src/cli/session_report.cpp src/cli/session_compare.cpp
+  src/cli/tty_operator.cpp)
+target_link_libraries(gpipm-sort PRIVATE gpipm_sorting gpipm_bag::gpipm_bag gpipm_interfaces::gpipm_interfaces
+  gpipm_runtime::gpipm_runtime)
 install(TARGETS gpipm-sort DESTINATION lib/gpipm_sorting)
 
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(name test_policies)
+  foreach(name test_policies test_operator_dialogue)
     add_executable(${name} test/${name}.cpp)
     target_link_libraries(${name} PRIVATE gpipm_sorting GTest::gtest_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endforeach()
+  # `gpipm-sort --operator tty` as a process over DDS, in domains of its own (180..).
+  set(GPIPM_TEST_DOMAIN_BASE 180)
+  gpipm_add_gtest(test_tty_operator test/test_tty_operator.cpp
+    LIBS gpipm_runtime::gpipm_runtime gpipm_interfaces::gpipm_interfaces TIMEOUT 180)
+  target_compile_definitions(test_tty_operator PRIVATE GPIPM_SORT_EXECUTABLE="$<TARGET_FILE:gpipm-sort>")
+  add_dependencies(test_tty_operator gpipm-sort)
 endif()

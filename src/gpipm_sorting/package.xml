@@ -14,6 +14,8 @@
   <depend>gpipm_learning</depend>
   <depend>gpipm_sim</depend>
   <depend>gpipm_scene</depend>
+  <depend>gpipm_bag</depend>
+  <depend>gpipm_viz</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

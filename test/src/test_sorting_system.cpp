@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <thread>
 
 #include "gpipm_bag/mcap_reader.hpp"
 #include "process_helpers.hpp"
@@ -75,10 +76,19 @@ std::map<std::string, uint64_t> counts(const std::string& file) {
   return n;
 }
 
+std::size_t files_named(const std::string& dir, const std::string& prefix, const std::string& extension) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind(prefix, 0) == 0 && e.path().extension() == extension) ++n;
+  return n;
+}
+
 TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
-  const CommandResult r = run_command(launch({"bringup/sorting_demo.launch.yaml", "model:=" + path("m.gpm"),
+  fs::create_directories(path("pictures"));
+  const CommandResult r = run_command(launch({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"),
                                               "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml"),
-                                              "record:=" + path("session.mcap"), "map:=" + path("scene.bt")}),
+                                              "record:=" + path("session.mcap"), "map:=" + path("scene.bt"),
+                                              "pictures:=" + path("pictures")}),
                                       240s);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "sorting finished: the table is empty")) << r.output;
@@ -116,6 +126,58 @@ TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
   size_t removed = 0;
   for (size_t at = 0; (at = last.find("\"status\": 2", at)) != std::string::npos; ++at) ++removed;
   EXPECT_GE(removed, 4u) << last.substr(0, 2000);
+
+  // One semantic picture and cloud per view.
+  EXPECT_EQ(files_named(path("pictures"), "cycle_", ".png"), views);
+  EXPECT_EQ(files_named(path("pictures"), "cycle_", ".pcd"), views);
+
+  // The summary read back from the recording: the world's 4 objects, every one accounted for.
+  const CommandResult rep = run_command({gpipm_exe(), "sort", "report", path("session.mcap"), "--png", path("s.png")}, 60s);
+  ASSERT_EQ(rep.exit_code, 0) << rep.output;
+  EXPECT_TRUE(contains(rep.output, "4 objects: ")) << rep.output;
+  EXPECT_TRUE(contains(rep.output, "0 left on the table")) << rep.output;
+  EXPECT_GT(fs::file_size(path("s.png")), 0u);
+
+  // The session replayed: its views and actions played back through perception, classification, the scene model
+  // and a coordinator that only follows; every decision is taken again on the same view. Half speed: each action
+  // must reach the replay's scene model after the view it was decided on, even when the replay's chain is slower.
+  Background replay(launch({"bringup/sorting_replay.launch.yaml", "model:=" + path("m.gpm"),
+                            "codebook:=" + path("cb.txt"), "record:=" + path("replay.mcap")}),
+                    "replay");
+  ASSERT_TRUE(replay.wait_for_text("loaded gpipm_bag::BagRecorder", 60s)) << replay.output();
+  ASSERT_TRUE(replay.wait_for_text("loaded gpipm_sorting::SortingCoordinator", 60s)) << replay.output();
+  std::this_thread::sleep_for(3s);  // the recorder and the chain discover each other
+  const CommandResult play = run_command({gpipm_exe(), "bag", "play", path("session.mcap"), "--topic", "/sensor/points",
+                                          "--topic", "/tf_static", "--topic", "/sim/action", "--topic", "/sim/result",
+                                          "--wait-for-subscribers", "10", "--rate", "0.5", "--no-progress"},
+                                         180s);
+  ASSERT_EQ(play.exit_code, 0) << play.output;
+  std::this_thread::sleep_for(3s);  // the last view through the chain
+  EXPECT_EQ(replay.stop(SIGINT, 30s), 0) << replay.output();
+  const CommandResult cmp = run_command({gpipm_exe(), "sort", "compare", path("session.mcap"), path("replay.mcap")}, 60s);
+  EXPECT_EQ(cmp.exit_code, 0) << cmp.output << replay.output();
+  EXPECT_TRUE(contains(cmp.output, "reproduced")) << cmp.output;
+}
+
+TEST_F(SortingSystem, APersonAtTheTerminalApprovesEveryActionOfTheDemo) {
+  // The coordinator asks the operator on /sorting/request; `gpipm sort --operator tty` asks the person (here
+  // a shell answering y three times a second, as a patient person would), forwards each approved action to the
+  // simulated arm and relays its result. Lines typed while no action waits are ignored.
+  Background tty({"/bin/bash", "-c",
+                  "exec '" + gpipm_exe() +
+                      "' sort --operator tty --action /sorting/request --result /sorting/answer --forward /sim/action "
+                      "--forward-result /sim/result < <(while :; do echo y; sleep 0.3; done)"},
+                 "tty");
+  const CommandResult r = run_command(launch({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"),
+                                              "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml"),
+                                              "record:=" + path("tty.mcap"), "action_topic:=/sorting/request",
+                                              "result_topic:=/sorting/answer"}),
+                                      240s);
+  ASSERT_EQ(r.exit_code, 0) << r.output << tty.output();
+  EXPECT_TRUE(contains(r.output, "sorting finished: the table is empty")) << r.output;
+  EXPECT_EQ(tty.stop(SIGINT, 20s), 0) << tty.output();
+  EXPECT_TRUE(contains(tty.output(), "into the '")) << tty.output();
+  EXPECT_TRUE(contains(tty.output(), "arm: ")) << tty.output();
 }
 
 TEST_F(SortingSystem, SceneModelReportsAChangeNobodyAnnounced) {
@@ -155,7 +217,7 @@ TEST_F(SortingSystem, SceneModelReportsAChangeNobodyAnnounced) {
 namespace {
 
 TEST_F(SortingSystem, KillingThePerceptionContainerEndsTheSessionWithTheReason) {
-  Background demo(launch({"bringup/sorting_demo.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
+  Background demo(launch({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
                           "world:=" + path("world.yaml"), "record:=" + path("killed.mcap")}),
                   "launch");
   ASSERT_TRUE(demo.wait_for_text("cycle 1:", 60s)) << demo.output();

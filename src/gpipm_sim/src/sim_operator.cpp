@@ -65,8 +65,15 @@ ActionResult SimOperator::move(World& world, const Action& action) {
     if (o.id != object.id && o.hull) others.push_back(object_footprint(o));
   }
   const Eigen::Vector2d half = 0.5 * world.table.size;
-  // The object keeps its resting orientation and height: a horizontal translation keeps it resting.
-  const Polygon2 here = object_footprint(object);
+  // The object keeps its height and its resting face: a horizontal translation and a turn about the vertical
+  // through its origin keep it resting.
+  Eigen::Isometry3d turned = object.pose;
+  if (options_.turn_on_isolate)
+    turned.linear() = Eigen::AngleAxisd(random_.uniform(0.5 * M_PI, 1.5 * M_PI), Eigen::Vector3d::UnitZ()) *
+                      object.pose.linear();
+  WorldObject candidate = object;
+  candidate.pose = turned;
+  const Polygon2 here = object_footprint(candidate);
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
   for (const auto& p : here) {
@@ -98,6 +105,7 @@ ActionResult SimOperator::move(World& world, const Action& action) {
     result.reason = s.str();
     return result;
   }
+  object.pose = turned;
   object.pose.translation().head<2>() = best;
   result.accepted = true;
   result.new_pose = object.pose;

@@ -1,6 +1,8 @@
 // The simulated operator: remove into bins, move to a free spot, refuse what cannot be done.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "gpipm_sim/sim_operator.hpp"
 #include "gpipm_sim/world_generator.hpp"
 #include "gpipm_sim/world_yaml.hpp"
@@ -55,10 +57,23 @@ TEST(SimOperator, MoveIsolatesTheObject) {
   ASSERT_TRUE(r.accepted) << r.reason;
   ASSERT_TRUE(r.new_pose.has_value());
   EXPECT_FALSE(r.new_pose->translation().isApprox(before.translation()));
-  EXPECT_TRUE(r.new_pose->linear().isApprox(before.linear()));
+  // Turned about the vertical by 90 to 270 degrees (another side faces the camera), still on the same face.
+  const Eigen::AngleAxisd turn(r.new_pose->linear() * before.linear().transpose());
+  EXPECT_NEAR(std::abs(turn.axis().z()), 1.0, 1e-9);
+  EXPECT_GE(turn.angle(), 0.5 * M_PI - 1e-9);
+  EXPECT_NEAR(r.new_pose->translation().z(), before.translation().z(), 1e-12);
   EXPECT_GE(nearest_gap(world, target), OperatorOptions{}.isolation_clearance);
   const auto problems = check_world(world);
   EXPECT_TRUE(problems.empty()) << problems.front();
+
+  // Without the turn, the orientation is kept.
+  OperatorOptions keep;
+  keep.turn_on_isolate = false;
+  SimOperator still(5, keep);
+  const Eigen::Isometry3d now = world.find(target)->pose;
+  const ActionResult k = still.apply(world, Action::move(target));
+  ASSERT_TRUE(k.accepted) << k.reason;
+  EXPECT_TRUE(k.new_pose->linear().isApprox(now.linear()));
 }
 
 TEST(SimOperator, InvalidActionsAreRefusedAndChangeNothing) {

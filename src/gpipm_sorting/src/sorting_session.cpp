@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <map>
+#include <random>
 
 #include "gpipm_scene/scene_model.hpp"
 #include "gpipm_sim/camera.hpp"
@@ -37,12 +38,24 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
   scene_parameters.class_count = static_cast<int>(classes.size());
   scene::SceneModel model(scene_parameters);
   sim::SimOperator arm(options.seed);
+  sim::SimOperator stranger(options.seed + 1);  // makes the unannounced moves
+  std::mt19937_64 disturb_rng(options.seed ^ 0x5eedULL);
   std::map<int, int> investigations;
   // Tracks the operator found nothing at, twice: phantoms of the segmentation, not offered to the policy again.
   std::map<int, int> refusals;
   for (int cycle = 1; cycle <= options.max_cycles && !world.objects.empty(); ++cycle) {
     CycleRecord rec;
     rec.cycle = cycle;
+    if (options.disturb_rate > 0 &&
+        std::uniform_real_distribution<double>(0, 1)(disturb_rng) < options.disturb_rate) {
+      const auto& victim =
+          world.objects[std::uniform_int_distribution<std::size_t>(0, world.objects.size() - 1)(disturb_rng)];
+      const int id = victim.id;
+      if (stranger.apply(world, sim::Action::move(id)).accepted) {
+        rec.disturbed_object = id;
+        result.disturbances++;
+      }
+    }
     auto t = Clock::now();
     const sim::RgbdFrame frame = camera.render(world);
     rec.stages.push_back({"render", ms_since(t)});
@@ -56,6 +69,9 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
     for (const RecognisedObject& r : recognition.objects) evidence.push_back({r.indices, r.probabilities});
     model.integrate(make_observation(cloud, frame.world_T_camera, evidence));
     rec.stages.push_back({"scene", ms_since(t)});
+    rec.unexpected_changes = model.unexpected_changes().size();
+    if (rec.disturbed_object && rec.unexpected_changes) result.disturbances_detected++;
+    if (!rec.disturbed_object) result.false_alarms += static_cast<int>(rec.unexpected_changes);
     t = Clock::now();
     std::vector<TrackView> tracks;
     for (const scene::Track& k : model.tracks()) {

@@ -38,6 +38,9 @@ struct OperatorOptions {
   double isolation_clearance = 0.06;  // a moved object keeps at least this gap to every other (metres)
   double edge_margin = 0.03;          // and this far from the table edges
   int candidates = 600;               // random spots tried; the one furthest from the others wins
+  // An isolated object is also turned about the vertical by 90 to 270 degrees, as a hand setting it apart would:
+  // the camera then sees another side of it, which is what makes looking again informative.
+  bool turn_on_isolate = true;
 };
 
 class SimOperator {

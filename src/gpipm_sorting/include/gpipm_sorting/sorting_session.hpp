@@ -22,6 +22,9 @@ struct SessionOptions {
   double camera_distance = 0.9, camera_elevation = 50, camera_azimuth = 0;
   scene::SceneParameters scene;
   std::uint64_t seed = 1;
+  // Per cycle, the chance that someone moves a random object before the camera looks, without telling the robot:
+  // the scene model should report it as an unexpected change.
+  double disturb_rate = 0.0;
 };
 
 struct CycleRecord {
@@ -38,6 +41,8 @@ struct CycleRecord {
   std::vector<StageTime> stages;   // render, segment, describe, classify, scene, policy
   double perception_ms = 0;        // from the observation to the chosen action
   std::vector<double> confidences;  // of every track on the table, this cycle
+  int disturbed_object = 0;        // moved unannounced before this cycle's view (0: none)
+  std::size_t unexpected_changes = 0;  // the scene model reported this cycle
 };
 
 struct SessionResult {
@@ -48,6 +53,9 @@ struct SessionResult {
   std::size_t wrong = 0;     // sorted into another bin
   std::size_t left = 0;      // still on the table at the end
   int investigations = 0;
+  int disturbances = 0;        // unannounced moves made (SessionOptions::disturb_rate)
+  int disturbances_detected = 0;  // of which the scene model reported an unexpected change in the next view
+  int false_alarms = 0;        // unexpected changes reported in views with no disturbance
   std::vector<CycleRecord> cycles;
   double accuracy() const { return objects ? static_cast<double>(correct) / static_cast<double>(objects) : 0.0; }
 };

@@ -1,7 +1,7 @@
 // gpipm-sort (run as `gpipm sort ...`):
 //   gpipm sort evaluate --dataset DESCRIPTORS.csv --codebook FILE [--worlds N] [--min-objects A] [--max-objects B]
 //       [--policies gp_ipm,svm,greedy,random] [--threshold T] [--max-investigations K] [--max-cycles C] [--seed S]
-//       [--params FILE] [--no-noise] [--png-dir DIR] [-o SESSIONS.csv]
+//       [--params FILE] [--no-noise] [--disturb RATE] [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]
 //   N generated worlds of A..B objects of the dataset's categories, each sorted once by every policy (the same
 //   world, camera and noise seed for all), with the GP (gp_ipm, greedy, random) or the SVM (svm) trained on the
 //   dataset; prints the share of objects in the right bin per policy, cycles, isolations and per-stage timings.
@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include <gpipm/command_line.hpp>
 #include <cstdio>
@@ -28,8 +29,12 @@
 #include "gpipm_perception/perception_parameters.hpp"
 #include "gpipm_sim/parametric_models.hpp"
 #include "gpipm_sim/world_generator.hpp"
+#include "gpipm_sorting/evaluation_plot.hpp"
 #include "gpipm_sorting/session_plot.hpp"
 #include "gpipm_sorting/sorting_session.hpp"
+#include "session_compare.hpp"
+#include "session_report.hpp"
+#include "tty_operator.hpp"
 
 namespace {
 
@@ -42,10 +47,20 @@ const char* kUsage =
     "usage: gpipm sort evaluate --dataset DESCRIPTORS.csv --codebook FILE [--worlds N] [--min-objects A]\n"
     "                           [--max-objects B] [--policies gp_ipm,svm,greedy,random] [--threshold T]\n"
     "                           [--max-investigations K] [--max-cycles C] [--seed S] [--params FILE] [--no-noise]\n"
-    "                           [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]\n"
+    "                           [--disturb RATE] [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]\n"
     "  N generated worlds (default 50) of A..B objects (4..10) of the dataset's categories, each sorted by every\n"
     "  policy on the same world, camera and noise; the classifiers (GP for gp_ipm, greedy and random; SVM for svm)\n"
-    "  are trained on DESCRIPTORS.csv (`gpipm sim dataset`) whose codes were made with the codebook FILE.\n";
+    "  are trained on DESCRIPTORS.csv (`gpipm sim dataset`) whose codes were made with the codebook FILE.\n"
+    "  --disturb RATE: per cycle, the chance that an object is moved without telling the robot (counts what the\n"
+    "  scene model reports). --png-dir: evaluation.png and the first five worlds' sessions.\n"
+    "       gpipm sort report SESSION.mcap [--png FILE] [--threshold T]\n"
+    "  what a recorded session did: objects, cycles, actions, right bins (from the recorded /sim/world), time per\n"
+    "  cycle; --png draws it (confidence of every object per cycle, the action taken).\n"
+    "       gpipm sort compare ORIGINAL.mcap REPLAY.mcap [--original-topic T] [--replay-topic T]\n"
+    "  whether a replay (bringup/sorting_replay.launch.yaml) took the original's decisions, view by view.\n"
+    "       gpipm sort --operator tty [--action T] [--result T] [--forward T --forward-result T] [--domain N]\n"
+    "  a person at the terminal executes the coordinator's actions (or, with --forward, approves them for an\n"
+    "  arm); --operator tty --help for the answers it takes.\n";
 
 using gpipm::command_line::number;
 using gpipm::command_line::split_list;
@@ -55,6 +70,18 @@ double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+
+// Mean and the half-width of its 95 % confidence interval (normal approximation: the evaluation has tens of worlds).
+std::pair<double, double> mean_and_ci95(const std::vector<double>& v) {
+  if (v.empty()) return {0.0, 0.0};
+  double mean = 0;
+  for (double x : v) mean += x;
+  mean /= double(v.size());
+  if (v.size() < 2) return {mean, 0.0};
+  double ss = 0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return {mean, 1.96 * std::sqrt(ss / double(v.size() - 1) / double(v.size()))};
 }
 
 int evaluate(const std::vector<std::string>& args) {
@@ -81,6 +108,7 @@ int evaluate(const std::vector<std::string>& args) {
     else if (a == "--max-cycles") options.max_cycles = static_cast<int>(number(a, value()));
     else if (a == "--seed") options.seed = static_cast<std::uint64_t>(number(a, value()));
     else if (a == "--no-noise") options.noise = false;
+    else if (a == "--disturb") options.disturb_rate = number(a, value());
     else if (a == "--log-cycles") log_cycles = true;
     else if (a == "--png-dir") png_dir = value();
     else if (a == "-o" || a == "--output") output = value();
@@ -124,7 +152,7 @@ int evaluate(const std::vector<std::string>& args) {
   }
   struct Totals {
     std::size_t objects = 0, correct = 0, wrong = 0, left = 0, sessions = 0;
-    int cycles = 0, investigations = 0;
+    int cycles = 0, investigations = 0, disturbances = 0, detected = 0, false_alarms = 0;
     std::vector<double> accuracies;
   };
   std::map<std::string, Totals> totals;
@@ -156,6 +184,9 @@ int evaluate(const std::vector<std::string>& args) {
       t.left += r.left;
       t.cycles += static_cast<int>(r.cycles.size());
       t.investigations += r.investigations;
+      t.disturbances += r.disturbances;
+      t.detected += r.disturbances_detected;
+      t.false_alarms += r.false_alarms;
       t.accuracies.push_back(r.accuracy());
       ++t.sessions;
       for (const CycleRecord& c : r.cycles) {
@@ -182,13 +213,40 @@ int evaluate(const std::vector<std::string>& args) {
   std::printf("%d worlds of %d-%d objects, %d categories (%s), threshold %.2f, at most %d isolations per object\n\n",
               worlds, min_objects, max_objects, data.num_classes(), dataset_path.c_str(),
               options.policy.confidence_threshold, options.policy.max_investigations);
-  std::printf("| policy | objects | right bin | wrong bin | left | right-bin share | cycles per object | isolations |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| policy | objects | right bin | wrong bin | left | right-bin share | per world, mean and 95 %% CI "
+              "| cycles per object | isolations | unannounced moves detected | false alarms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<PolicyScore> scores;
   for (const auto& name : policies) {
     const Totals& t = totals[name];
-    std::printf("| %s | %zu | %zu | %zu | %zu | **%.1f %%** | %.2f | %d |\n", name.c_str(), t.objects, t.correct,
-                t.wrong, t.left, 100.0 * double(t.correct) / double(std::max<std::size_t>(1, t.objects)),
-                double(t.cycles) / double(std::max<std::size_t>(1, t.objects)), t.investigations);
+    const auto [mean, half] = mean_and_ci95(t.accuracies);
+    const double pooled = double(t.correct) / double(std::max<std::size_t>(1, t.objects));
+    scores.push_back({name, mean, half, pooled});
+    std::printf("| %s | %zu | %zu | %zu | %zu | **%.1f %%** | %.1f +- %.1f %% | %.2f | %d | %d of %d | %d |\n",
+                name.c_str(), t.objects, t.correct, t.wrong, t.left, 100.0 * pooled, 100.0 * mean, 100.0 * half,
+                double(t.cycles) / double(std::max<std::size_t>(1, t.objects)), t.investigations, t.detected,
+                t.disturbances, t.false_alarms);
+  }
+  // The policies sorted the same worlds: the per-world difference is the fair comparison.
+  const auto first = std::find(policies.begin(), policies.end(), "gp_ipm");
+  if (first != policies.end() && policies.size() > 1 && worlds > 1) {
+    std::printf("\npaired over the %d worlds, gp_ipm minus:", worlds);
+    for (const auto& name : policies) {
+      if (name == "gp_ipm") continue;
+      std::vector<double> d;
+      for (std::size_t w = 0; w < totals[name].accuracies.size(); ++w)
+        d.push_back(totals["gp_ipm"].accuracies[w] - totals[name].accuracies[w]);
+      const auto [mean, half] = mean_and_ci95(d);
+      std::printf(" %s %+.1f +- %.1f points;", name.c_str(), 100.0 * mean, 100.0 * half);
+    }
+    std::printf("\n");
+  }
+  if (!png_dir.empty()) {
+    char title[200];
+    std::snprintf(title, sizeof title, "%d worlds of %d-%d objects, %d categories, threshold %.2f", worlds,
+                  min_objects, max_objects, data.num_classes(), options.policy.confidence_threshold);
+    write_evaluation_png(scores, title, png_dir + "/evaluation.png");
+    std::printf("\npictures: %s/evaluation.png and the first sessions' session_*.png\n", png_dir.c_str());
   }
   std::printf("\nper cycle (median ms, %s sessions):", policies.size() == 1 ? policies[0].c_str() : "gp_ipm");
   for (const auto& [stage, v] : stage_ms) std::printf(" %s %.1f", stage.c_str(), median(v));
@@ -200,7 +258,14 @@ int evaluate(const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   return gpipm::command_line::run_tool(argc, argv, "sort", kUsage, [](const std::vector<std::string>& args) {
+    if (args[0] == "--operator") {
+      if (args.size() < 2 || args[1] != "tty")
+        throw UsageError("--operator expects 'tty', got '" + (args.size() < 2 ? std::string() : args[1]) + "'");
+      return run_tty_operator({args.begin() + 2, args.end()});
+    }
     if (args[0] == "evaluate") return evaluate({args.begin() + 1, args.end()});
+    if (args[0] == "report") return report_command({args.begin() + 1, args.end()});
+    if (args[0] == "compare") return compare_command({args.begin() + 1, args.end()});
     throw UsageError("unknown verb '" + args[0] + "'");
   });
 }

@@ -3,7 +3,9 @@
 // the cloud into the world frame (transform from /tf_static), integrates it, and publishes `state`: every track
 // with its status and fused class belief, and the unexpected changes of this view. Sorting actions seen on
 // `action` are announced to the model (expected removal or move); a refused one (on `result`) is withdrawn.
-// The octree is written to `save_map` (.bt) when the component is unloaded, if a path is given.
+// The octree is written to `save_map` (.bt) when the component is unloaded, if a path is given. With
+// `semantic_dir`, each view's cloud is also written there coloured by the fused category of its objects
+// (gpipm_viz palette) as cycle_NNN.pcd and cycle_NNN.png, labels and confidences drawn.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm/transform_buffer.hpp>
@@ -15,11 +17,14 @@
 #include <gpipm_interfaces/msg/segmented_objects.hpp>
 #include <gpipm_interfaces/msg/sorting_action.hpp>
 
+#include <cstdio>
 #include <deque>
 #include <map>
 
 #include "gpipm_perception/pcl_conversion.hpp"
 #include "gpipm_scene/scene_model.hpp"
+#include "gpipm_viz/semantic_cloud.hpp"
+#include "gpipm_viz/semantic_image.hpp"
 #include "gpipm_sorting/scene_observation.hpp"
 
 namespace gpipm_sorting {
@@ -49,6 +54,10 @@ class SceneModelNode : public gpipm::Node {
   explicit SceneModelNode(const gpipm::NodeOptions& options) : Node("scene_model", options), tf_(*this, buffer_) {
     world_frame_ = declare_parameter<std::string>("world_frame", "world", "frame the scene is kept in");
     save_map_ = declare_parameter<std::string>("save_map", "", "write the octree (.bt) here when unloaded");
+    semantic_dir_ = declare_parameter<std::string>(
+        "semantic_dir", "", "write each view's cloud coloured by category here (cycle_NNN.pcd, .png); empty: none");
+    uncertain_below_ = declare_parameter<double>("semantic_uncertain_below", 0.0,
+                                                 "objects below this confidence are drawn grey in those pictures");
     scene::SceneParameters p;
     p.resolution = declare_parameter<double>("resolution", p.resolution, "voxel edge, metres");
     p.gate_distance = declare_parameter<double>("gate_distance", p.gate_distance, "association gate, metres");
@@ -154,6 +163,39 @@ class SceneModelNode : public gpipm::Node {
       get_logger().warn("unexpected change: %s", c.description.c_str());
     }
     state_pub_->publish(std::move(s));
+    if (!semantic_dir_.empty()) write_semantic_view(*cloud, evidence, result);  // after the state: not on the cycle's path
+  }
+
+  void write_semantic_view(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
+                           const std::vector<gpipm::sorting::ObjectEvidence>& evidence,
+                           const scene::IntegrationResult& result) {
+    std::vector<gpipm::viz::LabelledObject> objects;
+    for (std::size_t k = 0; k < evidence.size() && k < result.track_of_object.size(); ++k) {
+      const scene::Track* track = model_->find(result.track_of_object[k]);
+      if (!track) continue;
+      gpipm::viz::LabelledObject o;
+      o.indices = evidence[k].indices;
+      const int best = track->belief.most_likely();
+      o.category = best >= 0 && best < static_cast<int>(class_names_.size()) ? class_names_[best] : "?";
+      o.confidence = track->belief.confidence();
+      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+      for (int i : o.indices) sum += cloud.points[static_cast<std::size_t>(i)].getVector3fMap();
+      if (!o.indices.empty()) o.centroid = sum / static_cast<float>(o.indices.size());
+      objects.push_back(std::move(o));
+    }
+    char base[32];
+    std::snprintf(base, sizeof base, "/cycle_%03llu", static_cast<unsigned long long>(result.cycle));
+    try {
+      const auto coloured = gpipm::viz::colour_by_category(cloud, objects, uncertain_below_);
+      gpipm::viz::write_semantic_pcd(semantic_dir_ + base + ".pcd", coloured);
+      gpipm::viz::write_png(gpipm::viz::render_semantic_image(
+                                coloured, objects,
+                                "view " + std::to_string(result.cycle) + ": " + std::to_string(objects.size()) + " objects",
+                                uncertain_below_),
+                            semantic_dir_ + base + ".png");
+    } catch (const std::exception& e) {
+      get_logger().error("semantic picture of view %llu: %s", static_cast<unsigned long long>(result.cycle), e.what());
+    }
   }
 
   void on_action(const msg::SortingAction& a) {
@@ -179,7 +221,8 @@ class SceneModelNode : public gpipm::Node {
     pending_.erase(it);
   }
 
-  std::string world_frame_, save_map_;
+  std::string world_frame_, save_map_, semantic_dir_;
+  double uncertain_below_ = 0.0;
   gpipm::TransformBuffer buffer_;
   gpipm::TransformListener tf_;
   std::optional<scene::SceneModel> model_;

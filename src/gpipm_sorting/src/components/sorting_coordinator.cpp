@@ -4,6 +4,8 @@
 // `action` (target = the track's position; the executor picks the object there), waits for its `result`, and
 // publishes a CycleReport on `report`. It stops when the table is seen empty twice, at `max_cycles`, or when a
 // wait times out; the reason is logged, and with `exit_when_done` the process shuts down (the demo ends).
+// With `mode: follow` it only decides: on every scene state (of a replayed session) it publishes the action it
+// would take, so a replay shows whether perception, classification and the scene model reproduce the decisions.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/action_result.hpp>
@@ -46,6 +48,12 @@ class SortingCoordinator : public gpipm::Node {
     start_delay_ = std::chrono::duration<double>(
         declare_parameter<double>("start_delay", 2.0, "seconds before the first cycle (discovery settles)"));
     exit_when_done_ = declare_parameter<bool>("exit_when_done", false, "shut the process down when finished");
+    const auto mode = declare_parameter<std::string>(
+        "mode", "drive", "drive: run the cycles; follow: decide on every scene state without triggering or "
+                         "waiting (replaying a recorded session)");
+    if (mode != "drive" && mode != "follow")
+      throw std::invalid_argument("parameter mode must be drive or follow, got '" + mode + "'");
+    follow_ = mode == "follow";
     trigger_ = create_publisher<msg::String>("trigger", gpipm::QoS::reliable(10));
     action_ = create_publisher<msg::SortingAction>("action", gpipm::QoS::reliable(10));
     report_ = create_publisher<msg::CycleReport>("report", gpipm::QoS::reliable(50));
@@ -54,8 +62,13 @@ class SortingCoordinator : public gpipm::Node {
     result_sub_ = create_subscription<msg::ActionResult>("result", gpipm::QoS::reliable(10),
                                                          [this](const msg::ActionResult& r) { on_result(r); });
     phase_started_ = Clock::now();
-    timer_ = create_wall_timer(std::chrono::milliseconds(20), [this] { tick(); });
-    get_logger().info("policy %s, at most %d cycles", policy_->name().c_str(), max_cycles_);
+    if (follow_) {
+      phase_ = Phase::observing;  // every state is a view to decide on; results only count refusals
+    } else {
+      timer_ = create_wall_timer(std::chrono::milliseconds(20), [this] { tick(); });
+    }
+    get_logger().info("policy %s, at most %d cycles%s", policy_->name().c_str(), max_cycles_,
+                      follow_ ? ", following the scene states (no triggers, no waiting)" : "");
   }
 
  private:
@@ -112,9 +125,14 @@ class SortingCoordinator : public gpipm::Node {
   void on_state(const msg::SceneState& s) {
     if (phase_ != Phase::observing) return;
     const gpipm::Time stamp = gpipm::Time::from_sec_nanosec(s.header.stamp.sec, s.header.stamp.nanosec);
-    if (stamp < trigger_time_) return;  // a view from before this cycle's trigger
+    if (follow_) {
+      ++cycle_;
+    } else if (stamp < trigger_time_) {
+      return;  // a view from before this cycle's trigger
+    }
     const auto observed = Clock::now();
     std::vector<so::TrackView> tracks;
+    std::vector<msg::ClassHypothesis> hypotheses;
     std::map<uint32_t, const msg::ObjectTrack*> by_id;
     for (const auto& t : s.tracks) {
       by_id[t.track_id] = &t;
@@ -127,8 +145,16 @@ class SortingCoordinator : public gpipm::Node {
       v.position = {t.position.x, t.position.y, t.position.z};
       v.belief = Eigen::Map<const Eigen::VectorXd>(t.belief.data(), static_cast<Eigen::Index>(t.belief.size()));
       v.investigations = investigations_[t.track_id];
-      tracks.push_back(std::move(v));
       if (class_names_.empty()) class_names_ = t.class_names;
+      msg::ClassHypothesis h;  // the report keeps what the policy saw of each object
+      h.object_id = t.track_id;
+      h.class_names = t.class_names;
+      h.probabilities = t.belief;
+      h.confidence = v.confidence();
+      if (v.label() >= 0 && static_cast<std::size_t>(v.label()) < t.class_names.size())
+        h.label = t.class_names[static_cast<std::size_t>(v.label())];
+      hypotheses.push_back(std::move(h));
+      tracks.push_back(std::move(v));
     }
     for (uint32_t id : s.unexpected_changes)
       get_logger().warn("cycle %d: track %u changed without an action", cycle_, id);
@@ -138,11 +164,13 @@ class SortingCoordinator : public gpipm::Node {
     report_msg_.cycle = static_cast<uint32_t>(cycle_);
     report_msg_.object_count = static_cast<uint32_t>(tracks.size());
     report_msg_.policy = policy_->name();
+    report_msg_.hypotheses = std::move(hypotheses);
     msg::StageTiming wait;
     wait.stage = "observation";
     wait.milliseconds = std::chrono::duration<double, std::milli>(observed - phase_started_).count();
     report_msg_.timings = {wait};
     if (d.kind == so::Decision::Kind::none) {
+      if (follow_) return;
       if (++empty_views_ >= 2) return finish("the table is empty after " + std::to_string(cycle_) + " cycles");
       return observe();  // look once more before concluding
     }
@@ -167,12 +195,22 @@ class SortingCoordinator : public gpipm::Node {
     decide.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - observed).count();
     report_msg_.timings.push_back(decide);
     report_msg_.action = a;
+    if (follow_) {
+      action_->publish(std::move(a));
+      report_->publish(report_msg_);
+      return;
+    }
     phase_ = Phase::acting;
     phase_started_ = Clock::now();
     action_->publish(std::move(a));
   }
 
   void on_result(const msg::ActionResult& r) {
+    if (follow_) {
+      // The recorded session's results: a refused track is offered less, exactly as it was live.
+      if (!r.success) ++refusals_[r.track_id];
+      return;
+    }
     if (phase_ != Phase::acting || r.action_id != action_id_) return;
     report_msg_.result = r;
     msg::StageTiming act;
@@ -202,7 +240,7 @@ class SortingCoordinator : public gpipm::Node {
   std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2}, retrigger_after_{4};
   int max_retries_ = 3, retries_ = 0;
   Clock::time_point cycle_started_;
-  bool exit_when_done_ = false;
+  bool exit_when_done_ = false, follow_ = false;
   Phase phase_ = Phase::starting;
   Clock::time_point phase_started_;
   gpipm::Time trigger_time_;

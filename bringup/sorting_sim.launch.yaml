@@ -2,7 +2,7 @@
 # the simulated RGB-D camera, segmented, described and classified (GP, calibrated probabilities); the scene model
 # fuses the views; the coordinator sorts the object it is surest of into its bin, or isolates one it is unsure of
 # and looks again, until the table is empty. Everything is recorded to `record`. The launch ends when sorting does.
-#   gpipm launch bringup/sorting_demo.launch.yaml model:=out/objects.gpm codebook:=out/codebook.txt
+#   gpipm launch bringup/sorting_sim.launch.yaml model:=out/objects.gpm codebook:=out/codebook.txt
 launch:
   - arg: {name: model, description: "GP model (gpipm learn train on gpipm sim dataset's descriptors)"}
   - arg: {name: codebook, description: "codebook the model's descriptors were made with"}
@@ -13,6 +13,13 @@ launch:
   - arg: {name: threshold, default: "0.8", description: "confidence needed to sort (gp_ipm)"}
   - arg: {name: record, default: "sorting_session.mcap", description: "MCAP file of the session"}
   - arg: {name: map, default: "", description: "write the scene's octree (.bt) here at the end"}
+  - arg: {name: pictures, default: "", description: "folder for each view's semantic cloud (PCD + PNG); empty: none"}
+  # A person instead of the simulated arm: send the coordinator's actions elsewhere and let
+  # `gpipm sort --operator tty --action /sorting/request --result /sorting/answer --forward /sim/action
+  #  --forward-result /sim/result` approve each before the arm executes it (or answer it alone, without --forward).
+  - arg: {name: action_topic, default: /sim/action, description: "where the coordinator sends its actions"}
+  - arg: {name: result_topic, default: /sim/result, description: "where the coordinator expects their results"}
+  - arg: {name: action_timeout, default: "20.0", description: "seconds the coordinator waits for a result"}
   - node_container:
       pkg: gpipm_container
       exec: component_container
@@ -74,6 +81,8 @@ launch:
           namespace: /scene
           param:
             - {name: save_map, value: "$(var map)"}
+            - {name: semantic_dir, value: "$(var pictures)"}
+            - {name: semantic_uncertain_below, value: "$(var threshold)"}
           remap:
             - {from: points, to: /sensor/points}
             - {from: objects, to: /perception/objects}
@@ -88,10 +97,11 @@ launch:
             - {name: policy, value: "$(var policy)"}
             - {name: confidence_threshold, value: "$(var threshold)"}
             - {name: exit_when_done, value: true}
+            - {name: action_timeout, value: "$(var action_timeout)"}
           remap:
             - {from: trigger, to: /sensor/trigger}
-            - {from: action, to: /sim/action}
-            - {from: result, to: /sim/result}
+            - {from: action, to: "$(var action_topic)"}
+            - {from: result, to: "$(var result_topic)"}
             - {from: state, to: /scene/state}
   - node_container:
       pkg: gpipm_container
@@ -106,4 +116,4 @@ launch:
             - {name: output, value: "$(var record)"}
             - {name: exclude, value: "^/rosout$"}
             # The session's own description goes into the recording (paths from the workspace root).
-            - {name: attach, value: [bringup/sorting_demo.launch.yaml, config/perception.params.yaml]}
+            - {name: attach, value: [bringup/sorting_sim.launch.yaml, config/perception.params.yaml]}

@@ -1,0 +1,84 @@
+#include "session_compare.hpp"
+
+#include <gpipm/command_line.hpp>
+#include <gpipm_interfaces/msg/sorting_action.hpp>
+
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "gpipm_bag/mcap_reader.hpp"
+
+namespace gpipm::sorting {
+
+namespace msg = gpipm_interfaces::msg;
+using gpipm::command_line::UsageError;
+
+namespace {
+
+using Stamp = std::pair<int32_t, uint32_t>;
+
+std::map<Stamp, msg::SortingAction> actions_by_view(const std::string& path, const std::string& topic) {
+  const gpipm::bag::McapReader reader(path);
+  std::map<Stamp, msg::SortingAction> out;
+  reader.read_messages([&](const gpipm::bag::MessageView& m) {
+    if (m.channel->topic != topic) return true;
+    msg::SortingAction a;
+    try {
+      gpipm_interfaces::CdrReader in(m.data, m.size, gpipm::MessageTraits<msg::SortingAction>::type_name);
+      gpipm::MessageTraits<msg::SortingAction>::from_cdr(in, a);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ": message " + std::to_string(m.sequence) + " on " + topic + ": " + e.what());
+    }
+    out.emplace(Stamp{a.header.stamp.sec, a.header.stamp.nanosec}, std::move(a));  // the first decision per view
+    return true;
+  });
+  if (out.empty()) throw std::runtime_error(path + ": no actions on " + topic);
+  return out;
+}
+
+std::string describe(const msg::SortingAction& a) {
+  if (a.kind == msg::SortingAction::SORT) return "sort track " + std::to_string(a.track_id) + " into " + a.bin;
+  if (a.kind == msg::SortingAction::ISOLATE) return "isolate track " + std::to_string(a.track_id);
+  return "kind " + std::to_string(a.kind) + " on track " + std::to_string(a.track_id);
+}
+
+}  // namespace
+
+int compare_command(const std::vector<std::string>& args) {
+  std::vector<std::string> files;
+  std::string original_topic = "/sim/action", replay_topic = "/replay/action";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--original-topic") original_topic = value();
+    else if (a == "--replay-topic") replay_topic = value();
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else files.push_back(a);
+  }
+  if (files.size() != 2) throw UsageError("compare needs ORIGINAL.mcap and REPLAY.mcap");
+  const auto original = actions_by_view(files[0], original_topic);
+  const auto replay = actions_by_view(files[1], replay_topic);
+  std::size_t same = 0, missing = 0;
+  for (const auto& [stamp, a] : original) {
+    const auto it = replay.find(stamp);
+    const std::string was = "cycle " + std::to_string(a.cycle) + ": " + describe(a);
+    if (it == replay.end()) {
+      ++missing;
+      std::printf("  %s: no decision on this view in the replay\n", was.c_str());
+    } else if (it->second.kind == a.kind && it->second.track_id == a.track_id && it->second.bin == a.bin) {
+      ++same;
+    } else {
+      std::printf("  %s: the replay chose to %s\n", was.c_str(), describe(it->second).c_str());
+    }
+  }
+  std::printf("reproduced %zu of %zu decisions (%zu views without a decision in the replay, %zu different)\n", same,
+              original.size(), missing, original.size() - same - missing);
+  return same == original.size() ? 0 : 1;
+}
+
+}  // namespace gpipm::sorting

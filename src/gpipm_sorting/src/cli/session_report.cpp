@@ -1,0 +1,133 @@
+#include "session_report.hpp"
+
+#include <gpipm/command_line.hpp>
+#include <gpipm_interfaces/msg/cycle_report.hpp>
+#include <gpipm_interfaces/msg/string.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+
+#include "gpipm_bag/mcap_reader.hpp"
+#include "gpipm_sim/world_yaml.hpp"
+#include "gpipm_sorting/session_plot.hpp"
+
+namespace gpipm::sorting {
+
+namespace msg = gpipm_interfaces::msg;
+using gpipm::command_line::UsageError;
+
+namespace {
+
+template <class T>
+T decode(const gpipm::bag::MessageView& m) {
+  T out;
+  gpipm_interfaces::CdrReader in(m.data, m.size, gpipm::MessageTraits<T>::type_name);
+  gpipm::MessageTraits<T>::from_cdr(in, out);
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int report_command(const std::vector<std::string>& args) {
+  std::string path, png, report_topic = "/sorting/report", world_topic = "/sim/world";
+  double threshold = 0.8;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--png") png = value();
+    else if (a == "--threshold") threshold = gpipm::command_line::number(a, value());
+    else if (a == "--report-topic") report_topic = value();
+    else if (a == "--world-topic") world_topic = value();
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
+    else if (path.empty()) path = a;
+    else throw UsageError("report takes one recording, got '" + path + "' and '" + a + "'");
+  }
+  if (path.empty()) throw UsageError("report needs the session's recording (SESSION.mcap)");
+
+  const gpipm::bag::McapReader reader(path);
+  std::vector<msg::CycleReport> reports;
+  std::vector<sim::World> worlds;  // every state of the simulated world, in order (empty on a real table)
+  reader.read_messages(
+      [&](const gpipm::bag::MessageView& m) {
+        try {
+          if (m.channel->topic == report_topic) reports.push_back(decode<msg::CycleReport>(m));
+          if (m.channel->topic == world_topic)
+            worlds.push_back(sim::parse_world(decode<msg::String>(m).data, path + ":" + world_topic));
+        } catch (const std::exception& e) {
+          throw std::runtime_error(path + ": message " + std::to_string(m.sequence) + " on " + m.channel->topic +
+                                   ": " + e.what());
+        }
+        return true;
+      },
+      gpipm::bag::ReadOrder::log_time);
+  if (reports.empty())
+    throw std::runtime_error(path + ": no cycle reports on " + report_topic + " (not a sorting session?)");
+
+  // The n-th accepted sort took the n-th object the simulator lists as removed.
+  std::vector<sim::BinnedObject> binned;
+  if (!worlds.empty()) binned = worlds.back().removed;
+  SessionResult s;
+  s.policy = reports.front().policy;
+  s.world = worlds.empty() ? "(no simulated world recorded)" : worlds.front().name;
+  s.objects = worlds.empty() ? 0 : worlds.front().objects.size() + worlds.front().removed.size();
+  s.left = worlds.empty() ? 0 : worlds.back().objects.size();
+  std::map<std::string, std::vector<double>> stage_ms;
+  std::vector<std::string> wrong;
+  std::size_t sorts = 0, refused = 0;
+  for (const msg::CycleReport& r : reports) {
+    CycleRecord c;
+    c.cycle = static_cast<int>(r.cycle);
+    c.tracks = r.object_count;
+    c.decision.kind = r.action.kind == msg::SortingAction::SORT ? Decision::Kind::sort : Decision::Kind::isolate;
+    c.decision.track_id = r.action.track_id;
+    c.executed = r.result.success;
+    c.outcome = r.result.message;
+    c.bin = r.action.bin;
+    for (const auto& h : r.hypotheses) c.confidences.push_back(h.confidence);
+    for (const auto& t : r.timings) stage_ms[t.stage].push_back(t.milliseconds);
+    if (!r.result.success) ++refused;
+    if (r.result.success && c.decision.kind == Decision::Kind::sort) {
+      if (sorts < binned.size()) {
+        c.true_category = binned[sorts].object.model.category;
+        c.correct = c.true_category == c.bin;
+        (c.correct ? s.correct : s.wrong)++;
+        if (!c.correct) wrong.push_back(c.true_category + " into the " + c.bin + " bin");
+      }
+      ++sorts;
+    }
+    if (r.result.success && c.decision.kind == Decision::Kind::isolate) ++s.investigations;
+    s.cycles.push_back(std::move(c));
+  }
+
+  std::printf("session %s: policy %s, world '%s'\n", path.c_str(), s.policy.c_str(), s.world.c_str());
+  std::printf("  %zu cycles with an action: %zu sorts, %d isolations, %zu refused\n", reports.size(), sorts,
+              s.investigations, refused);
+  if (!worlds.empty()) {
+    std::printf("  %zu objects: %zu in the right bin, %zu in a wrong bin, %zu left on the table\n", s.objects,
+                s.correct, s.wrong, s.left);
+    for (const auto& w : wrong) std::printf("    wrong: %s\n", w.c_str());
+  } else {
+    std::printf("  no %s in the recording: the right bins are unknown\n", world_topic.c_str());
+  }
+  std::printf("  time per cycle, median ms:");
+  for (const auto& [stage, v] : stage_ms) std::printf(" %s %.1f", stage.c_str(), median(v));
+  std::printf("\n");
+  if (!png.empty()) {
+    write_session_png(s, png, threshold);
+    std::printf("  picture: %s\n", png.c_str());
+  }
+  return 0;
+}
+
+}  // namespace gpipm::sorting
