@@ -24,6 +24,7 @@ find_package(Threads REQUIRED)
 add_library(gpipm_learning SHARED
   src/class_parallel.cpp
   src/class_probabilities.cpp
+  src/classifier.cpp
   src/csv_dataset.cpp
   src/dataset.cpp
   src/dense_linear_algebra.cpp
@@ -34,6 +35,7 @@ add_library(gpipm_learning SHARED
   src/lbfgs.cpp
   src/marginal_likelihood.cpp
   src/model_file.cpp
+  src/model_reader.cpp
   src/rbf_kernel.cpp
   src/standardizer.cpp
   src/stratified_folds.cpp
@@ -50,11 +52,13 @@ if(NOT LIBSVM_INCLUDE_DIR OR NOT LIBSVM_LIBRARY)
 endif()
 target_sources(gpipm_learning PRIVATE
   src/classification_metrics.cpp
+  src/classifier_file.cpp
   src/cross_validation.cpp
   src/evaluation_report.cpp
   src/gp_classifier_model.cpp
   src/libsvm_handles.cpp
   src/svm_classifier.cpp
+  src/svm_model_file.cpp
 )
 target_include_directories(gpipm_learning PRIVATE ${LIBSVM_INCLUDE_DIR})
 target_link_libraries(gpipm_learning PRIVATE ${LIBSVM_LIBRARY})
@@ -113,7 +117,8 @@ if(BUILD_TESTING)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
   # Evaluation tests; test_plots also needs the plotting library.
-  foreach(name IN ITEMS test_metrics test_cross_validation test_svm test_evaluation_bad_input test_plots)
+  foreach(name IN ITEMS test_metrics test_cross_validation test_svm test_svm_model_file test_evaluation_bad_input
+                        test_plots)
     add_executable(${name} test/${name}.cpp test/test_support.cpp)
     target_link_libraries(${name} PRIVATE gpipm_learning gpipm_learning_plots opencv_imgcodecs GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}")

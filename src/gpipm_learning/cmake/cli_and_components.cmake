@@ -10,3 +10,14 @@ add_library(gpipm_learning_components SHARED src/components/object_classifier.cp
 target_link_libraries(gpipm_learning_components PRIVATE gpipm_learning gpipm_runtime::gpipm_runtime)
 gpipm_register_component(gpipm_learning_components "gpipm_learning::ObjectClassifier")
 install(TARGETS gpipm_learning_components LIBRARY DESTINATION lib)
+
+# The component over DDS (each test binary in its own DDS domain, see gpipm_add_gtest).
+if(BUILD_TESTING)
+  set(GPIPM_TEST_DOMAIN_BASE 210)
+  gpipm_add_gtest(test_object_classifier test/test_object_classifier.cpp test/test_support.cpp
+    LIBS gpipm_learning gpipm_runtime::gpipm_runtime TIMEOUT 120)
+  target_compile_definitions(test_object_classifier PRIVATE
+    GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}"
+    GPIPM_LEARNING_COMPONENTS_LIBRARY="$<TARGET_FILE:gpipm_learning_components>")
+  add_dependencies(test_object_classifier gpipm_learning_components)
+endif()

@@ -9,6 +9,12 @@ namespace gpipm_learning {
 GpClassifierModel::GpClassifierModel(FitOptions fit_options, ProbabilityOptions probability_options)
     : fit_options_(std::move(fit_options)), probability_options_(probability_options) {}
 
+GpClassifierModel GpClassifierModel::from_trained(GpClassifier model, ProbabilityOptions probability_options) {
+  GpClassifierModel wrapped({}, probability_options);
+  wrapped.model_.emplace(std::move(model));
+  return wrapped;
+}
+
 void GpClassifierModel::fit(const Dataset& train) {
   model_.reset();  // a failed fit must not leave the previous model in place
   model_.emplace(GpClassifier::fit(train, fit_options_));
@@ -21,6 +27,11 @@ const GpClassifier& GpClassifierModel::model() const {
 
 Eigen::MatrixXd GpClassifierModel::predict_proba(const Eigen::MatrixXd& features) const {
   return model().predict(features, probability_options_).probabilities;
+}
+
+const std::vector<std::string>& GpClassifierModel::class_names() const {
+  static const std::vector<std::string> none;
+  return model_ ? model_->class_names() : none;
 }
 
 std::string GpClassifierModel::fit_summary() const {

@@ -2,6 +2,8 @@
 
 // RAII owners of libsvm's C structures (private to the library).
 
+#include "gpipm_learning/svm_model_parts.hpp"
+
 #include <libsvm/svm.h>
 
 #include <Eigen/Core>
@@ -42,6 +44,15 @@ svm_parameter rbf_parameters(double c, double gamma, bool probability, double to
 // Checks the parameters against the problem (svm_check_parameter) and trains with libsvm's printing
 // silenced. Throws LearningError with libsvm's message, `what` first.
 LibsvmModel train_libsvm(const LibsvmProblem& problem, const svm_parameter& parameters, const std::string& what);
+
+// Copies libsvm's part of a trained model (classes, support vectors, coefficients, rho, Platt parameters) into
+// `parts`; the support vectors must all have the nodes 1..d of LibsvmProblem (DataError otherwise).
+void copy_libsvm_model(const svm_model& model, int dimension, SvmModelParts& parts);
+
+// A model with `parameters` and libsvm's part of `parts` (sizes already checked), laid out as svm_load_model
+// lays out its models (every array malloc'ed, the support vectors in one block, free_sv = 1), so
+// svm_free_and_destroy_model releases it like a loaded one.
+LibsvmModel build_libsvm_model(const SvmModelParts& parts, const svm_parameter& parameters);
 
 // Fills `nodes` (size d + 1) with one example for svm_predict*.
 void fill_nodes(const Eigen::Ref<const Eigen::RowVectorXd>& x, std::vector<svm_node>& nodes);

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
+#include <set>
 
 namespace gpipm_learning {
 
@@ -21,12 +23,13 @@ std::vector<double> powers_of_two(int first, int last, int step) {
 
 struct SvmClassifier::Trained {
   Standardizer standardizer;
-  detail::LibsvmProblem problem;  // declared before the model: the model points into its nodes
+  // The training set of a model trained here (its support vectors point into these nodes; declared before the
+  // model, so it outlives it). Empty for a rebuilt model, which owns its support vectors.
+  std::optional<detail::LibsvmProblem> problem;
   detail::LibsvmModel model;
   std::vector<int> column_class;  // libsvm's probability column k -> our class index
 
-  Trained(Standardizer s, const Eigen::MatrixXd& x, const std::vector<int>& labels)
-      : standardizer(std::move(s)), problem(x, labels) {}
+  explicit Trained(Standardizer s) : standardizer(std::move(s)) {}
 };
 
 SvmClassifier::SvmClassifier(SvmOptions options) : options_(std::move(options)) {}
@@ -57,7 +60,9 @@ struct InnerFold {
 
 }  // namespace
 
-void SvmClassifier::fit(const Dataset& train) {
+void SvmClassifier::fit(const Dataset& train) { fit(train, SvmGridProgressCallback()); }
+
+void SvmClassifier::fit(const Dataset& train, const SvmGridProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
   trained_.reset();  // a failed fit must not leave the previous model in place
   report_ = {};
@@ -107,6 +112,7 @@ void SvmClassifier::fit(const Dataset& train) {
       folds.push_back(std::move(f));
     }
     std::vector<svm_node> nodes;
+    const std::size_t grid_size = options_.c_values.size() * options_.gamma_values.size();
     double best_accuracy = -1.0;
     for (double c : options_.c_values) {
       for (double gamma : options_.gamma_values) {
@@ -121,6 +127,7 @@ void SvmClassifier::fit(const Dataset& train) {
         }
         const double accuracy = static_cast<double>(correct) / static_cast<double>(train.size());
         report_.grid.push_back({c, gamma, accuracy});
+        if (progress) progress(report_.grid.back(), report_.grid.size(), grid_size);
         if (accuracy > best_accuracy) {  // strict: ties keep the earlier grid point
           best_accuracy = accuracy;
           best_c = c;
@@ -134,11 +141,12 @@ void SvmClassifier::fit(const Dataset& train) {
                     " must be positive numbers");
   }
 
-  auto trained = std::make_unique<Trained>(std::move(standardizer), x, train.labels);
+  auto trained = std::make_unique<Trained>(std::move(standardizer));
+  trained->problem.emplace(x, train.labels);
   // libsvm's Platt scaling splits the data with rand(); seeding it makes the probabilities reproducible.
   std::srand(static_cast<unsigned>(options_.seed));
   trained->model = detail::train_libsvm(
-      trained->problem, detail::rbf_parameters(best_c, best_gamma, true, options_.tolerance, options_.cache_mb),
+      *trained->problem, detail::rbf_parameters(best_c, best_gamma, true, options_.tolerance, options_.cache_mb),
       "SvmClassifier::fit (" + source_of(train) + ")");
   if (svm_check_probability_model(trained->model.get()) == 0) {
     throw LearningError("SvmClassifier::fit (" + source_of(train) + "): libsvm built no probability model");
@@ -178,6 +186,98 @@ Eigen::MatrixXd SvmClassifier::predict_proba(const Eigen::MatrixXd& features) co
     out.row(i) /= out.row(i).sum();  // pairwise coupling sums to 1 up to rounding
   }
   return out;
+}
+
+namespace {
+
+void check_finite(const Eigen::Ref<const Eigen::MatrixXd>& values, const char* what) {
+  if (!values.allFinite()) throw DataError(std::string("SvmClassifier: the ") + what + " are not all finite");
+}
+
+// Everything build_libsvm_model relies on, so a damaged model file cannot make libsvm read out of bounds.
+void check_parts(const SvmModelParts& parts) {
+  const auto fail = [](const std::string& what) { throw DataError("SvmClassifier: inconsistent model parts: " + what); };
+  const int classes = static_cast<int>(parts.class_names.size());
+  if (classes < 2) fail(std::to_string(classes) + " class names, need at least 2");
+  if (!std::isfinite(parts.c) || parts.c <= 0.0) fail("C = " + std::to_string(parts.c) + " is not a positive number");
+  if (!std::isfinite(parts.gamma) || parts.gamma <= 0.0) {
+    fail("gamma = " + std::to_string(parts.gamma) + " is not a positive number");
+  }
+  const int d = parts.standardizer.dimension();
+  if (d < 1) fail("the standardiser has no features");
+  const int k = static_cast<int>(parts.libsvm_classes.size());
+  if (k < 2 || k > classes) {
+    fail(std::to_string(k) + " libsvm classes for " + std::to_string(classes) + " class names");
+  }
+  std::set<int> seen;
+  for (int c : parts.libsvm_classes) {
+    if (c < 0 || c >= classes || !seen.insert(c).second) {
+      fail("libsvm class " + std::to_string(c) + " is out of range or repeated");
+    }
+  }
+  if (static_cast<int>(parts.support_vector_counts.size()) != k) {
+    fail(std::to_string(parts.support_vector_counts.size()) + " support vector counts for " + std::to_string(k) +
+         " libsvm classes");
+  }
+  long total = 0;
+  for (int count : parts.support_vector_counts) {
+    if (count < 0) fail("negative support vector count " + std::to_string(count));
+    total += count;
+  }
+  const Eigen::Index l = parts.support_vectors.rows();
+  if (l < 1 || total != l) {
+    fail(std::to_string(l) + " support vectors, but the per-class counts add up to " + std::to_string(total));
+  }
+  if (parts.support_vectors.cols() != d) {
+    fail("support vectors have " + std::to_string(parts.support_vectors.cols()) + " features, the standardiser " +
+         std::to_string(d));
+  }
+  if (parts.dual_coefficients.rows() != l || parts.dual_coefficients.cols() != k - 1) {
+    fail("dual coefficients are " + std::to_string(parts.dual_coefficients.rows()) + " x " +
+         std::to_string(parts.dual_coefficients.cols()) + ", expected " + std::to_string(l) + " x " +
+         std::to_string(k - 1));
+  }
+  const Eigen::Index pairs = k * (k - 1) / 2;
+  if (parts.rho.size() != pairs || parts.platt_a.size() != pairs || parts.platt_b.size() != pairs) {
+    fail("rho, probA and probB need " + std::to_string(pairs) + " values each (one per pair of classes), got " +
+         std::to_string(parts.rho.size()) + ", " + std::to_string(parts.platt_a.size()) + " and " +
+         std::to_string(parts.platt_b.size()));
+  }
+  check_finite(parts.support_vectors, "support vectors");
+  check_finite(parts.dual_coefficients, "dual coefficients");
+  check_finite(parts.rho, "rho values");
+  check_finite(parts.platt_a, "Platt A values");
+  check_finite(parts.platt_b, "Platt B values");
+}
+
+}  // namespace
+
+SvmClassifier::SvmClassifier(const SvmModelParts& parts) {
+  check_parts(parts);
+  auto trained = std::make_unique<Trained>(parts.standardizer);
+  trained->model = detail::build_libsvm_model(
+      parts, detail::rbf_parameters(parts.c, parts.gamma, true, options_.tolerance, options_.cache_mb));
+  trained->column_class = parts.libsvm_classes;
+  class_names_ = parts.class_names;
+  report_.c = parts.c;
+  report_.gamma = parts.gamma;
+  report_.inner_accuracy = parts.inner_accuracy;
+  report_.support_vectors = static_cast<int>(parts.support_vectors.rows());
+  trained_ = std::move(trained);
+}
+
+int SvmClassifier::dimension() const { return trained_ ? trained_->standardizer.dimension() : 0; }
+
+SvmModelParts SvmClassifier::parts() const {
+  if (!trained_) throw LearningError("SvmClassifier: parts() before a successful fit()");
+  SvmModelParts parts;
+  parts.class_names = class_names_;
+  parts.standardizer = trained_->standardizer;
+  parts.c = report_.c;
+  parts.gamma = report_.gamma;
+  parts.inner_accuracy = report_.inner_accuracy;
+  detail::copy_libsvm_model(*trained_->model, trained_->standardizer.dimension(), parts);
+  return parts;
 }
 
 std::string SvmClassifier::fit_summary() const {

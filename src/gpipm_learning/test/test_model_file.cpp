@@ -13,15 +13,6 @@ using namespace gpipm_learning;
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
-
 GpClassifier trained() {
   Dataset data = test::random_clusters(40, 3, 4, 1.5, 31);
   data.class_names = {"mug", "juice bottle", "can", "bowl"};
@@ -64,28 +55,28 @@ TEST(ModelFile, RoundTripGivesIdenticalPredictions) {
 TEST(ModelFile, RejectsOtherVersionsTruncationAndCorruption) {
   const std::string path = test::temp_path("model_bad.gpm");
   save_model(trained(), path);
-  const std::string good = read_text(path);
+  const std::string good = test::read_text(path);
 
   std::string other_version = good;
   other_version.replace(other_version.find("format_version 1"), 16, "format_version 2");
-  write_text(path, other_version);
+  test::write_text(path, other_version);
   expect_load_error(path, "format version 2 is not supported");
 
-  write_text(path, good.substr(0, good.size() / 2));
+  test::write_text(path, good.substr(0, good.size() / 2));
   expect_load_error(path, "");
 
-  write_text(path, good.substr(0, good.rfind("end\n")));
+  test::write_text(path, good.substr(0, good.rfind("end\n")));
   expect_load_error(path, "truncated");
 
   std::string corrupt = good;
   corrupt.replace(corrupt.find("jitter ") + 7, 1, "x");
-  write_text(path, corrupt);
+  test::write_text(path, corrupt);
   expect_load_error(path, ":6: 'jitter'");
 
-  write_text(path, "not a model\n");
+  test::write_text(path, "not a model\n");
   expect_load_error(path, "not a gpipm_learning model file");
 
-  write_text(path, "");
+  test::write_text(path, "");
   expect_load_error(path, "truncated");
 
   std::filesystem::remove(path);

@@ -10,6 +10,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <random>
 
 namespace gpipm_learning::test {
@@ -79,5 +81,14 @@ double dense_log_marginal_likelihood(const Eigen::MatrixXd& kernel, const Eigen:
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("gpipm_learning_" + std::to_string(::getpid()) + "_" + name)).string();
 }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 }  // namespace gpipm_learning::test

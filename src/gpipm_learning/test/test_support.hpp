@@ -36,6 +36,9 @@ double dense_log_marginal_likelihood(const Eigen::MatrixXd& kernel, const Eigen:
 
 // A unique temporary file path for this test process.
 std::string temp_path(const std::string& name);
+// A whole file as text ("" when it cannot be read), and text written as a whole file.
+std::string read_text(const std::string& path);
+void write_text(const std::string& path, const std::string& text);
 
 // Runs f and expects a DataError whose message contains `fragment`.
 template <typename F>

@@ -30,6 +30,14 @@ class Classifier {
 
   // One line about the last fit (chosen hyper-parameters), for logs; empty before fit().
   virtual std::string fit_summary() const = 0;
+
+  // The model's classes: column c of predict_proba() is class_names()[c]. Empty before fit().
+  virtual const std::vector<std::string>& class_names() const = 0;
 };
+
+// Labels of `data` translated to the indices of `model_classes` by class name (for evaluating a trained model
+// on another file, whose classes may be listed in another order). Throws DataError naming the source, example
+// and class if `data` has a label out of range or an example of a class not in `model_classes`.
+std::vector<int> labels_in_model_order(const Dataset& data, const std::vector<std::string>& model_classes);
 
 }  // namespace gpipm_learning

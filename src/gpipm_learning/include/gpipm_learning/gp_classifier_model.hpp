@@ -13,12 +13,15 @@ namespace gpipm_learning {
 class GpClassifierModel : public Classifier {
  public:
   explicit GpClassifierModel(FitOptions fit_options = {}, ProbabilityOptions probability_options = {});
+  // An already trained classifier (e.g. from load_model); a later fit() replaces it using default FitOptions.
+  static GpClassifierModel from_trained(GpClassifier model, ProbabilityOptions probability_options = {});
 
   std::string name() const override { return "GP (Laplace)"; }
   void fit(const Dataset& train) override;
   Eigen::MatrixXd predict_proba(const Eigen::MatrixXd& features) const override;
   bool fitted() const override { return model_.has_value(); }
   std::string fit_summary() const override;
+  const std::vector<std::string>& class_names() const override;
 
   // The trained classifier; throws LearningError before fit().
   const GpClassifier& model() const;

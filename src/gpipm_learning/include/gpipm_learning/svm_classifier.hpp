@@ -2,8 +2,11 @@
 
 #include "gpipm_learning/classifier.hpp"
 #include "gpipm_learning/standardizer.hpp"
+#include "gpipm_learning/svm_model_parts.hpp"
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +36,9 @@ struct SvmGridScore {
   double accuracy = 0.0;  // over the inner folds
 };
 
+// Called after each grid point is scored: the point, and how many of `total` points are done.
+using SvmGridProgressCallback = std::function<void(const SvmGridScore& score, std::size_t done, std::size_t total)>;
+
 struct SvmFitReport {
   double c = 0.0;
   double gamma = 0.0;
@@ -49,6 +55,11 @@ struct SvmFitReport {
 class SvmClassifier : public Classifier {
  public:
   explicit SvmClassifier(SvmOptions options = {});
+  // Rebuilds a trained classifier (e.g. from a model file, see svm_model_file.hpp); predict_proba() then gives
+  // exactly the probabilities of the classifier `parts` came from. The report holds C, gamma, the inner
+  // accuracy and the support vectors (no grid); a later fit() uses the default SvmOptions. Throws DataError if
+  // the parts are inconsistent or not finite.
+  explicit SvmClassifier(const SvmModelParts& parts);
   ~SvmClassifier() override;
   SvmClassifier(SvmClassifier&&) noexcept;
   SvmClassifier& operator=(SvmClassifier&&) noexcept;
@@ -57,12 +68,19 @@ class SvmClassifier : public Classifier {
   // Throws DataError for invalid data (Dataset::validate), fewer than two classes or a class without
   // examples; LearningError if libsvm rejects the parameters (its message included).
   void fit(const Dataset& train) override;
+  // The same, with `progress` called after every grid point (not called without a search).
+  void fit(const Dataset& train, const SvmGridProgressCallback& progress);
   Eigen::MatrixXd predict_proba(const Eigen::MatrixXd& features) const override;
   bool fitted() const override { return trained_ != nullptr; }
   std::string fit_summary() const override;
 
+  const std::vector<std::string>& class_names() const override { return class_names_; }
+
   const SvmFitReport& report() const { return report_; }
-  const std::vector<std::string>& class_names() const { return class_names_; }
+  // Number of features the model expects; 0 before fit().
+  int dimension() const;
+  // The trained model as plain data (for model files); throws LearningError before a successful fit().
+  SvmModelParts parts() const;
 
  private:
   struct Trained;

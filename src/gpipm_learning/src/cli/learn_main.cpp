@@ -1,8 +1,11 @@
 // gpipm-learn (run as `gpipm learn ...`): train, predict and evaluate classifiers on CSV files of descriptors.
-//   gpipm learn train DATA.csv -o MODEL [--label-column NAME] [--theta LOG_A2,LOG_B] [--restarts N] [--quiet]
+//   gpipm learn train DATA.csv -o MODEL [--classifier gp|svm] [--label-column NAME] [--theta LOG_A2,LOG_B]
+//                     [--restarts N] [--quiet]
 //   gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--samples N] [--seed S]
+// MODEL is either kind of model file (GP or SVM).
 //   gpipm learn evaluate DATA.csv [--classifier gp|svm] [--folds K | --grouped] [--plots DIR]
 //   gpipm learn evaluate MODEL DATA.csv [--plots DIR]
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -14,6 +17,7 @@
 #include <vector>
 
 #include "gpipm_learning/classification_metrics.hpp"
+#include "gpipm_learning/classifier_file.hpp"
 #include "gpipm_learning/cross_validation.hpp"
 #include "gpipm_learning/csv_dataset.hpp"
 #include "gpipm_learning/errors.hpp"
@@ -23,28 +27,31 @@
 #include "gpipm_learning/model_file.hpp"
 #include "gpipm_learning/plots.hpp"
 #include "gpipm_learning/svm_classifier.hpp"
+#include "gpipm_learning/svm_model_file.hpp"
 
 namespace {
 
 using namespace gpipm_learning;
 
 const char* kUsage =
-    "usage: gpipm learn train DATA.csv -o MODEL [--label-column NAME] [--theta LOG_A2,LOG_B] [--restarts N]\n"
-    "                        [--quiet]\n"
+    "usage: gpipm learn train DATA.csv -o MODEL [--classifier gp|svm] [--label-column NAME]\n"
+    "                        [--theta LOG_A2,LOG_B] [--restarts N] [--quiet]\n"
     "       gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--probabilities mean|monte_carlo]\n"
     "                        [--samples N] [--seed S]\n"
     "       gpipm learn evaluate DATA.csv [--classifier gp|svm] [--folds K | --grouped] [--seed S] [--plots DIR]\n"
     "                        [--probabilities mean|monte_carlo]\n"
     "       gpipm learn evaluate MODEL DATA.csv [--probabilities mean|monte_carlo] [--plots DIR]\n"
-    "  train:   fits the multi-class GP classifier (Laplace approximation, RBF kernel) and saves it; the kernel's\n"
-    "           hyper-parameters are found by maximising the marginal likelihood unless --theta gives them.\n"
-    "  predict: class probabilities, label and confidence per row, as CSV: the softmax of the latent mean\n"
-    "           (default, well calibrated) or the Monte Carlo average over the latent posterior (--samples,\n"
-    "           --seed); prints the accuracy when DATA.csv has labels.\n"
+    "  train:   fits the multi-class GP classifier (Laplace approximation, RBF kernel; the default) or the SVM\n"
+    "           baseline (--classifier svm: libsvm RBF C-SVC with Platt-scaled probabilities) and saves it. The GP's\n"
+    "           kernel hyper-parameters are found by maximising the marginal likelihood unless --theta gives them;\n"
+    "           the SVM's C and gamma by a grid search over stratified inner folds.\n"
+    "  predict: class probabilities, label and confidence per row, as CSV; prints the accuracy when DATA.csv has\n"
+    "           labels. MODEL is a GP or an SVM model file. For a GP, the softmax of the latent mean (default,\n"
+    "           well calibrated) or the Monte Carlo average over the latent posterior (--samples, --seed).\n"
     "  evaluate: with one file, stratified K-fold cross-validation (default 5; --grouped leaves one object\n"
     "           instance out per fold, from the file's group column) of the GP or the SVM baseline; with a model\n"
-    "           and a labelled file, that model on held-out data. Prints accuracy, NLPP, ECE, per-class rates,\n"
-    "           the confusion matrix and the reliability bins; --plots DIR writes both as PNG.\n";
+    "           (GP or SVM) and a labelled file, that model on held-out data. Prints accuracy, NLPP, ECE, per-class\n"
+    "           rates, the confusion matrix and the reliability bins; --plots DIR writes both as PNG.\n";
 
 class UsageError : public std::runtime_error {
  public:
@@ -113,20 +120,13 @@ ProbabilityOptions probability_options(const Options& o) {
   return p;
 }
 
-int train(const Options& o) {
-  if (o.positional.size() != 1) throw UsageError("train expects one DATA.csv");
-  if (o.output.empty()) throw UsageError("train needs -o MODEL");
-  CsvDatasetOptions csv;
-  csv.label_column = o.label_column;
-  const Dataset data = read_csv_dataset(o.positional[0], csv);
+int train_gp(const Options& o, const Dataset& data) {
   FitOptions fit;
   if (!o.theta.empty()) {
     fit.optimise = false;
     fit.theta = parse_theta(o.theta);
   }
   if (o.restarts >= 0) fit.search.restarts = o.restarts;
-  std::fprintf(stderr, "training on %zu examples, %d features, %d classes from %s\n", data.size(), data.dimension(),
-               data.num_classes(), o.positional[0].c_str());
   const auto progress = [&](const HyperparameterProgress& p) {
     if (o.quiet) return;
     std::fprintf(stderr, "  restart %d  iteration %3d  log a^2 = %8.4f  log b = %8.4f  log marginal likelihood = %.6f\n",
@@ -144,14 +144,54 @@ int train(const Options& o) {
   return 0;
 }
 
+int train_svm(const Options& o, const Dataset& data) {
+  if (!o.theta.empty() || o.restarts >= 0) throw UsageError("--theta and --restarts apply to the GP only");
+  SvmClassifier model;
+  model.fit(data, [&](const SvmGridScore& g, std::size_t done, std::size_t total) {
+    if (o.quiet) return;
+    std::fprintf(stderr, "  grid point %3zu/%zu  C = 2^%5.1f  gamma = 2^%5.1f  inner accuracy = %.4f\n", done, total,
+                 std::log2(g.c), std::log2(g.gamma), g.accuracy);
+  });
+  save_svm_model(model, o.output);
+  const SvmFitReport& r = model.report();
+  std::printf("model: %s\nclasses: %zu\nC: 2^%.1f = %.6g\ngamma: 2^%.1f = %.6g\ninner accuracy: %.6f\n"
+              "support vectors: %d\nseconds: %.3f\n",
+              o.output.c_str(), model.class_names().size(), std::log2(r.c), r.c, std::log2(r.gamma), r.gamma,
+              r.inner_accuracy, r.support_vectors, r.seconds);
+  return 0;
+}
+
+int train(const Options& o) {
+  if (o.positional.size() != 1) throw UsageError("train expects one DATA.csv");
+  if (o.output.empty()) throw UsageError("train needs -o MODEL");
+  if (o.classifier != "gp" && o.classifier != "svm") {
+    throw UsageError("--classifier expects gp or svm, got '" + o.classifier + "'");
+  }
+  CsvDatasetOptions csv;
+  csv.label_column = o.label_column;
+  const Dataset data = read_csv_dataset(o.positional[0], csv);
+  std::fprintf(stderr, "training on %zu examples, %d features, %d classes from %s\n", data.size(), data.dimension(),
+               data.num_classes(), o.positional[0].c_str());
+  return o.classifier == "gp" ? train_gp(o, data) : train_svm(o, data);
+}
+
+// Either kind of model file; the probability options only change a GP's predictions.
+std::shared_ptr<Classifier> load_any_model(const std::string& path, const Options& o) {
+  const ProbabilityOptions p = probability_options(o);
+  if (model_file_kind(path) == ModelFileKind::kSvmClassifier && p.method != ProbabilityMethod::kSoftmaxMean) {
+    throw UsageError("--probabilities applies to GP models only; " + path + " is an SVM model");
+  }
+  return load_classifier(path, p);
+}
+
 int predict(const Options& o) {
   if (o.positional.size() != 2) throw UsageError("predict expects MODEL DATA.csv");
-  const GpClassifier model = load_model(o.positional[0]);
+  const std::shared_ptr<Classifier> model = load_any_model(o.positional[0], o);
+  const std::vector<std::string>& classes = model->class_names();
   CsvDatasetOptions csv;
   csv.label_column = o.label_column;
   const Dataset data = read_csv_dataset(o.positional[1], csv);
-  ProbabilityOptions p = probability_options(o);
-  const Prediction pred = model.predict(data.features, p);
+  const Eigen::MatrixXd probabilities = model->predict_proba(data.features);
   std::ofstream file;
   if (!o.output.empty()) {
     file.open(o.output);
@@ -159,17 +199,22 @@ int predict(const Options& o) {
   }
   std::ostream& out = o.output.empty() ? std::cout : file;
   out << "row,label,confidence";
-  for (const auto& c : model.class_names()) out << ",p_" << c;
+  for (const auto& c : classes) out << ",p_" << c;
   out << "\n";
+  std::vector<int> labels(data.size());
   for (size_t i = 0; i < data.size(); ++i) {
-    out << i << "," << model.class_names()[static_cast<size_t>(pred.labels[i])] << "," << pred.confidence[static_cast<long>(i)];
-    for (int c = 0; c < model.num_classes(); ++c) out << "," << pred.probabilities(static_cast<long>(i), c);
+    const long r = static_cast<long>(i);
+    Eigen::Index best = 0;
+    const double confidence = probabilities.row(r).maxCoeff(&best);  // first of equal maxima, as GpClassifier
+    labels[i] = static_cast<int>(best);
+    out << i << "," << classes[static_cast<size_t>(best)] << "," << confidence;
+    for (Eigen::Index c = 0; c < probabilities.cols(); ++c) out << "," << probabilities(r, c);
     out << "\n";
   }
   if (!data.labels.empty()) {
-    const std::vector<int> truth = model.model_labels(data);
+    const std::vector<int> truth = labels_in_model_order(data, classes);
     size_t correct = 0;
-    for (size_t i = 0; i < truth.size(); ++i) correct += truth[i] == pred.labels[i];
+    for (size_t i = 0; i < truth.size(); ++i) correct += truth[i] == labels[i];
     std::fprintf(stderr, "accuracy: %.4f (%zu of %zu)\n", static_cast<double>(correct) / truth.size(), correct,
                  truth.size());
   }
@@ -191,15 +236,13 @@ int evaluate(const Options& o) {
   CsvDatasetOptions csv;
   csv.label_column = o.label_column;
   if (o.positional.size() == 2) {  // a trained model on held-out data
-    const GpClassifier model = load_model(o.positional[0]);
+    const std::shared_ptr<Classifier> model = load_any_model(o.positional[0], o);
     const Dataset data = read_csv_dataset(o.positional[1], csv);
     if (data.labels.empty()) throw UsageError(o.positional[1] + " has no labels to evaluate against");
-    ProbabilityOptions p = probability_options(o);
-    const Prediction pred = model.predict(data.features, p);
-    const ClassificationMetrics m = evaluate_probabilities(pred.probabilities, model.model_labels(data),
-                                                           model.class_names());
-    report(m, "GP (Laplace) model " + o.positional[0] + " on " + o.positional[1] + "\n" + format_metrics(m),
-           "GP (Laplace), held out", o.positional[1], "model", o);
+    const ClassificationMetrics m = evaluate_probabilities(
+        model->predict_proba(data.features), labels_in_model_order(data, model->class_names()), model->class_names());
+    report(m, model->name() + " model " + o.positional[0] + " on " + o.positional[1] + "\n" + format_metrics(m),
+           model->name() + ", held out", o.positional[1], "model", o);
     return 0;
   }
   if (o.positional.size() != 1) throw UsageError("evaluate expects DATA.csv, or MODEL DATA.csv");

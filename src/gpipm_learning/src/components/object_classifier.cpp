@@ -1,6 +1,12 @@
-// gpipm_learning::ObjectClassifier: object descriptors in (`descriptors`), class hypotheses out (`hypotheses`):
-// every class's probability (softmax of the latent mean by default, or Monte Carlo), the latent mean and variance,
-// the label and its confidence, from a model trained by `gpipm learn train`. A message whose descriptors do not fit the model is rejected with a logged reason.
+// gpipm_learning::ObjectClassifier: object descriptors in (`descriptors`), class hypotheses out (`hypotheses`), from a
+// model file written by `gpipm learn train`, of either kind:
+// - a GP model: every class's probability (softmax of the latent mean by default, or Monte Carlo: parameters
+//   `probabilities`, `samples`, `seed`), the latent mean and variance of every class, the label and its confidence;
+// - an SVM model: every class's probability (libsvm's Platt-scaled pairwise probabilities, coupled), the label and
+//   its confidence; latent_mean and latent_variance are left empty (an SVM has no latent function), and the
+//   probability parameters are ignored.
+// The label is the class with the highest probability and the confidence that probability. A message whose
+// descriptors do not fit the model is rejected with a logged reason.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/class_hypotheses.hpp>
@@ -8,72 +14,91 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
+#include "gpipm_learning/classifier_file.hpp"
 #include "gpipm_learning/gp_classifier.hpp"
 #include "gpipm_learning/model_file.hpp"
+#include "gpipm_learning/svm_classifier.hpp"
+#include "gpipm_learning/svm_model_file.hpp"
 
 namespace gpipm_learning {
 
 namespace msg = gpipm_interfaces::msg;
 
+namespace {
+
+std::optional<GpClassifier> load_if_gp(const std::string& path) {
+  if (model_file_kind(path) == ModelFileKind::kGpClassifier) return load_model(path);
+  return std::nullopt;
+}
+
+}  // namespace
+
 class ObjectClassifier : public gpipm::Node {
  public:
   explicit ObjectClassifier(const gpipm::NodeOptions& options)
       : Node("object_classifier", options),
-        model_(load_model(declare_parameter<std::string>("model", "", "model file written by `gpipm learn train`"))) {
+        model_path_(declare_parameter<std::string>("model", "", "model file written by `gpipm learn train` (GP or SVM)")),
+        gp_(load_if_gp(model_path_)) {
+    if (!gp_) svm_.emplace(load_svm_model(model_path_));
     probability_.method = parse_probability_method(declare_parameter<std::string>(
-        "probabilities", "mean", "mean (softmax of the latent mean, well calibrated) or monte_carlo"));
-    probability_.samples = static_cast<int>(
-        declare_parameter<int64_t>("samples", 1000, "Monte Carlo samples over the latent posterior per object"));
-    probability_.seed = static_cast<uint64_t>(declare_parameter<int64_t>("seed", 20160, "Monte Carlo seed"));
+        "probabilities", "mean", "GP models: mean (softmax of the latent mean, well calibrated) or monte_carlo"));
+    probability_.samples = static_cast<int>(declare_parameter<int64_t>(
+        "samples", 1000, "GP models: Monte Carlo samples over the latent posterior per object"));
+    probability_.seed = static_cast<uint64_t>(declare_parameter<int64_t>("seed", 20160, "GP models: Monte Carlo seed"));
     if (probability_.samples < 1) throw std::invalid_argument("parameter samples must be at least 1");
     pub_ = create_publisher<msg::ClassHypotheses>("hypotheses", gpipm::QoS::reliable(10));
     sub_ = create_subscription<msg::ObjectDescriptors>(
         "descriptors", gpipm::QoS::reliable(10), [this](const msg::ObjectDescriptors& m) { classify(m); });
-    get_logger().info("model with %d classes, %d features, log a^2 = %.3f, log b = %.3f, probabilities: %s",
-                      model_.num_classes(), model_.dimension(), model_.theta().log_signal_variance,
-                      model_.theta().log_length_scale, probability_method_name(probability_.method));
+    if (gp_) {
+      get_logger().info("model with %d classes, %d features, log a^2 = %.3f, log b = %.3f, probabilities: %s",
+                        gp_->num_classes(), gp_->dimension(), gp_->theta().log_signal_variance,
+                        gp_->theta().log_length_scale, probability_method_name(probability_.method));
+    } else {
+      get_logger().info("SVM model with %zu classes, %d features, C = %g, gamma = %g, %d support vectors",
+                        svm_->class_names().size(), svm_->dimension(), svm_->report().c, svm_->report().gamma,
+                        svm_->report().support_vectors);
+      if (probability_.method != ProbabilityMethod::kSoftmaxMean) {
+        get_logger().warn("parameter probabilities = %s is ignored: %s is an SVM model",
+                          probability_method_name(probability_.method), model_path_.c_str());
+      }
+    }
   }
   ~ObjectClassifier() override { stop_callbacks(); }
 
  private:
+  int dimension() const { return gp_ ? gp_->dimension() : svm_->dimension(); }
+  const std::vector<std::string>& class_names() const { return gp_ ? gp_->class_names() : svm_->class_names(); }
+
   void classify(const msg::ObjectDescriptors& in) {
     const auto start = std::chrono::steady_clock::now();
     msg::ClassHypotheses out;
     out.header = in.header;
     out.timings = in.timings;
     if (!in.descriptors.empty()) {
-      Eigen::MatrixXd x(static_cast<long>(in.descriptors.size()), model_.dimension());
+      const int d = dimension();
+      Eigen::MatrixXd x(static_cast<long>(in.descriptors.size()), d);
       for (size_t i = 0; i < in.descriptors.size(); ++i) {
-        const auto& d = in.descriptors[i];
-        if (static_cast<int>(d.values.size()) != model_.dimension()) {
-          get_logger().warn("rejected descriptors: object %u has %zu values, the model expects %d", d.object_id,
-                            d.values.size(), model_.dimension());
+        const auto& descriptor = in.descriptors[i];
+        if (static_cast<int>(descriptor.values.size()) != d) {
+          get_logger().warn("rejected descriptors: object %u has %zu values, the model expects %d", descriptor.object_id,
+                            descriptor.values.size(), d);
           return;
         }
-        for (int j = 0; j < model_.dimension(); ++j) {
-          const float v = d.values[static_cast<size_t>(j)];
+        for (int j = 0; j < d; ++j) {
+          const float v = descriptor.values[static_cast<size_t>(j)];
           if (!std::isfinite(v)) {
-            get_logger().warn("rejected descriptors: object %u has a non-finite value at %d", d.object_id, j);
+            get_logger().warn("rejected descriptors: object %u has a non-finite value at %d", descriptor.object_id, j);
             return;
           }
           x(static_cast<long>(i), j) = v;
         }
       }
-      const Prediction p = model_.predict(x, probability_);
-      for (size_t i = 0; i < in.descriptors.size(); ++i) {
-        const long r = static_cast<long>(i);
-        msg::ClassHypothesis h;
-        h.object_id = in.descriptors[i].object_id;
-        h.class_names = model_.class_names();
-        for (int c = 0; c < model_.num_classes(); ++c) {
-          h.probabilities.push_back(p.probabilities(r, c));
-          h.latent_mean.push_back(p.latent.mean(r, c));
-          h.latent_variance.push_back(p.latent.covariance[i](c, c));
-        }
-        h.label = model_.class_names()[static_cast<size_t>(p.labels[i])];
-        h.confidence = p.confidence[r];
-        out.hypotheses.push_back(std::move(h));
+      if (gp_) {
+        add_gp_hypotheses(in, x, out);
+      } else {
+        add_svm_hypotheses(in, x, out);
       }
     }
     msg::StageTiming t;
@@ -83,7 +108,42 @@ class ObjectClassifier : public gpipm::Node {
     pub_->publish(std::move(out));
   }
 
-  GpClassifier model_;
+  void add_gp_hypotheses(const msg::ObjectDescriptors& in, const Eigen::MatrixXd& x, msg::ClassHypotheses& out) const {
+    const Prediction p = gp_->predict(x, probability_);
+    for (size_t i = 0; i < in.descriptors.size(); ++i) {
+      const long r = static_cast<long>(i);
+      msg::ClassHypothesis h;
+      h.object_id = in.descriptors[i].object_id;
+      h.class_names = gp_->class_names();
+      for (int c = 0; c < gp_->num_classes(); ++c) {
+        h.probabilities.push_back(p.probabilities(r, c));
+        h.latent_mean.push_back(p.latent.mean(r, c));
+        h.latent_variance.push_back(p.latent.covariance[i](c, c));
+      }
+      h.label = gp_->class_names()[static_cast<size_t>(p.labels[i])];
+      h.confidence = p.confidence[r];
+      out.hypotheses.push_back(std::move(h));
+    }
+  }
+
+  void add_svm_hypotheses(const msg::ObjectDescriptors& in, const Eigen::MatrixXd& x, msg::ClassHypotheses& out) const {
+    const Eigen::MatrixXd p = svm_->predict_proba(x);
+    for (size_t i = 0; i < in.descriptors.size(); ++i) {
+      const long r = static_cast<long>(i);
+      msg::ClassHypothesis h;
+      h.object_id = in.descriptors[i].object_id;
+      h.class_names = svm_->class_names();
+      for (Eigen::Index c = 0; c < p.cols(); ++c) h.probabilities.push_back(p(r, c));
+      Eigen::Index best = 0;
+      h.confidence = p.row(r).maxCoeff(&best);  // first of equal maxima, as for the GP
+      h.label = svm_->class_names()[static_cast<size_t>(best)];
+      out.hypotheses.push_back(std::move(h));
+    }
+  }
+
+  std::string model_path_;
+  std::optional<GpClassifier> gp_;    // exactly one of gp_ and svm_ holds the model
+  std::optional<SvmClassifier> svm_;
   ProbabilityOptions probability_;
   std::shared_ptr<gpipm::Publisher<msg::ClassHypotheses>> pub_;
   std::shared_ptr<gpipm::Subscription<msg::ObjectDescriptors>> sub_;
