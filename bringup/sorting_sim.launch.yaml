@@ -9,7 +9,7 @@ launch:
   - arg: {name: seed, default: "3", description: "seed of the generated world"}
   - arg: {name: objects, default: "6", description: "objects on the table"}
   - arg: {name: world, default: "", description: "world YAML; empty: generate one from the seed"}
-  - arg: {name: policy, default: "gp_ipm", description: "gp_ipm, greedy or random"}
+  - arg: {name: policy, default: "gp_ipm", description: "gp_ipm, greedy, random; svm with an SVM model (gpipm learn train --classifier svm)"}
   - arg: {name: threshold, default: "0.8", description: "confidence needed to sort (gp_ipm)"}
   - arg: {name: record, default: "sorting_session.mcap", description: "MCAP file of the session"}
   - arg: {name: map, default: "", description: "write the scene's octree (.bt) here at the end"}

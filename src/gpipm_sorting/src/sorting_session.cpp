@@ -46,7 +46,8 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
   for (int cycle = 1; cycle <= options.max_cycles && !world.objects.empty(); ++cycle) {
     CycleRecord rec;
     rec.cycle = cycle;
-    if (options.disturb_rate > 0 &&
+    // Only between two views: before the first one there is nothing the change could be told from.
+    if (cycle > 1 && options.disturb_rate > 0 &&
         std::uniform_real_distribution<double>(0, 1)(disturb_rng) < options.disturb_rate) {
       const auto& victim =
           world.objects[std::uniform_int_distribution<std::size_t>(0, world.objects.size() - 1)(disturb_rng)];
@@ -69,9 +70,9 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
     for (const RecognisedObject& r : recognition.objects) evidence.push_back({r.indices, r.probabilities});
     model.integrate(make_observation(cloud, frame.world_T_camera, evidence));
     rec.stages.push_back({"scene", ms_since(t)});
-    rec.unexpected_changes = model.unexpected_changes().size();
-    if (rec.disturbed_object && rec.unexpected_changes) result.disturbances_detected++;
-    if (!rec.disturbed_object) result.false_alarms += static_cast<int>(rec.unexpected_changes);
+    for (const scene::UnexpectedChange& c : model.unexpected_changes()) rec.unexpected_changes.push_back(c.description);
+    if (rec.disturbed_object && !rec.unexpected_changes.empty()) result.disturbances_detected++;
+    if (!rec.disturbed_object) result.false_alarms += static_cast<int>(rec.unexpected_changes.size());
     t = Clock::now();
     std::vector<TrackView> tracks;
     for (const scene::Track& k : model.tracks()) {

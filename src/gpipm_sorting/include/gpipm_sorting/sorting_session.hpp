@@ -22,8 +22,8 @@ struct SessionOptions {
   double camera_distance = 0.9, camera_elevation = 50, camera_azimuth = 0;
   scene::SceneParameters scene;
   std::uint64_t seed = 1;
-  // Per cycle, the chance that someone moves a random object before the camera looks, without telling the robot:
-  // the scene model should report it as an unexpected change.
+  // Per cycle after the first, the chance that someone moves a random object before the camera looks, without
+  // telling the robot: the scene model should report it as an unexpected change.
   double disturb_rate = 0.0;
 };
 
@@ -42,7 +42,7 @@ struct CycleRecord {
   double perception_ms = 0;        // from the observation to the chosen action
   std::vector<double> confidences;  // of every track on the table, this cycle
   int disturbed_object = 0;        // moved unannounced before this cycle's view (0: none)
-  std::size_t unexpected_changes = 0;  // the scene model reported this cycle
+  std::vector<std::string> unexpected_changes;  // what the scene model reported this cycle
 };
 
 struct SessionResult {

@@ -171,12 +171,22 @@ int evaluate(const std::vector<std::string>& args) {
       const SessionResult r =
           run_session(world, name == "svm" ? *with_svm : with_gp, *policy, data.class_names, so);
       if (log_cycles)
-        for (const CycleRecord& c : r.cycles)
+        for (const CycleRecord& c : r.cycles) {
+          if (c.disturbed_object || !c.unexpected_changes.empty()) {
+            std::string said;
+            for (const auto& d : c.unexpected_changes) said += "; " + d;
+            std::fprintf(stderr, "  %s %s cycle %d: %s; the scene model reported %zu unexpected changes%s\n",
+                         r.world.c_str(), name.c_str(), c.cycle,
+                         c.disturbed_object ? ("object " + std::to_string(c.disturbed_object) + " moved unannounced").c_str()
+                                            : "nothing moved unannounced",
+                         c.unexpected_changes.size(), said.c_str());
+          }
           std::fprintf(stderr, "  %s %s cycle %d: %zu segmented, %zu tracks; %s track %u (%s): %s\n", r.world.c_str(),
                        name.c_str(), c.cycle, c.segmented, c.tracks,
                        c.decision.kind == Decision::Kind::sort ? "sort" : c.decision.kind == Decision::Kind::isolate ? "isolate" : "none",
                        c.decision.track_id, c.decision.reason.c_str(),
                        (c.outcome + (c.object_id ? " [object " + std::to_string(c.object_id) + ", a " + c.true_category + "]" : "")).c_str());
+        }
       Totals& t = totals[name];
       t.objects += r.objects;
       t.correct += r.correct;
