@@ -236,6 +236,15 @@ TEST_F(SortingSystem, KillingThePerceptionContainerEndsTheSessionWithTheReason) 
   EXPECT_TRUE(contains(demo.output(), "process 'sorting_container' exited with status 0")) << demo.output();
   // What was recorded before is a valid file.
   EXPECT_NO_THROW(bag::McapReader{path("killed.mcap")});
+
+  // Started again, the session begins from a fresh observation of the table and runs to the end.
+  const CommandResult again = run_command(launch({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"),
+                                                  "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml"),
+                                                  "record:=" + path("restarted.mcap")}),
+                                          240s);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_TRUE(contains(again.output, "cycle 1: ")) << again.output;
+  EXPECT_TRUE(contains(again.output, "sorting finished: the table is empty")) << again.output;
 }
 
 TEST_F(SortingSystem, AMalformedViewIsRejectedWithTheReason) {
