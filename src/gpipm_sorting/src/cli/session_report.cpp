@@ -1,6 +1,7 @@
 #include "session_report.hpp"
 
 #include <gpipm/command_line.hpp>
+#include <gpipm_interfaces/msg/class_hypotheses.hpp>
 #include <gpipm_interfaces/msg/cycle_report.hpp>
 #include <gpipm_interfaces/msg/string.hpp>
 
@@ -37,7 +38,8 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int report_command(const std::vector<std::string>& args) {
-  std::string path, png, report_topic = "/sorting/report", world_topic = "/sim/world";
+  std::string path, png, report_topic = "/sorting/report", world_topic = "/sim/world",
+                    hypotheses_topic = "/perception/hypotheses";
   double threshold = 0.8;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -58,10 +60,13 @@ int report_command(const std::vector<std::string>& args) {
   const gpipm::bag::McapReader reader(path);
   std::vector<msg::CycleReport> reports;
   std::vector<sim::World> worlds;  // every state of the simulated world, in order (empty on a real table)
+  std::map<std::string, std::vector<double>> perception_ms;  // per stage, from each view's hypotheses
   reader.read_messages(
       [&](const gpipm::bag::MessageView& m) {
         try {
           if (m.channel->topic == report_topic) reports.push_back(decode<msg::CycleReport>(m));
+          if (m.channel->topic == hypotheses_topic)
+            for (const auto& t : decode<msg::ClassHypotheses>(m).timings) perception_ms[t.stage].push_back(t.milliseconds);
           if (m.channel->topic == world_topic)
             worlds.push_back(sim::parse_world(decode<msg::String>(m).data, path + ":" + world_topic));
         } catch (const std::exception& e) {
@@ -122,7 +127,12 @@ int report_command(const std::vector<std::string>& args) {
   }
   std::printf("  time per cycle, median ms:");
   for (const auto& [stage, v] : stage_ms) std::printf(" %s %.1f", stage.c_str(), median(v));
-  std::printf("\n");
+  std::printf(" (observation: from the trigger to the scene model's state)\n");
+  if (!perception_ms.empty()) {
+    std::printf("  of which perception, median ms per view:");
+    for (const auto& [stage, v] : perception_ms) std::printf(" %s %.1f", stage.c_str(), median(v));
+    std::printf("\n");
+  }
   if (!png.empty()) {
     write_session_png(s, png, threshold);
     std::printf("  picture: %s\n", png.c_str());
