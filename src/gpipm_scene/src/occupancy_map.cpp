@@ -128,6 +128,16 @@ void OccupancyMap::mark_segmented(const VoxelSet& voxels) {
     if (evidence_.contains(key)) evidence_.mark_segmented(evidence_.index(key));
 }
 
+double OccupancyMap::free_share(const VoxelSet& voxels) const {
+  if (voxels.empty()) return 0.0;
+  std::size_t free = 0;
+  for (const octomap::OcTreeKey& key : voxels) {
+    const octomap::OcTreeNode* node = tree_.search(key);
+    if (node && !tree_.isNodeOccupied(node)) ++free;
+  }
+  return static_cast<double>(free) / static_cast<double>(voxels.size());
+}
+
 void OccupancyMap::save(const std::string& path) const {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw std::runtime_error("cannot write the octree to '" + path + "': " + std::strerror(errno));

@@ -118,18 +118,19 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
   IntegrationResult result;
   result.cycle = ++cycle_;
   changes_.clear();
+  const std::size_t n_objects = observation.objects.size();
+  std::vector<VoxelSet> object_voxels(n_objects);
+  std::vector<double> known_free_before(n_objects, 0.0);  // share of each object's voxels the map had seen free
+  for (std::size_t o = 0; o < n_objects; ++o) {
+    object_voxels[o] = voxels_of(observation, observation.objects[o]);
+    known_free_before[o] = map_.free_share(object_voxels[o]);
+  }
   const Clock::time_point map_start = Clock::now();
   const ViewEvidence& view = map_.insert(observation.points, observation.sensor_origin);
   result.map_milliseconds = milliseconds_since(map_start);
   result.free_cells = view.free_cells();
   result.occupied_cells = view.occupied_cells();
-
-  const std::size_t n_objects = observation.objects.size();
-  std::vector<VoxelSet> object_voxels(n_objects);
-  for (std::size_t o = 0; o < n_objects; ++o) {
-    object_voxels[o] = voxels_of(observation, observation.objects[o]);
-    map_.mark_segmented(object_voxels[o]);
-  }
+  for (std::size_t o = 0; o < n_objects; ++o) map_.mark_segmented(object_voxels[o]);
   result.track_of_object.assign(n_objects, 0);
 
   // The active tracks and what this view saw where each of them was.
@@ -225,7 +226,7 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
     if (!transition.unexpected) continue;
     UnexpectedChange change;
     change.track_id = t.id;
-    change.kind = t.status;
+    change.kind = t.status == TrackStatus::moved ? ChangeKind::moved : ChangeKind::vanished;
     change.cycle = cycle_;
     change.from = was_at;
     change.description = "track " + std::to_string(t.id) + " " + to_string(t.status) + " without an action from " +
@@ -237,10 +238,37 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
     changes_.push_back(std::move(change));
   }
 
-  // 4. Objects nobody claimed are new tracks.
+  // A track that vanished beside one the robot took off the table in this same view was a piece of that object
+  // (segmented apart from it), not a second object someone took away.
+  std::vector<const Track*> taken;
+  for (const Track& t : tracks_)
+    if (t.status == TrackStatus::removed && !t.history.empty() && t.history.back().cycle == cycle_) taken.push_back(&t);
+  for (auto c = changes_.begin(); c != changes_.end();) {
+    const Track* with = nullptr;
+    if (c->kind == ChangeKind::vanished)
+      for (const Track* r : taken)
+        if ((r->position - c->from).head<2>().norm() <= parameters_.gate_distance) with = r;
+    if (!with) {
+      ++c;
+      continue;
+    }
+    Track& t = *find_track(c->track_id);
+    t.status = TrackStatus::removed;
+    t.history.back() = {cycle_, TrackStatus::removed, "gone with track " + std::to_string(with->id) + ", removed beside it"};
+    c = changes_.erase(c);
+  }
+
+  // 4. Objects nobody claimed are new tracks. One standing where the map had seen free space appeared without an
+  // action, unless an object the robot moved is still unaccounted for (it may be that one, not re-found).
+  bool moved_object_missing = false;
+  for (const Track& t : tracks_)
+    if (is_active(t.status) && t.expectation == Expectation::move) moved_object_missing = true;
   for (std::size_t o = 0; o < n_objects; ++o) {
     if (object_track[o] >= 0 || object_voxels[o].empty()) continue;
     const SegmentedObject& object = observation.objects[o];
+    const bool appeared = cycle_ > 1 && !moved_object_missing &&
+                          known_free_before[o] >= parameters_.appear_free_share &&
+                          object_voxels[o].size() >= static_cast<std::size_t>(parameters_.appear_min_voxels);
     Track t;
     t.id = next_id_++;
     place_voxels(t, std::move(object_voxels[o]));
@@ -250,6 +278,18 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
     t.history.push_back({cycle_, TrackStatus::present, "first seen"});
     result.track_of_object[o] = t.id;
     result.created.push_back(t.id);
+    if (appeared) {
+      UnexpectedChange change;
+      change.track_id = t.id;
+      change.kind = ChangeKind::appeared;
+      change.cycle = cycle_;
+      change.from = t.position;
+      char share[16];
+      std::snprintf(share, sizeof share, "%.0f", 100.0 * known_free_before[o]);
+      change.description = "track " + std::to_string(t.id) + " appeared without an action at " +
+                           format_point(t.position) + ", where the map had seen " + share + " % of it free";
+      changes_.push_back(std::move(change));
+    }
     tracks_.push_back(std::move(t));
   }
   result.milliseconds = milliseconds_since(start);

@@ -1,4 +1,5 @@
 #include "gpipm_scene/track.hpp"
+#include "gpipm_scene/scene_change.hpp"
 
 namespace gpipm::scene {
 
@@ -24,6 +25,15 @@ const char* to_string(Expectation expectation) {
     case Expectation::move: return "move";
   }
   return "unknown";
+}
+
+const char* to_string(ChangeKind kind) {
+  switch (kind) {
+    case ChangeKind::moved: return "moved";
+    case ChangeKind::vanished: return "vanished";
+    case ChangeKind::appeared: return "appeared";
+  }
+  return "?";
 }
 
 }  // namespace gpipm::scene

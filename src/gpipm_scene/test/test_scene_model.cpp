@@ -154,7 +154,7 @@ TEST(SceneModel, UnannouncedRemovalIsReportedAsVanished) {
   ASSERT_EQ(scene.model.unexpected_changes().size(), 1u);
   const UnexpectedChange& change = scene.model.unexpected_changes()[0];
   EXPECT_EQ(change.track_id, track_id);
-  EXPECT_EQ(change.kind, TrackStatus::vanished);
+  EXPECT_EQ(change.kind, ChangeKind::vanished);
   EXPECT_FALSE(change.to.has_value());
   EXPECT_NE(change.description.find("vanished without an action"), std::string::npos) << change.description;
 }
@@ -172,9 +172,11 @@ TEST(SceneModel, UnannouncedMoveIsReportedAsAnUnexpectedChange) {
   ASSERT_EQ(scene.model.unexpected_changes().size(), 1u);
   const UnexpectedChange& change = scene.model.unexpected_changes()[0];
   EXPECT_EQ(change.track_id, track_id);
-  EXPECT_EQ(change.kind, TrackStatus::moved);
+  EXPECT_EQ(change.kind, ChangeKind::moved);
   ASSERT_TRUE(change.to.has_value());
-  EXPECT_LT(xy_distance(*change.to, moved.new_pose->translation()), 0.06);
+  // The track sits at the centroid of what the camera sees of the object, and the operator also turned it: up to
+  // the association gate from the model's origin.
+  EXPECT_LT(xy_distance(*change.to, moved.new_pose->translation()), SceneParameters{}.gate_distance);
   EXPECT_GT(xy_distance(change.from, *change.to), 0.05);
   std::printf("reported: %s\n", change.description.c_str());
   const Track& t = scene.model.track(track_id);
@@ -182,6 +184,36 @@ TEST(SceneModel, UnannouncedMoveIsReportedAsAnUnexpectedChange) {
   EXPECT_EQ(t.views(), 2);
   EXPECT_EQ(r2.track_of_object[view2.object_of_id.at(object_id)], track_id);
   EXPECT_EQ(scene.model.tracks().size(), n_tracks);  // no new track for it
+}
+
+TEST(SceneModel, AnObjectPutWhereTheMapSawFreeSpaceIsReportedAsAppeared) {
+  Scene scene(16, 6);
+  const auto [view, r] = scene.look();
+  ASSERT_FALSE(r.created.empty());
+  // The first view has been taken without one of the objects it would have seen; then it is put back.
+  Scene without(16, 6);
+  const auto seen = tracks_by_object(view, r);
+  const int object_id = seen.rbegin()->first;
+  const auto it = std::find_if(without.world.objects.begin(), without.world.objects.end(),
+                               [&](const sim::WorldObject& o) { return o.id == object_id; });
+  ASSERT_NE(it, without.world.objects.end());
+  const sim::WorldObject put_back = *it;
+  without.world.objects.erase(it);
+  without.look();
+  EXPECT_TRUE(without.model.unexpected_changes().empty());
+  without.world.objects.push_back(put_back);
+  const auto [view2, r2] = without.look();
+  ASSERT_TRUE(view2.object_of_id.count(object_id));
+  const int track_id = r2.track_of_object[view2.object_of_id.at(object_id)];
+  ASSERT_EQ(without.model.unexpected_changes().size(), 1u);
+  const UnexpectedChange& change = without.model.unexpected_changes()[0];
+  EXPECT_EQ(change.track_id, track_id);
+  EXPECT_EQ(change.kind, ChangeKind::appeared);
+  EXPECT_LT(xy_distance(change.from, put_back.pose.translation()), 0.06);
+  EXPECT_NE(change.description.find("appeared without an action"), std::string::npos) << change.description;
+  // Looking again at the unchanged table reports nothing.
+  without.look();
+  EXPECT_TRUE(without.model.unexpected_changes().empty());
 }
 
 TEST(SceneModel, AnnouncedMoveKeepsTheTrackAndItsBelief) {

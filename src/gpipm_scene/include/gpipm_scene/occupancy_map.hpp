@@ -27,6 +27,8 @@ class OccupancyMap {
   const ViewEvidence& last_view() const { return evidence_; }
   // Flags the last view's cells that these (segmented object) voxels hit.
   void mark_segmented(const VoxelSet& voxels);
+  // Share of these voxels the map holds as known free (observed, occupancy below one half); 0 for none.
+  double free_share(const VoxelSet& voxels) const;
 
   // The voxel of a world point; false when it lies outside the workspace.
   bool key_of(const Eigen::Vector3d& point, octomap::OcTreeKey& key) const;

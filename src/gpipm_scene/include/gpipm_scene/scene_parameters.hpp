@@ -41,6 +41,11 @@ struct SceneParameters {
   // Re-finding a track that left its place among the objects no other track claimed: the largest accepted
   // appearance distance (see association.hpp: relative size difference + belief distance).
   double refind_max_cost = 1.0;
+  // A new object after the first view is reported as appeared when at least this share of its voxels were known
+  // free in the map before the view (it was not hidden there), it has at least appear_min_voxels voxels (not
+  // segmentation noise), and no object the robot moved is still missing (that one would be it).
+  double appear_free_share = 0.5;
+  int appear_min_voxels = 20;
 
   // Throws std::invalid_argument naming the first bad field and its value.
   void validate() const;

@@ -19,6 +19,18 @@ namespace {
 
 using Stamp = std::pair<int32_t, uint32_t>;
 
+// Views the session requested (the sensor's frames) against those its scene model integrated.
+std::pair<std::uint64_t, std::uint64_t> views_requested_and_used(const gpipm::bag::McapReader& reader) {
+  std::uint64_t requested = 0, used = 0;
+  for (const auto& [id, channel] : reader.channels()) {
+    const auto n = reader.statistics().channel_message_counts.find(id);
+    const std::uint64_t count = n == reader.statistics().channel_message_counts.end() ? 0 : n->second;
+    if (channel.topic == "/sensor/points") requested += count;
+    if (channel.topic == "/scene/state") used += count;
+  }
+  return {requested, used};
+}
+
 std::map<Stamp, msg::SortingAction> actions_by_view(const std::string& path, const std::string& topic) {
   const gpipm::bag::McapReader reader(path);
   std::map<Stamp, msg::SortingAction> out;
@@ -78,6 +90,11 @@ int compare_command(const std::vector<std::string>& args) {
   }
   std::printf("reproduced %zu of %zu decisions (%zu views without a decision in the replay, %zu different)\n", same,
               original.size(), missing, original.size() - same - missing);
+  const auto [requested, used] = views_requested_and_used(gpipm::bag::McapReader(files[0]));
+  if (requested > used)
+    std::printf("note: the session's scene model used %llu of the %llu recorded views (the others were lost on the "
+                "way to perception); a replay that plays them all sees more than the session did\n",
+                static_cast<unsigned long long>(used), static_cast<unsigned long long>(requested));
   return same == original.size() ? 0 : 1;
 }
 
