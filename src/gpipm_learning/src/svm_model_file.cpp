@@ -3,7 +3,9 @@
 #include "gpipm_learning/errors.hpp"
 #include "model_reader.hpp"
 
+#include <algorithm>
 #include <fstream>
+#include <string>
 #include <vector>
 
 namespace gpipm_learning {
@@ -92,7 +94,14 @@ SvmClassifier load_svm_model(const std::string& path) {
   parts.rho = read_values(in, "rho", pairs);
   parts.platt_a = read_values(in, "prob_a", pairs);
   parts.platt_b = read_values(in, "prob_b", pairs);
-  const long l = in.integer("support_vectors", 1, 1000000000);
+  // The per-class counts bound the total before any memory is reserved for it: a damaged count fails here, with
+  // the file and line, instead of as an allocation failure.
+  long counted = 0;
+  for (int n : parts.support_vector_counts) counted += n;
+  const long l = in.integer("support_vectors", 1, std::max<long>(1, counted));
+  if (l != counted)
+    in.fail("support_vectors " + std::to_string(l) + " is not the sum of support_vector_counts (" +
+            std::to_string(counted) + ")");
   parts.dual_coefficients.resize(l, k - 1);
   parts.support_vectors.resize(l, d);
   for (long i = 0; i < l; ++i) {

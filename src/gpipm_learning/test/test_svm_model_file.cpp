@@ -146,7 +146,8 @@ TEST(SvmModelFile, RejectsOtherVersionsTruncationAndCorruption) {
   expect_svm_load_error(path, "model contents are inconsistent: SvmClassifier: inconsistent model parts: libsvm class 1");
 
   test::write_text(path, replace_line(good, "support_vector_counts", "support_vector_counts 1 1 1 1"));
-  expect_svm_load_error(path, "the per-class counts add up to 4");
+  // The total is bounded by the per-class counts before anything is allocated for it.
+  expect_svm_load_error(path, "'support_vectors': '50' is not an integer in [1, 4]");
 
   test::write_text(path, replace_line(good, "kernel", "kernel linear"));
   expect_svm_load_error(path, ":4: unknown kernel 'linear'");

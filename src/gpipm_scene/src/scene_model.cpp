@@ -67,6 +67,7 @@ void SceneModel::expect_move(int track_id) {
   Track& t = active_track(track_id, "expect_move");
   t.expectation = Expectation::move;
   t.status = TrackStatus::investigating;
+  t.move_announced_cycle = cycle_;
   t.history.push_back({cycle_, t.status, "move announced (isolate)"});
 }
 
@@ -244,29 +245,36 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
   for (const Track& t : tracks_)
     if (t.status == TrackStatus::removed && !t.history.empty() && t.history.back().cycle == cycle_) taken.push_back(&t);
   for (auto c = changes_.begin(); c != changes_.end();) {
-    const Track* with = nullptr;
+    const Track* with = nullptr;  // the nearest track removed within the gate
+    double nearest = parameters_.gate_distance;
     if (c->kind == ChangeKind::vanished)
-      for (const Track* r : taken)
-        if ((r->position - c->from).head<2>().norm() <= parameters_.gate_distance) with = r;
+      for (const Track* r : taken) {
+        const double d = (r->position - c->from).head<2>().norm();
+        if (d <= nearest) {
+          nearest = d;
+          with = r;
+        }
+      }
     if (!with) {
       ++c;
       continue;
     }
     Track& t = *find_track(c->track_id);
     t.status = TrackStatus::removed;
-    t.history.back() = {cycle_, TrackStatus::removed, "gone with track " + std::to_string(with->id) + ", removed beside it"};
+    t.history.push_back({cycle_, TrackStatus::removed, "gone with track " + std::to_string(with->id) + ", removed beside it"});
     c = changes_.erase(c);
   }
 
   // 4. Objects nobody claimed are new tracks. One standing where the map had seen free space appeared without an
-  // action, unless an object the robot moved is still unaccounted for (it may be that one, not re-found).
-  bool moved_object_missing = false;
+  // action, unless the robot moved an object in the last two views (the new one may be it, or a piece of it, not
+  // re-found).
+  bool moved_recently = false;
   for (const Track& t : tracks_)
-    if (is_active(t.status) && t.expectation == Expectation::move) moved_object_missing = true;
+    if (t.move_announced_cycle > 0 && cycle_ - t.move_announced_cycle <= 2) moved_recently = true;
   for (std::size_t o = 0; o < n_objects; ++o) {
     if (object_track[o] >= 0 || object_voxels[o].empty()) continue;
     const SegmentedObject& object = observation.objects[o];
-    const bool appeared = cycle_ > 1 && !moved_object_missing &&
+    const bool appeared = cycle_ > 1 && !moved_recently &&
                           known_free_before[o] >= parameters_.appear_free_share &&
                           object_voxels[o].size() >= static_cast<std::size_t>(parameters_.appear_min_voxels);
     Track t;

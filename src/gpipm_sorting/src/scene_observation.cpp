@@ -8,8 +8,9 @@ namespace gpipm::sorting {
 
 scene::Observation make_observation(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                                     const Eigen::Isometry3d& world_T_sensor,
-                                    const std::vector<ObjectEvidence>& objects) {
+                                    const std::vector<ObjectEvidence>& objects, std::vector<std::size_t>* kept) {
   scene::Observation o;
+  if (kept) kept->clear();
   o.sensor_origin = world_T_sensor.translation();
   const Eigen::Isometry3f T = world_T_sensor.cast<float>();
   std::vector<long> world_index(cloud.size(), -1);
@@ -31,6 +32,7 @@ scene::Observation make_observation(const pcl::PointCloud<pcl::PointXYZRGBA>& cl
         indices.push_back(static_cast<std::size_t>(world_index[static_cast<std::size_t>(i)]));
     }
     if (indices.empty()) continue;
+    if (kept) kept->push_back(k);
     const Eigen::VectorXd& p = objects[k].probabilities;
     o.objects.push_back(scene::describe_segment(o.points, std::move(indices),
                                                 std::vector<double>(p.data(), p.data() + p.size()), p.maxCoeff()));

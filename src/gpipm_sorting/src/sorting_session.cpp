@@ -46,14 +46,19 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
   for (int cycle = 1; cycle <= options.max_cycles && !world.objects.empty(); ++cycle) {
     CycleRecord rec;
     rec.cycle = cycle;
+    Eigen::Vector2d disturbed_from = Eigen::Vector2d::Zero(), disturbed_to = Eigen::Vector2d::Zero();
     // Only between two views: before the first one there is nothing the change could be told from.
     if (cycle > 1 && options.disturb_rate > 0 &&
         std::uniform_real_distribution<double>(0, 1)(disturb_rng) < options.disturb_rate) {
       const auto& victim =
           world.objects[std::uniform_int_distribution<std::size_t>(0, world.objects.size() - 1)(disturb_rng)];
       const int id = victim.id;
-      if (stranger.apply(world, sim::Action::move(id)).accepted) {
+      const Eigen::Vector2d was_at = victim.pose.translation().head<2>();
+      const sim::ActionResult moved = stranger.apply(world, sim::Action::move(id));
+      if (moved.accepted) {
         rec.disturbed_object = id;
+        disturbed_from = was_at;
+        disturbed_to = moved.new_pose->translation().head<2>();
         result.disturbances++;
       }
     }
@@ -70,9 +75,18 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
     for (const RecognisedObject& r : recognition.objects) evidence.push_back({r.indices, r.probabilities});
     model.integrate(make_observation(cloud, frame.world_T_camera, evidence));
     rec.stages.push_back({"scene", ms_since(t)});
-    for (const scene::UnexpectedChange& c : model.unexpected_changes()) rec.unexpected_changes.push_back(c.description);
-    if (rec.disturbed_object && !rec.unexpected_changes.empty()) result.disturbances_detected++;
-    if (!rec.disturbed_object) result.false_alarms += static_cast<int>(rec.unexpected_changes.size());
+    // A report is about the disturbance when it places a change where the object was or went (a track sits on
+    // the visible part of an object, some centimetres from its origin); any other report is a false alarm.
+    bool detected = false;
+    for (const scene::UnexpectedChange& c : model.unexpected_changes()) {
+      rec.unexpected_changes.push_back(c.description);
+      const auto near = [](const Eigen::Vector3d& p, const Eigen::Vector2d& q) { return (p.head<2>() - q).norm() <= 0.1; };
+      const bool about = rec.disturbed_object &&
+                         (near(c.from, disturbed_from) || near(c.from, disturbed_to) || (c.to && near(*c.to, disturbed_to)));
+      if (about) detected = true;
+      else result.false_alarms++;
+    }
+    if (detected) result.disturbances_detected++;
     t = Clock::now();
     std::vector<TrackView> tracks;
     for (const scene::Track& k : model.tracks()) {

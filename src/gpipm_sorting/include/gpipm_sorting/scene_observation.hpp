@@ -19,9 +19,11 @@ struct ObjectEvidence {
   Eigen::VectorXd probabilities;  // one per class
 };
 
-// Objects with no finite point are left out. Throws std::invalid_argument for an index outside the cloud.
+// Objects with no finite point are left out; `kept`, when given, receives for each object of the observation the
+// index of the evidence it came from. Throws std::invalid_argument for an index outside the cloud.
 scene::Observation make_observation(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                                     const Eigen::Isometry3d& world_T_sensor,
-                                    const std::vector<ObjectEvidence>& objects);
+                                    const std::vector<ObjectEvidence>& objects,
+                                    std::vector<std::size_t>* kept = nullptr);
 
 }  // namespace gpipm::sorting

@@ -54,8 +54,8 @@ struct SessionResult {
   std::size_t left = 0;      // still on the table at the end
   int investigations = 0;
   int disturbances = 0;        // unannounced moves made (SessionOptions::disturb_rate)
-  int disturbances_detected = 0;  // of which the scene model reported an unexpected change in the next view
-  int false_alarms = 0;        // unexpected changes reported in views with no disturbance
+  int disturbances_detected = 0;  // of which the scene model reported a change where the object was or went
+  int false_alarms = 0;        // unexpected changes reported anywhere else
   std::vector<CycleRecord> cycles;
   double accuracy() const { return objects ? static_cast<double>(correct) / static_cast<double>(objects) : 0.0; }
 };

@@ -1,5 +1,7 @@
 #include "session_report.hpp"
 
+#include "sample_statistics.hpp"
+
 #include <gpipm/command_line.hpp>
 #include <gpipm_interfaces/msg/class_hypotheses.hpp>
 #include <gpipm_interfaces/msg/cycle_report.hpp>
@@ -27,12 +29,6 @@ T decode(const gpipm::bag::MessageView& m) {
   gpipm_interfaces::CdrReader in(m.data, m.size, gpipm::MessageTraits<T>::type_name);
   gpipm::MessageTraits<T>::from_cdr(in, out);
   return out;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace

@@ -32,6 +32,7 @@
 #include "gpipm_sorting/evaluation_plot.hpp"
 #include "gpipm_sorting/session_plot.hpp"
 #include "gpipm_sorting/sorting_session.hpp"
+#include "sample_statistics.hpp"
 #include "session_compare.hpp"
 #include "session_report.hpp"
 #include "tty_operator.hpp"
@@ -66,24 +67,6 @@ using gpipm::command_line::number;
 using gpipm::command_line::split_list;
 using gpipm::command_line::UsageError;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-// Mean and the half-width of its 95 % confidence interval (normal approximation: the evaluation has tens of worlds).
-std::pair<double, double> mean_and_ci95(const std::vector<double>& v) {
-  if (v.empty()) return {0.0, 0.0};
-  double mean = 0;
-  for (double x : v) mean += x;
-  mean /= double(v.size());
-  if (v.size() < 2) return {mean, 0.0};
-  double ss = 0;
-  for (double x : v) ss += (x - mean) * (x - mean);
-  return {mean, 1.96 * std::sqrt(ss / double(v.size() - 1) / double(v.size()))};
-}
-
 int evaluate(const std::vector<std::string>& args) {
   std::string dataset_path, codebook_path, params, png_dir, output;
   int worlds = 50, min_objects = 4, max_objects = 10;
@@ -115,6 +98,8 @@ int evaluate(const std::vector<std::string>& args) {
     else throw UsageError("unknown option " + a);
   }
   if (dataset_path.empty() || codebook_path.empty()) throw UsageError("evaluate needs --dataset and --codebook");
+  if (!(options.disturb_rate >= 0.0 && options.disturb_rate <= 1.0))
+    throw UsageError("--disturb expects a chance in [0, 1], got " + std::to_string(options.disturb_rate));
   if (worlds < 1 || min_objects < 1 || max_objects < min_objects || max_objects > 30)
     throw UsageError("need --worlds >= 1 and 1 <= --min-objects <= --max-objects <= 30");
   for (const auto& p : policies) make_policy(p);  // unknown names fail here, before any training

@@ -452,7 +452,13 @@ int run_tty_operator(const std::vector<std::string>& args) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-  const TtyOptions options = parse_options(args);
+  TtyOptions options;
+  try {
+    options = parse_options(args);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "gpipm sort --operator tty: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
   gpipm::SignalPipe::instance();  // Ctrl-C handled from here on, before DDS starts its threads
   TtyOperator tty(options);
   return tty.run();

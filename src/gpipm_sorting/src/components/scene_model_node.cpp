@@ -134,7 +134,8 @@ class SceneModelNode : public gpipm::Node {
                                                           static_cast<Eigen::Index>(it->second->probabilities.size()));
       evidence.push_back(std::move(e));
     }
-    const auto result = model_->integrate(gpipm::sorting::make_observation(*cloud, t.transform, evidence));
+    std::vector<std::size_t> kept;  // observation object -> evidence entry (objects without finite points drop out)
+    const auto result = model_->integrate(gpipm::sorting::make_observation(*cloud, t.transform, evidence, &kept));
     msg::SceneState s;
     s.header = cloud_msg.header;
     s.header.frame_id = world_frame_;
@@ -163,18 +164,18 @@ class SceneModelNode : public gpipm::Node {
       get_logger().warn("unexpected change: %s", c.description.c_str());
     }
     state_pub_->publish(std::move(s));
-    if (!semantic_dir_.empty()) write_semantic_view(*cloud, evidence, result);  // after the state: not on the cycle's path
+    if (!semantic_dir_.empty()) write_semantic_view(*cloud, evidence, kept, result);  // after the state: not on the cycle's path
   }
 
   void write_semantic_view(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                            const std::vector<gpipm::sorting::ObjectEvidence>& evidence,
-                           const scene::IntegrationResult& result) {
+                           const std::vector<std::size_t>& kept, const scene::IntegrationResult& result) {
     std::vector<gpipm::viz::LabelledObject> objects;
-    for (std::size_t k = 0; k < evidence.size() && k < result.track_of_object.size(); ++k) {
+    for (std::size_t k = 0; k < kept.size() && k < result.track_of_object.size(); ++k) {
       const scene::Track* track = model_->find(result.track_of_object[k]);
       if (!track) continue;
       gpipm::viz::LabelledObject o;
-      o.indices = evidence[k].indices;
+      o.indices = evidence[kept[k]].indices;
       const int best = track->belief.most_likely();
       o.category = best >= 0 && best < static_cast<int>(class_names_.size()) ? class_names_[best] : "?";
       o.confidence = track->belief.confidence();

@@ -127,6 +127,7 @@ class SortingCoordinator : public gpipm::Node {
     const gpipm::Time stamp = gpipm::Time::from_sec_nanosec(s.header.stamp.sec, s.header.stamp.nanosec);
     if (follow_) {
       ++cycle_;
+      phase_started_ = Clock::now();  // no trigger to time from: the observation stage is this state's handling
     } else if (stamp < trigger_time_) {
       return;  // a view from before this cycle's trigger
     }
