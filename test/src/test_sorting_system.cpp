@@ -157,8 +157,9 @@ TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
   const CommandResult cmp = run_command({gpipm_exe(), "sort", "compare", path("session.mcap"), path("replay.mcap")}, 60s);
   EXPECT_TRUE(contains(cmp.output, "reproduced")) << cmp.output;
   // Every view of the session got a decision in the replay. That each one is the same is printed, not required:
-  // in about one run in five the replay takes another track at cycle 2 (the replayed scene model still holds the
-  // first sorted object; the timing of a replayed action against the replayed views is the suspect, not settled).
+  // the replayed clouds are byte for byte the recorded ones, but the segmentation of a view can differ (an object
+  // split in two), most likely because PCL's SupervoxelClustering, under the convexity split, depends on the
+  // process's history (PointCloudLibrary/pcl issue 905); then a later decision can differ too.
   EXPECT_TRUE(contains(cmp.output, "(0 views without a decision in the replay")) << cmp.output << replay.output();
   std::printf("replay: %s", cmp.output.c_str());
   if (views != requests)
