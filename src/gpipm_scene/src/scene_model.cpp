@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "gpipm_scene/association.hpp"
 #include "gpipm_scene/track_status_machine.hpp"
@@ -196,6 +197,9 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
 
   // 3. Update the matched tracks and move every active track through its status machine.
   std::vector<long> object_of_active(active.size(), -1);
+  // Where the robot's own actions of this view took objects from: a sorted track's place, or an isolated one's
+  // old place (a piece of that object left behind, segmented apart, vanishes with it).
+  std::vector<std::pair<int, Eigen::Vector3d>> acted_from;
   for (std::size_t o = 0; o < n_objects; ++o)
     if (object_track[o] >= 0) object_of_active[object_track[o]] = static_cast<long>(o);
   for (std::size_t a = 0; a < active.size(); ++a) {
@@ -221,6 +225,8 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
       result.track_of_object[o] = t.id;
     }
     if (!transition.changed) continue;
+    if (t.expectation == Expectation::move && transition.expectation == Expectation::none && !transition.unexpected)
+      acted_from.emplace_back(t.id, was_at);  // the announced move was seen done
     t.status = transition.status;
     t.expectation = transition.expectation;
     t.history.push_back({cycle_, t.status, transition.note});
@@ -239,20 +245,20 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
     changes_.push_back(std::move(change));
   }
 
-  // A track that vanished beside one the robot took off the table in this same view was a piece of that object
-  // (segmented apart from it), not a second object someone took away.
-  std::vector<const Track*> taken;
+  // A track that vanished beside one the robot took away (sorted or isolated) in this same view was a piece of that
+  // object (segmented apart from it), not a second object someone took away.
   for (const Track& t : tracks_)
-    if (t.status == TrackStatus::removed && !t.history.empty() && t.history.back().cycle == cycle_) taken.push_back(&t);
+    if (t.status == TrackStatus::removed && !t.history.empty() && t.history.back().cycle == cycle_)
+      acted_from.emplace_back(t.id, t.position);
   for (auto c = changes_.begin(); c != changes_.end();) {
-    const Track* with = nullptr;  // the nearest track removed within the gate
+    int with = 0;  // the nearest track the robot acted on within the gate
     double nearest = parameters_.gate_distance;
     if (c->kind == ChangeKind::vanished)
-      for (const Track* r : taken) {
-        const double d = (r->position - c->from).head<2>().norm();
-        if (d <= nearest) {
+      for (const auto& [id, at] : acted_from) {
+        const double d = (at - c->from).head<2>().norm();
+        if (id != c->track_id && d <= nearest) {
           nearest = d;
-          with = r;
+          with = id;
         }
       }
     if (!with) {
@@ -261,7 +267,7 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
     }
     Track& t = *find_track(c->track_id);
     t.status = TrackStatus::removed;
-    t.history.push_back({cycle_, TrackStatus::removed, "gone with track " + std::to_string(with->id) + ", removed beside it"});
+    t.history.push_back({cycle_, TrackStatus::removed, "gone with track " + std::to_string(with) + ", which the robot took from beside it"});
     c = changes_.erase(c);
   }
 
