@@ -47,6 +47,7 @@ int report_command(const std::vector<std::string>& args) {
     else if (a == "--threshold") threshold = gpipm::command_line::number(a, value());
     else if (a == "--report-topic") report_topic = value();
     else if (a == "--world-topic") world_topic = value();
+    else if (a == "--hypotheses-topic") hypotheses_topic = value();
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
     else if (path.empty()) path = a;
     else throw UsageError("report takes one recording, got '" + path + "' and '" + a + "'");
