@@ -247,24 +247,39 @@ TEST(TtyOperator, PublishesThePersonsAnswersAndAsksEachActionOnce) {
   op.type("what?\n");  // not an answer: asked again with the help line
   ASSERT_TRUE(op.wait_for_output("did not understand 'what?'", 10s)) << op.output();
   op.type("n the bin is full\n");
-  ASSERT_TRUE(coordinator.wait_for_results(2, 10s));
+  // The early repeat of action 1 may reach the operator after action 1 was answered; it then gets the stored
+  // answer again. So: action 1 answered first, every answer to it the same, action 2 answered once.
+  const auto of = [](const std::vector<msg::ActionResult>& all, std::uint64_t id) {
+    std::vector<msg::ActionResult> out;
+    for (const auto& r : all)
+      if (r.action_id == id) out.push_back(r);
+    return out;
+  };
+  for (auto until = std::chrono::steady_clock::now() + 10s;
+       of(coordinator.results(), 2).empty() && std::chrono::steady_clock::now() < until;)
+    std::this_thread::sleep_for(20ms);
   auto results = coordinator.results();
-  ASSERT_EQ(results.size(), 2u);
-  EXPECT_EQ(results[0].action_id, 1u);
-  EXPECT_TRUE(results[0].success);
-  EXPECT_EQ(results[0].track_id, 11u);
-  EXPECT_EQ(results[0].message, "done by the operator");
-  EXPECT_EQ(results[1].action_id, 2u);
-  EXPECT_FALSE(results[1].success);
-  EXPECT_NE(results[1].message.find("the bin is full"), std::string::npos) << results[1].message;
+  ASSERT_FALSE(results.empty());
+  EXPECT_EQ(results.front().action_id, 1u);
+  const auto ones = of(results, 1), twos = of(results, 2);
+  ASSERT_FALSE(ones.empty());
+  ASSERT_EQ(twos.size(), 1u);
+  for (const auto& r : ones) {
+    EXPECT_TRUE(r.success);
+    EXPECT_EQ(r.track_id, 11u);
+    EXPECT_EQ(r.message, "done by the operator");
+  }
+  EXPECT_FALSE(twos[0].success);
+  EXPECT_NE(twos[0].message.find("the bin is full"), std::string::npos) << twos[0].message;
   EXPECT_NE(op.output().find("action 2: refused by the operator: the bin is full\n"), std::string::npos) << op.output();
 
   // A retransmission after the answer gets the same answer again, without asking the person.
+  const std::size_t before = results.size();
   coordinator.send(action(1, msg::SortingAction::SORT, "mug"));
-  ASSERT_TRUE(coordinator.wait_for_results(3, 10s));
+  ASSERT_TRUE(coordinator.wait_for_results(before + 1, 10s));
   results = coordinator.results();
-  EXPECT_EQ(results[2].action_id, 1u);
-  EXPECT_TRUE(results[2].success);
+  EXPECT_EQ(results.back().action_id, 1u);
+  EXPECT_TRUE(results.back().success);
   EXPECT_EQ(count(op.output(), "cycle 1, action 1:"), 1u) << op.output();
   EXPECT_EQ(count(op.output(), "cycle 2, action 2:"), 1u) << op.output();
 
