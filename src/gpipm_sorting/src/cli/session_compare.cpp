@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "gpipm_bag/mcap_reader.hpp"
+#include "recorded_message.hpp"
 
 namespace gpipm::sorting {
 
@@ -31,22 +32,15 @@ std::pair<std::uint64_t, std::uint64_t> views_requested_and_used(const gpipm::ba
   return {requested, used};
 }
 
-std::map<Stamp, msg::SortingAction> actions_by_view(const std::string& path, const std::string& topic) {
-  const gpipm::bag::McapReader reader(path);
+std::map<Stamp, msg::SortingAction> actions_by_view(const gpipm::bag::McapReader& reader, const std::string& topic) {
   std::map<Stamp, msg::SortingAction> out;
   reader.read_messages([&](const gpipm::bag::MessageView& m) {
     if (m.channel->topic != topic) return true;
-    msg::SortingAction a;
-    try {
-      gpipm_interfaces::CdrReader in(m.data, m.size, gpipm::MessageTraits<msg::SortingAction>::type_name);
-      gpipm::MessageTraits<msg::SortingAction>::from_cdr(in, a);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(path + ": message " + std::to_string(m.sequence) + " on " + topic + ": " + e.what());
-    }
+    msg::SortingAction a = decode_recorded<msg::SortingAction>(m, reader.path());
     out.emplace(Stamp{a.header.stamp.sec, a.header.stamp.nanosec}, std::move(a));  // the first decision per view
     return true;
   });
-  if (out.empty()) throw std::runtime_error(path + ": no actions on " + topic);
+  if (out.empty()) throw std::runtime_error(reader.path() + ": no actions on " + topic);
   return out;
 }
 
@@ -73,8 +67,9 @@ int compare_command(const std::vector<std::string>& args) {
     else files.push_back(a);
   }
   if (files.size() != 2) throw UsageError("compare needs ORIGINAL.mcap and REPLAY.mcap");
-  const auto original = actions_by_view(files[0], original_topic);
-  const auto replay = actions_by_view(files[1], replay_topic);
+  const gpipm::bag::McapReader session(files[0]);
+  const auto original = actions_by_view(session, original_topic);
+  const auto replay = actions_by_view(gpipm::bag::McapReader(files[1]), replay_topic);
   std::size_t same = 0, missing = 0;
   for (const auto& [stamp, a] : original) {
     const auto it = replay.find(stamp);
@@ -90,7 +85,7 @@ int compare_command(const std::vector<std::string>& args) {
   }
   std::printf("reproduced %zu of %zu decisions (%zu views without a decision in the replay, %zu different)\n", same,
               original.size(), missing, original.size() - same - missing);
-  const auto [requested, used] = views_requested_and_used(gpipm::bag::McapReader(files[0]));
+  const auto [requested, used] = views_requested_and_used(session);
   if (requested > used)
     std::printf("note: the session's scene model used %llu of the %llu recorded views (the others were lost on the "
                 "way to perception); a replay that plays them all sees more than the session did\n",

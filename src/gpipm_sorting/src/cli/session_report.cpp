@@ -1,5 +1,6 @@
 #include "session_report.hpp"
 
+#include "recorded_message.hpp"
 #include "sample_statistics.hpp"
 
 #include <gpipm/command_line.hpp>
@@ -20,18 +21,6 @@ namespace gpipm::sorting {
 
 namespace msg = gpipm_interfaces::msg;
 using gpipm::command_line::UsageError;
-
-namespace {
-
-template <class T>
-T decode(const gpipm::bag::MessageView& m) {
-  T out;
-  gpipm_interfaces::CdrReader in(m.data, m.size, gpipm::MessageTraits<T>::type_name);
-  gpipm::MessageTraits<T>::from_cdr(in, out);
-  return out;
-}
-
-}  // namespace
 
 int report_command(const std::vector<std::string>& args) {
   std::string path, png, report_topic = "/sorting/report", world_topic = "/sim/world",
@@ -60,16 +49,12 @@ int report_command(const std::vector<std::string>& args) {
   std::map<std::string, std::vector<double>> perception_ms;  // per stage, from each view's hypotheses
   reader.read_messages(
       [&](const gpipm::bag::MessageView& m) {
-        try {
-          if (m.channel->topic == report_topic) reports.push_back(decode<msg::CycleReport>(m));
-          if (m.channel->topic == hypotheses_topic)
-            for (const auto& t : decode<msg::ClassHypotheses>(m).timings) perception_ms[t.stage].push_back(t.milliseconds);
-          if (m.channel->topic == world_topic)
-            worlds.push_back(sim::parse_world(decode<msg::String>(m).data, path + ":" + world_topic));
-        } catch (const std::exception& e) {
-          throw std::runtime_error(path + ": message " + std::to_string(m.sequence) + " on " + m.channel->topic +
-                                   ": " + e.what());
-        }
+        if (m.channel->topic == report_topic) reports.push_back(decode_recorded<msg::CycleReport>(m, path));
+        if (m.channel->topic == hypotheses_topic)
+          for (const auto& t : decode_recorded<msg::ClassHypotheses>(m, path).timings)
+            perception_ms[t.stage].push_back(t.milliseconds);
+        if (m.channel->topic == world_topic)
+          worlds.push_back(sim::parse_world(decode_recorded<msg::String>(m, path).data, path + ":" + world_topic));
         return true;
       },
       gpipm::bag::ReadOrder::log_time);
