@@ -12,6 +12,7 @@ find_package(gpipm_learning REQUIRED)
 find_package(gpipm_sim REQUIRED)
 find_package(gpipm_scene REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(gpipm_viz REQUIRED)
 
 # Policies, the DDS-free sorting session and its picture.
 add_library(gpipm_sorting SHARED
@@ -26,7 +27,7 @@ target_include_directories(gpipm_sorting PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gpipm_sorting PUBLIC Eigen3::Eigen gpipm_perception::gpipm_perception
   gpipm_perception::gpipm_perception_parameters gpipm_learning::gpipm_learning gpipm_sim::gpipm_sim
-  gpipm_scene::gpipm_scene PRIVATE ${OpenCV_LIBS})
+  gpipm_scene::gpipm_scene PRIVATE ${OpenCV_LIBS} gpipm_viz::gpipm_viz)
 install(TARGETS gpipm_sorting EXPORT gpipm_sortingTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
 install(EXPORT gpipm_sortingTargets NAMESPACE gpipm_sorting:: DESTINATION share/gpipm_sorting/cmake)
@@ -36,6 +37,7 @@ find_dependency(gpipm_perception)
 find_dependency(gpipm_learning)
 find_dependency(gpipm_sim)
 find_dependency(gpipm_scene)
+find_dependency(gpipm_viz)
 include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_sortingTargets.cmake\")
 ")
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_sortingConfig.cmake" DESTINATION share/gpipm_sorting/cmake)
@@ -43,7 +45,6 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_sortingConfig.cmake" DESTINATIO
 # The SceneModel and SortingCoordinator components.
 find_package(gpipm_interfaces REQUIRED)
 find_package(gpipm_runtime REQUIRED)
-find_package(gpipm_viz REQUIRED)
 add_library(gpipm_sorting_components SHARED
   src/components/scene_model_node.cpp
   src/components/sorting_coordinator.cpp)

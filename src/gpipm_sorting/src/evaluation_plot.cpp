@@ -1,11 +1,11 @@
 #include "gpipm_sorting/evaluation_plot.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "gpipm_viz/semantic_image.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <stdexcept>
 
 namespace gpipm::sorting {
 
@@ -40,7 +40,7 @@ void write_evaluation_png(const std::vector<PolicyScore>& scores, const std::str
   cv::putText(img, title, {left, 30}, font, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
   cv::putText(img, "bar: mean per-world share in the right bin, whisker: 95 % CI, red tick: all objects pooled",
               {left, height - 12}, font, 0.38, {0, 0, 0}, 1, cv::LINE_AA);
-  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
+  gpipm::viz::write_png(img, path);  // throws naming the path and why
 }
 
 }  // namespace gpipm::sorting

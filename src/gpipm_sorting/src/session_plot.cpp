@@ -1,11 +1,11 @@
 #include "gpipm_sorting/session_plot.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "gpipm_viz/semantic_image.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <stdexcept>
 
 namespace gpipm::sorting {
 
@@ -46,7 +46,7 @@ void write_session_png(const SessionResult& s, const std::string& path, double t
   cv::putText(img, "cycle  (dots: confidence of each object on the table; bar: green right bin, red wrong bin, "
                    "blue isolate, grey none)",
               {left, height - 16}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {0, 0, 0}, 1, cv::LINE_AA);
-  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
+  gpipm::viz::write_png(img, path);  // throws naming the path and why
 }
 
 }  // namespace gpipm::sorting
