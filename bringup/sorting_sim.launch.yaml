@@ -20,11 +20,20 @@ launch:
   - arg: {name: action_topic, default: /sim/action, description: "where the coordinator sends its actions"}
   - arg: {name: result_topic, default: /sim/result, description: "where the coordinator expects their results"}
   - arg: {name: action_timeout, default: "20.0", description: "seconds the coordinator waits for a result"}
+  # Several hosts: the robot (simulated table, camera, perception), the workstation (classifier, scene model,
+  # coordinator) and the server (recorder). Empty runs it here; a name runs it in the network namespace mapped to
+  # it (gpipm launch --host NAME=NETNS) or of that name. With hosts on a network, use dds:=network.
+  - arg: {name: dds, default: loopback, description: "DDS profile: loopback (one machine) or network (several hosts)"}
+  - arg: {name: robot_host, default: "", description: "host of the sensor and perception containers"}
+  - arg: {name: workstation_host, default: "", description: "host of the classifier, scene model and coordinator"}
+  - arg: {name: server_host, default: "", description: "host of the recorder"}
+  - set_env: {name: GPIPM_DDS_PROFILE, value: "$(var dds)"}
   - node_container:
       pkg: gpipm_container
       exec: component_container
       name: sim_container
       namespace: ""
+      host: "$(var robot_host)"
       composable_node:
         - pkg: gpipm_sim
           plugin: gpipm_sim::SimOperator
@@ -47,6 +56,7 @@ launch:
       exec: component_container_mt
       name: perception_container
       namespace: ""
+      host: "$(var robot_host)"
       composable_node:
         - pkg: gpipm_perception
           plugin: gpipm_perception::TableSegmenter
@@ -63,18 +73,19 @@ launch:
           param:
             - {from: config/perception.params.yaml}
             - {name: codebook, value: "$(var codebook)"}
+  - node_container:
+      pkg: gpipm_container
+      exec: component_container
+      name: sorting_container
+      namespace: ""
+      host: "$(var workstation_host)"
+      composable_node:
         - pkg: gpipm_learning
           plugin: gpipm_learning::ObjectClassifier
           name: object_classifier
           namespace: /perception
           param:
             - {name: model, value: "$(var model)"}
-  - node_container:
-      pkg: gpipm_container
-      exec: component_container
-      name: sorting_container
-      namespace: ""
-      composable_node:
         - pkg: gpipm_sorting
           plugin: gpipm_sorting::SceneModel
           name: scene_model
@@ -108,6 +119,7 @@ launch:
       exec: component_container
       name: recorder_container
       namespace: ""
+      host: "$(var server_host)"
       composable_node:
         - pkg: gpipm_bag
           plugin: gpipm_bag::BagRecorder

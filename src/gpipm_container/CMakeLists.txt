@@ -13,6 +13,7 @@ find_package(yaml-cpp REQUIRED)
 add_library(gpipm_container SHARED
   src/child_process.cpp
   src/component_manager.cpp
+  src/host_placement.cpp
   src/launch_description.cpp
   src/launcher.cpp
   src/substitution.cpp

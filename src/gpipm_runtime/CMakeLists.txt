@@ -50,14 +50,18 @@ target_compile_definitions(gpipm_runtime PRIVATE
 
 # The workspace's DDS configuration (config/cyclonedds.xml at the root) is installed with the runtime,
 # which uses it by default.
+# Each profile is one file: cyclonedds.xml (loopback, the default) and cyclonedds_network.xml (several hosts).
 set(GPIPM_DDS_CONFIG "${CMAKE_CURRENT_SOURCE_DIR}/../../config/cyclonedds.xml")
-if(NOT EXISTS "${GPIPM_DDS_CONFIG}")
-  message(FATAL_ERROR "missing ${GPIPM_DDS_CONFIG}")
-endif()
+set(GPIPM_DDS_PROFILES "${GPIPM_DDS_CONFIG}" "${CMAKE_CURRENT_SOURCE_DIR}/../../config/cyclonedds_network.xml")
+foreach(f IN LISTS GPIPM_DDS_PROFILES)
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "missing ${f}")
+  endif()
+endforeach()
 
 install(TARGETS gpipm_runtime EXPORT gpipm_runtimeTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
-install(FILES "${GPIPM_DDS_CONFIG}" DESTINATION share/gpipm_runtime)
+install(FILES ${GPIPM_DDS_PROFILES} DESTINATION share/gpipm_runtime)
 install(EXPORT gpipm_runtimeTargets NAMESPACE gpipm_runtime:: DESTINATION share/gpipm_runtime/cmake)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_runtimeConfig.cmake"
 "include(CMakeFindDependencyMacro)

@@ -1,4 +1,6 @@
+#include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 
 #include <gpipm_container/launch_description.hpp>
 #include <gpipm_container/launcher.hpp>
@@ -12,6 +14,12 @@ int launch_command(Args& args) {
   launch::LauncherOptions options;
   options.load_timeout = std::chrono::milliseconds(static_cast<int64_t>(args.number("--load-timeout", 60) * 1000));
   options.run_for = std::chrono::milliseconds(static_cast<int64_t>(args.number("--duration", 0) * 1000));
+  try {
+    if (const char* hosts = std::getenv("GPIPM_HOSTS"); hosts != nullptr) options.hosts.map_all(hosts);
+    for (const std::string& h : args.options("--host")) options.hosts.map(h);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   auto words = args.positionals();
   if (words.empty()) throw UsageError("missing launch file");
   const std::string file = words.front();

@@ -18,8 +18,11 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"launch", "run a launch file",
        "usage: gpipm launch FILE [name:=value ...] [--print] [--load-timeout SECONDS] [--duration SECONDS]\n"
+       "                    [--host NAME=NETNS ...]\n"
        "  Starts the containers and nodes of a *.launch.yaml file, loads the composable nodes, relays output,\n"
-       "  and shuts everything down on SIGINT/SIGTERM (or after --duration). --print shows the resolved plan.",
+       "  and shuts everything down on SIGINT/SIGTERM (or after --duration). --print shows the resolved plan.\n"
+       "  An entry with `host: NAME` runs in the network namespace mapped to NAME (--host, or\n"
+       "  GPIPM_HOSTS=NAME=NETNS,...), else in the namespace called NAME; localhost and this machine's name run here.",
        launch_command},
       {"component list", "components loaded in running containers",
        "usage: gpipm component list [CONTAINER] [--timeout SECONDS]\n"

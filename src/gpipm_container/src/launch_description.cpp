@@ -180,6 +180,7 @@ class Loader {
   void arg_action(Scope& scope, const YAML::Node& node, const YAML::Node& key,
                   const std::map<std::string, GivenArg>& given);
   void let_action(Scope& scope, const YAML::Node& node, const YAML::Node& key);
+  void set_env_action(Scope& scope, const YAML::Node& node, const YAML::Node& key);
   void container_action(Scope& scope, const YAML::Node& node, const YAML::Node& key);
   void node_action(Scope& scope, const YAML::Node& node, const YAML::Node& key);
   void include_action(Scope& scope, const YAML::Node& node, const YAML::Node& key);
@@ -585,6 +586,22 @@ void Loader::let_action(Scope& scope, const YAML::Node& node, const YAML::Node& 
   scope.variables[name] = value.value_or("");
 }
 
+void Loader::set_env_action(Scope& scope, const YAML::Node& node, const YAML::Node& key) {
+  const std::string context = described("set_env", node);
+  const Fields fields = read_fields(scope, node, key, context, {"name", "value"}, {"name", "value"});
+  const std::string name = required_string(scope, fields, "name", context);
+  if (name.empty() || name.find_first_of("= ") != std::string::npos) {
+    fail(scope, fields.find("name")->value, context + ": '" + name + "' is not an environment variable name");
+  }
+  // One environment for the launcher and every process: a later set_env would split the launch into processes
+  // that see different DDS configurations, and the launcher could not reach them all.
+  if (!plan.containers.empty() || !plan.nodes.empty()) {
+    fail(scope, key, context + ": set_env must come before every node_container and node (it sets the environment "
+                               "of the launcher and of every process it starts)");
+  }
+  plan.environment.push_back({name, string_field(scope, fields, "value", context).value_or(""), source_of(scope, key)});
+}
+
 void Loader::container_action(Scope& scope, const YAML::Node& node, const YAML::Node& key) {
   const std::string context = described("node_container", node);
   const Fields fields =
@@ -718,7 +735,7 @@ void Loader::load(const std::string& display, const std::string& absolute,
   }
 
   include_stack_.push_back(absolute);
-  static const std::vector<std::string> kActions = {"arg", "let", "node_container", "node",
+  static const std::vector<std::string> kActions = {"arg", "let", "set_env", "node_container", "node",
                                                     "include"};
   std::size_t index = 0;
   for (const YAML::Node& item : launch.value) {
@@ -743,6 +760,8 @@ void Loader::load(const std::string& display, const std::string& absolute,
       arg_action(scope, body, key, given);
     } else if (action == "let") {
       let_action(scope, body, key);
+    } else if (action == "set_env") {
+      set_env_action(scope, body, key);
     } else if (action == "node_container") {
       container_action(scope, body, key);
     } else if (action == "node") {
@@ -803,6 +822,8 @@ std::string LaunchPlan::to_string() const {
   std::ostringstream out;
   out << "launch file " << file << "\n";
   for (const auto& [name, value] : args) out << "  arg " << name << " := " << value << "\n";
+  for (const EnvironmentSetting& e : environment)
+    out << "set_env " << e.name << "=" << shell_quoted(e.value) << "  [" << e.source << "]\n";
   for (const ContainerSpec& c : containers) {
     out << "container " << fully_qualified_name(c.ns, c.name) << "  (" << c.pkg << "/" << c.exec
         << (c.required ? ", required" : ", optional")

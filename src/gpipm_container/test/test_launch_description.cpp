@@ -387,7 +387,33 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"no launch key", "nodes:\n  - node: {}\n", 1, 1, "unknown key 'nodes'"},
         ErrorCase{"not a map", "- node: {}\n", 1, 1, "map with the single key 'launch'"},
         ErrorCase{"launch not a sequence", "launch: {node: {}}\n", 1, 9,
-                  "'launch' must be a sequence of actions"}));
+                  "'launch' must be a sequence of actions"},
+        ErrorCase{"set_env after a container",
+                  "launch:\n  - node_container: {pkg: gpipm_container, exec: component_container, name: c}\n"
+                  "  - set_env: {name: GPIPM_DDS_PROFILE, value: network}\n",
+                  3, 5, "set_env must come before every node_container and node"},
+        ErrorCase{"set_env without value", "launch:\n  - set_env: {name: X}\n", 2, 0, "'value'"},
+        ErrorCase{"set_env bad name", "launch:\n  - set_env: {name: 'A=B', value: c}\n", 2, 0,
+                  "'A=B' is not an environment variable name"}));
+
+TEST(LoadLaunchFile, SetEnvIsKeptInOrderWithSubstitutions) {
+  TempDir dir;
+  const std::string path = dir.write("bringup/env.launch.yaml",
+                                     "launch:\n  - arg: {name: dds, default: loopback}\n"
+                                     "  - set_env: {name: GPIPM_DDS_PROFILE, value: $(var dds)}\n"
+                                     "  - set_env: {name: OTHER, value: 'a b'}\n"
+                                     "  - node_container: {pkg: gpipm_container, exec: component_container, name: c,"
+                                     " host: robot}\n");
+  const LaunchPlan plan = load_launch_file(path, {{"dds", "network"}}, fake_resolver);
+  ASSERT_EQ(plan.environment.size(), 2u);
+  EXPECT_EQ(plan.environment[0].name, "GPIPM_DDS_PROFILE");
+  EXPECT_EQ(plan.environment[0].value, "network");
+  EXPECT_TRUE(contains(plan.environment[0].source, "env.launch.yaml:3")) << plan.environment[0].source;
+  EXPECT_EQ(plan.environment[1].value, "a b");
+  ASSERT_EQ(plan.containers.size(), 1u);
+  EXPECT_EQ(plan.containers[0].host, "robot");
+  EXPECT_TRUE(contains(plan.to_string(), "set_env OTHER='a b'")) << plan.to_string();
+}
 
 TEST(LoadLaunchFile, MissingFile) {
   try {

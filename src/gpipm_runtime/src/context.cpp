@@ -64,10 +64,20 @@ int domain_id_from_environment() {
   return 0;
 }
 
+std::string dds_profile_file(const std::string& profile) {
+  if (profile.empty() || profile == "loopback") return "cyclonedds.xml";
+  if (profile == "network") return "cyclonedds_network.xml";
+  throw std::invalid_argument("GPIPM_DDS_PROFILE='" + profile +
+                              "' is not a DDS profile: use loopback (one machine) or network (several hosts)");
+}
+
 std::string default_dds_config_path() {
   if (const char* p = std::getenv("GPIPM_DDS_CONFIG"); p != nullptr && *p != '\0') return p;
-  const std::string installed = std::string(GPIPM_RUNTIME_INSTALL_SHARE) + "/cyclonedds.xml";
+  const char* profile = std::getenv("GPIPM_DDS_PROFILE");
+  const std::string file = dds_profile_file(profile != nullptr ? profile : "");
+  const std::string installed = std::string(GPIPM_RUNTIME_INSTALL_SHARE) + "/" + file;
   if (file_exists(installed)) return installed;
+  if (file != "cyclonedds.xml") throw std::runtime_error("DDS profile file " + installed + " is missing");
   return {};
 }
 

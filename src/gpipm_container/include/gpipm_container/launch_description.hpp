@@ -16,6 +16,7 @@
 //     - node: {pkg: gpipm_bag, exec: record, name: recorder, args: "--all -o sessions/",
 //              required: false, respawn: false, param: [...], remap: [...]}
 //     - include: {file: other.launch.yaml, arg: [{name: a, value: b}]}
+//     - set_env: {name: GPIPM_DDS_PROFILE, value: $(var dds)}   # before every node and container
 //
 // Semantics:
 // - Actions run in order: $(var x) sees the args and lets defined above it.
@@ -95,9 +96,16 @@ struct NodeSpec {
   std::string source;
 };
 
+// One set_env action: the launcher sets it in its own environment before it starts anything, so every process
+// and the launcher's own DDS participant see it.
+struct EnvironmentSetting {
+  std::string name, value, source;
+};
+
 struct LaunchPlan {
   std::string file;                         // the top launch file, as given
   std::map<std::string, std::string> args;  // the top file's args with their final values
+  std::vector<EnvironmentSetting> environment;  // in file order
   std::vector<ContainerSpec> containers;    // in file order (includes expanded in place)
   std::vector<NodeSpec> nodes;
   std::string to_string() const;  // human-readable, for `gpipm launch --print`

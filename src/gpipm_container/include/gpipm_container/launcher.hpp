@@ -3,10 +3,12 @@
 // containers over request/reply (with a timeout), relays every process's output prefixed with its name,
 // forwards SIGINT/SIGTERM and waits for a clean exit, and reports a process that dies (name, exit status, last
 // lines). The exit code is 0 after a clean shutdown, non-zero when a required process failed or a load failed.
+// The plan's set_env settings go into the launcher's own environment first; every process inherits them.
 #include <chrono>
 #include <ostream>
 #include <string>
 
+#include "gpipm_container/host_placement.hpp"
 #include "gpipm_container/launch_description.hpp"
 
 namespace gpipm::launch {
@@ -16,6 +18,7 @@ struct LauncherOptions {
   std::chrono::milliseconds load_timeout{60000};       // one component's construction
   std::chrono::milliseconds shutdown_timeout{4000};    // after SIGINT, before SIGTERM, then SIGKILL
   std::chrono::milliseconds run_for{0};                // > 0: shut down cleanly after this long
+  HostPlacement hosts;                                 // where entries with a `host:` run
 };
 
 class Launcher {

@@ -66,7 +66,14 @@ void install_signal_handlers();
 // The DDS domain id this process uses when none is given explicitly.
 int domain_id_from_environment();
 
-// The configuration installed with gpipm_runtime (the file content), or empty if not found.
+// The installed configuration file of a DDS profile: "loopback" (or empty) -> cyclonedds.xml, every process on
+// this machine over loopback; "network" -> cyclonedds_network.xml, several hosts on one network (interface
+// GPIPM_DDS_INTERFACE, multicast discovery). Throws std::invalid_argument for another name.
+std::string dds_profile_file(const std::string& profile);
+
+// The configuration file a process uses: GPIPM_DDS_CONFIG, else the installed file of GPIPM_DDS_PROFILE
+// (loopback by default); empty if the loopback file is not installed. Throws for an unknown profile or a
+// missing profile file.
 std::string default_dds_config_path();
 
 }  // namespace gpipm

@@ -1,0 +1,118 @@
+// The sorting demo spread over several hosts, each a network namespace on one private bridge (TestNetwork): the
+// robot runs the simulated table, camera and perception, the workstation the classifier, scene model and
+// coordinator, the server the recorder, and the launcher runs on a fourth, the control host. Everything goes over
+// DDS with the network profile (multicast discovery on the hosts' only link).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+
+#include "gpipm_bag/mcap_reader.hpp"
+#include "process_helpers.hpp"
+#include "test_network.hpp"
+
+using namespace gpipm;
+using namespace gpipm::system_tests;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+class MultiHostSystem : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("gpipm_multihost_system_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    const CommandResult d = run_command(
+        {gpipm_exe(), "sim", "dataset", "-o", path("d.csv"), "--categories", "can,bowl,box,ball", "--instances", "2",
+         "--poses", "1", "--azimuths", "4", "--elevations", "45", "--words", "32", "--save-codebook", path("cb.txt")},
+        300s);
+    ASSERT_EQ(d.exit_code, 0) << d.output;
+    const CommandResult t = run_command({gpipm_exe(), "learn", "train", path("d.csv"), "-o", path("m.gpm"), "--quiet"}, 120s);
+    ASSERT_EQ(t.exit_code, 0) << t.output;
+    const CommandResult w = run_command({gpipm_exe(), "sim", "render", "--seed", "4", "--objects", "4", "--categories",
+                                         "can,bowl,box,ball", "-o", path("world")},
+                                        60s);
+    ASSERT_EQ(w.exit_code, 0) << w.output;
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  void SetUp() override {
+    const std::string why = TestNetwork::unavailable_reason();
+    if (!why.empty()) GTEST_SKIP() << why;
+  }
+  static std::string path(const std::string& name) { return (dir_ / name).string(); }
+
+  // gpipm launch of the demo on the control host, with every container on its host.
+  static std::vector<std::string> demo_launch(const TestNetwork& net, const std::string& record) {
+    std::string cmd = "cd '" + workspace_file("") + "' && exec '" + gpipm_exe() + "' launch bringup/sorting_sim.launch.yaml" +
+                      " dds:=network robot_host:=robot workstation_host:=workstation server_host:=server" +
+                      " 'model:=" + path("m.gpm") + "' 'codebook:=" + path("cb.txt") + "' 'world:=" + path("world.yaml") +
+                      "' 'record:=" + record + "'";
+    for (const char* host : {"robot", "workstation", "server"}) cmd += std::string(" --host ") + host + "=" + net.netns(host);
+    return net.on("control", {"/bin/sh", "-c", cmd});
+  }
+  static fs::path dir_;
+};
+fs::path MultiHostSystem::dir_;
+
+std::map<std::string, uint64_t> counts(const std::string& file) {
+  std::map<std::string, uint64_t> n;
+  bag::McapReader r(file);
+  for (const auto& [id, c] : r.channels()) {
+    const auto it = r.statistics().channel_message_counts.find(id);
+    n[c.topic] += it == r.statistics().channel_message_counts.end() ? 0 : it->second;
+  }
+  return n;
+}
+
+TEST_F(MultiHostSystem, ThreeHostsSortTheTableAndTheServerRecordsEveryTopic) {
+  TestNetwork net({"control", "robot", "workstation", "server"});
+  const auto robot_before = net.link_bytes("robot");
+  const CommandResult r = run_command(demo_launch(net, path("session.mcap")), 300s);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "sorting finished: the table is empty")) << r.output;
+  EXPECT_TRUE(contains(r.output, "on host 'robot'")) << r.output;
+  EXPECT_TRUE(contains(r.output, "all processes ended cleanly")) << r.output;
+
+  // The server's recording holds every topic of every cycle, as on one machine.
+  const auto n = counts(path("session.mcap"));
+  const auto count = [&](const char* topic) { return n.count(topic) ? n.at(topic) : 0; };
+  const uint64_t requests = count("/sensor/trigger");
+  EXPECT_GE(requests, 6u);
+  for (const char* topic : {"/sensor/points", "/sensor/image", "/sensor/depth", "/sensor/ground_truth"})
+    EXPECT_EQ(count(topic), requests) << topic;
+  const uint64_t views = count("/scene/state");
+  for (const char* topic : {"/perception/objects", "/perception/descriptors", "/perception/hypotheses"})
+    EXPECT_EQ(count(topic), views) << topic;
+  EXPECT_LE(views, requests);
+  const uint64_t actions = count("/sim/action");
+  EXPECT_GE(actions, 4u);
+  EXPECT_EQ(count("/sim/result"), actions);
+  EXPECT_EQ(count("/sorting/report"), actions);
+  EXPECT_EQ(count("/sim/world"), 5u);
+  EXPECT_EQ(count("/tf_static"), 1u);
+
+  // The clouds left the robot over its link (each is about 4.9 MB, at least one copy per view for perception on
+  // the robot is local, one to the workstation's scene model and one to the server's recorder).
+  const auto robot_after = net.link_bytes("robot");
+  EXPECT_GT(robot_after.second - robot_before.second, 2 * requests * 4'000'000ull)
+      << "robot sent " << robot_after.second - robot_before.second << " bytes";
+  std::printf("robot link: %.1f MB sent, %.1f MB received over %llu views\n",
+              static_cast<double>(robot_after.second - robot_before.second) / 1e6,
+              static_cast<double>(robot_after.first - robot_before.first) / 1e6,
+              static_cast<unsigned long long>(requests));
+}
+
+TEST_F(MultiHostSystem, AHostThatIsNotThereIsNamedBeforeAnythingStarts) {
+  const CommandResult r = run_command({"/bin/sh", "-c", "cd '" + workspace_file("") + "' && exec '" + gpipm_exe() +
+                                                            "' launch bringup/sorting_sim.launch.yaml model:=m codebook:=c"
+                                                            " robot_host:=no-such-host-here"},
+                                      60s);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "host 'no-such-host-here' is not this machine")) << r.output;
+  EXPECT_TRUE(contains(r.output, "sorting_sim.launch.yaml:")) << r.output;
+  EXPECT_FALSE(contains(r.output, "started container")) << r.output;
+}
+
+}  // namespace
