@@ -109,6 +109,10 @@ launch:
             - {name: confidence_threshold, value: "$(var threshold)"}
             - {name: exit_when_done, value: true}
             - {name: action_timeout, value: "$(var action_timeout)"}
+            # The cycle pauses while any of these has no publisher (a process or host gone), and resumes after.
+            - name: required_publishers
+              value: [/sensor/points, /perception/objects, /perception/descriptors, /perception/hypotheses,
+                      /scene/state, "$(var result_topic)"]
           remap:
             - {from: trigger, to: /sensor/trigger}
             - {from: action, to: "$(var action_topic)"}

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
+#include <thread>
 
 #include "gpipm_bag/mcap_reader.hpp"
 #include "process_helpers.hpp"
@@ -102,6 +104,43 @@ TEST_F(MultiHostSystem, ThreeHostsSortTheTableAndTheServerRecordsEveryTopic) {
               static_cast<double>(robot_after.second - robot_before.second) / 1e6,
               static_cast<double>(robot_after.first - robot_before.first) / 1e6,
               static_cast<unsigned long long>(requests));
+}
+
+TEST_F(MultiHostSystem, TheRobotsLinkCutForFiveSecondsPausesTheCycleAndTheSessionCompletes) {
+  TestNetwork net({"control", "robot", "workstation", "server"});
+  Background demo(demo_launch(net, path("cut.mcap")), "launch");
+  // Mid-session: after the first action's result.
+  ASSERT_TRUE(demo.wait_for_output([](const std::string& o) { return o.find("cycle 2: ") != std::string::npos; }, 120s))
+      << demo.output();
+  const auto cut = std::chrono::steady_clock::now();
+  net.set_link("robot", false);
+  const bool paused = demo.wait_for_text("paused in cycle", 10s);
+  const double noticed = std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
+  std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.0, 5.0 - noticed)));
+  net.set_link("robot", true);
+  ASSERT_TRUE(paused) << demo.output();
+  // The loss is declared when the robot's lease (3 s in the network profile) runs out, checked every 250 ms.
+  EXPECT_LT(noticed, 3.0 + 1.5) << demo.output();
+  std::printf("link cut: the coordinator paused %.2f s after the cut\n", noticed);
+  EXPECT_TRUE(demo.wait_for_text("resumed in cycle", 30s)) << demo.output();
+  EXPECT_EQ(demo.stop(0, 240s), 0) << demo.output();
+  const std::string out = demo.output();
+  EXPECT_TRUE(contains(out, "sorting finished: the table is empty")) << out;
+  EXPECT_TRUE(contains(out, "/perception/descriptors")) << out;  // named in the pause
+  EXPECT_TRUE(contains(out, "(its process or host is gone)")) << out;
+  for (std::size_t at = 0, end; (end = out.find('\n', at)) != std::string::npos; at = end + 1) {
+    const std::string line = out.substr(at, end - at);
+    if (contains(line, "paused") || contains(line, "resumed") || contains(line, " again")) std::printf("%s\n", line.c_str());
+  }
+
+  // Every reliable sample the robot published reached the server's recorder: each view's objects and descriptors,
+  // and each action's result, and the coordinator's reports.
+  const auto n = counts(path("cut.mcap"));
+  const auto count = [&](const char* topic) { return n.count(topic) ? n.at(topic) : 0; };
+  EXPECT_EQ(count("/perception/objects"), count("/perception/descriptors"));
+  EXPECT_EQ(count("/perception/hypotheses"), count("/perception/descriptors"));
+  EXPECT_EQ(count("/sim/result"), count("/sorting/report"));
+  EXPECT_GE(count("/sim/world"), 5u);
 }
 
 TEST_F(MultiHostSystem, AHostThatIsNotThereIsNamedBeforeAnythingStarts) {

@@ -10,6 +10,7 @@
 #include <gpipm_interfaces/msg/string.hpp>
 
 #include <cmath>
+#include <map>
 #include <limits>
 #include <sstream>
 
@@ -59,6 +60,12 @@ class SimOperatorNode : public gpipm::Node {
   }
 
   void on_action(const msg::SortingAction& a) {
+    // A repeat (the coordinator lost touch while the action was in flight) is answered, not executed again.
+    if (const auto done = results_.find(a.action_id); done != results_.end()) {
+      get_logger().info("action %llu again: answering with its result", static_cast<unsigned long long>(a.action_id));
+      result_pub_->publish(msg::ActionResult(done->second));
+      return;
+    }
     msg::ActionResult r;
     r.header = a.header;
     r.action_id = a.action_id;
@@ -93,6 +100,7 @@ class SimOperatorNode : public gpipm::Node {
       if (result.accepted) publish_world();
     }
     get_logger().info("action %llu: %s", static_cast<unsigned long long>(a.action_id), r.message.c_str());
+    results_[a.action_id] = r;
     result_pub_->publish(std::move(r));
   }
 
@@ -118,6 +126,7 @@ class SimOperatorNode : public gpipm::Node {
   double pick_radius_ = 0.08;
   std::shared_ptr<gpipm::Publisher<msg::String>> world_pub_;
   std::shared_ptr<gpipm::Publisher<msg::ActionResult>> result_pub_;
+  std::map<uint64_t, msg::ActionResult> results_;  // every answer given, by action id
   std::shared_ptr<gpipm::Subscription<msg::SortingAction>> action_sub_;
   std::shared_ptr<gpipm::Subscription<msg::String>> disturb_sub_;
 };

@@ -6,7 +6,12 @@
 // wait times out; the reason is logged, and with `exit_when_done` the process shuts down (the demo ends).
 // With `mode: follow` it only decides: on every scene state (of a replayed session) it publishes the action it
 // would take, so a replay shows whether perception, classification and the scene model reproduce the decisions.
+// While a required input has no publisher on the network (`required_publishers`; its process died or its host
+// is unreachable, which DDS declares when the participant's lease runs out), the cycle pauses with the reason on
+// `~/status` and in the log; when it is back the cycle resumes where it was: the view is requested again, or the
+// pending action sent again under its id (an executor answers a repeat with the result it already gave).
 #include <gpipm/component.hpp>
+#include <gpipm/graph.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/action_result.hpp>
 #include <gpipm_interfaces/msg/cycle_report.hpp>
@@ -16,7 +21,9 @@
 
 #include <chrono>
 #include <map>
+#include <memory>
 #include <optional>
+#include <set>
 
 #include "gpipm_sorting/policy.hpp"
 
@@ -54,6 +61,9 @@ class SortingCoordinator : public gpipm::Node {
     if (mode != "drive" && mode != "follow")
       throw std::invalid_argument("parameter mode must be drive or follow, got '" + mode + "'");
     follow_ = mode == "follow";
+    required_ = declare_parameter<std::vector<std::string>>(
+        "required_publishers", {},
+        "topics that must have a publisher somewhere on the network, else the cycle pauses (empty: state and result)");
     trigger_ = create_publisher<msg::String>("trigger", gpipm::QoS::reliable(10));
     action_ = create_publisher<msg::SortingAction>("action", gpipm::QoS::reliable(10));
     report_ = create_publisher<msg::CycleReport>("report", gpipm::QoS::reliable(50));
@@ -61,6 +71,9 @@ class SortingCoordinator : public gpipm::Node {
                                                       [this](const msg::SceneState& s) { on_state(s); });
     result_sub_ = create_subscription<msg::ActionResult>("result", gpipm::QoS::reliable(10),
                                                          [this](const msg::ActionResult& r) { on_result(r); });
+    if (required_.empty()) required_ = {state_sub_->topic_name(), result_sub_->topic_name()};
+    for (auto& t : required_) t = resolve_name(t);
+    status_ = create_publisher<msg::String>("~/status", gpipm::QoS::latched(1));
     phase_started_ = Clock::now();
     if (follow_) {
       phase_ = Phase::observing;  // every state is a view to decide on; results only count refusals
@@ -75,6 +88,7 @@ class SortingCoordinator : public gpipm::Node {
   enum class Phase { starting, observing, acting, done };
 
   void tick() {
+    if (phase_ == Phase::done || !inputs_present()) return;
     const auto waited = Clock::now() - phase_started_;
     switch (phase_) {
       case Phase::starting:
@@ -101,6 +115,54 @@ class SortingCoordinator : public gpipm::Node {
       case Phase::done:
         break;
     }
+  }
+
+  // Checks the required publishers every 250 ms; pauses on a loss and resumes on the return.
+  bool inputs_present() {
+    const auto now_steady = Clock::now();
+    if (now_steady - last_presence_check_ < std::chrono::milliseconds(250)) return !paused_;
+    last_presence_check_ = now_steady;
+    if (!graph_) graph_ = std::make_unique<gpipm::GraphView>(context());
+    std::set<std::string> published;
+    for (const auto& e : graph_->endpoints())
+      if (e.is_publication && !e.name.empty()) published.insert(e.name);
+    std::string missing;
+    for (const auto& t : required_)
+      if (published.count(t) == 0) missing += (missing.empty() ? "" : ", ") + t;
+    if (!missing.empty() && (!paused_ || missing != missing_)) {
+      // Peers of one host are declared lost one by one, as each lease runs out: say when the list grows.
+      if (!paused_) paused_since_ = now_steady;
+      paused_ = true;
+      missing_ = missing;
+      set_status(phase_ == Phase::starting ? "waiting: no publisher of " + missing + " yet"
+                                           : "paused in cycle " + std::to_string(cycle_) + ": no publisher of " +
+                                                 missing + " (its process or host is gone)");
+    } else if (missing.empty() && paused_) {
+      paused_ = false;
+      const auto pause = now_steady - paused_since_;
+      // The pause does not count against the cycle's timeouts.
+      phase_started_ += std::chrono::duration_cast<Clock::duration>(pause);
+      cycle_started_ += std::chrono::duration_cast<Clock::duration>(pause);
+      if (phase_ == Phase::starting) {
+        set_status("running: every required publisher is there");
+      } else {
+        set_status("resumed in cycle " + std::to_string(cycle_) + " after " +
+                   std::to_string(std::chrono::duration<double>(pause).count()).substr(0, 4) +
+                   " s: every required publisher is back");
+        // What was in flight may have been lost with the peer: ask again.
+        if (phase_ == Phase::observing) send_trigger();
+        if (phase_ == Phase::acting) action_->publish(msg::SortingAction(report_msg_.action));
+      }
+    }
+    return !paused_;
+  }
+
+  void set_status(const std::string& text) {
+    if (text.rfind("paused", 0) == 0 || text.rfind("waiting", 0) == 0) get_logger().warn("%s", text.c_str());
+    else get_logger().info("%s", text.c_str());
+    msg::String m;
+    m.data = text;
+    status_->publish(std::move(m));
   }
 
   static std::string seconds(std::chrono::duration<double> d) { return std::to_string(static_cast<int>(d.count())); }
@@ -255,7 +317,13 @@ class SortingCoordinator : public gpipm::Node {
   std::shared_ptr<gpipm::Publisher<msg::CycleReport>> report_;
   std::shared_ptr<gpipm::Subscription<msg::SceneState>> state_sub_;
   std::shared_ptr<gpipm::Subscription<msg::ActionResult>> result_sub_;
+  std::shared_ptr<gpipm::Publisher<msg::String>> status_;
   std::shared_ptr<gpipm::Timer> timer_;
+  std::vector<std::string> required_;
+  std::unique_ptr<gpipm::GraphView> graph_;
+  bool paused_ = false;
+  std::string missing_;  // the required publishers missing when last reported
+  Clock::time_point paused_since_, last_presence_check_;
 };
 
 }  // namespace gpipm_sorting
