@@ -12,6 +12,7 @@
 
 #include "gpipm_bag/mcap_reader.hpp"
 #include "process_helpers.hpp"
+#include "sorting_test_data.hpp"
 #include "test_network.hpp"
 
 using namespace gpipm;
@@ -26,17 +27,7 @@ class MultiHostSystem : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("gpipm_multihost_system_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    const CommandResult d = run_command(
-        {gpipm_exe(), "sim", "dataset", "-o", path("d.csv"), "--categories", "can,bowl,box,ball", "--instances", "2",
-         "--poses", "1", "--azimuths", "4", "--elevations", "45", "--words", "32", "--save-codebook", path("cb.txt")},
-        300s);
-    ASSERT_EQ(d.exit_code, 0) << d.output;
-    const CommandResult t = run_command({gpipm_exe(), "learn", "train", path("d.csv"), "-o", path("m.gpm"), "--quiet"}, 120s);
-    ASSERT_EQ(t.exit_code, 0) << t.output;
-    const CommandResult w = run_command({gpipm_exe(), "sim", "render", "--seed", "4", "--objects", "4", "--categories",
-                                         "can,bowl,box,ball", "-o", path("world")},
-                                        60s);
-    ASSERT_EQ(w.exit_code, 0) << w.output;
+    make_small_sorting_setup(dir_);
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   void SetUp() override {
@@ -58,15 +49,6 @@ class MultiHostSystem : public ::testing::Test {
 };
 fs::path MultiHostSystem::dir_;
 
-std::map<std::string, uint64_t> counts(const std::string& file) {
-  std::map<std::string, uint64_t> n;
-  bag::McapReader r(file);
-  for (const auto& [id, c] : r.channels()) {
-    const auto it = r.statistics().channel_message_counts.find(id);
-    n[c.topic] += it == r.statistics().channel_message_counts.end() ? 0 : it->second;
-  }
-  return n;
-}
 
 TEST_F(MultiHostSystem, ThreeHostsSortTheTableAndTheServerRecordsEveryTopic) {
   TestNetwork net({"control", "robot", "workstation", "server"});
@@ -78,7 +60,7 @@ TEST_F(MultiHostSystem, ThreeHostsSortTheTableAndTheServerRecordsEveryTopic) {
   EXPECT_TRUE(contains(r.output, "all processes ended cleanly")) << r.output;
 
   // The server's recording holds every topic of every cycle, as on one machine.
-  const auto n = counts(path("session.mcap"));
+  const auto n = recorded_counts(path("session.mcap"));
   const auto count = [&](const char* topic) { return n.count(topic) ? n.at(topic) : 0; };
   const uint64_t requests = count("/sensor/trigger");
   EXPECT_GE(requests, 6u);
@@ -135,7 +117,7 @@ TEST_F(MultiHostSystem, TheRobotsLinkCutForFiveSecondsPausesTheCycleAndTheSessio
 
   // Every reliable sample the robot published reached the server's recorder: each view's objects and descriptors,
   // and each action's result, and the coordinator's reports.
-  const auto n = counts(path("cut.mcap"));
+  const auto n = recorded_counts(path("cut.mcap"));
   const auto count = [&](const char* topic) { return n.count(topic) ? n.at(topic) : 0; };
   EXPECT_EQ(count("/perception/objects"), count("/perception/descriptors"));
   EXPECT_EQ(count("/perception/hypotheses"), count("/perception/descriptors"));

@@ -21,6 +21,7 @@
 
 #include "gpipm_bag/mcap_reader.hpp"
 #include "process_helpers.hpp"
+#include "sorting_test_data.hpp"
 
 using namespace gpipm;
 using namespace gpipm::system_tests;
@@ -35,19 +36,7 @@ class SortingSystem : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("gpipm_sorting_system_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    // A small classifier: 4 categories, 2 instances each, 4 views.
-    const CommandResult d = run_command(
-        {gpipm_exe(), "sim", "dataset", "-o", path("d.csv"), "--categories", "can,bowl,box,ball", "--instances", "2",
-         "--poses", "1", "--azimuths", "4", "--elevations", "45", "--words", "32", "--save-codebook", path("cb.txt")},
-        300s);
-    ASSERT_EQ(d.exit_code, 0) << d.output;
-    const CommandResult t = run_command({gpipm_exe(), "learn", "train", path("d.csv"), "-o", path("m.gpm"), "--quiet"}, 120s);
-    ASSERT_EQ(t.exit_code, 0) << t.output;
-    // A fixed world of those categories.
-    const CommandResult w = run_command({gpipm_exe(), "sim", "render", "--seed", "4", "--objects", "4", "--categories",
-                                         "can,bowl,box,ball", "-o", path("world")},
-                                        60s);
-    ASSERT_EQ(w.exit_code, 0) << w.output;
+    make_small_sorting_setup(dir_);
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   static std::string path(const std::string& name) { return (dir_ / name).string(); }
@@ -66,15 +55,6 @@ class SortingSystem : public ::testing::Test {
 };
 fs::path SortingSystem::dir_;
 
-std::map<std::string, uint64_t> counts(const std::string& file) {
-  std::map<std::string, uint64_t> n;
-  bag::McapReader r(file);
-  for (const auto& [id, c] : r.channels()) {
-    const auto it = r.statistics().channel_message_counts.find(id);
-    n[c.topic] += it == r.statistics().channel_message_counts.end() ? 0 : it->second;
-  }
-  return n;
-}
 
 std::size_t files_named(const std::string& dir, const std::string& prefix, const std::string& extension) {
   std::size_t n = 0;
@@ -98,7 +78,7 @@ TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
   // Every topic of every cycle is in the recording: each request made a frame on every sensor topic, and each
   // view the segmenter received went through the whole chain (a best-effort camera frame may be lost on the way:
   // the coordinator then asks again, so there can be more frames than scene states, never fewer).
-  const auto n = counts(path("session.mcap"));
+  const auto n = recorded_counts(path("session.mcap"));
   const auto count = [&](const char* topic) { return n.count(topic) ? n.at(topic) : 0; };
   const uint64_t requests = count("/sensor/trigger");
   for (const char* topic : {"/sensor/points", "/sensor/image", "/sensor/depth", "/sensor/ground_truth"})

@@ -1,0 +1,37 @@
+#include "sorting_test_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include "gpipm_bag/mcap_reader.hpp"
+#include "process_helpers.hpp"
+
+namespace gpipm::system_tests {
+
+using namespace std::chrono_literals;
+
+void make_small_sorting_setup(const std::filesystem::path& dir) {
+  const auto path = [&](const char* name) { return (dir / name).string(); };
+  const CommandResult d = run_command(
+      {gpipm_exe(), "sim", "dataset", "-o", path("d.csv"), "--categories", "can,bowl,box,ball", "--instances", "2",
+       "--poses", "1", "--azimuths", "4", "--elevations", "45", "--words", "32", "--save-codebook", path("cb.txt")},
+      300s);
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  const CommandResult t = run_command({gpipm_exe(), "learn", "train", path("d.csv"), "-o", path("m.gpm"), "--quiet"}, 120s);
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  const CommandResult w = run_command(
+      {gpipm_exe(), "sim", "render", "--seed", "4", "--objects", "4", "--categories", "can,bowl,box,ball", "-o", path("world")},
+      60s);
+  ASSERT_EQ(w.exit_code, 0) << w.output;
+}
+
+std::map<std::string, uint64_t> recorded_counts(const std::string& mcap_file) {
+  std::map<std::string, uint64_t> n;
+  bag::McapReader r(mcap_file);
+  for (const auto& [id, c] : r.channels()) {
+    const auto it = r.statistics().channel_message_counts.find(id);
+    n[c.topic] += it == r.statistics().channel_message_counts.end() ? 0 : it->second;
+  }
+  return n;
+}
+
+}  // namespace gpipm::system_tests

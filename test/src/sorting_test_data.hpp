@@ -1,0 +1,19 @@
+#pragma once
+// What the sorting system tests share: a small classifier and a fixed world, made with the real commands, and
+// the message count per topic of a recording.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace gpipm::system_tests {
+
+// In `dir`: d.csv and cb.txt (turntable views of can, bowl, box and ball, 2 instances, 4 views each, and their
+// codebook), m.gpm (the GP trained on them) and world.yaml (4 of those objects, seed 4). Fails the test (gtest
+// assertions) when a command fails.
+void make_small_sorting_setup(const std::filesystem::path& dir);
+
+// Topic -> messages recorded, from the file's statistics.
+std::map<std::string, uint64_t> recorded_counts(const std::string& mcap_file);
+
+}  // namespace gpipm::system_tests
