@@ -20,6 +20,7 @@ launch:
   - arg: {name: action_topic, default: /sim/action, description: "where the coordinator sends its actions"}
   - arg: {name: result_topic, default: /sim/result, description: "where the coordinator expects their results"}
   - arg: {name: action_timeout, default: "20.0", description: "seconds the coordinator waits for a result"}
+  - arg: {name: max_pause, default: "120.0", description: "seconds the coordinator waits for a lost input to return"}
   # Several hosts: the robot (simulated table, camera, perception), the workstation (classifier, scene model,
   # coordinator) and the server (recorder). Empty runs it here; a name runs it in the network namespace mapped to
   # it (gpipm launch --host NAME=NETNS) or of that name. With hosts on a network, use dds:=network.
@@ -109,6 +110,7 @@ launch:
             - {name: confidence_threshold, value: "$(var threshold)"}
             - {name: exit_when_done, value: true}
             - {name: action_timeout, value: "$(var action_timeout)"}
+            - {name: max_pause, value: "$(var max_pause)"}
             # The cycle pauses while any of these has no publisher (a process or host gone), and resumes after.
             - name: required_publishers
               value: [/sensor/points, /perception/objects, /perception/descriptors, /perception/hypotheses,

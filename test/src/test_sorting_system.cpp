@@ -235,6 +235,20 @@ TEST_F(SortingSystem, KillingThePerceptionContainerEndsTheSessionWithTheReason) 
   EXPECT_TRUE(contains(again.output, "sorting finished: the table is empty")) << again.output;
 }
 
+TEST_F(SortingSystem, AnInputNobodyPublishesEndsTheSessionWithItsNameAfterMaxPause) {
+  // A mistyped result topic: the coordinator waits for its publisher, says so, and gives up after max_pause.
+  const CommandResult r = run_command(launch({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"),
+                                              "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml"),
+                                              "record:=" + path("nobody.mcap"), "result_topic:=/nobody/answers",
+                                              "max_pause:=3"}),
+                                      120s);
+  EXPECT_TRUE(contains(r.output, "waiting: no publisher of /nobody/answers yet")) << r.output;
+  EXPECT_TRUE(contains(r.output, "no publisher of /nobody/answers for 3 s: is it running, under that name?"))
+      << r.output;
+  EXPECT_FALSE(contains(r.output, "cycle 1:")) << "no cycle starts without its inputs\n" << r.output;
+  EXPECT_LT(r.seconds, 60.0) << r.output;
+}
+
 TEST_F(SortingSystem, AMalformedViewIsRejectedWithTheReason) {
   Background system(scene_change_launch(), "launch");
   ASSERT_TRUE(system.wait_for_text("loaded gpipm_sorting::SceneModel", 60s)) << system.output();

@@ -64,6 +64,8 @@ class SortingCoordinator : public gpipm::Node {
     required_ = declare_parameter<std::vector<std::string>>(
         "required_publishers", {},
         "topics that must have a publisher somewhere on the network, else the cycle pauses (empty: state and result)");
+    max_pause_ = std::chrono::duration<double>(declare_parameter<double>(
+        "max_pause", 120.0, "seconds to wait for a missing required publisher before the session ends"));
     trigger_ = create_publisher<msg::String>("trigger", gpipm::QoS::reliable(10));
     action_ = create_publisher<msg::SortingAction>("action", gpipm::QoS::reliable(10));
     report_ = create_publisher<msg::CycleReport>("report", gpipm::QoS::reliable(50));
@@ -130,13 +132,17 @@ class SortingCoordinator : public gpipm::Node {
     for (const auto& t : required_)
       if (published.count(t) == 0) missing += (missing.empty() ? "" : ", ") + t;
     if (!missing.empty() && (!paused_ || missing != missing_)) {
-      // Peers of one host are declared lost one by one, as each lease runs out: say when the list grows.
+      // Peers of one host are declared lost one by one, as each lease runs out: say so when the list changes.
       if (!paused_) paused_since_ = now_steady;
       paused_ = true;
       missing_ = missing;
       set_status(phase_ == Phase::starting ? "waiting: no publisher of " + missing + " yet"
                                            : "paused in cycle " + std::to_string(cycle_) + ": no publisher of " +
                                                  missing + " (its process or host is gone)");
+    } else if (paused_ && now_steady - paused_since_ > max_pause_) {
+      finish("no publisher of " + missing_ + " for " + seconds(max_pause_) + " s" +
+             (phase_ == Phase::starting ? ": is it running, under that name?" : ""));
+      return false;
     } else if (missing.empty() && paused_) {
       paused_ = false;
       const auto pause = now_steady - paused_since_;
@@ -300,7 +306,8 @@ class SortingCoordinator : public gpipm::Node {
 
   std::unique_ptr<so::Policy> policy_;
   int max_cycles_ = 40;
-  std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2}, retrigger_after_{4};
+  std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2}, retrigger_after_{4},
+      max_pause_{120};
   int max_retries_ = 3, retries_ = 0;
   Clock::time_point cycle_started_;
   bool exit_when_done_ = false, follow_ = false;
