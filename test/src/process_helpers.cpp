@@ -88,4 +88,10 @@ std::unique_ptr<Background> start_container(const std::string& node_name) {
 std::string data_file(const std::string& name) { return std::string(GPIPM_SYSTEM_TEST_DATA) + "/" + name; }
 std::string workspace_file(const std::string& name) { return std::string(GPIPM_WORKSPACE) + "/" + name; }
 
+std::vector<std::string> launch_in_workspace(const std::vector<std::string>& args) {
+  std::string cmd = "cd '" + workspace_file("") + "' && exec '" + gpipm_exe() + "' launch";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  return {"/bin/sh", "-c", cmd};
+}
+
 }  // namespace gpipm::system_tests

@@ -50,6 +50,8 @@ inline std::string gpipm_exe() { return launch::find_executable("gpipm_cli", "gp
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 std::string data_file(const std::string& name);  // test/data/<name>
+// `gpipm launch ARGS...` run from the workspace root, where the launch files' config/ paths are (sh -c).
+std::vector<std::string> launch_in_workspace(const std::vector<std::string>& args);
 std::string workspace_file(const std::string& name);
 
 }  // namespace gpipm::system_tests

@@ -38,12 +38,11 @@ class MultiHostSystem : public ::testing::Test {
 
   // gpipm launch of the demo on the control host, with every container on its host.
   static std::vector<std::string> demo_launch(const TestNetwork& net, const std::string& record) {
-    std::string cmd = "cd '" + workspace_file("") + "' && exec '" + gpipm_exe() + "' launch bringup/sorting_sim.launch.yaml" +
-                      " dds:=network robot_host:=robot workstation_host:=workstation server_host:=server" +
-                      " 'model:=" + path("m.gpm") + "' 'codebook:=" + path("cb.txt") + "' 'world:=" + path("world.yaml") +
-                      "' 'record:=" + record + "'";
-    for (const char* host : {"robot", "workstation", "server"}) cmd += std::string(" --host ") + host + "=" + net.netns(host);
-    return net.on("control", {"/bin/sh", "-c", cmd});
+    std::vector<std::string> args{"bringup/sorting_sim.launch.yaml", "dds:=network", "robot_host:=robot",
+                                  "workstation_host:=workstation", "server_host:=server", "model:=" + path("m.gpm"),
+                                  "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml"), "record:=" + record};
+    for (const char* host : {"robot", "workstation", "server"}) args.push_back(std::string("--host=") + host + "=" + net.netns(host));
+    return net.on("control", launch_in_workspace(args));
   }
   static fs::path dir_;
 };
@@ -126,10 +125,9 @@ TEST_F(MultiHostSystem, TheRobotsLinkCutForFiveSecondsPausesTheCycleAndTheSessio
 }
 
 TEST_F(MultiHostSystem, AHostThatIsNotThereIsNamedBeforeAnythingStarts) {
-  const CommandResult r = run_command({"/bin/sh", "-c", "cd '" + workspace_file("") + "' && exec '" + gpipm_exe() +
-                                                            "' launch bringup/sorting_sim.launch.yaml model:=m codebook:=c"
-                                                            " robot_host:=no-such-host-here"},
-                                      60s);
+  const CommandResult r = run_command(
+      launch_in_workspace({"bringup/sorting_sim.launch.yaml", "model:=m", "codebook:=c", "robot_host:=no-such-host-here"}),
+      60s);
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "host 'no-such-host-here' is not this machine")) << r.output;
   EXPECT_TRUE(contains(r.output, "sorting_sim.launch.yaml:")) << r.output;

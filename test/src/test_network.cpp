@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <gpipm_container/host_placement.hpp>
+
 #include "process_helpers.hpp"
 
 namespace gpipm::system_tests {
@@ -17,14 +19,8 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-std::string ip_exe() {
-  for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"})
-    if (::access(p, X_OK) == 0) return p;
-  return {};
-}
-
 std::string ip(const std::vector<std::string>& args) {
-  std::vector<std::string> argv{ip_exe()};
+  std::vector<std::string> argv{launch::ip_command()};
   argv.insert(argv.end(), args.begin(), args.end());
   const CommandResult r = run_command(argv, 20s);
   if (r.exit_code != 0) {
@@ -58,7 +54,7 @@ void remove_stale_namespaces() {
 
 std::string TestNetwork::unavailable_reason() {
   if (::geteuid() != 0) return "multi-host tests need root (network namespaces, veth pairs)";
-  if (ip_exe().empty()) return "multi-host tests need `ip` (Debian package iproute2)";
+  if (launch::ip_command().empty()) return "multi-host tests need `ip` (Debian package iproute2)";
   return {};
 }
 
@@ -92,13 +88,13 @@ TestNetwork::TestNetwork(const std::vector<std::string>& hosts) : prefix_("gpt" 
       ++n;
     }
   } catch (...) {
-    for (auto it = created_.rbegin(); it != created_.rend(); ++it) run_command({ip_exe(), "netns", "del", *it}, 20s);
+    for (auto it = created_.rbegin(); it != created_.rend(); ++it) run_command({launch::ip_command(), "netns", "del", *it}, 20s);
     throw;
   }
 }
 
 TestNetwork::~TestNetwork() {
-  for (auto it = created_.rbegin(); it != created_.rend(); ++it) run_command({ip_exe(), "netns", "del", *it}, 20s);
+  for (auto it = created_.rbegin(); it != created_.rend(); ++it) run_command({launch::ip_command(), "netns", "del", *it}, 20s);
 }
 
 const std::string& TestNetwork::netns(const std::string& host) const { return netns_.at(host); }
@@ -111,7 +107,7 @@ std::string TestNetwork::host_map() const {
 }
 
 std::vector<std::string> TestNetwork::on(const std::string& host, const std::vector<std::string>& argv) const {
-  std::vector<std::string> a{ip_exe(), "netns", "exec", netns(host)};
+  std::vector<std::string> a{launch::ip_command(), "netns", "exec", netns(host)};
   a.insert(a.end(), argv.begin(), argv.end());
   return a;
 }

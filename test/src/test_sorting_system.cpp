@@ -40,12 +40,7 @@ class SortingSystem : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   static std::string path(const std::string& name) { return (dir_ / name).string(); }
-  // gpipm launch from the workspace root, where the launch files' config/ paths are.
-  static std::vector<std::string> launch(const std::vector<std::string>& args) {
-    std::string cmd = "cd '" + workspace_file("") + "' && exec '" + gpipm_exe() + "' launch";
-    for (const auto& a : args) cmd += " '" + a + "'";
-    return {"/bin/sh", "-c", cmd};
-  }
+  static std::vector<std::string> launch(const std::vector<std::string>& args) { return launch_in_workspace(args); }
   // Sensor, perception and scene model without a coordinator: the test drives the views itself.
   static std::vector<std::string> scene_change_launch() {
     return launch({"test/data/scene_change.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),

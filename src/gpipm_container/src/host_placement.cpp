@@ -17,12 +17,6 @@ bool valid_name(const std::string& s) {
   return s != "." && s != "..";
 }
 
-std::string find_ip() {
-  for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"})
-    if (::access(p, X_OK) == 0) return p;
-  return {};
-}
-
 std::string this_host_name() {
   char name[256] = {0};
   ::gethostname(name, sizeof name - 1);
@@ -30,6 +24,12 @@ std::string this_host_name() {
 }
 
 }  // namespace
+
+std::string ip_command() {
+  for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"})
+    if (::access(p, X_OK) == 0) return p;
+  return {};
+}
 
 bool network_namespace_exists(const std::string& name) {
   struct stat st {};
@@ -75,7 +75,7 @@ std::vector<std::string> HostPlacement::command_prefix(const std::string& host, 
                              "') and no network namespace stands for it: map one with --host " + host +
                              "=NETNS or GPIPM_HOSTS, or create it with `ip netns add " + host + "`");
   }
-  const std::string ip = find_ip();
+  const std::string ip = ip_command();
   if (ip.empty()) throw std::runtime_error(what + ": host '" + host + "' needs `ip` (Debian package iproute2)");
   if (::geteuid() != 0) {
     throw std::runtime_error(what + ": host '" + host + "' is network namespace '" + netns +

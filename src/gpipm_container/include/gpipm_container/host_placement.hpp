@@ -32,6 +32,9 @@ class HostPlacement {
   std::map<std::string, std::string> mapped_;
 };
 
+// The path of iproute2's `ip`, or empty when it is not installed.
+std::string ip_command();
+
 // Whether `ip netns` has a namespace of this name (in /run/netns).
 bool network_namespace_exists(const std::string& name);
 
