@@ -1,6 +1,7 @@
 #include "sorting_test_data.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "gpipm_bag/mcap_reader.hpp"
 #include "process_helpers.hpp"
@@ -23,6 +24,16 @@ void make_small_sorting_setup(const std::filesystem::path& dir) {
       60s);
   ASSERT_EQ(w.exit_code, 0) << w.output;
 }
+
+std::filesystem::path SmallSortingSetupTest::dir_;
+
+void SmallSortingSetupTest::SetUpTestSuite() {
+  dir_ = std::filesystem::temp_directory_path() / ("gpipm_sorting_setup_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir_);
+  make_small_sorting_setup(dir_);
+}
+
+void SmallSortingSetupTest::TearDownTestSuite() { std::filesystem::remove_all(dir_); }
 
 std::map<std::string, uint64_t> recorded_counts(const std::string& mcap_file) {
   std::map<std::string, uint64_t> n;

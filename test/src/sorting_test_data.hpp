@@ -1,6 +1,8 @@
 #pragma once
 // What the sorting system tests share: a small classifier and a fixed world, made with the real commands, and
 // the message count per topic of a recording.
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -12,6 +14,17 @@ namespace gpipm::system_tests {
 // codebook), m.gpm (the GP trained on them) and world.yaml (4 of those objects, seed 4). Fails the test (gtest
 // assertions) when a command fails.
 void make_small_sorting_setup(const std::filesystem::path& dir);
+
+// A suite whose tests share one small sorting setup (above), made once in a temporary folder of the process.
+class SmallSortingSetupTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite();
+  static void TearDownTestSuite();
+  static std::string path(const std::string& name) { return (dir_ / name).string(); }
+
+ private:
+  static std::filesystem::path dir_;
+};
 
 // Topic -> messages recorded, from the file's statistics.
 std::map<std::string, uint64_t> recorded_counts(const std::string& mcap_file);

@@ -22,19 +22,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class MultiHostSystem : public ::testing::Test {
+class MultiHostSystem : public SmallSortingSetupTest {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("gpipm_multihost_system_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    make_small_sorting_setup(dir_);
-  }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
   void SetUp() override {
     const std::string why = TestNetwork::unavailable_reason();
     if (!why.empty()) GTEST_SKIP() << why;
   }
-  static std::string path(const std::string& name) { return (dir_ / name).string(); }
 
   // gpipm launch of the demo on the control host, with every container on its host.
   static std::vector<std::string> demo_launch(const TestNetwork& net, const std::string& record) {
@@ -44,9 +37,7 @@ class MultiHostSystem : public ::testing::Test {
     for (const char* host : {"robot", "workstation", "server"}) args.push_back(std::string("--host=") + host + "=" + net.netns(host));
     return net.on("control", launch_in_workspace(args));
   }
-  static fs::path dir_;
 };
-fs::path MultiHostSystem::dir_;
 
 
 TEST_F(MultiHostSystem, ThreeHostsSortTheTableAndTheServerRecordsEveryTopic) {

@@ -31,24 +31,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class SortingSystem : public ::testing::Test {
+class SortingSystem : public SmallSortingSetupTest {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("gpipm_sorting_system_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    make_small_sorting_setup(dir_);
-  }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
-  static std::string path(const std::string& name) { return (dir_ / name).string(); }
   static std::vector<std::string> launch(const std::vector<std::string>& args) { return launch_in_workspace(args); }
   // Sensor, perception and scene model without a coordinator: the test drives the views itself.
   static std::vector<std::string> scene_change_launch() {
     return launch({"test/data/scene_change.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
                    "world:=" + path("world.yaml")});
   }
-  static fs::path dir_;
 };
-fs::path SortingSystem::dir_;
 
 
 std::size_t files_named(const std::string& dir, const std::string& prefix, const std::string& extension) {
