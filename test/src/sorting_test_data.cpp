@@ -45,4 +45,25 @@ std::map<std::string, uint64_t> recorded_counts(const std::string& mcap_file) {
   return n;
 }
 
+RecordedCycles expect_every_cycle_recorded(const std::string& mcap_file) {
+  const auto n = recorded_counts(mcap_file);
+  const auto count = [&](const char* topic) { return n.count(topic) ? n.at(topic) : 0; };
+  RecordedCycles c;
+  c.requests = count("/sensor/trigger");
+  for (const char* topic : {"/sensor/points", "/sensor/image", "/sensor/depth", "/sensor/ground_truth"})
+    EXPECT_EQ(count(topic), c.requests) << topic;
+  c.views = count("/scene/state");
+  for (const char* topic : {"/perception/objects", "/perception/descriptors", "/perception/hypotheses"})
+    EXPECT_EQ(count(topic), c.views) << topic;
+  EXPECT_LE(c.views, c.requests);
+  c.actions = count("/sim/action");
+  EXPECT_GE(c.actions, 4u);
+  EXPECT_GE(c.views, c.actions + 2) << "a view before every action, and the empty table seen twice";
+  EXPECT_EQ(count("/sim/result"), c.actions);
+  EXPECT_EQ(count("/sorting/report"), c.actions);
+  EXPECT_EQ(count("/sim/world"), 5u) << "the world at the start and after each of the 4 sorts";
+  EXPECT_EQ(count("/tf_static"), 1u);
+  return c;
+}
+
 }  // namespace gpipm::system_tests

@@ -29,4 +29,14 @@ class SmallSortingSetupTest : public ::testing::Test {
 // Topic -> messages recorded, from the file's statistics.
 std::map<std::string, uint64_t> recorded_counts(const std::string& mcap_file);
 
+// Checks (gtest expectations) that a recording of the sorting demo on the small setup's world holds every topic of
+// every cycle: each trigger made a frame on every sensor topic; each scene state had its objects, descriptors and
+// hypotheses (a best-effort frame may be lost on the way, and the coordinator then asks again: more frames than
+// scene states, never fewer); a view before each of at least 4 actions and the empty table seen twice; a result
+// and a report per action; the world at the start and after each of the 4 sorts; the static transform once.
+struct RecordedCycles {
+  uint64_t requests = 0, views = 0, actions = 0;
+};
+RecordedCycles expect_every_cycle_recorded(const std::string& mcap_file);
+
 }  // namespace gpipm::system_tests

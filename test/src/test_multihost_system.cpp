@@ -50,22 +50,8 @@ TEST_F(MultiHostSystem, ThreeHostsSortTheTableAndTheServerRecordsEveryTopic) {
   EXPECT_TRUE(contains(r.output, "all processes ended cleanly")) << r.output;
 
   // The server's recording holds every topic of every cycle, as on one machine.
-  const auto n = recorded_counts(path("session.mcap"));
-  const auto count = [&](const char* topic) { return n.count(topic) ? n.at(topic) : 0; };
-  const uint64_t requests = count("/sensor/trigger");
+  const uint64_t requests = expect_every_cycle_recorded(path("session.mcap")).requests;
   EXPECT_GE(requests, 6u);
-  for (const char* topic : {"/sensor/points", "/sensor/image", "/sensor/depth", "/sensor/ground_truth"})
-    EXPECT_EQ(count(topic), requests) << topic;
-  const uint64_t views = count("/scene/state");
-  for (const char* topic : {"/perception/objects", "/perception/descriptors", "/perception/hypotheses"})
-    EXPECT_EQ(count(topic), views) << topic;
-  EXPECT_LE(views, requests);
-  const uint64_t actions = count("/sim/action");
-  EXPECT_GE(actions, 4u);
-  EXPECT_EQ(count("/sim/result"), actions);
-  EXPECT_EQ(count("/sorting/report"), actions);
-  EXPECT_EQ(count("/sim/world"), 5u);
-  EXPECT_EQ(count("/tf_static"), 1u);
 
   // The clouds left the robot over its link (each is about 4.9 MB, at least one copy per view for perception on
   // the robot is local, one to the workstation's scene model and one to the server's recorder).

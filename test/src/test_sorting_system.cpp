@@ -61,25 +61,9 @@ TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
   EXPECT_TRUE(contains(r.output, "all processes ended cleanly")) << r.output;
   EXPECT_GT(fs::file_size(path("scene.bt")), 0u);
 
-  // Every topic of every cycle is in the recording: each request made a frame on every sensor topic, and each
-  // view the segmenter received went through the whole chain (a best-effort camera frame may be lost on the way:
-  // the coordinator then asks again, so there can be more frames than scene states, never fewer).
-  const auto n = recorded_counts(path("session.mcap"));
-  const auto count = [&](const char* topic) { return n.count(topic) ? n.at(topic) : 0; };
-  const uint64_t requests = count("/sensor/trigger");
-  for (const char* topic : {"/sensor/points", "/sensor/image", "/sensor/depth", "/sensor/ground_truth"})
-    EXPECT_EQ(count(topic), requests) << topic;
-  const uint64_t views = count("/scene/state");
-  for (const char* topic : {"/perception/objects", "/perception/descriptors", "/perception/hypotheses"})
-    EXPECT_EQ(count(topic), views) << topic;
-  EXPECT_LE(views, requests);
-  const uint64_t actions = count("/sim/action");
-  EXPECT_GE(actions, 4u);
-  EXPECT_GE(views, actions + 2) << "a view before every action, and the empty table seen twice";
-  EXPECT_EQ(count("/sim/result"), actions);
-  EXPECT_EQ(count("/sorting/report"), actions);
-  EXPECT_EQ(count("/sim/world"), 5u) << "the world at the start and after each of the 4 sorts";
-  EXPECT_EQ(count("/tf_static"), 1u);
+  // Every topic of every cycle is in the recording.
+  const RecordedCycles recorded = expect_every_cycle_recorded(path("session.mcap"));
+  const uint64_t requests = recorded.requests, views = recorded.views;
 
   // The last scene state: every sorted object's track is removed (its voxels were seen free).
   const CommandResult e = run_command({gpipm_exe(), "bag", "export", path("session.mcap"), "--topic", "/scene/state",
