@@ -96,33 +96,33 @@ int Launcher::run() {
       if (::setenv(e.name.c_str(), e.value.c_str(), 1) != 0)
         throw std::runtime_error(e.source + ": cannot set " + e.name + ": " + std::strerror(errno));
     }
-    // Every placement is checked before the first process starts.
-    std::vector<std::vector<std::string>> container_prefix, node_prefix;
-    for (const auto& c : plan_.containers)
-      container_prefix.push_back(options_.hosts.command_prefix(c.host, "container '" + c.name + "' (" + c.source + ")"));
-    for (const auto& n : plan_.nodes)
-      node_prefix.push_back(options_.hosts.command_prefix(n.host, "node '" + n.name + "' (" + n.source + ")"));
-    auto start = [&](const std::string& kind, const std::string& name, const std::string& host,
-                     std::vector<std::string> prefix, const std::vector<std::string>& argv, bool required) {
-      prefix.insert(prefix.end(), argv.begin(), argv.end());
-      procs.push_back({std::make_unique<ChildProcess>(name, prefix), required});
-      say("started " + kind + " '" + name + "' (pid " + std::to_string(procs.back().child->pid()) + ")" +
-          (host.empty() ? std::string() : " on host '" + host + "'"));
+    // Every command line, with its host's prefix, is made (and every placement checked) before the first process
+    // starts.
+    struct Planned {
+      std::string kind, name, host;
+      std::vector<std::string> argv;
+      bool required;
     };
-    for (std::size_t i = 0; i < plan_.containers.size(); ++i) {
-      const auto& c = plan_.containers[i];
-      std::vector<std::string> argv{find_executable(c.pkg, c.exec)};
-      auto extra = ros_args(c.name, c.ns, {}, {});
+    std::vector<Planned> planned;
+    for (const auto& c : plan_.containers) {
+      auto argv = options_.hosts.command_prefix(c.host, "container '" + c.name + "' (" + c.source + ")");
+      argv.push_back(find_executable(c.pkg, c.exec));
+      const auto extra = ros_args(c.name, c.ns, {}, {});
       argv.insert(argv.end(), extra.begin(), extra.end());
-      start("container", c.name, c.host, container_prefix[i], argv, c.required);
+      planned.push_back({"container", c.name, c.host, std::move(argv), c.required});
     }
-    for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
-      const auto& n = plan_.nodes[i];
-      std::vector<std::string> argv{find_executable(n.pkg, n.exec)};
+    for (const auto& n : plan_.nodes) {
+      auto argv = options_.hosts.command_prefix(n.host, "node '" + n.name + "' (" + n.source + ")");
+      argv.push_back(find_executable(n.pkg, n.exec));
       argv.insert(argv.end(), n.args.begin(), n.args.end());
-      auto extra = ros_args(n.name, n.ns, n.remaps, n.params);
+      const auto extra = ros_args(n.name, n.ns, n.remaps, n.params);
       argv.insert(argv.end(), extra.begin(), extra.end());
-      start("node", n.name, n.host, node_prefix[i], argv, n.required);
+      planned.push_back({"node", n.name, n.host, std::move(argv), n.required});
+    }
+    for (const Planned& p : planned) {
+      procs.push_back({std::make_unique<ChildProcess>(p.name, p.argv), p.required});
+      say("started " + p.kind + " '" + p.name + "' (pid " + std::to_string(procs.back().child->pid()) + ")" +
+          (p.host.empty() ? std::string() : " on host '" + p.host + "'"));
     }
   } catch (const std::exception& e) {
     say(std::string("error: ") + e.what());

@@ -20,6 +20,7 @@
 #include <gpipm_interfaces/msg/string.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <optional>
@@ -152,8 +153,9 @@ class SortingCoordinator : public gpipm::Node {
       if (phase_ == Phase::starting) {
         set_status("running: every required publisher is there");
       } else {
-        set_status("resumed in cycle " + std::to_string(cycle_) + " after " +
-                   std::to_string(std::chrono::duration<double>(pause).count()).substr(0, 4) +
+        char after[32];
+        std::snprintf(after, sizeof after, "%.1f", std::chrono::duration<double>(pause).count());
+        set_status("resumed in cycle " + std::to_string(cycle_) + " after " + after +
                    " s: every required publisher is back");
         // What was in flight may have been lost with the peer: ask again.
         if (phase_ == Phase::observing) send_trigger();
