@@ -31,6 +31,7 @@ add_library(gpipm_runtime SHARED
   src/publisher.cpp
   src/qos.cpp
   src/ros_args.cpp
+  src/security.cpp
   src/service.cpp
   src/signal_pipe.cpp
   src/subscription.cpp
@@ -47,6 +48,16 @@ target_link_libraries(gpipm_runtime
   PUBLIC yaml-cpp PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(gpipm_runtime PRIVATE
   GPIPM_RUNTIME_INSTALL_SHARE="${CMAKE_INSTALL_PREFIX}/share/gpipm_runtime")
+# Cyclone's security plugins (Debian puts them in a private directory beside libddsc); without them a keystore in
+# the environment is an error at participant creation.
+find_path(GPIPM_DDS_SECURITY_PLUGIN_DIR libdds_security_auth.so
+  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/local/lib
+  NO_DEFAULT_PATH)
+if(GPIPM_DDS_SECURITY_PLUGIN_DIR)
+  target_compile_definitions(gpipm_runtime PRIVATE GPIPM_DDS_SECURITY_PLUGIN_DIR="${GPIPM_DDS_SECURITY_PLUGIN_DIR}")
+else()
+  message(WARNING "Cyclone DDS security plugins not found: DDS Security will be unavailable")
+endif()
 
 # The workspace's DDS configuration (config/cyclonedds.xml at the root) is installed with the runtime,
 # which uses it by default.

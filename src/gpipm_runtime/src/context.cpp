@@ -13,6 +13,7 @@
 
 #include "gpipm/dds_error.hpp"
 #include "gpipm/intra_process.hpp"
+#include "gpipm/security.hpp"
 #include "gpipm/signal_pipe.hpp"
 
 #ifndef GPIPM_RUNTIME_INSTALL_SHARE
@@ -99,6 +100,15 @@ Context::Context(const Options& options) : intra_process_(std::make_unique<Intra
   } else {
     config_source_ = "explicit configuration";
   }
+  // With a keystore in the environment the participant authenticates, is access-controlled and encrypts.
+  const auto security = security_from_environment();
+  if (security) {
+    // Cyclone 0.10.2 (Debian 12) aborts creating a topic of a secure participant when topic discovery endpoints
+    // are on, so a later fragment turns them off (the recorder discovers through publications, not topics).
+    if (xml.empty() && uri != nullptr && *uri != '\0') xml = uri;
+    xml += ",<CycloneDDS><Domain Id=\"any\"><Discovery><EnableTopicDiscoveryEndpoints>false"
+           "</EnableTopicDiscoveryEndpoints></Discovery></Domain></CycloneDDS>";
+  }
   if (!xml.empty()) {
     // An explicit domain with our configuration; with CYCLONEDDS_URI set, Cyclone reads it itself.
     const dds_entity_t d = dds_create_domain(static_cast<dds_domainid_t>(domain_id_), xml.c_str());
@@ -106,8 +116,13 @@ Context::Context(const Options& options) : intra_process_(std::make_unique<Intra
       dds_check(d, "creating DDS domain " + std::to_string(domain_id_) + " with configuration " + config_source_);
     // The domain is deliberately not owned: it must outlive every participant of the process.
   }
+  std::unique_ptr<dds_qos_t, decltype(&dds_delete_qos)> qos(dds_create_qos(), &dds_delete_qos);
+  if (security) {
+    add_security_properties(qos.get(), *security);
+    config_source_ += ", DDS Security enclave '" + security->enclave + "' of " + security->keystore;
+  }
   participant_ = DdsEntity(dds_check_entity(
-      dds_create_participant(static_cast<dds_domainid_t>(domain_id_), nullptr, nullptr),
+      dds_create_participant(static_cast<dds_domainid_t>(domain_id_), qos.get(), nullptr),
       "creating DDS participant on domain " + std::to_string(domain_id_) + " (configuration: " + config_source_ +
           ")"));
   char host[256] = {0};

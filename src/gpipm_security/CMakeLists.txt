@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.16)
+project(gpipm_security LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(gpipm_runtime REQUIRED)
+find_package(OpenSSL 3 REQUIRED)
+
+# Keystores (CA, governance, enclaves) with OpenSSL; no DDS here, only the layout the runtime reads.
+add_library(gpipm_security SHARED src/certificates.cpp src/keystore.cpp)
+target_include_directories(gpipm_security PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(gpipm_security PUBLIC gpipm_runtime::gpipm_runtime PRIVATE OpenSSL::Crypto)
+
+add_executable(gpipm-security tools/gpipm_security.cpp)
+target_link_libraries(gpipm-security PRIVATE gpipm_security)
+
+install(TARGETS gpipm_security EXPORT gpipm_securityTargets LIBRARY DESTINATION lib)
+install(TARGETS gpipm-security DESTINATION lib/gpipm_security)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT gpipm_securityTargets NAMESPACE gpipm_security:: DESTINATION share/gpipm_security/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_securityConfig.cmake"
+"include(CMakeFindDependencyMacro)
+find_dependency(gpipm_runtime)
+include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_securityTargets.cmake\")
+")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_securityConfig.cmake" DESTINATION share/gpipm_security/cmake)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  set(GPIPM_TEST_DOMAIN_BASE 228)
+  gpipm_add_gtest(test_keystore test/test_keystore.cpp LIBS gpipm_security OpenSSL::Crypto)
+  target_include_directories(test_keystore PRIVATE src)
+  add_executable(security_probe test/security_probe.cpp)
+  target_link_libraries(security_probe PRIVATE gpipm_runtime::gpipm_runtime)
+  gpipm_add_gtest(test_secure_participants test/test_secure_participants.cpp LIBS gpipm_security TIMEOUT 180)
+  target_compile_definitions(test_secure_participants PRIVATE SECURITY_PROBE="$<TARGET_FILE:security_probe>")
+  add_dependencies(test_secure_participants security_probe)
+endif()
