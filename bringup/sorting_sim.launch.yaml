@@ -29,6 +29,10 @@ launch:
   - arg: {name: workstation_host, default: "", description: "host of the classifier, scene model and coordinator"}
   - arg: {name: server_host, default: "", description: "host of the recorder"}
   - set_env: {name: GPIPM_DDS_PROFILE, value: "$(var dds)"}
+  # DDS Security: a keystore from `gpipm security create KEYSTORE launcher sim_container perception_container
+  # sorting_container recorder_container` (one enclave per process); empty: plain DDS.
+  - arg: {name: keystore, default: "$(env GPIPM_SECURITY_KEYSTORE '')", description: "DDS Security keystore; empty: plain DDS"}
+  - set_env: {name: GPIPM_SECURITY_KEYSTORE, value: "$(var keystore)"}
   - node_container:
       pkg: gpipm_container
       exec: component_container

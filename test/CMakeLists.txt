@@ -47,6 +47,10 @@ if(BUILD_TESTING)
   gpipm_add_gtest(test_sorting_system src/test_sorting_system.cpp src/process_helpers.cpp src/sorting_test_data.cpp
     LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 900)
   target_compile_definitions(test_sorting_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+  # The demo with DDS Security: every process its own enclave; strangers see nothing.
+  gpipm_add_gtest(test_security_system src/test_security_system.cpp src/process_helpers.cpp src/sorting_test_data.cpp
+    LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 600)
+  target_compile_definitions(test_security_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
   # The demo over several hosts (network namespaces on a private bridge), needs root.
   gpipm_add_gtest(test_multihost_system src/test_multihost_system.cpp src/process_helpers.cpp src/test_network.cpp
     src/sorting_test_data.cpp

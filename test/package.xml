@@ -13,6 +13,7 @@
   <depend>gpipm_sorting</depend>
   <depend>gpipm_perception</depend>
   <depend>gpipm_learning</depend>
+  <depend>gpipm_security</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -11,6 +11,7 @@ find_package(CycloneDDS REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # only to keep it alive until DDS Security's threads end
 
 add_library(gpipm_runtime SHARED
   src/clock.cpp
@@ -45,7 +46,7 @@ target_include_directories(gpipm_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gpipm_runtime
   PUBLIC gpipm_interfaces::gpipm_interfaces CycloneDDS::ddsc Eigen3::Eigen Threads::Threads
-  PUBLIC yaml-cpp PRIVATE ${CMAKE_DL_LIBS})
+  PUBLIC yaml-cpp PRIVATE ${CMAKE_DL_LIBS} OpenSSL::Crypto)
 target_compile_definitions(gpipm_runtime PRIVATE
   GPIPM_RUNTIME_INSTALL_SHARE="${CMAKE_INSTALL_PREFIX}/share/gpipm_runtime")
 # Cyclone's security plugins (Debian puts them in a private directory beside libddsc); without them a keystore in

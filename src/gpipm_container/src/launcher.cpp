@@ -19,6 +19,7 @@
 #include <gpipm/names.hpp>
 #include <gpipm/parameter_msg.hpp>
 #include <gpipm/parameter_value.hpp>
+#include <gpipm/security.hpp>
 #include <gpipm/service.hpp>
 #include <gpipm/signal_pipe.hpp>
 #include <gpipm_interfaces/msg/load_node_reply.hpp>
@@ -71,6 +72,26 @@ msg::LoadNodeRequest make_load_request(const ComposableNodeSpec& n) {
   return rq;
 }
 
+std::string env_value(const char* name) {
+  const char* v = std::getenv(name);
+  return v != nullptr ? v : "";
+}
+
+void check_enclaves(const std::string& keystore, const std::vector<std::string>& names) {
+  std::string missing, bad;
+  for (const auto& n : names) {
+    if (!is_valid_enclave_name(n)) bad += (bad.empty() ? "" : ", ") + n;
+    else if (!missing_security_files({keystore, n}).empty()) missing += " " + n;
+  }
+  if (!bad.empty())
+    throw std::runtime_error("DDS Security: process names that cannot be enclave names: " + bad +
+                             " (letters, digits, '_', '-', '.')");
+  if (!missing.empty())
+    throw std::runtime_error("DDS Security: keystore '" + keystore + "' has no complete enclave for:" + missing +
+                             " (each process runs as the enclave of its name); make them with: gpipm security "
+                             "create " + keystore + missing);
+}
+
 struct Proc {
   std::unique_ptr<ChildProcess> child;
   bool required = false;
@@ -119,8 +140,20 @@ int Launcher::run() {
       argv.insert(argv.end(), extra.begin(), extra.end());
       planned.push_back({"node", n.name, n.host, std::move(argv), n.required});
     }
+    // DDS Security: every process runs as the enclave of its name, the launcher (which loads the components) as
+    // 'launcher'; a missing enclave is reported for all of them at once, before anything starts.
+    const bool secure = !env_value("GPIPM_SECURITY_KEYSTORE").empty();
+    if (secure) {
+      if (env_value("GPIPM_SECURITY_ENCLAVE").empty()) ::setenv("GPIPM_SECURITY_ENCLAVE", "launcher", 1);
+      std::vector<std::string> names{env_value("GPIPM_SECURITY_ENCLAVE")};
+      for (const Planned& p : planned) names.push_back(p.name);
+      check_enclaves(env_value("GPIPM_SECURITY_KEYSTORE"), names);
+      say("DDS Security on: keystore " + env_value("GPIPM_SECURITY_KEYSTORE") + ", one enclave per process");
+    }
     for (const Planned& p : planned) {
-      procs.push_back({std::make_unique<ChildProcess>(p.name, p.argv), p.required});
+      std::vector<std::string> env;
+      if (secure) env.push_back("GPIPM_SECURITY_ENCLAVE=" + p.name);
+      procs.push_back({std::make_unique<ChildProcess>(p.name, p.argv, std::move(env)), p.required});
       say("started " + p.kind + " '" + p.name + "' (pid " + std::to_string(procs.back().child->pid()) + ")" +
           (p.host.empty() ? std::string() : " on host '" + p.host + "'"));
     }

@@ -102,7 +102,9 @@ Context::Context(const Options& options) : intra_process_(std::make_unique<Intra
   }
   // With a keystore in the environment the participant authenticates, is access-controlled and encrypts.
   const auto security = security_from_environment();
+  std::unique_ptr<dds_qos_t, decltype(&dds_delete_qos)> qos(dds_create_qos(), &dds_delete_qos);
   if (security) {
+    add_security_properties(qos.get(), *security);  // checks the files first, before any DDS entity exists
     // Cyclone 0.10.2 (Debian 12) aborts creating a topic of a secure participant when topic discovery endpoints
     // are on, so a later fragment turns them off (the recorder discovers through publications, not topics).
     if (xml.empty() && uri != nullptr && *uri != '\0') xml = uri;
@@ -116,9 +118,7 @@ Context::Context(const Options& options) : intra_process_(std::make_unique<Intra
       dds_check(d, "creating DDS domain " + std::to_string(domain_id_) + " with configuration " + config_source_);
     // The domain is deliberately not owned: it must outlive every participant of the process.
   }
-  std::unique_ptr<dds_qos_t, decltype(&dds_delete_qos)> qos(dds_create_qos(), &dds_delete_qos);
   if (security) {
-    add_security_properties(qos.get(), *security);
     config_source_ += ", DDS Security enclave '" + security->enclave + "' of " + security->keystore;
   }
   participant_ = DdsEntity(dds_check_entity(

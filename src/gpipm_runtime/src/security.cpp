@@ -1,5 +1,6 @@
 #include "gpipm/security.hpp"
 
+#include <openssl/crypto.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -67,6 +68,10 @@ void add_security_properties(dds_qos_t* qos, const SecurityCredentials& c) {
     throw std::runtime_error("enclave '" + c.enclave + "' of keystore '" + c.keystore + "' is incomplete: missing " +
                              list + " (make it with: gpipm security create " + c.keystore + " " + c.enclave + ")");
   }
+  // OpenSSL would otherwise free itself in an atexit handler while Cyclone's receive threads still decrypt with
+  // it (seen as a crash in EVP_CIPHER_fetch at exit); the process's end frees everything anyway.
+  if (OPENSSL_init_crypto(OPENSSL_INIT_NO_ATEXIT, nullptr) != 1)
+    throw std::runtime_error("DDS Security: OpenSSL failed to initialise");
   const KeystoreLayout k{c.keystore};
   const auto prop = [qos](const char* name, const std::string& value) { dds_qset_prop(qos, name, value.c_str()); };
   prop("dds.sec.auth.library.path", plugins + "/libdds_security_auth.so");
