@@ -21,6 +21,7 @@ launch:
   - arg: {name: result_topic, default: /sim/result, description: "where the coordinator expects their results"}
   - arg: {name: action_timeout, default: "20.0", description: "seconds the coordinator waits for a result"}
   - arg: {name: max_pause, default: "120.0", description: "seconds the coordinator waits for a lost input to return"}
+  - arg: {name: rounds, default: "1", description: "tables to sort one after the other (a new world from seed + round - 1 each)"}
   # Several hosts: the robot (simulated table, camera, perception), the workstation (classifier, scene model,
   # coordinator) and the server (recorder). Empty runs it here; a name runs it in the network namespace mapped to
   # it (gpipm launch --host NAME=NETNS) or of that name. With hosts on a network, use dds:=network.
@@ -48,6 +49,8 @@ launch:
             - {name: seed, value: "$(var seed)"}
             - {name: objects, value: "$(var objects)"}
             - {name: world_file, value: "$(var world)"}
+          remap:
+            - {from: new_world, to: /sorting/round}
         - pkg: gpipm_sim
           plugin: gpipm_sim::RgbdSensor
           name: rgbd_sensor
@@ -105,6 +108,7 @@ launch:
             - {from: hypotheses, to: /perception/hypotheses}
             - {from: action, to: /sim/action}
             - {from: result, to: /sim/result}
+            - {from: reset, to: /sorting/round}
         - pkg: gpipm_sorting
           plugin: gpipm_sorting::SortingCoordinator
           name: sorting_coordinator
@@ -115,6 +119,7 @@ launch:
             - {name: exit_when_done, value: true}
             - {name: action_timeout, value: "$(var action_timeout)"}
             - {name: max_pause, value: "$(var max_pause)"}
+            - {name: rounds, value: "$(var rounds)"}
             # The cycle pauses while any of these has no publisher (a process or host gone), and resumes after.
             - name: required_publishers
               value: [/sensor/points, /perception/objects, /perception/descriptors, /perception/hypotheses,

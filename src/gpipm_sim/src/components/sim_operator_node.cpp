@@ -2,7 +2,8 @@
 // world as YAML on `world` (latched: every RgbdSensor renders the latest), executes each SortingAction received on
 // `action` on the object nearest to the action's target point (SORT: into the named bin; ISOLATE: to a free spot;
 // LOOK_AGAIN / NONE: nothing) and answers on `result`, with the reason when it refuses. A message on `disturb`
-// ("move <id>" or "remove <id>") changes the world without being asked, to test how the rest notices.
+// ("move <id>" or "remove <id>") changes the world without being asked, to test how the rest notices. A message
+// "round N" on `new_world` replaces the table: a world generated from seed + N - 1 (or the world file again).
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/action_result.hpp>
@@ -33,13 +34,11 @@ class SimOperatorNode : public gpipm::Node {
         "categories", {}, "categories of a generated world (equal shares); empty: all built-in ones");
     pick_radius_ = declare_parameter<double>("pick_radius", 0.08, "an action's target must be this close (m)");
     if (objects < 1 || objects > 30) throw std::invalid_argument("parameter objects must be in [1, 30]");
-    if (file.empty()) {
-      sim::CategoryMix mix;
-      for (const auto& c : categories) mix[c] = 1.0;
-      world_ = sim::generate_world(static_cast<uint64_t>(seed), static_cast<int>(objects), mix);
-    } else {
-      world_ = sim::load_world(file);
-    }
+    world_file_ = file;
+    seed_ = static_cast<uint64_t>(seed);
+    objects_ = static_cast<int>(objects);
+    for (const auto& c : categories) mix_[c] = 1.0;
+    world_ = make_world(seed_);
     operator_.emplace(static_cast<uint64_t>(seed));
     world_pub_ = create_publisher<msg::String>("world", gpipm::QoS::latched());
     result_pub_ = create_publisher<msg::ActionResult>("result", gpipm::QoS::reliable(10));
@@ -47,12 +46,36 @@ class SimOperatorNode : public gpipm::Node {
                                                           [this](const msg::SortingAction& a) { on_action(a); });
     disturb_sub_ = create_subscription<msg::String>("disturb", gpipm::QoS::reliable(10),
                                                     [this](const msg::String& m) { on_disturb(m.data); });
+    new_world_sub_ = create_subscription<msg::String>("new_world", gpipm::QoS::reliable(10),
+                                                      [this](const msg::String& m) { on_new_world(m.data); });
     publish_world();
     get_logger().info("world '%s' with %zu objects on a %.2f x %.2f m table", world_.name.c_str(),
                       world_.objects.size(), world_.table.size.x(), world_.table.size.y());
   }
 
  private:
+  sim::World make_world(uint64_t seed) const {
+    return world_file_.empty() ? sim::generate_world(seed, objects_, mix_) : sim::load_world(world_file_);
+  }
+
+  void on_new_world(const std::string& command) {
+    std::istringstream in(command);
+    std::string word;
+    long long round = 0;
+    if (!(in >> word >> round) || word != "round" || round < 1) {
+      get_logger().error("new_world: expected 'round <N>' (N >= 1), got '%s'", command.c_str());
+      return;
+    }
+    try {
+      world_ = make_world(seed_ + static_cast<uint64_t>(round) - 1);
+    } catch (const std::exception& e) {
+      get_logger().error("new_world '%s': %s", command.c_str(), e.what());
+      return;
+    }
+    get_logger().info("round %lld: world '%s' with %zu objects", round, world_.name.c_str(), world_.objects.size());
+    publish_world();
+  }
+
   void publish_world() {
     msg::String m;
     m.data = sim::world_to_yaml(world_);
@@ -101,6 +124,8 @@ class SimOperatorNode : public gpipm::Node {
     }
     get_logger().info("action %llu: %s", static_cast<unsigned long long>(a.action_id), r.message.c_str());
     results_[a.action_id] = r;
+    // Only an action in flight is ever repeated: the last answers are enough, and a long session stays bounded.
+    while (results_.size() > 64) results_.erase(results_.begin());
     result_pub_->publish(std::move(r));
   }
 
@@ -121,6 +146,10 @@ class SimOperatorNode : public gpipm::Node {
     publish_world();
   }
 
+  std::string world_file_;
+  uint64_t seed_ = 1;
+  int objects_ = 6;
+  sim::CategoryMix mix_;
   sim::World world_;
   std::optional<sim::SimOperator> operator_;
   double pick_radius_ = 0.08;
@@ -129,6 +158,7 @@ class SimOperatorNode : public gpipm::Node {
   std::map<uint64_t, msg::ActionResult> results_;  // every answer given, by action id
   std::shared_ptr<gpipm::Subscription<msg::SortingAction>> action_sub_;
   std::shared_ptr<gpipm::Subscription<msg::String>> disturb_sub_;
+  std::shared_ptr<gpipm::Subscription<msg::String>> new_world_sub_;
 };
 
 }  // namespace gpipm_sim

@@ -5,7 +5,8 @@
 // `action` are announced to the model (expected removal or move); a refused one (on `result`) is withdrawn.
 // The octree is written to `save_map` (.bt) when the component is unloaded, if a path is given. With
 // `semantic_dir`, each view's cloud is also written there coloured by the fused category of its objects
-// (gpipm_viz palette) as cycle_NNN.pcd and cycle_NNN.png, labels and confidences drawn.
+// (gpipm_viz palette) as cycle_NNN.pcd and cycle_NNN.png, labels and confidences drawn. A message on `reset` (a new
+// table: the coordinator's next round) starts an empty model.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm/transform_buffer.hpp>
@@ -16,6 +17,7 @@
 #include <gpipm_interfaces/msg/scene_state.hpp>
 #include <gpipm_interfaces/msg/segmented_objects.hpp>
 #include <gpipm_interfaces/msg/sorting_action.hpp>
+#include <gpipm_interfaces/msg/string.hpp>
 
 #include <cstdio>
 #include <deque>
@@ -61,6 +63,7 @@ class SceneModelNode : public gpipm::Node {
     scene::SceneParameters p;
     p.resolution = declare_parameter<double>("resolution", p.resolution, "voxel edge, metres");
     p.gate_distance = declare_parameter<double>("gate_distance", p.gate_distance, "association gate, metres");
+    parameters_ = p;
     model_.emplace(p);
     state_pub_ = create_publisher<msg::SceneState>("state", gpipm::QoS::reliable(10));
     // The three parts of a view arrive in any order (the 5 MB cloud often after the small hypotheses computed
@@ -83,6 +86,14 @@ class SceneModelNode : public gpipm::Node {
                                                           [this](const msg::SortingAction& a) { on_action(a); });
     result_sub_ = create_subscription<msg::ActionResult>("result", gpipm::QoS::reliable(10),
                                                          [this](const msg::ActionResult& r) { on_result(r); });
+    reset_sub_ = create_subscription<msg::String>("reset", gpipm::QoS::reliable(10), [this](const msg::String& m) {
+      model_.emplace(parameters_);
+      clouds_.clear();
+      objects_.clear();
+      hypotheses_.clear();
+      pending_.clear();
+      get_logger().info("scene reset (%s): an empty model", m.data.c_str());
+    });
   }
 
   ~SceneModelNode() override {
@@ -226,6 +237,7 @@ class SceneModelNode : public gpipm::Node {
   double uncertain_below_ = 0.0;
   gpipm::TransformBuffer buffer_;
   gpipm::TransformListener tf_;
+  scene::SceneParameters parameters_;
   std::optional<scene::SceneModel> model_;
   std::vector<std::string> class_names_;
   std::map<int64_t, msg::PointCloud2> clouds_;
@@ -238,6 +250,7 @@ class SceneModelNode : public gpipm::Node {
   std::shared_ptr<gpipm::Subscription<msg::ClassHypotheses>> hypotheses_sub_;
   std::shared_ptr<gpipm::Subscription<msg::SortingAction>> action_sub_;
   std::shared_ptr<gpipm::Subscription<msg::ActionResult>> result_sub_;
+  std::shared_ptr<gpipm::Subscription<msg::String>> reset_sub_;
 };
 
 }  // namespace gpipm_sorting

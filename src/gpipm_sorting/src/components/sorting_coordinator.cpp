@@ -10,6 +10,8 @@
 // is unreachable, which DDS declares when the participant's lease runs out), the cycle pauses with the reason on
 // `~/status` and in the log; when it is back the cycle resumes where it was: the view is requested again, or the
 // pending action sent again under its id (an executor answers a repeat with the result it already gave).
+// With `rounds` > 1 an empty table starts the next round instead of ending: "round N" on `round` (the simulator
+// lays a new table, the scene model starts empty), and cycles go on; a soak run is many rounds.
 #include <gpipm/component.hpp>
 #include <gpipm/graph.hpp>
 #include <gpipm/node.hpp>
@@ -45,7 +47,11 @@ class SortingCoordinator : public gpipm::Node {
         "max_investigations", po.max_investigations, "isolate an object at most this often"));
     po.seed = static_cast<uint64_t>(declare_parameter<int64_t>("seed", 1, "seed of the random policy"));
     policy_ = so::make_policy(policy, po);
-    max_cycles_ = static_cast<int>(declare_parameter<int64_t>("max_cycles", 40, "stop after this many cycles"));
+    max_cycles_ = static_cast<int>(declare_parameter<int64_t>("max_cycles", 40, "stop after this many cycles of a round"));
+    rounds_ = static_cast<int>(declare_parameter<int64_t>("rounds", 1, "tables to sort, one after the other"));
+    if (rounds_ < 1) throw std::invalid_argument("parameter rounds must be at least 1");
+    round_delay_ = std::chrono::duration<double>(declare_parameter<double>(
+        "round_delay", 0.5, "seconds between announcing a new round and its first view"));
     observation_timeout_ = std::chrono::duration<double>(
         declare_parameter<double>("observation_timeout", 20.0, "seconds to wait for the scene state of a view"));
     action_timeout_ = std::chrono::duration<double>(
@@ -77,6 +83,7 @@ class SortingCoordinator : public gpipm::Node {
     if (required_.empty()) required_ = {state_sub_->topic_name(), result_sub_->topic_name()};
     for (auto& t : required_) t = resolve_name(t);
     status_ = create_publisher<msg::String>("~/status", gpipm::QoS::latched(1));
+    round_pub_ = create_publisher<msg::String>("round", gpipm::QoS::reliable(10));
     phase_started_ = Clock::now();
     if (follow_) {
       phase_ = Phase::observing;  // every state is a view to decide on; results only count refusals
@@ -176,7 +183,8 @@ class SortingCoordinator : public gpipm::Node {
   static std::string seconds(std::chrono::duration<double> d) { return std::to_string(static_cast<int>(d.count())); }
 
   void observe() {
-    if (cycle_ >= max_cycles_) return finish("cycle limit " + std::to_string(max_cycles_) + " reached");
+    if (cycle_ - round_first_cycle_ >= max_cycles_)
+      return finish("cycle limit " + std::to_string(max_cycles_) + " reached");
     ++cycle_;
     phase_ = Phase::observing;
     retries_ = 0;
@@ -242,7 +250,11 @@ class SortingCoordinator : public gpipm::Node {
     report_msg_.timings = {wait};
     if (d.kind == so::Decision::Kind::none) {
       if (follow_) return;
-      if (++empty_views_ >= 2) return finish("the table is empty after " + std::to_string(cycle_) + " cycles");
+      if (++empty_views_ >= 2) {
+        if (round_ < rounds_) return next_round();
+        return finish("the table is empty after " + std::to_string(cycle_) + " cycles" +
+                      (rounds_ > 1 ? " (" + std::to_string(rounds_) + " rounds)" : ""));
+      }
       return observe();  // look once more before concluding
     }
     empty_views_ = 0;
@@ -299,6 +311,23 @@ class SortingCoordinator : public gpipm::Node {
     observe();
   }
 
+  // A new table: what was learnt about this one's tracks does not carry over (the scene model's ids start again).
+  void next_round() {
+    ++round_;
+    round_first_cycle_ = cycle_;
+    empty_views_ = 0;
+    investigations_.clear();
+    refusals_.clear();
+    msg::String m;
+    m.data = "round " + std::to_string(round_);
+    round_pub_->publish(std::move(m));
+    get_logger().info("round %d of %d: a new table after %d cycles, %d objects sorted so far", round_, rounds_,
+                      cycle_, sorted_);
+    phase_ = Phase::starting;
+    start_delay_ = round_delay_;
+    phase_started_ = Clock::now();
+  }
+
   void finish(const std::string& reason) {
     if (phase_ == Phase::done) return;
     phase_ = Phase::done;
@@ -307,9 +336,9 @@ class SortingCoordinator : public gpipm::Node {
   }
 
   std::unique_ptr<so::Policy> policy_;
-  int max_cycles_ = 40;
+  int max_cycles_ = 40, rounds_ = 1, round_ = 1, round_first_cycle_ = 0;
   std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2}, retrigger_after_{4},
-      max_pause_{120};
+      max_pause_{120}, round_delay_{0.5};
   int max_retries_ = 3, retries_ = 0;
   Clock::time_point cycle_started_;
   bool exit_when_done_ = false, follow_ = false;
@@ -327,6 +356,7 @@ class SortingCoordinator : public gpipm::Node {
   std::shared_ptr<gpipm::Subscription<msg::SceneState>> state_sub_;
   std::shared_ptr<gpipm::Subscription<msg::ActionResult>> result_sub_;
   std::shared_ptr<gpipm::Publisher<msg::String>> status_;
+  std::shared_ptr<gpipm::Publisher<msg::String>> round_pub_;
   std::shared_ptr<gpipm::Timer> timer_;
   std::vector<std::string> required_;
   std::unique_ptr<gpipm::GraphView> graph_;
