@@ -74,6 +74,38 @@ TEST(Launch, SigintShutsEverythingDownWithinFiveSecondsWithExitCodeZero) {
   EXPECT_EQ(children, 2) << out;
 }
 
+TEST(Launch, AKilledLauncherTakesItsChildrenWithIt) {
+  Background launcher({gpipm_exe(), "launch", workspace_file("bringup/cloud_demo.launch.yaml")}, "launch");
+  ASSERT_TRUE(launcher.wait_for_text("loaded gpipm_perception::CloudMonitor", 30s)) << launcher.output();
+  const std::string out = launcher.output();
+  std::regex pid_re("started (container|node) '[^']+' \\(pid ([0-9]+)\\)");
+  std::vector<pid_t> children;
+  for (std::sregex_iterator it(out.begin(), out.end(), pid_re), end; it != end; ++it)
+    children.push_back(std::stoi((*it)[2]));
+  ASSERT_EQ(children.size(), 2u) << out;
+  ::kill(launcher.pid(), SIGKILL);  // no chance to stop them itself
+  launcher.stop(0, 10s);
+  // The kernel tells each child (SIGTERM): they shut down instead of running on as orphans.
+  const auto end = std::chrono::steady_clock::now() + 10s;
+  for (const pid_t pid : children) {
+    while (::kill(pid, 0) == 0 && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(50ms);
+    EXPECT_NE(::kill(pid, 0), 0) << "child " << pid << " outlived the launcher";
+  }
+}
+
+TEST(Launch, ACrashingContainerIsRespawnedWithItsComponentsUpToItsLimit) {
+  const auto r = run_command({gpipm_exe(), "launch", data_file("crash_respawn.launch.yaml")}, 60s);
+  EXPECT_FALSE(r.timed_out) << r.output;
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "killed by signal 6 (Aborted); respawning in 0.2 s; last lines:")) << r.output;
+  EXPECT_TRUE(contains(r.output, "restarted container 'crash_container' (pid ")) << r.output;
+  EXPECT_TRUE(contains(r.output, "components of 'crash_container' loaded again (restart 1)")) << r.output;
+  EXPECT_TRUE(contains(r.output, "components of 'crash_container' loaded again (restart 2)")) << r.output;
+  EXPECT_FALSE(contains(r.output, "restart 3")) << r.output;
+  EXPECT_TRUE(contains(r.output, "not respawned again after 2 restarts")) << r.output;
+  EXPECT_TRUE(contains(r.output, "required process 'crash_container' failed")) << r.output;
+}
+
 TEST(Launch, BrokenLaunchFileNamesFileLineAndKey) {
   const auto r = run_command({gpipm_exe(), "launch", data_file("bad_key.launch.yaml")}, 20s);
   EXPECT_NE(r.exit_code, 0);

@@ -205,6 +205,34 @@ TEST_F(SortingSystem, KillingThePerceptionContainerEndsTheSessionWithTheReason) 
   EXPECT_TRUE(contains(again.output, "sorting finished: the table is empty")) << again.output;
 }
 
+TEST_F(SortingSystem, AKilledContainerWithRespawnIsRestartedWithItsComponentsAndTheSessionCompletes) {
+  Background demo(launch({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
+                          "world:=" + path("world.yaml"), "record:=" + path("respawned.mcap"), "respawn:=true"}),
+                  "launch");
+  ASSERT_TRUE(demo.wait_for_text("cycle 1:", 60s)) << demo.output();
+  const std::string out = demo.output();
+  const std::string marker = "started container 'perception_container' (pid ";
+  const auto at = out.find(marker);
+  ASSERT_NE(at, std::string::npos) << out;
+  const pid_t pid = static_cast<pid_t>(std::stol(out.substr(at + marker.size())));
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  double seconds = 0;
+  const int rc = demo.stop(0, 240s, &seconds);  // the launch goes on and ends by itself
+  const std::string& o = demo.output();
+  EXPECT_EQ(rc, 0) << o;
+  EXPECT_TRUE(contains(o, "killed by signal 9 (Killed); respawning in 1.0 s")) << o;
+  EXPECT_TRUE(contains(o, "restarted container 'perception_container' (pid ")) << o;
+  EXPECT_TRUE(contains(o, "components of 'perception_container' loaded again (restart 1)")) << o;
+  EXPECT_TRUE(contains(o, "sorting finished: the table is empty")) << o;
+  EXPECT_TRUE(contains(o, "all processes ended cleanly")) << o;
+  // Both perception components are back: the TableSegmenter and the ObjectDescriber loaded twice in all.
+  size_t loads = 0;
+  for (auto p = o.find("as /perception/table_segmenter into 'perception_container'"); p != std::string::npos;
+       p = o.find("as /perception/table_segmenter into 'perception_container'", p + 1))
+    ++loads;
+  EXPECT_EQ(loads, 2u) << o;
+}
+
 TEST_F(SortingSystem, AnInputNobodyPublishesEndsTheSessionWithItsNameAfterMaxPause) {
   // A mistyped result topic: the coordinator waits for its publisher, says so, and gives up after max_pause.
   const CommandResult r = run_command(launch({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"),

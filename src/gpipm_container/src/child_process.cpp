@@ -1,6 +1,7 @@
 #include "gpipm_container/child_process.hpp"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,6 +34,7 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv, std:
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
+  const pid_t parent = ::getpid();
   pid_ = ::fork();
   if (pid_ < 0) {
     const int err = errno;
@@ -41,6 +43,10 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv, std:
   }
   if (pid_ == 0) {
     ::setpgid(0, 0);
+    // In its own process group the child would outlive a launcher that is killed (SIGKILL, a crash): have the
+    // kernel send it SIGTERM then, so that it shuts down cleanly instead of running on as an orphan.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(1);  // the parent died before prctl took effect
     ::dup2(pipefd[1], STDOUT_FILENO);
     ::dup2(pipefd[1], STDERR_FILENO);
     // stdin from /dev/null: a closed fd 0 would be handed to the child's first socket.

@@ -143,6 +143,7 @@ class Loader {
                                           const std::string& key, const std::string& context) const;
   std::string required_string(const Scope& scope, const Fields& fields, const std::string& key,
                               const std::string& context) const;
+  RespawnPolicy respawn_policy(const Scope& scope, const Fields& fields, const std::string& context) const;
   bool bool_field(const Scope& scope, const Fields& fields, const std::string& key,
                   const std::string& context, bool default_value) const;
   YAML::Node sequence_field(const Scope& scope, const Fields& fields, const std::string& key,
@@ -271,6 +272,30 @@ bool Loader::bool_field(const Scope& scope, const Fields& fields, const std::str
   if (text == "true" || text == "True" || text == "TRUE") return true;
   if (text == "false" || text == "False" || text == "FALSE") return false;
   fail(scope, field->value, context + ": '" + key + "' must be true or false, not '" + text + "'");
+}
+
+RespawnPolicy Loader::respawn_policy(const Scope& scope, const Fields& fields, const std::string& context) const {
+  RespawnPolicy r;
+  r.enabled = bool_field(scope, fields, "respawn", context, false);
+  const auto number = [&](const char* key, double lo, double hi) -> std::optional<double> {
+    const Field* field = fields.find(key);
+    if (field == nullptr) return std::nullopt;
+    const std::string text = string_field(scope, fields, key, context).value_or("");
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(v >= lo && v <= hi))
+      fail(scope, field->value, context + ": '" + key + "' must be a number in [" + std::to_string(lo).substr(0, 4) +
+                                    ", " + std::to_string(hi).substr(0, 6) + "], not '" + text + "'");
+    if (!r.enabled) fail(scope, field->key, context + ": '" + key + "' without 'respawn: true'");
+    return v;
+  };
+  if (const auto d = number("respawn_delay", 0.0, 3600.0)) r.delay_s = *d;
+  if (const auto m = number("respawn_max_retries", -1.0, 1e6)) {
+    if (*m != static_cast<int>(*m)) fail(scope, fields.find("respawn_max_retries")->value,
+                                         context + ": 'respawn_max_retries' must be a whole number");
+    r.max_retries = static_cast<int>(*m);
+  }
+  return r;
 }
 
 YAML::Node Loader::sequence_field(const Scope& scope, const Fields& fields, const std::string& key,
@@ -606,7 +631,8 @@ void Loader::container_action(Scope& scope, const YAML::Node& node, const YAML::
   const std::string context = described("node_container", node);
   const Fields fields =
       read_fields(scope, node, key, context,
-                  {"pkg", "exec", "name", "namespace", "required", "host", "composable_node"},
+                  {"pkg", "exec", "name", "namespace", "required", "respawn", "respawn_delay",
+                   "respawn_max_retries", "host", "composable_node"},
                   {"pkg", "exec", "name"});
   ContainerSpec container;
   container.source = source_of(scope, key);
@@ -626,6 +652,7 @@ void Loader::container_action(Scope& scope, const YAML::Node& node, const YAML::
   container.ns = namespace_field(scope, fields, context, "/");
   container.host = string_field(scope, fields, "host", context).value_or("");
   container.required = bool_field(scope, fields, "required", context, true);
+  container.respawn = respawn_policy(scope, fields, context);
   register_name(scope, fields, fully_qualified_name(container.ns, container.name), container.source,
                 context);
 
@@ -657,7 +684,8 @@ void Loader::node_action(Scope& scope, const YAML::Node& node, const YAML::Node&
   const std::string context = described("node", node);
   const Fields fields = read_fields(
       scope, node, key, context,
-      {"pkg", "exec", "name", "namespace", "args", "required", "respawn", "host", "param", "remap"},
+      {"pkg", "exec", "name", "namespace", "args", "required", "respawn", "respawn_delay", "respawn_max_retries",
+       "host", "param", "remap"},
       {"pkg", "exec", "name"});
   NodeSpec spec;
   spec.source = source_of(scope, key);
@@ -668,7 +696,7 @@ void Loader::node_action(Scope& scope, const YAML::Node& node, const YAML::Node&
   spec.host = string_field(scope, fields, "host", context).value_or("");
   spec.args = node_args(scope, fields, context);
   spec.required = bool_field(scope, fields, "required", context, false);
-  spec.respawn = bool_field(scope, fields, "respawn", context, false);
+  spec.respawn = respawn_policy(scope, fields, context);
   spec.params = params(scope, fields, "param", context, true);
   spec.remaps = remaps(scope, fields, context);
   register_name(scope, fields, fully_qualified_name(spec.ns, spec.name), spec.source, context);
@@ -800,6 +828,15 @@ void print_params(std::ostringstream& out, const std::vector<ParamEntry>& params
 }
 
 // Quoted only when a shell would split or reinterpret it.
+// ", respawn (after 1 s, at most 3 times)" for the printed plan.
+std::string respawn_text(const RespawnPolicy& r) {
+  if (!r.enabled) return "";
+  std::ostringstream out;
+  out << ", respawn (after " << r.delay_s << " s"
+      << (r.max_retries >= 0 ? ", at most " + std::to_string(r.max_retries) + " times" : std::string()) << ")";
+  return out.str();
+}
+
 std::string shell_quoted(const std::string& arg) {
   const bool plain = !arg.empty() && std::all_of(arg.begin(), arg.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) ||
@@ -826,7 +863,7 @@ std::string LaunchPlan::to_string() const {
     out << "set_env " << e.name << "=" << shell_quoted(e.value) << "  [" << e.source << "]\n";
   for (const ContainerSpec& c : containers) {
     out << "container " << fully_qualified_name(c.ns, c.name) << "  (" << c.pkg << "/" << c.exec
-        << (c.required ? ", required" : ", optional")
+        << (c.required ? ", required" : ", optional") << respawn_text(c.respawn)
         << (c.host.empty() ? std::string() : ", host " + c.host) << ")  [" << c.source << "]\n";
     for (const ComposableNodeSpec& n : c.nodes) {
       out << "  component " << fully_qualified_name(n.ns, n.name) << "  " << n.plugin << " ("
@@ -838,7 +875,7 @@ std::string LaunchPlan::to_string() const {
   }
   for (const NodeSpec& n : nodes) {
     out << "node " << fully_qualified_name(n.ns, n.name) << "  (" << n.pkg << "/" << n.exec
-        << (n.required ? ", required" : ", optional") << (n.respawn ? ", respawn" : "")
+        << (n.required ? ", required" : ", optional") << respawn_text(n.respawn)
         << (n.host.empty() ? std::string() : ", host " + n.host) << ")  [" << n.source << "]\n";
     if (!n.args.empty()) {
       out << "    args";

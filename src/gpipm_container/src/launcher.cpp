@@ -5,7 +5,12 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <list>
+#include <optional>
+#include <set>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -16,6 +21,7 @@
 #include <vector>
 
 #include <gpipm/context.hpp>
+#include <gpipm/graph.hpp>
 #include <gpipm/names.hpp>
 #include <gpipm/parameter_msg.hpp>
 #include <gpipm/parameter_value.hpp>
@@ -92,10 +98,22 @@ void check_enclaves(const std::string& keystore, const std::vector<std::string>&
                              "create " + keystore + missing);
 }
 
+// One process of the plan: how to start it (again), and what became of it.
 struct Proc {
-  std::unique_ptr<ChildProcess> child;
+  std::string kind, name, host;
+  std::vector<std::string> argv, env;
   bool required = false;
+  RespawnPolicy respawn;
+  const ContainerSpec* container = nullptr;  // its components are loaded again after a respawn
+  std::unique_ptr<ChildProcess> child;
   bool reported = false;
+  int restarts = 0;
+  std::optional<std::chrono::steady_clock::time_point> restart_at;
+
+  std::string started_text() const {
+    return kind + " '" + name + "' (pid " + std::to_string(child->pid()) + ")" +
+           (host.empty() ? std::string() : " on host '" + host + "'");
+  }
 };
 
 }  // namespace
@@ -119,26 +137,25 @@ int Launcher::run() {
     }
     // Every command line, with its host's prefix, is made (and every placement checked) before the first process
     // starts.
-    struct Planned {
-      std::string kind, name, host;
-      std::vector<std::string> argv;
-      bool required;
-    };
-    std::vector<Planned> planned;
     for (const auto& c : plan_.containers) {
-      auto argv = options_.hosts.command_prefix(c.host, "container '" + c.name + "' (" + c.source + ")");
-      argv.push_back(find_executable(c.pkg, c.exec));
+      Proc p;
+      p.kind = "container", p.name = c.name, p.host = c.host, p.required = c.required, p.respawn = c.respawn;
+      p.container = &c;
+      p.argv = options_.hosts.command_prefix(c.host, "container '" + c.name + "' (" + c.source + ")");
+      p.argv.push_back(find_executable(c.pkg, c.exec));
       const auto extra = ros_args(c.name, c.ns, {}, {});
-      argv.insert(argv.end(), extra.begin(), extra.end());
-      planned.push_back({"container", c.name, c.host, std::move(argv), c.required});
+      p.argv.insert(p.argv.end(), extra.begin(), extra.end());
+      procs.push_back(std::move(p));
     }
     for (const auto& n : plan_.nodes) {
-      auto argv = options_.hosts.command_prefix(n.host, "node '" + n.name + "' (" + n.source + ")");
-      argv.push_back(find_executable(n.pkg, n.exec));
-      argv.insert(argv.end(), n.args.begin(), n.args.end());
+      Proc p;
+      p.kind = "node", p.name = n.name, p.host = n.host, p.required = n.required, p.respawn = n.respawn;
+      p.argv = options_.hosts.command_prefix(n.host, "node '" + n.name + "' (" + n.source + ")");
+      p.argv.push_back(find_executable(n.pkg, n.exec));
+      p.argv.insert(p.argv.end(), n.args.begin(), n.args.end());
       const auto extra = ros_args(n.name, n.ns, n.remaps, n.params);
-      argv.insert(argv.end(), extra.begin(), extra.end());
-      planned.push_back({"node", n.name, n.host, std::move(argv), n.required});
+      p.argv.insert(p.argv.end(), extra.begin(), extra.end());
+      procs.push_back(std::move(p));
     }
     // DDS Security: every process runs as the enclave of its name, the launcher (which loads the components) as
     // 'launcher'; a missing enclave is reported for all of them at once, before anything starts.
@@ -146,21 +163,20 @@ int Launcher::run() {
     if (secure) {
       if (env_value("GPIPM_SECURITY_ENCLAVE").empty()) ::setenv("GPIPM_SECURITY_ENCLAVE", "launcher", 1);
       std::vector<std::string> names{env_value("GPIPM_SECURITY_ENCLAVE")};
-      for (const Planned& p : planned) names.push_back(p.name);
+      for (const Proc& p : procs) names.push_back(p.name);
       check_enclaves(env_value("GPIPM_SECURITY_KEYSTORE"), names);
       say("DDS Security on: keystore " + env_value("GPIPM_SECURITY_KEYSTORE") + ", one enclave per process");
     }
-    for (const Planned& p : planned) {
-      std::vector<std::string> env;
-      if (secure) env.push_back("GPIPM_SECURITY_ENCLAVE=" + p.name);
-      procs.push_back({std::make_unique<ChildProcess>(p.name, p.argv, std::move(env)), p.required});
-      say("started " + p.kind + " '" + p.name + "' (pid " + std::to_string(procs.back().child->pid()) + ")" +
-          (p.host.empty() ? std::string() : " on host '" + p.host + "'"));
+    for (Proc& p : procs) {
+      if (secure) p.env.push_back("GPIPM_SECURITY_ENCLAVE=" + p.name);
+      p.child = std::make_unique<ChildProcess>(p.name, p.argv, p.env);
+      say("started " + p.started_text());
     }
   } catch (const std::exception& e) {
     say(std::string("error: ") + e.what());
     exit_code = 1;
   }
+  procs.erase(std::remove_if(procs.begin(), procs.end(), [](const Proc& p) { return !p.child; }), procs.end());
 
   // Loading runs beside the monitor loop so that output keeps flowing while components construct.
   std::atomic<bool> loads_done{false};
@@ -174,6 +190,29 @@ int Launcher::run() {
       if (t.joinable()) t.join();
     }
   } loader;
+  // Loads a container's components, one request each; false (and load_failed) when one fails.
+  auto load_components = [&](const std::shared_ptr<Context>& ctx, const ContainerSpec& c) {
+    const std::string service = fully_qualified_node_name(c.ns.empty() ? "/" : c.ns, c.name) + "/_container/load_node";
+    Client<msg::LoadNodeRequest, msg::LoadNodeReply> client(ctx, service);
+    if (!client.wait_for_service(options_.container_timeout)) {
+      if (stop_loading) return false;
+      say("error: container '" + c.name + "' did not offer " + service + " within " +
+          std::to_string(options_.container_timeout.count()) + " ms");
+      load_failed = true;
+      return false;
+    }
+    for (const auto& n : c.nodes) {
+      if (stop_loading) return false;
+      const auto reply = client.call(make_load_request(n), options_.load_timeout);
+      if (!reply.success) {
+        say("error: " + n.source + ": " + reply.error_message);
+        load_failed = true;
+        return false;
+      }
+      say("loaded " + n.plugin + " as " + reply.full_node_name + " into '" + c.name + "'");
+    }
+    return true;
+  };
   bool anything_to_load = false;
   for (const auto& c : plan_.containers) anything_to_load |= !c.nodes.empty();
   if (exit_code == 0 && anything_to_load) {
@@ -184,28 +223,8 @@ int Launcher::run() {
           std::lock_guard<std::mutex> lock(ctx_mutex);
           loader_context = ctx;
         }
-        for (const auto& c : plan_.containers) {
-          const std::string service =
-              fully_qualified_node_name(c.ns.empty() ? "/" : c.ns, c.name) + "/_container/load_node";
-          Client<msg::LoadNodeRequest, msg::LoadNodeReply> client(ctx, service);
-          if (!c.nodes.empty() && !client.wait_for_service(options_.container_timeout)) {
-            if (stop_loading) return;
-            say("error: container '" + c.name + "' did not offer " + service + " within " +
-                std::to_string(options_.container_timeout.count()) + " ms");
-            load_failed = true;
-            return;
-          }
-          for (const auto& n : c.nodes) {
-            if (stop_loading) return;
-            const auto reply = client.call(make_load_request(n), options_.load_timeout);
-            if (!reply.success) {
-              say("error: " + n.source + ": " + reply.error_message);
-              load_failed = true;
-              return;
-            }
-            say("loaded " + n.plugin + " as " + reply.full_node_name + " into '" + c.name + "'");
-          }
-        }
+        for (const auto& c : plan_.containers)
+          if (!c.nodes.empty() && !load_components(ctx, c)) return;
       } catch (const std::exception& e) {
         if (!stop_loading) {
           say(std::string("error: loading components: ") + e.what());
@@ -215,6 +234,46 @@ int Launcher::run() {
       loads_done = true;
     });
   }
+  // A respawned container gets its components again once its new process offers the load service (the dead one
+  // stays in discovery until its lease runs out, so the new one is told apart by its participant).
+  std::list<Joiner> reloaders;
+  auto load_participants = [](GraphView& graph, const std::string& service) {
+    std::set<std::string> out;
+    for (const auto& e : graph.endpoints())
+      if (!e.is_publication && e.kind == NameKind::Request && e.name == service) out.insert(e.participant);
+    return out;
+  };
+  std::unique_ptr<GraphView> graph;
+  auto reload = [&](const Proc& p, std::set<std::string> stale, const std::string& service) {
+    reloaders.emplace_back();
+    reloaders.back().t = std::thread([&, spec = p.container, name = p.name, restart = p.restarts, stale, service] {
+      try {
+        auto ctx = Context::default_context();
+        GraphView view(ctx);
+        const auto end = std::chrono::steady_clock::now() + options_.container_timeout;
+        for (;;) {
+          bool fresh = false;
+          for (const auto& who : load_participants(view, service)) fresh |= stale.count(who) == 0;
+          if (fresh) break;
+          if (stop_loading) return;
+          if (std::chrono::steady_clock::now() > end) {
+            say("error: restarted container '" + name + "' did not offer " + service + " within " +
+                std::to_string(options_.container_timeout.count()) + " ms");
+            load_failed = true;
+            return;
+          }
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        if (load_components(ctx, *spec))
+          say("components of '" + name + "' loaded again (restart " + std::to_string(restart) + ")");
+      } catch (const std::exception& e) {
+        if (!stop_loading) {
+          say("error: loading components into restarted '" + name + "': " + e.what());
+          load_failed = true;
+        }
+      }
+    });
+  };
 
   bool shutting_down = exit_code != 0;
   auto shutdown_started = std::chrono::steady_clock::now();
@@ -229,6 +288,30 @@ int Launcher::run() {
     if (options_.run_for.count() > 0 && !shutting_down &&
         std::chrono::steady_clock::now() - started > options_.run_for)
       begin_shutdown("ran for the requested " + std::to_string(options_.run_for.count()) + " ms");
+    for (auto& p : procs) {
+      if (!p.restart_at || shutting_down || std::chrono::steady_clock::now() < *p.restart_at) continue;
+      p.restart_at.reset();
+      ++p.restarts;
+      std::set<std::string> stale;
+      std::string service;
+      const bool reload_components = p.container != nullptr && !p.container->nodes.empty();
+      try {
+        if (reload_components) {
+          service = fully_qualified_node_name(p.container->ns.empty() ? "/" : p.container->ns, p.name) +
+                    "/_container/load_node";
+          if (!graph) graph = std::make_unique<GraphView>(Context::default_context());
+          stale = load_participants(*graph, service);
+        }
+        p.child = std::make_unique<ChildProcess>(p.name, p.argv, p.env);
+        p.reported = false;
+        say("restarted " + p.started_text() + ", restart " + std::to_string(p.restarts));
+        if (reload_components) reload(p, stale, service);
+      } catch (const std::exception& e) {
+        say("error: restarting " + p.kind + " '" + p.name + "': " + e.what());
+        exit_code = 1;
+        begin_shutdown("a process could not be restarted");
+      }
+    }
     std::vector<pollfd> fds;
     fds.push_back({signals.read_fd(), POLLIN, 0});
     for (auto& p : procs)
@@ -248,6 +331,7 @@ int Launcher::run() {
     }
     bool all_exited = true;
     for (auto& p : procs) {
+      if (p.restart_at && !shutting_down) all_exited = false;
       if (!p.child->poll_exit()) {
         all_exited = false;
         continue;
@@ -268,11 +352,27 @@ int Launcher::run() {
       const bool clean = p.child->exited_cleanly();
       std::string report = "process '" + p.child->name() + "' (pid " + std::to_string(p.child->pid()) + ") " +
                            p.child->describe_exit();
+      std::string last_lines;
       if (!clean && !p.child->tail().empty()) {
-        report += "; last lines:";
-        for (const auto& l : p.child->tail()) report += "\n    " + l;
+        last_lines = "; last lines:";
+        for (const auto& l : p.child->tail()) last_lines += "\n    " + l;
       }
-      say(report);
+      const RespawnPolicy& r = p.respawn;
+      // Only a failure is respawned: a process that ends with status 0 has done its job (the coordinator when the
+      // table is sorted) and ends as it would without respawn.
+      if (r.enabled && !clean && !shutting_down && (r.max_retries < 0 || p.restarts < r.max_retries)) {
+        char delay[32];
+        std::snprintf(delay, sizeof delay, "%.1f", r.delay_s);
+        say(report + "; respawning in " + delay + " s" + last_lines);
+        p.restart_at = std::chrono::steady_clock::now() +
+                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(r.delay_s));
+        all_exited = false;
+        continue;
+      }
+      if (r.enabled && !clean && !shutting_down)
+        report += "; not respawned again after " + std::to_string(p.restarts) + " restarts";
+      say(report + last_lines);
       if (p.required) {
         // A required process that finishes its job ends the launch; one that fails makes it fail.
         if (!clean) exit_code = 1;
@@ -308,6 +408,7 @@ int Launcher::run() {
     if (loader_context) loader_context->shutdown("launch ended");  // interrupts a pending load call
   }
   if (loader.t.joinable()) loader.t.join();
+  reloaders.clear();  // joins them
   for (auto& p : procs)
     if (p.required && !p.child->exited_cleanly()) exit_code = exit_code ? exit_code : 1;
   say(exit_code == 0 ? "all processes ended cleanly" : "ended with errors (exit code " + std::to_string(exit_code) + ")");

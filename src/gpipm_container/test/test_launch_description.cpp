@@ -187,7 +187,9 @@ TEST(LoadLaunchFile, ValidPlan) {
   EXPECT_EQ(recorder.ns, "/");
   EXPECT_EQ(recorder.args, (std::vector<std::string>{"--all", "-o", "sessions/kitchen_mixed run"}));
   EXPECT_FALSE(recorder.required);
-  EXPECT_TRUE(recorder.respawn);
+  EXPECT_TRUE(recorder.respawn.enabled);
+  EXPECT_EQ(recorder.respawn.delay_s, 1.0);
+  EXPECT_EQ(recorder.respawn.max_retries, -1);
   ASSERT_EQ(recorder.params.size(), 1u);
   EXPECT_EQ(parse_parameter_value(recorder.params[0].value_text),
             ParameterValue(fs::absolute(kData + "/bringup").lexically_normal().string()));
@@ -394,7 +396,33 @@ INSTANTIATE_TEST_SUITE_P(
                   3, 5, "set_env must come before every node_container and node"},
         ErrorCase{"set_env without value", "launch:\n  - set_env: {name: X}\n", 2, 0, "'value'"},
         ErrorCase{"set_env bad name", "launch:\n  - set_env: {name: 'A=B', value: c}\n", 2, 0,
-                  "'A=B' is not an environment variable name"}));
+                  "'A=B' is not an environment variable name"},
+        ErrorCase{"respawn delay not a number",
+                  "launch:\n  - node_container: {pkg: gpipm_container, exec: component_container, name: c,"
+                  " respawn: true, respawn_delay: soon}\n",
+                  2, 0, "'respawn_delay' must be a number"},
+        ErrorCase{"respawn retries without respawn",
+                  "launch:\n  - node: {pkg: p, exec: e, name: n, respawn_max_retries: 3}\n", 2, 0,
+                  "'respawn_max_retries' without 'respawn: true'"},
+        ErrorCase{"respawn retries not whole",
+                  "launch:\n  - node: {pkg: p, exec: e, name: n, respawn: true, respawn_max_retries: 1.5}\n", 2, 0,
+                  "'respawn_max_retries' must be a whole number"}));
+
+TEST(LoadLaunchFile, RespawnOfContainersAndNodes) {
+  TempDir dir;
+  const std::string path = dir.write("bringup/respawn.launch.yaml",
+                                     "launch:\n  - arg: {name: again, default: 'false'}\n"
+                                     "  - node_container: {pkg: gpipm_container, exec: component_container, name: c,"
+                                     " respawn: $(var again), respawn_delay: 0.5, respawn_max_retries: 2}\n"
+                                     "  - node: {pkg: p, exec: e, name: n}\n");
+  const LaunchPlan plan = load_launch_file(path, {{"again", "true"}}, fake_resolver);
+  ASSERT_EQ(plan.containers.size(), 1u);
+  EXPECT_TRUE(plan.containers[0].respawn.enabled);
+  EXPECT_EQ(plan.containers[0].respawn.delay_s, 0.5);
+  EXPECT_EQ(plan.containers[0].respawn.max_retries, 2);
+  EXPECT_FALSE(plan.nodes[0].respawn.enabled);
+  EXPECT_TRUE(contains(plan.to_string(), "respawn (after 0.5 s, at most 2 times)")) << plan.to_string();
+}
 
 TEST(LoadLaunchFile, SetEnvIsKeptInOrderWithSubstitutions) {
   TempDir dir;

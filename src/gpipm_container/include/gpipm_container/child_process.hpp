@@ -1,6 +1,7 @@
 #pragma once
 // A child process started by the launcher: its own process group (so signals reach it only through us), stdout
 // and stderr merged into one pipe that we read line by line, and the last lines kept for the report if it dies.
+// If the process that started it dies without ending it (SIGKILL, a crash), the kernel sends it SIGTERM.
 #include <sys/types.h>
 
 #include <deque>

@@ -79,9 +79,19 @@ struct ComposableNodeSpec {
   std::string source;
 };
 
+// What the launcher does when the process fails (a non-zero status, or a signal the launcher did not send): start it
+// again after `delay_s` (a container with its components loaded again), at most `max_retries` times (-1: no limit).
+// Unlike ROS 2 launch, an exit with status 0 is not respawned: the process has done its job.
+struct RespawnPolicy {
+  bool enabled = false;
+  double delay_s = 1.0;
+  int max_retries = -1;
+};
+
 struct ContainerSpec {
   std::string pkg, exec, name, ns, host;
   bool required = true;
+  RespawnPolicy respawn;
   std::vector<ComposableNodeSpec> nodes;
   std::string source;
 };
@@ -90,7 +100,7 @@ struct NodeSpec {
   std::string pkg, exec, name, ns, host;
   std::vector<std::string> args;  // "args" split like a shell does (whitespace, '...', "...")
   bool required = false;
-  bool respawn = false;
+  RespawnPolicy respawn;
   std::vector<ParamEntry> params;
   std::vector<Remap> remaps;
   std::string source;
