@@ -38,3 +38,12 @@ find_package(gpipm_sim REQUIRED)
 add_executable(render_bench sim/render_bench.cpp)
 target_link_libraries(render_bench PRIVATE gpipm_sim::gpipm_sim)
 install(TARGETS render_bench DESTINATION lib/${PROJECT_NAME})
+
+# The sorting demo for a long time (bench/soak/run.sh drives it): memory, threads, descriptors, losses, cycle time.
+find_package(gpipm_container REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+add_executable(soak_run soak/soak_run.cpp soak/process_usage.cpp soak/soak_summary.cpp soak/soak_plot.cpp)
+target_link_libraries(soak_run PRIVATE gpipm_container::gpipm_container ${OpenCV_LIBS})
+target_include_directories(soak_run PRIVATE ${OpenCV_INCLUDE_DIRS})
+install(TARGETS soak_run DESTINATION lib/${PROJECT_NAME})
+install(PROGRAMS soak/run.sh DESTINATION lib/${PROJECT_NAME} RENAME soak_run.sh)

@@ -11,6 +11,9 @@
   <depend>gpipm_learning</depend>
   <depend>gpipm_bag</depend>
   <depend>gpipm_sim</depend>
+  <depend>gpipm_container</depend>
+  <depend>gpipm_cli</depend>
+  <depend>gpipm_sorting</depend>
   <exec_depend>cyclonedds-tools</exec_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -12,6 +12,7 @@ launch:
   - arg: {name: policy, default: "gp_ipm", description: "gp_ipm, greedy, random; svm with an SVM model (gpipm learn train --classifier svm)"}
   - arg: {name: threshold, default: "0.8", description: "confidence needed to sort (gp_ipm)"}
   - arg: {name: record, default: "sorting_session.mcap", description: "MCAP file of the session"}
+  - arg: {name: record_exclude, default: "^/rosout$", description: "topics (regular expression) the recording leaves out"}
   - arg: {name: map, default: "", description: "write the scene's octree (.bt) here at the end"}
   - arg: {name: pictures, default: "", description: "folder for each view's semantic cloud (PCD + PNG); empty: none"}
   # A person instead of the simulated arm: send the coordinator's actions elsewhere and let
@@ -29,6 +30,7 @@ launch:
   - arg: {name: robot_host, default: "", description: "host of the sensor and perception containers"}
   - arg: {name: workstation_host, default: "", description: "host of the classifier, scene model and coordinator"}
   - arg: {name: server_host, default: "", description: "host of the recorder"}
+  - arg: {name: respawn, default: "false", description: "start a container that dies again, with its components (true/false)"}
   - set_env: {name: GPIPM_DDS_PROFILE, value: "$(var dds)"}
   # DDS Security: a keystore from `gpipm security create KEYSTORE launcher sim_container perception_container
   # sorting_container recorder_container` (one enclave per process); empty: plain DDS.
@@ -39,6 +41,7 @@ launch:
       exec: component_container
       name: sim_container
       namespace: ""
+      respawn: "$(var respawn)"
       host: "$(var robot_host)"
       composable_node:
         - pkg: gpipm_sim
@@ -64,6 +67,7 @@ launch:
       exec: component_container_mt
       name: perception_container
       namespace: ""
+      respawn: "$(var respawn)"
       host: "$(var robot_host)"
       composable_node:
         - pkg: gpipm_perception
@@ -86,6 +90,7 @@ launch:
       exec: component_container
       name: sorting_container
       namespace: ""
+      respawn: "$(var respawn)"
       host: "$(var workstation_host)"
       composable_node:
         - pkg: gpipm_learning
@@ -134,6 +139,7 @@ launch:
       exec: component_container
       name: recorder_container
       namespace: ""
+      respawn: "$(var respawn)"
       host: "$(var server_host)"
       composable_node:
         - pkg: gpipm_bag
@@ -141,6 +147,6 @@ launch:
           name: recorder
           param:
             - {name: output, value: "$(var record)"}
-            - {name: exclude, value: "^/rosout$"}
+            - {name: exclude, value: "$(var record_exclude)"}
             # The session's own description goes into the recording (paths from the workspace root).
             - {name: attach, value: [bringup/sorting_sim.launch.yaml, config/perception.params.yaml]}

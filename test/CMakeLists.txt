@@ -51,6 +51,10 @@ if(BUILD_TESTING)
   gpipm_add_gtest(test_security_system src/test_security_system.cpp src/process_helpers.cpp src/sorting_test_data.cpp
     LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 600)
   target_compile_definitions(test_security_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+  # Two minutes of the soak run (bench/soak): no thread, descriptor or sample leaks, memory bounded.
+  gpipm_add_gtest(test_soak_system src/test_soak_system.cpp src/process_helpers.cpp src/sorting_test_data.cpp
+    LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 600)
+  target_compile_definitions(test_soak_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
   # The demo over several hosts (network namespaces on a private bridge), needs root.
   gpipm_add_gtest(test_multihost_system src/test_multihost_system.cpp src/process_helpers.cpp src/test_network.cpp
     src/sorting_test_data.cpp

@@ -14,6 +14,7 @@
   <depend>gpipm_perception</depend>
   <depend>gpipm_learning</depend>
   <depend>gpipm_security</depend>
+  <depend>gpipm_benchmarks</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>
