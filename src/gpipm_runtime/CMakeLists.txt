@@ -29,6 +29,7 @@ add_library(gpipm_runtime SHARED
   src/parameter_msg.cpp
   src/parameter_store.cpp
   src/parameter_value.cpp
+  src/peer_status.cpp
   src/publisher.cpp
   src/qos.cpp
   src/ros_args.cpp

@@ -9,8 +9,11 @@ PublisherBase::PublisherBase(std::shared_ptr<Context> context, const std::string
     : context_(std::move(context)), topic_(topic_fqn), qos_(qos) {
   topic_entity_ = create_dds_topic(*context_, topic_fqn, NameKind::Topic, type_name, descriptor);
   auto dds_qos = to_dds_qos(qos);
+  peers_ = std::make_unique<PeerStatus>(topic_fqn);
+  std::unique_ptr<dds_listener_t, decltype(&dds_delete_listener)> listener(peers_->make_writer_listener(),
+                                                                           &dds_delete_listener);
   writer_ = DdsEntity(dds_check_entity(dds_create_writer(context_->participant(), topic_entity_.get(),
-                                                         dds_qos.get(), nullptr),
+                                                         dds_qos.get(), listener.get()),
                                        "creating writer for '" + topic_fqn + "'"));
   intra_id_ = context_->intra_process().add_publisher(topic_fqn, type_name, qos);
 }

@@ -20,8 +20,11 @@ SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> context, const std::
   auto dds_qos = to_dds_qos(qos);
   // Samples written in this process arrive intra-process; DDS must not deliver them a second time.
   dds_qset_ignorelocal(dds_qos.get(), DDS_IGNORELOCAL_PARTICIPANT);
+  peers_ = std::make_unique<PeerStatus>(topic_fqn);
+  std::unique_ptr<dds_listener_t, decltype(&dds_delete_listener)> listener(peers_->make_reader_listener(),
+                                                                           &dds_delete_listener);
   reader_ = DdsEntity(dds_check_entity(
-      dds_create_reader(context_->participant(), topic_entity_.get(), dds_qos.get(), nullptr),
+      dds_create_reader(context_->participant(), topic_entity_.get(), dds_qos.get(), listener.get()),
       "creating reader for '" + topic_fqn + "'"));
   read_condition_ = DdsEntity(dds_check_entity(dds_create_readcondition(reader_.get(), DDS_ANY_STATE),
                                                "creating read condition for '" + topic_fqn + "'"));

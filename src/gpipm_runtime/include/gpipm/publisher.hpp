@@ -4,6 +4,7 @@
 #include <gpipm_interfaces/message_traits.hpp>
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <thread>
@@ -13,6 +14,7 @@
 #include "gpipm/dds_error.hpp"
 #include "gpipm/intra_process.hpp"
 #include "gpipm/names.hpp"
+#include "gpipm/peer_status.hpp"
 #include "gpipm/qos.hpp"
 
 namespace gpipm {
@@ -36,6 +38,10 @@ class PublisherBase {
   bool wait_for_subscriptions(size_t n, std::chrono::milliseconds timeout) const;
   dds_entity_t writer() const { return writer_.get(); }
   uint64_t published_count() const { return published_; }
+  // Told (on DDS's listener thread) when a subscription in another process is found or gone (peer_status.hpp).
+  void on_peers_changed(std::function<void(const PeerChange&)> callback) { peers_->set_callback(std::move(callback)); }
+  // Subscriptions in other processes that went away so far (deleted, or their process or host lost).
+  uint64_t lost_subscription_count() const { return peers_->lost(); }
 
  protected:
   void write_c(const void* c_sample);
@@ -45,6 +51,7 @@ class PublisherBase {
   std::string topic_;
   QoS qos_;
   DdsEntity topic_entity_;
+  std::unique_ptr<PeerStatus> peers_;  // before writer_: the writer's listener uses it until the writer is gone
   DdsEntity writer_;
   uint64_t intra_id_ = 0;
   std::atomic<uint64_t> published_{0};

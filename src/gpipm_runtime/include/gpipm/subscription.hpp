@@ -16,6 +16,7 @@
 #include "gpipm/context.hpp"
 #include "gpipm/dds_entity.hpp"
 #include "gpipm/intra_process.hpp"
+#include "gpipm/peer_status.hpp"
 #include "gpipm/qos.hpp"
 #include "gpipm/waitable.hpp"
 
@@ -37,6 +38,10 @@ class SubscriptionBase : public Waitable {
   // Samples from other processes that could not be read (malformed, or another layout under the same name).
   uint64_t rejected_count() const { return rejected_; }
   dds_entity_t reader() const { return reader_.get(); }
+  // Told (on DDS's listener thread) when a publisher in another process is found, gone, or no longer alive.
+  void on_peers_changed(std::function<void(const PeerChange&)> callback) { peers_->set_callback(std::move(callback)); }
+  // Publishers in other processes that went away or stopped being alive so far.
+  uint64_t lost_publisher_count() const { return peers_->lost(); }
 
  protected:
   // Registers with the intra-process manager; called by the typed constructor once it can receive.
@@ -49,6 +54,7 @@ class SubscriptionBase : public Waitable {
   std::string topic_;
   QoS qos_;
   DdsEntity topic_entity_;
+  std::unique_ptr<PeerStatus> peers_;  // before reader_: the reader's listener uses it until the reader is gone
   DdsEntity reader_;
   DdsEntity read_condition_;
   DdsEntity local_guard_;
