@@ -1,6 +1,7 @@
 #include "gpipm_bag/recorder.hpp"
 
 #include <dds/ddsi/ddsi_serdata.h>
+#include <dds/ddsi/ddsi_typelib.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -384,8 +385,24 @@ class Recorder::Impl {
     return !t.writers.empty();
   }
 
-  // The topic, with the type resolved from the writer's type information (a type lookup request
-  // to the writer's node when the type is not known here yet).
+  // The installed type of the writer's type name, if it is exactly the writer's type (the same XTypes type
+  // information), as a topic; else nothing.
+  DdsEntity installed_topic_for(const std::string& dds_name, const std::string& type_name,
+                                const dds_typeinfo_t* writers) {
+    const auto* installed = gpipm_interfaces::find_type(type_name);
+    if (installed == nullptr || writers == nullptr) return DdsEntity();
+    DdsEntity topic(dds_create_topic(participant_, installed->descriptor, dds_name.c_str(), nullptr, nullptr));
+    if (topic.get() <= 0) return DdsEntity();
+    dds_typeinfo_t* ours = nullptr;
+    if (dds_get_typeinfo(topic.get(), &ours) != DDS_RETCODE_OK || ours == nullptr) return DdsEntity();
+    const bool same = ddsi_typeinfo_equal(ours, writers, DDSI_TYPE_IGNORE_DEPS);
+    dds_free_typeinfo(ours);
+    return same ? std::move(topic) : DdsEntity();
+  }
+
+  // The topic, with the type resolved from the writer's type information: the installed type when it is the very
+  // same, else a type lookup request to the writer's node. (Our own types never go through Cyclone 0.10.2's type
+  // builder, which was seen to corrupt the heap: dds_delete_topic_descriptor crashing, cyclonedds issue 2318.)
   std::unique_ptr<RecordedTopic> create_topic(dds_builtintopic_endpoint_t* ep, const std::string& name) {
     auto t = std::make_unique<RecordedTopic>();
     t->dds_name = ep->topic_name;
@@ -395,7 +412,11 @@ class Recorder::Impl {
     TopicDescriptorOwner owned;
     const dds_topic_descriptor_t* descriptor = nullptr;
     std::string resolution;
-    if (dds_builtintopic_get_endpoint_type_info(ep, &type_info) == DDS_RETCODE_OK && type_info) {
+    const bool has_type_info = dds_builtintopic_get_endpoint_type_info(ep, &type_info) == DDS_RETCODE_OK && type_info;
+    if (has_type_info) t->topic = installed_topic_for(t->dds_name, t->type_name, type_info);
+    if (t->topic.get() > 0) {
+      resolution = "installed_type";
+    } else if (has_type_info) {
       const dds_return_t rc = dds_create_topic_descriptor(DDS_FIND_SCOPE_GLOBAL, participant_, type_info,
                                                           DDS_MSECS(options_.type_lookup_timeout.count()),
                                                           &owned.descriptor);
@@ -411,8 +432,9 @@ class Recorder::Impl {
       throw std::runtime_error("its writers announce no type information and " + t->type_name +
                                " is not an installed type");
     }
-    t->topic = DdsEntity(dds_check_entity(dds_create_topic(participant_, descriptor, t->dds_name.c_str(), nullptr, nullptr),
-                                          "creating topic " + t->dds_name));
+    if (t->topic.get() <= 0)
+      t->topic = DdsEntity(dds_check_entity(dds_create_topic(participant_, descriptor, t->dds_name.c_str(), nullptr, nullptr),
+                                            "creating topic " + t->dds_name));
     BagTopic bag_topic;
     bag_topic.topic = name;
     bag_topic.type_name = t->type_name;
