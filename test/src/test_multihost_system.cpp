@@ -1,11 +1,14 @@
 // The sorting demo spread over several hosts, each a network namespace on one private bridge (TestNetwork): the
 // robot runs the simulated table, camera and perception, the workstation the classifier, scene model and
 // coordinator, the server the recorder, and the launcher runs on a fourth, the control host. Everything goes over
-// DDS with the network profile (multicast discovery on the hosts' only link).
+// DDS with the network profile (multicast discovery on the hosts' only link); once more with DDS Security, where a
+// capture of the robot's link must not find the world's text in clear (it does on plain DDS).
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <thread>
@@ -30,18 +33,37 @@ class MultiHostSystem : public SmallSortingSetupTest {
   }
 
   // gpipm launch of the demo on the control host, with every container on its host.
-  static std::vector<std::string> demo_launch(const TestNetwork& net, const std::string& record) {
+  static std::vector<std::string> demo_launch(const TestNetwork& net, const std::string& record,
+                                              const std::vector<std::string>& extra = {}) {
     std::vector<std::string> args{"bringup/sorting_sim.launch.yaml", "dds:=network", "robot_host:=robot",
                                   "workstation_host:=workstation", "server_host:=server", "model:=" + path("m.gpm"),
                                   "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml"), "record:=" + record};
+    args.insert(args.end(), extra.begin(), extra.end());
     for (const char* host : {"robot", "workstation", "server"}) args.push_back(std::string("--host=") + host + "=" + net.netns(host));
     return net.on("control", launch_in_workspace(args));
+  }
+  // Frames on the robot's link, and those with the world's YAML text ("orientation:" of each object) in clear.
+  static std::unique_ptr<Background> watch_robot_link(const TestNetwork& net) {
+    auto capture = std::make_unique<Background>(
+        net.on("robot", {"/usr/bin/python3", data_file("count_marker_frames.py"), "gpipm0", "600", "orientation:"}),
+        "capture");
+    EXPECT_TRUE(capture->wait_for_text("capturing on gpipm0", 20s)) << capture->output();
+    return capture;
+  }
+  static std::pair<long, long> frames_and_marked(Background& capture) {
+    capture.stop(SIGINT, 20s);
+    const std::string& out = capture.output();
+    long frames = -1, marked = -1;
+    const auto at = out.find("frames ");
+    if (at != std::string::npos) std::sscanf(out.c_str() + at, "frames %ld with-marker %ld", &frames, &marked);
+    return {frames, marked};
   }
 };
 
 
 TEST_F(MultiHostSystem, ThreeHostsSortTheTableAndTheServerRecordsEveryTopic) {
   TestNetwork net({"control", "robot", "workstation", "server"});
+  const auto capture = watch_robot_link(net);
   const auto robot_before = net.link_bytes("robot");
   const CommandResult r = run_command(demo_launch(net, path("session.mcap")), 300s);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -62,6 +84,31 @@ TEST_F(MultiHostSystem, ThreeHostsSortTheTableAndTheServerRecordsEveryTopic) {
               static_cast<double>(robot_after.second - robot_before.second) / 1e6,
               static_cast<double>(robot_after.first - robot_before.first) / 1e6,
               static_cast<unsigned long long>(requests));
+  // Plain DDS: the world's text crosses the link readable (the control for the secure test below).
+  const auto [frames, marked] = frames_and_marked(*capture);
+  EXPECT_GT(marked, 0) << frames << " frames, " << capture->output();
+  std::printf("robot link, plain DDS: %ld frames, %ld with the world's text in clear\n", frames, marked);
+}
+
+TEST_F(MultiHostSystem, WithDdsSecurityThreeHostsSortAsBeforeAndNothingCrossesTheLinkInClear) {
+  TestNetwork net({"control", "robot", "workstation", "server"});
+  const std::string ks = path("keystore3");
+  const CommandResult made = run_command({gpipm_exe(), "security", "create", ks, "launcher", "sim_container",
+                                          "perception_container", "sorting_container", "recorder_container"},
+                                         60s);
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  const auto capture = watch_robot_link(net);
+  const CommandResult r = run_command(demo_launch(net, path("secure3.mcap"), {"keystore:=" + ks}), 300s);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "DDS Security on")) << r.output;
+  EXPECT_TRUE(contains(r.output, "sorting finished: the table is empty")) << r.output;
+  EXPECT_TRUE(contains(r.output, "all processes ended cleanly")) << r.output;
+  expect_every_cycle_recorded(path("secure3.mcap"));
+  // Encrypted: the same session's traffic, and not one frame with the world's text readable.
+  const auto [frames, marked] = frames_and_marked(*capture);
+  EXPECT_GT(frames, 1000) << capture->output();
+  EXPECT_EQ(marked, 0) << frames << " frames, " << capture->output();
+  std::printf("robot link, DDS Security: %ld frames, %ld with the world's text in clear\n", frames, marked);
 }
 
 TEST_F(MultiHostSystem, TheRobotsLinkCutForFiveSecondsPausesTheCycleAndTheSessionCompletes) {
@@ -76,11 +123,18 @@ TEST_F(MultiHostSystem, TheRobotsLinkCutForFiveSecondsPausesTheCycleAndTheSessio
   const double noticed = std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
   std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.0, 5.0 - noticed)));
   net.set_link("robot", true);
+  // A latched topic of another host reaches the rejoined robot: a new reader there gets the coordinator's status.
+  Background latched(net.on("robot", {"env", "GPIPM_DDS_PROFILE=network", gpipm_exe(), "topic", "echo",
+                                      "/sorting/sorting_coordinator/status", "--count", "1", "--timeout", "20"}),
+                     "echo");
   ASSERT_TRUE(paused) << demo.output();
   // The loss is declared when the robot's lease (3 s in the network profile) runs out, checked every 250 ms.
   EXPECT_LT(noticed, 3.0 + 1.5) << demo.output();
   std::printf("link cut: the coordinator paused %.2f s after the cut\n", noticed);
   EXPECT_TRUE(demo.wait_for_text("resumed in cycle", 30s)) << demo.output();
+  EXPECT_EQ(latched.stop(0, 30s), 0) << latched.output();
+  EXPECT_TRUE(contains(latched.output(), "paused in cycle") || contains(latched.output(), "resumed in cycle"))
+      << latched.output();
   EXPECT_EQ(demo.stop(0, 240s), 0) << demo.output();
   const std::string out = demo.output();
   EXPECT_TRUE(contains(out, "sorting finished: the table is empty")) << out;
@@ -99,6 +153,26 @@ TEST_F(MultiHostSystem, TheRobotsLinkCutForFiveSecondsPausesTheCycleAndTheSessio
   EXPECT_EQ(count("/perception/hypotheses"), count("/perception/descriptors"));
   EXPECT_EQ(count("/sim/result"), count("/sorting/report"));
   EXPECT_GE(count("/sim/world"), 5u);
+}
+
+TEST_F(MultiHostSystem, TheRobotsPerceptionContainerKilledIsRestartedThereAndTheSessionRecovers) {
+  TestNetwork net({"control", "robot", "workstation", "server"});
+  Background demo(demo_launch(net, path("respawn3.mcap"), {"respawn:=true"}), "launch");
+  ASSERT_TRUE(demo.wait_for_text("cycle 1:", 120s)) << demo.output();
+  const auto pids = started_processes(demo.output());
+  ASSERT_EQ(pids.count("perception_container"), 1u) << demo.output();
+  const auto killed = std::chrono::steady_clock::now();
+  ASSERT_EQ(::kill(pids.at("perception_container"), SIGKILL), 0);
+  ASSERT_TRUE(demo.wait_for_text("components of 'perception_container' loaded again (restart 1)", 60s))
+      << demo.output();
+  const double reloaded = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  EXPECT_EQ(demo.stop(0, 240s), 0) << demo.output();
+  const std::string& out = demo.output();
+  EXPECT_TRUE(contains(out, "restarted container 'perception_container' (pid ")) << out;
+  EXPECT_TRUE(contains(out, "on host 'robot', restart 1")) << out;
+  EXPECT_TRUE(contains(out, "sorting finished: the table is empty")) << out;
+  EXPECT_TRUE(contains(out, "all processes ended cleanly")) << out;
+  std::printf("perception container killed on the robot: running again with its components %.1f s later\n", reloaded);
 }
 
 TEST_F(MultiHostSystem, AHostThatIsNotThereIsNamedBeforeAnythingStarts) {
