@@ -21,6 +21,6 @@ if [ ! -f "$out/objects.gpm" ] || [ ! -f "$out/codebook.txt" ]; then
   gpipm sim dataset -o "$out/descriptors.csv" --instances 3 --azimuths 6 --save-codebook "$out/codebook.txt"
   gpipm learn train "$out/descriptors.csv" -o "$out/objects.gpm"
 fi
-bin=$(for p in ${CMAKE_PREFIX_PATH//:/ }; do [ -x "$p/lib/gpipm_benchmarks/soak_run" ] && echo "$p/lib/gpipm_benchmarks/soak_run" && break; done)
-[ -n "$bin" ] || { echo "soak_run not built: ./run build" >&2; exit 2; }
+bin=install/gpipm_benchmarks/lib/gpipm_benchmarks/soak_run
+[ -x "$bin" ] || { echo "soak_run not built ($bin): ./run build" >&2; exit 2; }
 exec "$bin" --minutes "$minutes" --model "$out/objects.gpm" --codebook "$out/codebook.txt" --out soak_output "$@"

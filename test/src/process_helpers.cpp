@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <regex>
 #include <thread>
 
 namespace gpipm::system_tests {
@@ -83,6 +84,14 @@ std::unique_ptr<Background> start_container(const std::string& node_name) {
     return nullptr;
   }
   return container;
+}
+
+std::map<std::string, pid_t> started_processes(const std::string& launch_output) {
+  static const std::regex started(R"((re)?started (container|node) '([^']+)' \(pid ([0-9]+)\))");
+  std::map<std::string, pid_t> pids;
+  for (std::sregex_iterator it(launch_output.begin(), launch_output.end(), started), end; it != end; ++it)
+    pids[(*it)[3]] = static_cast<pid_t>(std::stol((*it)[4]));
+  return pids;
 }
 
 std::string data_file(const std::string& name) { return std::string(GPIPM_SYSTEM_TEST_DATA) + "/" + name; }

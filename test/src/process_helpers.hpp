@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,6 +49,9 @@ std::unique_ptr<Background> start_container(const std::string& node_name);
 // The installed `gpipm` command.
 inline std::string gpipm_exe() { return launch::find_executable("gpipm_cli", "gpipm"); }
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// Each process the launcher reported starting ("started container 'NAME' (pid N)"), by name; the last start wins.
+std::map<std::string, pid_t> started_processes(const std::string& launch_output);
 
 std::string data_file(const std::string& name);  // test/data/<name>
 // `gpipm launch ARGS...` run from the workspace root, where the launch files' config/ paths are (sh -c).

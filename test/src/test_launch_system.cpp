@@ -1,5 +1,6 @@
-// The launcher with real processes: two containers exchanging clouds over DDS, clean SIGINT shutdown, and the
-// reports a user gets for a broken launch file, a crashing component process and a failing component.
+// The launcher with real processes: two containers exchanging clouds over DDS, clean SIGINT shutdown, children
+// that end with a killed launcher, respawn of a crashing container, publishers and subscriptions told of a killed
+// peer, and the reports a user gets for a broken launch file, a crashing component process and a failing component.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -10,7 +11,8 @@
 #include <gpipm_interfaces/msg/string.hpp>
 
 #include <atomic>
-#include <regex>
+#include <cstdio>
+#include <mutex>
 #include <thread>
 
 #include "process_helpers.hpp"
@@ -64,32 +66,23 @@ TEST(Launch, SigintShutsEverythingDownWithinFiveSecondsWithExitCodeZero) {
   EXPECT_EQ(code, 0) << out;
   EXPECT_LT(seconds, 5.0) << out;
   // Every child it started is gone.
-  std::regex pid_re("started (container|node) '[^']+' \\(pid ([0-9]+)\\)");
-  int children = 0;
-  for (std::sregex_iterator it(out.begin(), out.end(), pid_re), end; it != end; ++it) {
-    const pid_t pid = std::stoi((*it)[2]);
-    ++children;
-    EXPECT_NE(::kill(pid, 0), 0) << "child " << pid << " still alive";
-  }
-  EXPECT_EQ(children, 2) << out;
+  const auto children = started_processes(out);
+  for (const auto& [name, pid] : children) EXPECT_NE(::kill(pid, 0), 0) << name << " (" << pid << ") still alive";
+  EXPECT_EQ(children.size(), 2u) << out;
 }
 
 TEST(Launch, AKilledLauncherTakesItsChildrenWithIt) {
   Background launcher({gpipm_exe(), "launch", workspace_file("bringup/cloud_demo.launch.yaml")}, "launch");
   ASSERT_TRUE(launcher.wait_for_text("loaded gpipm_perception::CloudMonitor", 30s)) << launcher.output();
-  const std::string out = launcher.output();
-  std::regex pid_re("started (container|node) '[^']+' \\(pid ([0-9]+)\\)");
-  std::vector<pid_t> children;
-  for (std::sregex_iterator it(out.begin(), out.end(), pid_re), end; it != end; ++it)
-    children.push_back(std::stoi((*it)[2]));
-  ASSERT_EQ(children.size(), 2u) << out;
+  const auto children = started_processes(launcher.output());
+  ASSERT_EQ(children.size(), 2u) << launcher.output();
   ::kill(launcher.pid(), SIGKILL);  // no chance to stop them itself
   launcher.stop(0, 10s);
   // The kernel tells each child (SIGTERM): they shut down instead of running on as orphans.
   const auto end = std::chrono::steady_clock::now() + 10s;
-  for (const pid_t pid : children) {
+  for (const auto& [name, pid] : children) {
     while (::kill(pid, 0) == 0 && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(50ms);
-    EXPECT_NE(::kill(pid, 0), 0) << "child " << pid << " outlived the launcher";
+    EXPECT_NE(::kill(pid, 0), 0) << name << " (" << pid << ") outlived the launcher";
   }
 }
 
@@ -104,6 +97,55 @@ TEST(Launch, ACrashingContainerIsRespawnedWithItsComponentsUpToItsLimit) {
   EXPECT_FALSE(contains(r.output, "restart 3")) << r.output;
   EXPECT_TRUE(contains(r.output, "not respawned again after 2 restarts")) << r.output;
   EXPECT_TRUE(contains(r.output, "required process 'crash_container' failed")) << r.output;
+}
+
+TEST(Launch, PublishersAndSubscriptionsAreToldWhenAPeerProcessIsKilled) {
+  Background launcher({gpipm_exe(), "launch", workspace_file("bringup/cloud_demo.launch.yaml"), "rate:=5.0"},
+                      "launch");
+  ASSERT_TRUE(launcher.wait_for_text("loaded gpipm_perception::CloudMonitor", 30s)) << launcher.output();
+  NodeOptions o;
+  o.publish_logs = false;
+  Node watcher("peer_watcher", "/", o);
+  std::mutex m;
+  std::vector<PeerChange> from_sub, from_pub;
+  // The sensor container publishes /sensor/points; the monitor container subscribes to it (so it matches ours too).
+  auto sub = watcher.create_subscription<msg::PointCloud2>("/sensor/points", QoS::reliable(2),
+                                                          [](const msg::PointCloud2&) {});
+  auto pub = watcher.create_publisher<msg::PointCloud2>("/sensor/points", QoS::reliable(2));
+  sub->on_peers_changed([&](const PeerChange& c) {
+    std::lock_guard<std::mutex> lock(m);
+    from_sub.push_back(c);
+  });
+  pub->on_peers_changed([&](const PeerChange& c) {
+    std::lock_guard<std::mutex> lock(m);
+    from_pub.push_back(c);
+  });
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while ((sub->remote_publisher_count() == 0 || pub->remote_subscription_count() == 0) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
+  ASSERT_GE(sub->remote_publisher_count(), 1u);
+  ASSERT_GE(pub->remote_subscription_count(), 1u);
+  // Both containers die without a word (no participant deletion): DDS declares them lost when their lease ends.
+  const auto killed = std::chrono::steady_clock::now();
+  for (const auto& [name, pid] : started_processes(launcher.output())) ::kill(pid, SIGKILL);
+  // (Processes of an earlier test that are still ending may be matched too: wait for no peer at all.)
+  while ((sub->remote_publisher_count() > 0 || pub->remote_subscription_count() > 0) &&
+         std::chrono::steady_clock::now() - killed < 30s)
+    std::this_thread::sleep_for(20ms);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  EXPECT_GE(sub->lost_publisher_count(), 1u);
+  EXPECT_GE(pub->lost_subscription_count(), 1u);
+  std::lock_guard<std::mutex> lock(m);
+  ASSERT_FALSE(from_sub.empty());
+  ASSERT_FALSE(from_pub.empty());
+  EXPECT_EQ(from_sub.back().topic, "/sensor/points");
+  EXPECT_TRUE(from_sub.back().change < 0 || from_sub.back().liveliness_lost);
+  EXPECT_EQ(from_sub.back().matched, 0);
+  EXPECT_LT(from_pub.back().change, 0);
+  EXPECT_EQ(from_pub.back().matched, 0);
+  std::printf("peers lost %.1f s after the kill (the loopback profile's lease is Cyclone's default)\n", seconds);
+  launcher.stop(SIGINT, 10s);
 }
 
 TEST(Launch, BrokenLaunchFileNamesFileLineAndKey) {

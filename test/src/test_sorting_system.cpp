@@ -180,12 +180,9 @@ TEST_F(SortingSystem, KillingThePerceptionContainerEndsTheSessionWithTheReason) 
                   "launch");
   ASSERT_TRUE(demo.wait_for_text("cycle 1:", 60s)) << demo.output();
   // The launcher names each container's pid when it starts it.
-  const std::string out = demo.output();
-  const std::string marker = "started container 'perception_container' (pid ";
-  const auto at = out.find(marker);
-  ASSERT_NE(at, std::string::npos) << out;
-  const pid_t pid = static_cast<pid_t>(std::stol(out.substr(at + marker.size())));
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  const auto pids = started_processes(demo.output());
+  ASSERT_EQ(pids.count("perception_container"), 1u) << demo.output();
+  ASSERT_EQ(::kill(pids.at("perception_container"), SIGKILL), 0);
   double seconds = 0;
   const int rc = demo.stop(0, 60s, &seconds);  // no signal: wait for the launch to end by itself
   EXPECT_NE(rc, 0) << demo.output();
@@ -210,12 +207,9 @@ TEST_F(SortingSystem, AKilledContainerWithRespawnIsRestartedWithItsComponentsAnd
                           "world:=" + path("world.yaml"), "record:=" + path("respawned.mcap"), "respawn:=true"}),
                   "launch");
   ASSERT_TRUE(demo.wait_for_text("cycle 1:", 60s)) << demo.output();
-  const std::string out = demo.output();
-  const std::string marker = "started container 'perception_container' (pid ";
-  const auto at = out.find(marker);
-  ASSERT_NE(at, std::string::npos) << out;
-  const pid_t pid = static_cast<pid_t>(std::stol(out.substr(at + marker.size())));
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  const auto pids = started_processes(demo.output());
+  ASSERT_EQ(pids.count("perception_container"), 1u) << demo.output();
+  ASSERT_EQ(::kill(pids.at("perception_container"), SIGKILL), 0);
   double seconds = 0;
   const int rc = demo.stop(0, 240s, &seconds);  // the launch goes on and ends by itself
   const std::string& o = demo.output();
