@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <thread>
 
 #include "gpipm_bag/mcap_reader.hpp"
@@ -34,6 +35,18 @@ namespace {
 class SortingSystem : public SmallSortingSetupTest {
  protected:
   static std::vector<std::string> launch(const std::vector<std::string>& args) { return launch_in_workspace(args); }
+  // The demo on the small setup (with `extra` arguments) until its first cycle; then its perception container is
+  // killed (SIGKILL), by the pid the launcher named when it started it.
+  static void start_and_kill_perception(std::unique_ptr<Background>& demo, const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"),
+                                  "codebook:=" + path("cb.txt"), "world:=" + path("world.yaml")};
+    args.insert(args.end(), extra.begin(), extra.end());
+    demo = std::make_unique<Background>(launch(args), "launch");
+    ASSERT_TRUE(demo->wait_for_text("cycle 1:", 60s)) << demo->output();
+    const auto pids = started_processes(demo->output());
+    ASSERT_EQ(pids.count("perception_container"), 1u) << demo->output();
+    ASSERT_EQ(::kill(pids.at("perception_container"), SIGKILL), 0);
+  }
   // Sensor, perception and scene model without a coordinator: the test drives the views itself.
   static std::vector<std::string> scene_change_launch() {
     return launch({"test/data/scene_change.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
@@ -175,14 +188,10 @@ TEST_F(SortingSystem, SceneModelReportsAChangeNobodyAnnounced) {
 namespace {
 
 TEST_F(SortingSystem, KillingThePerceptionContainerEndsTheSessionWithTheReason) {
-  Background demo(launch({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
-                          "world:=" + path("world.yaml"), "record:=" + path("killed.mcap")}),
-                  "launch");
-  ASSERT_TRUE(demo.wait_for_text("cycle 1:", 60s)) << demo.output();
-  // The launcher names each container's pid when it starts it.
-  const auto pids = started_processes(demo.output());
-  ASSERT_EQ(pids.count("perception_container"), 1u) << demo.output();
-  ASSERT_EQ(::kill(pids.at("perception_container"), SIGKILL), 0);
+  std::unique_ptr<Background> started;
+  start_and_kill_perception(started, {"record:=" + path("killed.mcap")});
+  if (HasFatalFailure()) return;
+  Background& demo = *started;
   double seconds = 0;
   const int rc = demo.stop(0, 60s, &seconds);  // no signal: wait for the launch to end by itself
   EXPECT_NE(rc, 0) << demo.output();
@@ -203,13 +212,10 @@ TEST_F(SortingSystem, KillingThePerceptionContainerEndsTheSessionWithTheReason) 
 }
 
 TEST_F(SortingSystem, AKilledContainerWithRespawnIsRestartedWithItsComponentsAndTheSessionCompletes) {
-  Background demo(launch({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
-                          "world:=" + path("world.yaml"), "record:=" + path("respawned.mcap"), "respawn:=true"}),
-                  "launch");
-  ASSERT_TRUE(demo.wait_for_text("cycle 1:", 60s)) << demo.output();
-  const auto pids = started_processes(demo.output());
-  ASSERT_EQ(pids.count("perception_container"), 1u) << demo.output();
-  ASSERT_EQ(::kill(pids.at("perception_container"), SIGKILL), 0);
+  std::unique_ptr<Background> started;
+  start_and_kill_perception(started, {"record:=" + path("respawned.mcap"), "respawn:=true"});
+  if (HasFatalFailure()) return;
+  Background& demo = *started;
   double seconds = 0;
   const int rc = demo.stop(0, 240s, &seconds);  // the launch goes on and ends by itself
   const std::string& o = demo.output();
