@@ -28,36 +28,32 @@ if(BUILD_TESTING)
   set(GPIPM_TEST_DOMAIN_BASE 170)
   set(data "${CMAKE_CURRENT_SOURCE_DIR}/data")
   set(ws "${CMAKE_CURRENT_SOURCE_DIR}/..")
+  # A system test: src/NAME.cpp with the process helpers and EXTRA sources, told where the test data and the
+  # workspace are.
+  function(gpipm_system_test name)
+    cmake_parse_arguments(S "" "TIMEOUT" "EXTRA;LIBS" ${ARGN})
+    list(TRANSFORM S_EXTRA PREPEND src/)
+    gpipm_add_gtest(${name} src/${name}.cpp src/process_helpers.cpp ${S_EXTRA}
+      LIBS gpipm_container::gpipm_container ${S_LIBS} TIMEOUT ${S_TIMEOUT})
+    target_compile_definitions(${name} PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+  endfunction()
   foreach(t IN ITEMS test_launch_system test_component_cli test_discovery_scale test_learning_system
                  test_perception_system)
-    gpipm_add_gtest(${t} src/${t}.cpp src/process_helpers.cpp LIBS gpipm_container::gpipm_container TIMEOUT 300)
-    target_compile_definitions(${t} PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+    gpipm_system_test(${t} TIMEOUT 300)
   endforeach()
   # The simulation's components driven over DDS.
   find_package(yaml-cpp REQUIRED)
-  gpipm_add_gtest(test_sim_system src/test_sim_system.cpp src/process_helpers.cpp
-    LIBS gpipm_container::gpipm_container yaml-cpp TIMEOUT 300)
-  target_compile_definitions(test_sim_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+  gpipm_system_test(test_sim_system LIBS yaml-cpp TIMEOUT 300)
   # Recorder and player as processes: record, SIGINT and SIGKILL, split, QoS, play byte for byte.
   find_package(gpipm_bag REQUIRED)
-  gpipm_add_gtest(test_bag_system src/test_bag_system.cpp src/process_helpers.cpp
-    LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 600)
-  target_compile_definitions(test_bag_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+  gpipm_system_test(test_bag_system LIBS gpipm_bag::gpipm_bag TIMEOUT 600)
   # The sorting demo end to end, and the scene model's unexpected changes.
-  gpipm_add_gtest(test_sorting_system src/test_sorting_system.cpp src/process_helpers.cpp src/sorting_test_data.cpp
-    LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 900)
-  target_compile_definitions(test_sorting_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+  gpipm_system_test(test_sorting_system EXTRA sorting_test_data.cpp LIBS gpipm_bag::gpipm_bag TIMEOUT 900)
   # The demo with DDS Security: every process its own enclave; strangers see nothing.
-  gpipm_add_gtest(test_security_system src/test_security_system.cpp src/process_helpers.cpp src/sorting_test_data.cpp
-    LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 600)
-  target_compile_definitions(test_security_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+  gpipm_system_test(test_security_system EXTRA sorting_test_data.cpp LIBS gpipm_bag::gpipm_bag TIMEOUT 600)
   # Two minutes of the soak run (bench/soak): no thread, descriptor or sample leaks, memory bounded.
-  gpipm_add_gtest(test_soak_system src/test_soak_system.cpp src/process_helpers.cpp src/sorting_test_data.cpp
-    LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 600)
-  target_compile_definitions(test_soak_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+  gpipm_system_test(test_soak_system EXTRA sorting_test_data.cpp LIBS gpipm_bag::gpipm_bag TIMEOUT 600)
   # The demo over several hosts (network namespaces on a private bridge), needs root.
-  gpipm_add_gtest(test_multihost_system src/test_multihost_system.cpp src/process_helpers.cpp src/test_network.cpp
-    src/sorting_test_data.cpp
-    LIBS gpipm_container::gpipm_container gpipm_bag::gpipm_bag TIMEOUT 900)
-  target_compile_definitions(test_multihost_system PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+  gpipm_system_test(test_multihost_system EXTRA test_network.cpp sorting_test_data.cpp LIBS gpipm_bag::gpipm_bag
+    TIMEOUT 900)
 endif()
