@@ -134,9 +134,8 @@ int main(int argc, char** argv) {
               o.minutes, o.objects, o.sample_seconds, o.out.c_str());
   std::fflush(stdout);
   Clock::time_point stop_sent;
-  while (true) {
-    pollfd p{launch.output_fd(), POLLIN, 0};
-    ::poll(&p, 1, 200);
+  // Every line of the launch goes to the log; the ones that say something about the run are counted.
+  const auto take_lines = [&] {
     lines.clear();
     launch.read_output(lines);
     for (const auto& line : lines) {
@@ -155,15 +154,13 @@ int main(int argc, char** argv) {
       unsigned long long dropped = 0;
       if (recorder_row(line, &reliable, &dropped) && reliable) reliable_dropped += dropped;
     }
+  };
+  while (true) {
+    pollfd p{launch.output_fd(), POLLIN, 0};
+    ::poll(&p, 1, 200);
+    take_lines();
     if (launch.poll_exit()) {
-      lines.clear();
-      launch.read_output(lines);
-      for (const auto& line : lines) {
-        log << line << "\n";
-        bool reliable = false;
-        unsigned long long dropped = 0;
-        if (recorder_row(line, &reliable, &dropped) && reliable) reliable_dropped += dropped;
-      }
+      take_lines();  // what it wrote just before it ended: the recorder's closing table
       if (!stopping) {
         std::fprintf(stderr, "soak_run: the demo ended by itself after %.1f min (%s); last lines:\n",
                      minutes_since(start), launch.describe_exit().c_str());

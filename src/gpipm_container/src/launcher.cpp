@@ -78,6 +78,11 @@ msg::LoadNodeRequest make_load_request(const ComposableNodeSpec& n) {
   return rq;
 }
 
+// The request/reply service a container loads components through.
+std::string load_service_name(const ContainerSpec& c) {
+  return fully_qualified_node_name(c.ns.empty() ? "/" : c.ns, c.name) + "/_container/load_node";
+}
+
 std::string env_value(const char* name) {
   const char* v = std::getenv(name);
   return v != nullptr ? v : "";
@@ -192,7 +197,7 @@ int Launcher::run() {
   } loader;
   // Loads a container's components, one request each; false (and load_failed) when one fails.
   auto load_components = [&](const std::shared_ptr<Context>& ctx, const ContainerSpec& c) {
-    const std::string service = fully_qualified_node_name(c.ns.empty() ? "/" : c.ns, c.name) + "/_container/load_node";
+    const std::string service = load_service_name(c);
     Client<msg::LoadNodeRequest, msg::LoadNodeReply> client(ctx, service);
     if (!client.wait_for_service(options_.container_timeout)) {
       if (stop_loading) return false;
@@ -297,8 +302,7 @@ int Launcher::run() {
       const bool reload_components = p.container != nullptr && !p.container->nodes.empty();
       try {
         if (reload_components) {
-          service = fully_qualified_node_name(p.container->ns.empty() ? "/" : p.container->ns, p.name) +
-                    "/_container/load_node";
+          service = load_service_name(*p.container);
           if (!graph) graph = std::make_unique<GraphView>(Context::default_context());
           stale = load_participants(*graph, service);
         }
