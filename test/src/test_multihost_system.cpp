@@ -140,9 +140,11 @@ TEST_F(MultiHostSystem, TheRobotsLinkCutForFiveSecondsPausesTheCycleAndTheSessio
   EXPECT_TRUE(contains(out, "sorting finished: the table is empty")) << out;
   EXPECT_TRUE(contains(out, "/perception/descriptors")) << out;  // named in the pause
   EXPECT_TRUE(contains(out, "(its process or host is gone)")) << out;
+  // It waits a discovery period before anything new is published, so the server's recorder has the robot again.
+  EXPECT_TRUE(contains(out, "every required publisher is back; resuming in 1.5 s")) << out;
   for (std::size_t at = 0, end; (end = out.find('\n', at)) != std::string::npos; at = end + 1) {
     const std::string line = out.substr(at, end - at);
-    if (contains(line, "paused") || contains(line, "resumed") || contains(line, " again")) std::printf("%s\n", line.c_str());
+    if (contains(line, "paused") || contains(line, "resum") || contains(line, " again")) std::printf("%s\n", line.c_str());
   }
 
   // Every reliable sample the robot published reached the server's recorder: each view's objects and descriptors,

@@ -8,8 +8,9 @@
 // would take, so a replay shows whether perception, classification and the scene model reproduce the decisions.
 // While a required input has no publisher on the network (`required_publishers`; its process died or its host
 // is unreachable, which DDS declares when the participant's lease runs out), the cycle pauses with the reason on
-// `~/status` and in the log; when it is back the cycle resumes where it was: the view is requested again, or the
-// pending action sent again under its id (an executor answers a repeat with the result it already gave).
+// `~/status` and in the log; when it is back (for `resume_grace`, so that other hosts find it too) the cycle
+// resumes where it was: the view is requested again, or the pending action sent again under its id (an executor
+// answers a repeat with the result it already gave).
 // With `rounds` > 1 an empty table starts the next round instead of ending: "round N" on `round` (the simulator
 // lays a new table, the scene model starts empty), and cycles go on; a soak run is many rounds.
 #include <gpipm/component.hpp>
@@ -73,6 +74,10 @@ class SortingCoordinator : public gpipm::Node {
         "topics that must have a publisher somewhere on the network, else the cycle pauses (empty: state and result)");
     max_pause_ = std::chrono::duration<double>(declare_parameter<double>(
         "max_pause", 120.0, "seconds to wait for a missing required publisher before the session ends"));
+    resume_grace_ = std::chrono::duration<double>(declare_parameter<double>(
+        "resume_grace", 1.5,
+        "seconds the required publishers must be back before a paused cycle resumes (the other hosts, such as a "
+        "recorder's, find a rejoined host at its next discovery announcement, up to one SPDP interval later)"));
     trigger_ = create_publisher<msg::String>("trigger", gpipm::QoS::reliable(10));
     action_ = create_publisher<msg::SortingAction>("action", gpipm::QoS::reliable(10));
     report_ = create_publisher<msg::CycleReport>("report", gpipm::QoS::reliable(50));
@@ -139,6 +144,7 @@ class SortingCoordinator : public gpipm::Node {
     std::string missing;
     for (const auto& t : required_)
       if (published.count(t) == 0) missing += (missing.empty() ? "" : ", ") + t;
+    if (!missing.empty()) back_since_.reset();
     if (!missing.empty() && (!paused_ || missing != missing_)) {
       // Peers of one host are declared lost one by one, as each lease runs out: say so when the list changes.
       if (!paused_) paused_since_ = now_steady;
@@ -147,12 +153,20 @@ class SortingCoordinator : public gpipm::Node {
       set_status(phase_ == Phase::starting ? "waiting: no publisher of " + missing + " yet"
                                            : "paused in cycle " + std::to_string(cycle_) + ": no publisher of " +
                                                  missing + " (its process or host is gone)");
-    } else if (paused_ && now_steady - paused_since_ > max_pause_) {
+    } else if (!missing.empty() && paused_ && now_steady - paused_since_ > max_pause_) {
       finish("no publisher of " + missing_ + " for " + seconds(max_pause_) + " s" +
              (phase_ == Phase::starting ? ": is it running, under that name?" : ""));
       return false;
-    } else if (missing.empty() && paused_) {
+    } else if (missing.empty() && paused_ && phase_ != Phase::starting && !back_since_) {
+      // We see the publishers again, but a recorder on another host may not yet: DDS volatile samples written
+      // before its reader matches them never reach it, so the cycle waits before anything new is published.
+      back_since_ = now_steady;
+      if (resume_grace_.count() > 0)
+        get_logger().info("cycle %d: every required publisher is back; resuming in %.1f s, once the other hosts "
+                          "have found them too", cycle_, resume_grace_.count());
+    } else if (missing.empty() && paused_ && (phase_ == Phase::starting || now_steady - *back_since_ >= resume_grace_)) {
       paused_ = false;
+      back_since_.reset();
       const auto pause = now_steady - paused_since_;
       // The pause does not count against the cycle's timeouts.
       phase_started_ += std::chrono::duration_cast<Clock::duration>(pause);
@@ -338,7 +352,7 @@ class SortingCoordinator : public gpipm::Node {
   std::unique_ptr<so::Policy> policy_;
   int max_cycles_ = 40, rounds_ = 1, round_ = 1, round_first_cycle_ = 0;
   std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2}, retrigger_after_{4},
-      max_pause_{120}, round_delay_{0.5};
+      max_pause_{120}, round_delay_{0.5}, resume_grace_{1.5};
   int max_retries_ = 3, retries_ = 0;
   Clock::time_point cycle_started_;
   bool exit_when_done_ = false, follow_ = false;
@@ -363,6 +377,7 @@ class SortingCoordinator : public gpipm::Node {
   bool paused_ = false;
   std::string missing_;  // the required publishers missing when last reported
   Clock::time_point paused_since_, last_presence_check_;
+  std::optional<Clock::time_point> back_since_;  // when the missing publishers were all seen again
 };
 
 }  // namespace gpipm_sorting
