@@ -200,6 +200,30 @@ TEST(Launch, PlainNodeThatFinishesEndsTheLaunchCleanly) {
   EXPECT_TRUE(contains(r.output, "required process 'solo' finished")) << r.output;
 }
 
+TEST(Launch, ANodeRunsUnderItsLaunchPrefixOrTheOneGivenOnTheCommandLine) {
+  // The file's prefix: a shell that names the command it was given, then runs it.
+  const auto own = run_command({gpipm_exe(), "launch", data_file("prefixed_node.launch.yaml")}, 40s);
+  EXPECT_EQ(own.exit_code, 0) << own.output;
+  EXPECT_TRUE(contains(own.output, "under the prefix: ")) << own.output;
+  EXPECT_TRUE(contains(own.output, "discovery_peer 1 solo 5")) << own.output;
+  EXPECT_TRUE(contains(own.output, "peer solo heard 0 of 0")) << own.output;
+  // --prefix replaces it.
+  const auto given = run_command({gpipm_exe(), "launch", data_file("prefixed_node.launch.yaml"),
+                                  "--prefix=solo=sh -c 'echo given prefix; exec \"$0\" \"$@\"'"},
+                                 40s);
+  EXPECT_EQ(given.exit_code, 0) << given.output;
+  EXPECT_TRUE(contains(given.output, "given prefix")) << given.output;
+  EXPECT_FALSE(contains(given.output, "under the prefix")) << given.output;
+  EXPECT_TRUE(contains(given.output, "peer solo heard 0 of 0")) << given.output;
+  // A prefix for a name the file does not have is refused before anything starts.
+  const auto wrong = run_command({gpipm_exe(), "launch", data_file("prefixed_node.launch.yaml"),
+                                  "--prefix=sollo=valgrind"},
+                                 40s);
+  EXPECT_NE(wrong.exit_code, 0) << wrong.output;
+  EXPECT_TRUE(contains(wrong.output, "has no container or node named 'sollo'")) << wrong.output;
+  EXPECT_FALSE(contains(wrong.output, "started node")) << wrong.output;
+}
+
 TEST(Launch, UnsupportedExtraArgumentIsRefusedWithTheReason) {
   const auto r = run_command({gpipm_exe(), "launch", data_file("extra_arg.launch.yaml")}, 40s);
   EXPECT_NE(r.exit_code, 0) << r.output;

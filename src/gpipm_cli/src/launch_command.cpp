@@ -17,6 +17,12 @@ int launch_command(Args& args) {
   try {
     if (const char* hosts = std::getenv("GPIPM_HOSTS"); hosts != nullptr) options.hosts.map_all(hosts);
     for (const std::string& h : args.options("--host")) options.hosts.map(h);
+    for (const std::string& p : args.options("--prefix")) {
+      const auto eq = p.find('=');
+      if (eq == 0 || eq == std::string::npos)
+        throw std::invalid_argument("--prefix takes NAME=COMMAND (a container or node of the launch file), not '" + p + "'");
+      options.prefixes[p.substr(0, eq)] = launch::split_words(p.substr(eq + 1));
+    }
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }

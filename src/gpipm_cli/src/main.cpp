@@ -18,11 +18,13 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"launch", "run a launch file",
        "usage: gpipm launch FILE [name:=value ...] [--print] [--load-timeout SECONDS] [--duration SECONDS]\n"
-       "                    [--host NAME=NETNS ...]\n"
+       "                    [--host NAME=NETNS ...] [--prefix NAME=COMMAND ...]\n"
        "  Starts the containers and nodes of a *.launch.yaml file, loads the composable nodes, relays output,\n"
        "  and shuts everything down on SIGINT/SIGTERM (or after --duration). --print shows the resolved plan.\n"
        "  An entry with `host: NAME` runs in the network namespace mapped to NAME (--host, or\n"
-       "  GPIPM_HOSTS=NAME=NETNS,...), else in the namespace called NAME; localhost and this machine's name run here.",
+       "  GPIPM_HOSTS=NAME=NETNS,...), else in the namespace called NAME; localhost and this machine's name run here.\n"
+       "  --prefix runs the container or node NAME under COMMAND (\"heaptrack -o out/sim\", \"valgrind\"), in place of\n"
+       "  its launch-prefix key.",
        launch_command},
       {"component list", "components loaded in running containers",
        "usage: gpipm component list [CONTAINER] [--timeout SECONDS]\n"

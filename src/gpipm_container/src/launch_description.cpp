@@ -162,8 +162,9 @@ class Loader {
                                  const std::string& context, bool files_allowed) const;
   std::vector<Remap> remaps(const Scope& scope, const Fields& fields,
                             const std::string& context) const;
-  std::vector<std::string> node_args(const Scope& scope, const Fields& fields,
-                                     const std::string& context) const;
+  // A string split like a shell does, or a sequence of strings.
+  std::vector<std::string> words(const Scope& scope, const Fields& fields, const std::string& key,
+                                 const std::string& context) const;
   void register_name(const Scope& scope, const Fields& fields, const std::string& fqn,
                      const std::string& source, const std::string& what);
   std::string source_of(const Scope& scope, const YAML::Node& node) const {
@@ -505,15 +506,15 @@ std::vector<Remap> Loader::remaps(const Scope& scope, const Fields& fields,
   return result;
 }
 
-std::vector<std::string> Loader::node_args(const Scope& scope, const Fields& fields,
-                                           const std::string& context) const {
-  const Field* field = fields.find("args");
+std::vector<std::string> Loader::words(const Scope& scope, const Fields& fields, const std::string& key,
+                                       const std::string& context) const {
+  const Field* field = fields.find(key);
   if (field == nullptr || field->value.IsNull()) return {};
   std::vector<std::string> result;
   if (field->value.IsSequence()) {
     std::size_t index = 0;
     for (const YAML::Node& item : field->value) {
-      const std::string where = context + ": args[" + std::to_string(index++) + "]";
+      const std::string where = context + ": " + key + "[" + std::to_string(index++) + "]";
       if (!item.IsScalar()) fail(scope, item, where + " must be a string, not " + kind(item));
       result.push_back(substituted(scope, item, where));
     }
@@ -521,38 +522,14 @@ std::vector<std::string> Loader::node_args(const Scope& scope, const Fields& fie
   }
   if (!field->value.IsScalar()) {
     fail(scope, field->value,
-         context + ": 'args' must be a string or a sequence of strings, not " + kind(field->value));
+         context + ": '" + key + "' must be a string or a sequence of strings, not " + kind(field->value));
   }
-  // Split like a shell: whitespace separates, '...' and "..." group.
-  const std::string text = substituted(scope, field->value, context + ": 'args'");
-  std::string current;
-  bool in_word = false;
-  char quote = 0;
-  for (char c : text) {
-    if (quote != 0) {
-      if (c == quote) {
-        quote = 0;
-      } else {
-        current += c;
-      }
-    } else if (c == '\'' || c == '"') {
-      quote = c;
-      in_word = true;
-    } else if (std::isspace(static_cast<unsigned char>(c))) {
-      if (in_word) result.push_back(current);
-      current.clear();
-      in_word = false;
-    } else {
-      current += c;
-      in_word = true;
-    }
+  const std::string text = substituted(scope, field->value, context + ": '" + key + "'");
+  try {
+    return split_words(text);
+  } catch (const std::invalid_argument& e) {
+    fail(scope, field->value, context + ": '" + key + "' " + e.what());
   }
-  if (quote != 0) {
-    fail(scope, field->value,
-         context + ": 'args' has an unterminated " + std::string(1, quote) + " quote: " + text);
-  }
-  if (in_word) result.push_back(current);
-  return result;
 }
 
 void Loader::register_name(const Scope& scope, const Fields& fields, const std::string& fqn,
@@ -632,7 +609,7 @@ void Loader::container_action(Scope& scope, const YAML::Node& node, const YAML::
   const Fields fields =
       read_fields(scope, node, key, context,
                   {"pkg", "exec", "name", "namespace", "required", "respawn", "respawn_delay",
-                   "respawn_max_retries", "host", "composable_node"},
+                   "respawn_max_retries", "host", "launch-prefix", "composable_node"},
                   {"pkg", "exec", "name"});
   ContainerSpec container;
   container.source = source_of(scope, key);
@@ -653,6 +630,7 @@ void Loader::container_action(Scope& scope, const YAML::Node& node, const YAML::
   container.host = string_field(scope, fields, "host", context).value_or("");
   container.required = bool_field(scope, fields, "required", context, true);
   container.respawn = respawn_policy(scope, fields, context);
+  container.prefix = words(scope, fields, "launch-prefix", context);
   register_name(scope, fields, fully_qualified_name(container.ns, container.name), container.source,
                 context);
 
@@ -685,7 +663,7 @@ void Loader::node_action(Scope& scope, const YAML::Node& node, const YAML::Node&
   const Fields fields = read_fields(
       scope, node, key, context,
       {"pkg", "exec", "name", "namespace", "args", "required", "respawn", "respawn_delay", "respawn_max_retries",
-       "host", "param", "remap"},
+       "host", "launch-prefix", "param", "remap"},
       {"pkg", "exec", "name"});
   NodeSpec spec;
   spec.source = source_of(scope, key);
@@ -694,7 +672,8 @@ void Loader::node_action(Scope& scope, const YAML::Node& node, const YAML::Node&
   spec.name = node_name(scope, fields, context);
   spec.ns = namespace_field(scope, fields, context, "/");
   spec.host = string_field(scope, fields, "host", context).value_or("");
-  spec.args = node_args(scope, fields, context);
+  spec.args = words(scope, fields, "args", context);
+  spec.prefix = words(scope, fields, "launch-prefix", context);
   spec.required = bool_field(scope, fields, "required", context, false);
   spec.respawn = respawn_policy(scope, fields, context);
   spec.params = params(scope, fields, "param", context, true);
@@ -853,7 +832,43 @@ void print_remaps(std::ostringstream& out, const std::vector<Remap>& remaps,
   for (const Remap& r : remaps) out << indent << "remap " << r.from << " := " << r.to << "\n";
 }
 
+std::string prefix_text(const std::vector<std::string>& prefix) {
+  if (prefix.empty()) return "";
+  std::string out = ", under";
+  for (const std::string& w : prefix) out += " " + shell_quoted(w);
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::string> split_words(const std::string& text) {
+  std::vector<std::string> result;
+  std::string current;
+  bool in_word = false;
+  char quote = 0;
+  for (char c : text) {
+    if (quote != 0) {
+      if (c == quote) {
+        quote = 0;
+      } else {
+        current += c;
+      }
+    } else if (c == '\'' || c == '"') {
+      quote = c;
+      in_word = true;
+    } else if (std::isspace(static_cast<unsigned char>(c))) {
+      if (in_word) result.push_back(current);
+      current.clear();
+      in_word = false;
+    } else {
+      current += c;
+      in_word = true;
+    }
+  }
+  if (quote != 0) throw std::invalid_argument("has an unterminated " + std::string(1, quote) + " quote: " + text);
+  if (in_word) result.push_back(current);
+  return result;
+}
 
 std::string LaunchPlan::to_string() const {
   std::ostringstream out;
@@ -863,7 +878,7 @@ std::string LaunchPlan::to_string() const {
     out << "set_env " << e.name << "=" << shell_quoted(e.value) << "  [" << e.source << "]\n";
   for (const ContainerSpec& c : containers) {
     out << "container " << fully_qualified_name(c.ns, c.name) << "  (" << c.pkg << "/" << c.exec
-        << (c.required ? ", required" : ", optional") << respawn_text(c.respawn)
+        << (c.required ? ", required" : ", optional") << respawn_text(c.respawn) << prefix_text(c.prefix)
         << (c.host.empty() ? std::string() : ", host " + c.host) << ")  [" << c.source << "]\n";
     for (const ComposableNodeSpec& n : c.nodes) {
       out << "  component " << fully_qualified_name(n.ns, n.name) << "  " << n.plugin << " ("
@@ -875,7 +890,7 @@ std::string LaunchPlan::to_string() const {
   }
   for (const NodeSpec& n : nodes) {
     out << "node " << fully_qualified_name(n.ns, n.name) << "  (" << n.pkg << "/" << n.exec
-        << (n.required ? ", required" : ", optional") << respawn_text(n.respawn)
+        << (n.required ? ", required" : ", optional") << respawn_text(n.respawn) << prefix_text(n.prefix)
         << (n.host.empty() ? std::string() : ", host " + n.host) << ")  [" << n.source << "]\n";
     if (!n.args.empty()) {
       out << "    args";

@@ -140,6 +140,13 @@ int Launcher::run() {
       if (::setenv(e.name.c_str(), e.value.c_str(), 1) != 0)
         throw std::runtime_error(e.source + ": cannot set " + e.name + ": " + std::strerror(errno));
     }
+    // A process's launch-prefix, or the one the command line gives for it.
+    const auto append_prefix = [&](std::vector<std::string>& argv, const std::string& name,
+                                   const std::vector<std::string>& from_file) {
+      const auto given = options_.prefixes.find(name);
+      const auto& prefix = given != options_.prefixes.end() ? given->second : from_file;
+      argv.insert(argv.end(), prefix.begin(), prefix.end());
+    };
     // Every command line, with its host's prefix, is made (and every placement checked) before the first process
     // starts.
     for (const auto& c : plan_.containers) {
@@ -147,6 +154,7 @@ int Launcher::run() {
       p.kind = "container", p.name = c.name, p.host = c.host, p.required = c.required, p.respawn = c.respawn;
       p.container = &c;
       p.argv = options_.hosts.command_prefix(c.host, "container '" + c.name + "' (" + c.source + ")");
+      append_prefix(p.argv, c.name, c.prefix);
       p.argv.push_back(find_executable(c.pkg, c.exec));
       const auto extra = ros_args(c.name, c.ns, {}, {});
       p.argv.insert(p.argv.end(), extra.begin(), extra.end());
@@ -156,12 +164,17 @@ int Launcher::run() {
       Proc p;
       p.kind = "node", p.name = n.name, p.host = n.host, p.required = n.required, p.respawn = n.respawn;
       p.argv = options_.hosts.command_prefix(n.host, "node '" + n.name + "' (" + n.source + ")");
+      append_prefix(p.argv, n.name, n.prefix);
       p.argv.push_back(find_executable(n.pkg, n.exec));
       p.argv.insert(p.argv.end(), n.args.begin(), n.args.end());
       const auto extra = ros_args(n.name, n.ns, n.remaps, n.params);
       p.argv.insert(p.argv.end(), extra.begin(), extra.end());
       procs.push_back(std::move(p));
     }
+    for (const auto& [name, prefix] : options_.prefixes)
+      if (std::none_of(procs.begin(), procs.end(), [&](const Proc& p) { return p.name == name; }))
+        throw std::runtime_error("--prefix " + name + "=...: " + plan_.file + " has no container or node named '" +
+                                 name + "'");
     // DDS Security: every process runs as the enclave of its name, the launcher (which loads the components) as
     // 'launcher'; a missing enclave is reported for all of them at once, before anything starts.
     const bool secure = !env_value("GPIPM_SECURITY_KEYSTORE").empty();

@@ -406,7 +406,10 @@ INSTANTIATE_TEST_SUITE_P(
                   "'respawn_max_retries' without 'respawn: true'"},
         ErrorCase{"respawn retries not whole",
                   "launch:\n  - node: {pkg: p, exec: e, name: n, respawn: true, respawn_max_retries: 1.5}\n", 2, 0,
-                  "'respawn_max_retries' must be a whole number"}));
+                  "'respawn_max_retries' must be a whole number"},
+        ErrorCase{"launch-prefix with an open quote",
+                  "launch:\n  - node: {pkg: p, exec: e, name: n, launch-prefix: \"gdb -ex 'run --args\"}\n", 2, 0,
+                  "'launch-prefix' has an unterminated ' quote"}));
 
 TEST(LoadLaunchFile, RespawnOfContainersAndNodes) {
   TempDir dir;
@@ -422,6 +425,23 @@ TEST(LoadLaunchFile, RespawnOfContainersAndNodes) {
   EXPECT_EQ(plan.containers[0].respawn.max_retries, 2);
   EXPECT_FALSE(plan.nodes[0].respawn.enabled);
   EXPECT_TRUE(contains(plan.to_string(), "respawn (after 0.5 s, at most 2 times)")) << plan.to_string();
+}
+
+TEST(LoadLaunchFile, LaunchPrefixOfContainersAndNodesIsSplitLikeAShell) {
+  TempDir dir;
+  const std::string path = dir.write("bringup/prefix.launch.yaml",
+                                     "launch:\n  - arg: {name: out, default: /tmp/h}\n"
+                                     "  - node_container: {pkg: gpipm_container, exec: component_container, name: c,"
+                                     " launch-prefix: \"heaptrack -o '$(var out) c'\"}\n"
+                                     "  - node: {pkg: p, exec: e, name: n, launch-prefix: [valgrind, --leak-check=full]}\n"
+                                     "  - node: {pkg: p, exec: e, name: m}\n");
+  const LaunchPlan plan = load_launch_file(path, {}, fake_resolver);
+  EXPECT_EQ(plan.containers[0].prefix, (std::vector<std::string>{"heaptrack", "-o", "/tmp/h c"}));
+  EXPECT_EQ(plan.nodes[0].prefix, (std::vector<std::string>{"valgrind", "--leak-check=full"}));
+  EXPECT_TRUE(plan.nodes[1].prefix.empty());
+  EXPECT_TRUE(contains(plan.to_string(), "under heaptrack -o '/tmp/h c'")) << plan.to_string();
+  EXPECT_EQ(split_words("a  'b c'\t\"d\"e"), (std::vector<std::string>{"a", "b c", "de"}));
+  EXPECT_THROW(split_words("x \"y"), std::invalid_argument);
 }
 
 TEST(LoadLaunchFile, SetEnvIsKeptInOrderWithSubstitutions) {

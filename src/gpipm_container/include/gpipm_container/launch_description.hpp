@@ -7,7 +7,7 @@
 //     - let: {name: tag, value: "$(var scene)_2"}
 //     - node_container:
 //         {pkg: gpipm_container, exec: component_container, name: perception, namespace: "",
-//          required: true, host: robot,
+//          required: true, host: robot, launch-prefix: "heaptrack -o /tmp/perception",
 //          composable_node: [{pkg: gpipm_sim, plugin: gpipm_sim::RgbdSensor, name: sensor,
 //                             namespace: "", param: [{from: config/sim.params.yaml},
 //                             {name: scene, value: $(var scene)}],
@@ -90,6 +90,7 @@ struct RespawnPolicy {
 
 struct ContainerSpec {
   std::string pkg, exec, name, ns, host;
+  std::vector<std::string> prefix;  // launch-prefix: what the process runs under (valgrind, heaptrack, gdb --args)
   bool required = true;
   RespawnPolicy respawn;
   std::vector<ComposableNodeSpec> nodes;
@@ -99,6 +100,7 @@ struct ContainerSpec {
 struct NodeSpec {
   std::string pkg, exec, name, ns, host;
   std::vector<std::string> args;  // "args" split like a shell does (whitespace, '...', "...")
+  std::vector<std::string> prefix;  // launch-prefix, as for a container
   bool required = false;
   RespawnPolicy respawn;
   std::vector<ParamEntry> params;
@@ -120,6 +122,10 @@ struct LaunchPlan {
   std::vector<NodeSpec> nodes;
   std::string to_string() const;  // human-readable, for `gpipm launch --print`
 };
+
+// "a 'b c' d" -> {a, "b c", d}: whitespace separates, '...' and "..." group (no escapes, no expansion).
+// Throws std::invalid_argument on an unterminated quote.
+std::vector<std::string> split_words(const std::string& text);
 
 // "/" + "cam" -> "/cam"; "/robot" + "cam" -> "/robot/cam".
 std::string fully_qualified_name(const std::string& ns, const std::string& name);

@@ -5,6 +5,7 @@
 // lines). The exit code is 0 after a clean shutdown, non-zero when a required process failed or a load failed.
 // The plan's set_env settings go into the launcher's own environment first; every process inherits them.
 #include <chrono>
+#include <map>
 #include <ostream>
 #include <string>
 
@@ -19,6 +20,8 @@ struct LauncherOptions {
   std::chrono::milliseconds shutdown_timeout{4000};    // after SIGINT, before SIGTERM, then SIGKILL
   std::chrono::milliseconds run_for{0};                // > 0: shut down cleanly after this long
   HostPlacement hosts;                                 // where entries with a `host:` run
+  // NAME -> command a process runs under, in place of its launch-prefix (`gpipm launch --prefix NAME=COMMAND`).
+  std::map<std::string, std::vector<std::string>> prefixes;
 };
 
 class Launcher {
