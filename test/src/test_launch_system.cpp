@@ -201,24 +201,25 @@ TEST(Launch, PlainNodeThatFinishesEndsTheLaunchCleanly) {
 }
 
 TEST(Launch, ANodeRunsUnderItsLaunchPrefixOrTheOneGivenOnTheCommandLine) {
+  const auto launch = [](std::vector<std::string> extra) {
+    std::vector<std::string> argv{gpipm_exe(), "launch", data_file("prefixed_node.launch.yaml")};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return run_command(argv, 40s);
+  };
   // The file's prefix: a shell that names the command it was given, then runs it.
-  const auto own = run_command({gpipm_exe(), "launch", data_file("prefixed_node.launch.yaml")}, 40s);
+  const auto own = launch({});
   EXPECT_EQ(own.exit_code, 0) << own.output;
   EXPECT_TRUE(contains(own.output, "under the prefix: ")) << own.output;
   EXPECT_TRUE(contains(own.output, "discovery_peer 1 solo 5")) << own.output;
   EXPECT_TRUE(contains(own.output, "peer solo heard 0 of 0")) << own.output;
   // --prefix replaces it.
-  const auto given = run_command({gpipm_exe(), "launch", data_file("prefixed_node.launch.yaml"),
-                                  "--prefix=solo=sh -c 'echo given prefix; exec \"$0\" \"$@\"'"},
-                                 40s);
+  const auto given = launch({"--prefix=solo=sh -c 'echo given prefix; exec \"$0\" \"$@\"'"});
   EXPECT_EQ(given.exit_code, 0) << given.output;
   EXPECT_TRUE(contains(given.output, "given prefix")) << given.output;
   EXPECT_FALSE(contains(given.output, "under the prefix")) << given.output;
   EXPECT_TRUE(contains(given.output, "peer solo heard 0 of 0")) << given.output;
   // A prefix for a name the file does not have is refused before anything starts.
-  const auto wrong = run_command({gpipm_exe(), "launch", data_file("prefixed_node.launch.yaml"),
-                                  "--prefix=sollo=valgrind"},
-                                 40s);
+  const auto wrong = launch({"--prefix=sollo=valgrind"});
   EXPECT_NE(wrong.exit_code, 0) << wrong.output;
   EXPECT_TRUE(contains(wrong.output, "has no container or node named 'sollo'")) << wrong.output;
   EXPECT_FALSE(contains(wrong.output, "started node")) << wrong.output;
