@@ -11,9 +11,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <thread>
 
+#include <gpipm_interfaces/msg/action_result.hpp>
+#include <gpipm_interfaces/msg/class_hypotheses.hpp>
+#include <gpipm_interfaces/msg/cycle_report.hpp>
+#include <gpipm_interfaces/msg/object_descriptors.hpp>
+#include <gpipm_interfaces/msg/segmented_objects.hpp>
+
 #include "gpipm_bag/mcap_reader.hpp"
+#include "gpipm_bag/recorded_message.hpp"
 #include "process_helpers.hpp"
 #include "sorting_test_data.hpp"
 #include "test_network.hpp"
@@ -24,6 +32,34 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 namespace {
+
+// What identifies each message of a recording on the topics the link-cut test checks.
+struct RecordedKeys {
+  using Stamp = std::pair<int32_t, uint32_t>;
+  std::set<Stamp> objects, descriptors, hypotheses;  // header stamps (each view's, carried along the chain)
+  std::set<uint64_t> results, reports;               // action ids
+  uint64_t worlds = 0;
+};
+
+RecordedKeys recorded_keys(const std::string& file) {
+  namespace msg = gpipm_interfaces::msg;
+  const auto stamp = [](const msg::Header& h) { return RecordedKeys::Stamp{h.stamp.sec, h.stamp.nanosec}; };
+  RecordedKeys k;
+  bag::McapReader reader(file);
+  reader.read_messages([&](const bag::MessageView& m) {
+    const std::string& topic = m.channel->topic;
+    if (topic == "/perception/objects") k.objects.insert(stamp(bag::decode_recorded<msg::SegmentedObjects>(m, file).header));
+    if (topic == "/perception/descriptors")
+      k.descriptors.insert(stamp(bag::decode_recorded<msg::ObjectDescriptors>(m, file).header));
+    if (topic == "/perception/hypotheses")
+      k.hypotheses.insert(stamp(bag::decode_recorded<msg::ClassHypotheses>(m, file).header));
+    if (topic == "/sim/result") k.results.insert(bag::decode_recorded<msg::ActionResult>(m, file).action_id);
+    if (topic == "/sorting/report") k.reports.insert(bag::decode_recorded<msg::CycleReport>(m, file).action.action_id);
+    if (topic == "/sim/world") ++k.worlds;
+    return true;
+  });
+  return k;
+}
 
 class MultiHostSystem : public SmallSortingSetupTest {
  protected:
@@ -147,14 +183,16 @@ TEST_F(MultiHostSystem, TheRobotsLinkCutForFiveSecondsPausesTheCycleAndTheSessio
     if (contains(line, "paused") || contains(line, "resum") || contains(line, " again")) std::printf("%s\n", line.c_str());
   }
 
-  // Every reliable sample the robot published reached the server's recorder: each view's objects and descriptors,
-  // and each action's result, and the coordinator's reports.
-  const auto n = recorded_counts(path("cut.mcap"));
-  const auto count = [&](const char* topic) { return n.count(topic) ? n.at(topic) : 0; };
-  EXPECT_EQ(count("/perception/objects"), count("/perception/descriptors"));
-  EXPECT_EQ(count("/perception/hypotheses"), count("/perception/descriptors"));
-  EXPECT_EQ(count("/sim/result"), count("/sorting/report"));
-  EXPECT_GE(count("/sim/world"), 5u);
+  // Every reliable sample of the robot that the workstation acted on reached the server's recorder too, message by
+  // message: the descriptors of each view the classifier answered (same stamp), the objects of that view, and the
+  // result of each action the coordinator reported (same action id).
+  const RecordedKeys keys = recorded_keys(path("cut.mcap"));
+  EXPECT_FALSE(keys.hypotheses.empty());
+  EXPECT_EQ(keys.descriptors, keys.hypotheses) << "views the classifier answered and the server has descriptors of";
+  EXPECT_EQ(keys.objects, keys.descriptors);
+  EXPECT_FALSE(keys.reports.empty());
+  EXPECT_EQ(keys.results, keys.reports) << "actions reported and the server has results of";
+  EXPECT_GE(keys.worlds, 5u);
 }
 
 TEST_F(MultiHostSystem, TheRobotsPerceptionContainerKilledIsRestartedThereAndTheSessionRecovers) {

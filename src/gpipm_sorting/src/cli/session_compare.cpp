@@ -9,11 +9,12 @@
 #include <utility>
 
 #include "gpipm_bag/mcap_reader.hpp"
-#include "recorded_message.hpp"
+#include "gpipm_bag/recorded_message.hpp"
 
 namespace gpipm::sorting {
 
 namespace msg = gpipm_interfaces::msg;
+using gpipm::bag::decode_recorded;
 using gpipm::command_line::UsageError;
 
 namespace {

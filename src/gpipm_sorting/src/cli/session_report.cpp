@@ -1,6 +1,6 @@
 #include "session_report.hpp"
 
-#include "recorded_message.hpp"
+#include "gpipm_bag/recorded_message.hpp"
 #include "sample_statistics.hpp"
 
 #include <gpipm/command_line.hpp>
@@ -20,6 +20,7 @@
 namespace gpipm::sorting {
 
 namespace msg = gpipm_interfaces::msg;
+using gpipm::bag::decode_recorded;
 using gpipm::command_line::UsageError;
 
 int report_command(const std::vector<std::string>& args) {
