@@ -20,7 +20,7 @@ SimOperator::SimOperator(uint64_t seed, OperatorOptions options) : options_(opti
 ActionResult SimOperator::apply(World& world, const Action& action) {
   ActionResult result;
   result.action = action;
-  result.step = log_.size() + 1;
+  result.step = ++steps_;
   const WorldObject* object = action.type == Action::Type::noop ? nullptr : world.find(action.object_id);
   if (action.type != Action::Type::noop && !object) {
     std::ostringstream s;
@@ -46,9 +46,10 @@ ActionResult SimOperator::apply(World& world, const Action& action) {
     }
   } else {
     result = move(world, action);
-    result.step = log_.size() + 1;
+    result.step = steps_;
   }
   log_.push_back(result);
+  while (log_.size() > options_.log_capacity) log_.pop_front();
   return result;
 }
 

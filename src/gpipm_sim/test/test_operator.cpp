@@ -95,6 +95,18 @@ TEST(SimOperator, InvalidActionsAreRefusedAndChangeNothing) {
   EXPECT_EQ(op.log().back().step, 4u);
 }
 
+TEST(SimOperator, LogKeepsTheLatestResultsAndStepsCountEveryAction) {
+  World world = generate_world(23, 5);
+  OperatorOptions options;
+  options.log_capacity = 3;
+  SimOperator op(3, options);
+  for (int i = 0; i < 5; ++i) op.apply(world, Action::noop());
+  EXPECT_EQ(op.steps(), 5u);
+  ASSERT_EQ(op.log().size(), 3u);
+  EXPECT_EQ(op.log().front().step, 3u);
+  EXPECT_EQ(op.log().back().step, 5u);
+}
+
 TEST(SimOperator, NoFreeSpotOnACrowdedTable) {
   // Ten objects on a 1.2 x 0.8 m table and a wish for 80 cm of free space around the moved one.
   World world = generate_world(24, 10);

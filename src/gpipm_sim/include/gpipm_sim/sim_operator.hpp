@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,8 @@ struct OperatorOptions {
   // An isolated object is also turned about the vertical by 90 to 270 degrees, as a hand setting it apart would:
   // the camera then sees another side of it, which is what makes looking again informative.
   bool turn_on_isolate = true;
+  // log() keeps the most recent results only: a soak of thousands of actions would otherwise grow by each one.
+  std::size_t log_capacity = 1000;
 };
 
 class SimOperator {
@@ -50,13 +53,16 @@ class SimOperator {
   // Objects of the world must be prepared. Never throws for a bad action: it is refused in the result.
   ActionResult apply(World& world, const Action& action);
 
-  const std::vector<ActionResult>& log() const { return log_; }
+  // The latest results (at most options.log_capacity), oldest first; steps count every action since construction.
+  const std::deque<ActionResult>& log() const { return log_; }
+  std::size_t steps() const { return steps_; }
 
  private:
   ActionResult move(World& world, const Action& action);
   OperatorOptions options_;
   Random random_;
-  std::vector<ActionResult> log_;
+  std::deque<ActionResult> log_;
+  std::size_t steps_ = 0;
 };
 
 // What an arm told "the object at this point" grasps: the object on the table whose footprint (the xy box of its
