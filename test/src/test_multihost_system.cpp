@@ -78,14 +78,22 @@ class MultiHostSystem : public SmallSortingSetupTest {
     for (const char* host : {"robot", "workstation", "server"}) args.push_back(std::string("--host=") + host + "=" + net.netns(host));
     return net.on("control", launch_in_workspace(args));
   }
-  // Frames on the robot's link, and those with the world's YAML text ("orientation:" of each object) in clear.
-  static std::unique_ptr<Background> watch_robot_link(const TestNetwork& net) {
-    auto capture = std::make_unique<Background>(
-        net.on("robot", {"/usr/bin/python3", data_file("count_marker_frames.py"), "gpipm0", "600", "orientation:"}),
-        "capture");
-    EXPECT_TRUE(capture->wait_for_text("capturing on gpipm0", 20s)) << capture->output();
+  // count_marker_frames.py on `ifname`, run by `on` (a host's `ip netns exec`, or nothing for this machine's own
+  // namespace), once it is capturing.
+  static std::unique_ptr<Background> watch(std::vector<std::string> on, const std::string& ifname,
+                                           const std::string& marker) {
+    const std::vector<std::string> script{"/usr/bin/python3", data_file("count_marker_frames.py"), ifname, "600", marker};
+    on.insert(on.end(), script.begin(), script.end());
+    auto capture = std::make_unique<Background>(on, "capture");
+    EXPECT_TRUE(capture->wait_for_text("capturing on " + ifname, 20s)) << capture->output();
     return capture;
   }
+  // Frames on the robot's link, and those with the world's YAML text ("orientation:" of each object) in clear.
+  static std::unique_ptr<Background> watch_robot_link(const TestNetwork& net) {
+    return watch(net.on("robot", {}), "gpipm0", "orientation:");
+  }
+  // Frames on this machine's own interfaces but loopback, and those holding a DDS (RTPS) message.
+  static std::unique_ptr<Background> watch_machine() { return watch({}, "not-lo", "RTPS"); }
   static std::pair<long, long> frames_and_marked(Background& capture) {
     capture.stop(SIGINT, 20s);
     const std::string& out = capture.output();
@@ -100,6 +108,7 @@ class MultiHostSystem : public SmallSortingSetupTest {
 TEST_F(MultiHostSystem, ThreeHostsSortTheTableAndTheServerRecordsEveryTopic) {
   TestNetwork net({"control", "robot", "workstation", "server"});
   const auto capture = watch_robot_link(net);
+  const auto machine = watch_machine();
   const auto robot_before = net.link_bytes("robot");
   const CommandResult r = run_command(demo_launch(net, path("session.mcap")), 300s);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -124,6 +133,23 @@ TEST_F(MultiHostSystem, ThreeHostsSortTheTableAndTheServerRecordsEveryTopic) {
   const auto [frames, marked] = frames_and_marked(*capture);
   EXPECT_GT(marked, 0) << frames << " frames, " << capture->output();
   std::printf("robot link, plain DDS: %ld frames, %ld with the world's text in clear\n", frames, marked);
+  // Nothing of it reached the machine's own interfaces: the hosts' links exist only inside their namespaces.
+  const auto [machine_frames, machine_rtps] = frames_and_marked(*machine);
+  EXPECT_EQ(machine_rtps, 0) << machine->output();
+  std::printf("this machine's interfaces but loopback: %ld frames, %ld DDS messages\n", machine_frames, machine_rtps);
+}
+
+TEST_F(MultiHostSystem, OnOneMachineTheDemoKeepsEveryDdsMessageOnLoopback) {
+  const auto machine = watch_machine();
+  const CommandResult r = run_command(
+      launch_in_workspace({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
+                           "world:=" + path("world.yaml")}),
+      300s);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "sorting finished: the table is empty")) << r.output;
+  const auto [frames, rtps] = frames_and_marked(*machine);
+  EXPECT_EQ(rtps, 0) << machine->output();
+  std::printf("the demo on loopback; this machine's other interfaces: %ld frames, %ld DDS messages\n", frames, rtps);
 }
 
 TEST_F(MultiHostSystem, WithDdsSecurityThreeHostsSortAsBeforeAndNothingCrossesTheLinkInClear) {
