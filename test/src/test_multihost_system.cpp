@@ -143,7 +143,7 @@ TEST_F(MultiHostSystem, OnOneMachineTheDemoKeepsEveryDdsMessageOnLoopback) {
   const auto machine = watch_machine();
   const CommandResult r = run_command(
       launch_in_workspace({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"),
-                           "world:=" + path("world.yaml")}),
+                           "world:=" + path("world.yaml"), "record:=" + path("loopback.mcap")}),
       300s);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "sorting finished: the table is empty")) << r.output;
