@@ -197,3 +197,31 @@ TEST(Dds, RecycledMessagesNeverOverwriteOnesStillHeld) {
         << "a held message was overwritten by a later one (" << i << ")";
   }
 }
+
+TEST(IntraProcess, LoanedMessagesComeBackOnlyWhenNobodyHoldsThem) {
+  Node node("loan_node", "/t9", quiet());
+  SingleThreadedExecutor ex;
+  ex.add_node(node);
+  std::vector<std::shared_ptr<const PointCloud2>> held;
+  auto sub = node.create_subscription<PointCloud2>("cloud", QoS::reliable(10),
+                                                   [&](const std::shared_ptr<const PointCloud2>& m) { held.push_back(m); });
+  auto pub = node.create_publisher<PointCloud2>("cloud", QoS::reliable(10));
+  auto publish = [&](uint8_t value) {
+    std::shared_ptr<PointCloud2> m = pub->loan();
+    m->width = value;
+    m->data.assign(4096, value);
+    const PointCloud2* address = m.get();
+    pub->publish(std::shared_ptr<const PointCloud2>(std::move(m)));
+    EXPECT_TRUE(ex.spin_until([&] { return !held.empty() && held.back()->width == value; }, 2s));
+    return address;
+  };
+  const PointCloud2* first = publish(1);
+  const PointCloud2* second = publish(2);
+  EXPECT_NE(first, second) << "a message the subscription still holds was lent again";
+  EXPECT_TRUE(std::all_of(held[0]->data.begin(), held[0]->data.end(), [](uint8_t v) { return v == 1; }));
+
+  held.clear();  // now only the publisher's pool holds them: the next loan is one of them, its buffer kept
+  std::shared_ptr<PointCloud2> again = pub->loan();
+  EXPECT_TRUE(again.get() == first || again.get() == second);
+  EXPECT_GE(again->data.capacity(), 4096u);
+}

@@ -13,6 +13,7 @@
 #include "gpipm/dds_entity.hpp"
 #include "gpipm/dds_error.hpp"
 #include "gpipm/intra_process.hpp"
+#include "gpipm/message_pool.hpp"
 #include "gpipm/names.hpp"
 #include "gpipm/peer_status.hpp"
 #include "gpipm/qos.hpp"
@@ -66,6 +67,11 @@ class Publisher : public PublisherBase {
   Publisher(std::shared_ptr<Context> context, const std::string& topic_fqn, const QoS& qos)
       : PublisherBase(std::move(context), topic_fqn, Traits::type_name, Traits::descriptor(), qos) {}
 
+  // A message to fill and publish that keeps its vectors' capacity from the last time (message_pool.hpp): one this
+  // publisher published before and nobody holds any more, with its old contents, or a new one. For large messages
+  // published again and again, such as camera frames. Every field must be set before publishing it.
+  std::shared_ptr<T> loan() { return loans_.acquire(); }
+
   void publish(std::shared_ptr<const T> message) {
     context_->intra_process().publish(intra_id_, message);
     if (needs_dds()) {
@@ -78,6 +84,9 @@ class Publisher : public PublisherBase {
   }
   void publish(const T& message) { publish(std::make_shared<const T>(message)); }
   void publish(T&& message) { publish(std::make_shared<const T>(std::move(message))); }
+
+ private:
+  MessagePool<T> loans_;
 };
 
 }  // namespace gpipm

@@ -16,6 +16,7 @@
 #include "gpipm/context.hpp"
 #include "gpipm/dds_entity.hpp"
 #include "gpipm/intra_process.hpp"
+#include "gpipm/message_pool.hpp"
 #include "gpipm/peer_status.hpp"
 #include "gpipm/qos.hpp"
 #include "gpipm/waitable.hpp"
@@ -138,7 +139,7 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
   // the message (one copy; the C struct route would copy twice).
   void take_from_dds() {
     take_serialized([this](const void* bytes, size_t size) {
-      std::shared_ptr<T> m = recycled_message();
+      std::shared_ptr<T> m = pool_.acquire();
       gpipm_interfaces::CdrReader in(bytes, size, Traits::type_name);
       Traits::from_cdr(in, *m);
       std::lock_guard<std::mutex> lock(mutex_);
@@ -146,18 +147,8 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
     });
   }
 
-  // A message delivered earlier that nobody holds any more (only this pool does), else a new one. Converting into
-  // it reuses its vectors' capacity. Only the waiting thread calls this; use_count() == 1 means no one else can
-  // still get at it.
-  std::shared_ptr<T> recycled_message() {
-    for (auto& p : pool_)
-      if (p.use_count() == 1) return p;
-    auto m = std::make_shared<T>();
-    if (pool_.size() < kPoolSize) pool_.push_back(m);
-    return m;
-  }
-  static constexpr size_t kPoolSize = 4;
-  std::vector<std::shared_ptr<T>> pool_;
+  // Converting into a message delivered earlier that nobody holds any more reuses its vectors' capacity.
+  MessagePool<T> pool_;
 
   Callback callback_;
   std::mutex mutex_;
