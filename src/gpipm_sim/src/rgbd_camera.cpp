@@ -17,7 +17,7 @@ struct DrawnMesh {
   const TriangleMesh* mesh;
   int32_t object_id;
   int32_t first_triangle;
-  std::vector<Eigen::Vector3f> camera_vertices;
+  const std::vector<Eigen::Vector3f>* camera_vertices;
   // Mesh files without colours (the YCB scans) are painted in the object's colour.
   bool use_object_colour = false;
   Rgb8 object_colour;
@@ -25,7 +25,13 @@ struct DrawnMesh {
 
 }  // namespace
 
-RgbdFrame RgbdCamera::render(const World& input) {
+RgbdFrame RgbdCamera::render(const World& world) {
+  RgbdFrame frame;
+  render(world, frame);
+  return frame;
+}
+
+void RgbdCamera::render(const World& input, RgbdFrame& frame) {
   const auto start = std::chrono::steady_clock::now();
   const World* world = &input;
   World prepared;
@@ -41,26 +47,27 @@ RgbdFrame RgbdCamera::render(const World& input) {
   std::vector<DrawnMesh> drawn;
   drawn.reserve(world->objects.size() + 1);
   int32_t next = 0;
+  if (camera_vertices_.size() < world->objects.size() + 1) camera_vertices_.resize(world->objects.size() + 1);
   auto add = [&](const TriangleMesh& mesh, int32_t id, const Eigen::Isometry3d& world_T_model,
                  const WorldObject* object) {
-    DrawnMesh d{&mesh, id, next, {}, false, {}};
+    std::vector<Eigen::Vector3f>& vertices = camera_vertices_[drawn.size()];
+    DrawnMesh d{&mesh, id, next, &vertices, false, {}};
     if (object && !object->mesh_file.empty() && mesh.face_colours.empty()) {
       d.use_object_colour = true;
       d.object_colour = object->model.colour;
     }
     const Eigen::Isometry3f camera_T_model = (camera_T_world * world_T_model).cast<float>();
-    d.camera_vertices.resize(mesh.vertices.size());
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) d.camera_vertices[i] = camera_T_model * mesh.vertices[i];
+    vertices.resize(mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) vertices[i] = camera_T_model * mesh.vertices[i];
     next += static_cast<int32_t>(mesh.faces.size());
-    drawn.push_back(std::move(d));
+    drawn.push_back(d);
   };
   add(table, kTableId, Eigen::Isometry3d::Identity(), nullptr);
   for (const auto& o : world->objects) add(*o.mesh, o.id, o.pose, &o);
 
   buffer_.reset(w, h);
-  for (const auto& d : drawn) rasteriser_.draw(d.camera_vertices, d.mesh->faces, d.first_triangle, buffer_);
+  for (const auto& d : drawn) rasteriser_.draw(*d.camera_vertices, d.mesh->faces, d.first_triangle, buffer_);
 
-  RgbdFrame frame;
   frame.intrinsics = intrinsics_;
   frame.world_T_camera = pose_;
   const std::size_t n = static_cast<std::size_t>(w) * h;
@@ -68,7 +75,8 @@ RgbdFrame RgbdCamera::render(const World& input) {
   frame.depth.assign(n, nan);
   frame.colour.assign(n, Rgb8{0, 0, 0});
   frame.object_id.assign(n, kNoObject);
-  std::vector<float> cos_incidence(n, 1.0f);
+  std::vector<float>& cos_incidence = cos_incidence_;
+  cos_incidence.assign(n, 1.0f);
 
   // Light from above and behind the viewer, in the camera frame.
   const Eigen::Vector3f light = (camera_T_world.linear() * Eigen::Vector3d(0.3, -0.6, 1.0).normalized()).cast<float>();
@@ -84,8 +92,9 @@ RgbdFrame RgbdCamera::render(const World& input) {
                                        [](int32_t id, const DrawnMesh& d) { return id < d.first_triangle; }) - 1;
       const std::size_t f = static_cast<std::size_t>(t - it->first_triangle);
       const Face& face = it->mesh->faces[f];
-      const Eigen::Vector3f& a = it->camera_vertices[face[0]];
-      Eigen::Vector3f normal = (it->camera_vertices[face[1]] - a).cross(it->camera_vertices[face[2]] - a);
+      const std::vector<Eigen::Vector3f>& vertices = *it->camera_vertices;
+      const Eigen::Vector3f& a = vertices[face[0]];
+      Eigen::Vector3f normal = (vertices[face[1]] - a).cross(vertices[face[2]] - a);
       const float len = normal.norm();
       normal = len > 0 ? Eigen::Vector3f(normal / len) : Eigen::Vector3f(0, 0, -1);
       const Eigen::Vector3f ray = Eigen::Vector3f((u - cx) / fx, (v - cy) / fy, 1.0f).normalized();
@@ -127,7 +136,6 @@ RgbdFrame RgbdCamera::render(const World& input) {
   frame.cloud.is_dense = dense;
   frame.render_milliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return frame;
 }
 
 }  // namespace gpipm::sim

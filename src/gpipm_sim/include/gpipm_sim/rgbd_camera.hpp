@@ -53,6 +53,9 @@ class RgbdCamera {
   // Objects must be prepared (prepare(world)); unprepared objects are prepared on a copy. The noise draws
   // continue from frame to frame; reseed() restarts them.
   RgbdFrame render(const World& world);
+  // The same into `frame`, keeping its buffers' capacity: a sensor rendering every cycle reuses one frame instead
+  // of allocating megabytes each time.
+  void render(const World& world, RgbdFrame& frame);
 
   void set_pose(const Eigen::Isometry3d& world_T_camera) { pose_ = world_T_camera; }
   const Eigen::Isometry3d& pose() const { return pose_; }
@@ -66,8 +69,10 @@ class RgbdCamera {
   DepthNoiseOptions noise_;
   Random random_;
   Rasteriser rasteriser_;
+  // Kept from frame to frame for their capacity.
   DepthBuffer buffer_;
-  std::vector<Eigen::Vector3f> camera_vertices_;
+  std::vector<std::vector<Eigen::Vector3f>> camera_vertices_;  // per drawn mesh: the table, then each object
+  std::vector<float> cos_incidence_;
 };
 
 }  // namespace gpipm::sim

@@ -4,19 +4,18 @@
 
 namespace gpipm::sim::messages {
 
-msg::PointCloud2 to_cloud(const RgbdFrame& frame, const msg::Header& header) {
-  msg::PointCloud2 c;
+void to_cloud(const RgbdFrame& frame, const msg::Header& header, msg::PointCloud2& c) {
   c.header = header;
   c.height = frame.cloud.height;
   c.width = frame.cloud.width;
   const char* names[] = {"x", "y", "z", "rgba"};
+  c.fields.resize(4);
   for (uint32_t i = 0; i < 4; ++i) {
-    msg::PointField f;
+    msg::PointField& f = c.fields[i];
     f.name = names[i];
     f.offset = 4 * i;
     f.datatype = i < 3 ? 7 : 6;  // FLOAT32, UINT32
     f.count = 1;
-    c.fields.push_back(f);
   }
   c.point_step = 16;
   c.row_step = 16 * c.width;
@@ -30,13 +29,12 @@ msg::PointCloud2 to_cloud(const RgbdFrame& frame, const msg::Header& header) {
     std::memcpy(out + 12, &rgba, 4);
     out += 16;
   }
-  return c;
 }
 
 namespace {
 
-msg::Image image(const RgbdFrame& frame, const msg::Header& header, const char* encoding, uint32_t bytes_per_pixel) {
-  msg::Image m;
+void image(const RgbdFrame& frame, const msg::Header& header, const char* encoding, uint32_t bytes_per_pixel,
+           msg::Image& m) {
   m.header = header;
   m.height = static_cast<uint32_t>(frame.height());
   m.width = static_cast<uint32_t>(frame.width());
@@ -44,31 +42,27 @@ msg::Image image(const RgbdFrame& frame, const msg::Header& header, const char* 
   m.is_bigendian = 0;
   m.step = m.width * bytes_per_pixel;
   m.data.resize(static_cast<size_t>(m.step) * m.height);
-  return m;
 }
 
 }  // namespace
 
-msg::Image to_colour_image(const RgbdFrame& frame, const msg::Header& header) {
-  msg::Image m = image(frame, header, "rgb8", 3);
+void to_colour_image(const RgbdFrame& frame, const msg::Header& header, msg::Image& m) {
+  image(frame, header, "rgb8", 3, m);
   for (size_t i = 0; i < frame.colour.size(); ++i) {
     m.data[3 * i] = frame.colour[i].r;
     m.data[3 * i + 1] = frame.colour[i].g;
     m.data[3 * i + 2] = frame.colour[i].b;
   }
-  return m;
 }
 
-msg::Image to_depth_image(const RgbdFrame& frame, const msg::Header& header) {
-  msg::Image m = image(frame, header, "32FC1", 4);
+void to_depth_image(const RgbdFrame& frame, const msg::Header& header, msg::Image& m) {
+  image(frame, header, "32FC1", 4, m);
   std::memcpy(m.data.data(), frame.depth.data(), frame.depth.size() * sizeof(float));
-  return m;
 }
 
-msg::Image to_id_image(const RgbdFrame& frame, const msg::Header& header) {
-  msg::Image m = image(frame, header, "32SC1", 4);
+void to_id_image(const RgbdFrame& frame, const msg::Header& header, msg::Image& m) {
+  image(frame, header, "32SC1", 4, m);
   std::memcpy(m.data.data(), frame.object_id.data(), frame.object_id.size() * sizeof(int32_t));
-  return m;
 }
 
 msg::CameraInfo to_camera_info(const CameraIntrinsics& in, const msg::Header& header) {

@@ -13,11 +13,13 @@ namespace gpipm::sim::messages {
 
 namespace msg = gpipm_interfaces::msg;
 
+// Each sets every field of `out`, keeping its buffers' capacity (the sensor fills the same messages every frame:
+// Publisher::loan()).
 // x y z FLOAT32 at 0, 4, 8 and packed rgba UINT32 at 12 (PCL's layout), 16 bytes per point, NaN kept.
-msg::PointCloud2 to_cloud(const RgbdFrame& frame, const msg::Header& header);
-msg::Image to_colour_image(const RgbdFrame& frame, const msg::Header& header);
-msg::Image to_depth_image(const RgbdFrame& frame, const msg::Header& header);
-msg::Image to_id_image(const RgbdFrame& frame, const msg::Header& header);
+void to_cloud(const RgbdFrame& frame, const msg::Header& header, msg::PointCloud2& out);
+void to_colour_image(const RgbdFrame& frame, const msg::Header& header, msg::Image& out);
+void to_depth_image(const RgbdFrame& frame, const msg::Header& header, msg::Image& out);
+void to_id_image(const RgbdFrame& frame, const msg::Header& header, msg::Image& out);
 msg::CameraInfo to_camera_info(const CameraIntrinsics& intrinsics, const msg::Header& header);
 
 }  // namespace gpipm::sim::messages

@@ -83,22 +83,31 @@ class RgbdSensor : public gpipm::Node {
       get_logger().warn("no world received on %s yet: nothing to render", world_sub_->topic_name().c_str());
       return;
     }
-    const sim::RgbdFrame frame = camera_->render(*world_);
+    camera_->render(*world_, frame_);
     msg::Header h;
     h.frame_id = frame_id_;
     const auto [sec, nsec] = now().to_sec_nanosec();
     h.stamp.sec = sec;
     h.stamp.nanosec = nsec;
-    image_->publish(sim::messages::to_colour_image(frame, h));
-    depth_->publish(sim::messages::to_depth_image(frame, h));
-    ids_->publish(sim::messages::to_id_image(frame, h));
-    points_->publish(sim::messages::to_cloud(frame, h));
+    // The frame and its messages are the same buffers every time (loan()): megabytes not allocated again.
+    publish_filled(*image_, [&](msg::Image& m) { sim::messages::to_colour_image(frame_, h, m); });
+    publish_filled(*depth_, [&](msg::Image& m) { sim::messages::to_depth_image(frame_, h, m); });
+    publish_filled(*ids_, [&](msg::Image& m) { sim::messages::to_id_image(frame_, h, m); });
+    publish_filled(*points_, [&](msg::PointCloud2& m) { sim::messages::to_cloud(frame_, h, m); });
+  }
+
+  template <class T, class Fill>
+  static void publish_filled(gpipm::Publisher<T>& publisher, Fill fill) {
+    std::shared_ptr<T> m = publisher.loan();
+    fill(*m);
+    publisher.publish(std::shared_ptr<const T>(std::move(m)));
   }
 
   double distance_ = 0.9, elevation_ = 50, azimuth_ = 0;
   std::string frame_id_, world_frame_;
   std::optional<sim::RgbdCamera> camera_;
   std::optional<sim::World> world_;
+  sim::RgbdFrame frame_;
   std::shared_ptr<gpipm::Publisher<msg::PointCloud2>> points_;
   std::shared_ptr<gpipm::Publisher<msg::Image>> image_, depth_, ids_;
   std::shared_ptr<gpipm::Publisher<msg::CameraInfo>> info_;
