@@ -24,7 +24,7 @@ McapWriter::McapWriter(const std::string& path, McapWriterOptions options)
   if (options_.compression != Compression::none) {
     compressor_ = std::make_unique<Compressor>(options_.compression, options_.zstd_level);
   }
-  chunk_records_.reserve(options_.chunk_size + options_.chunk_size / 8);
+  chunk_records_.reserve(chunk_buffer_size());
   ByteBuffer start;
   append_magic(start);
   append_record(start, Header{options_.profile, options_.library});
@@ -129,6 +129,10 @@ void McapWriter::write_message(std::uint16_t channel_id, std::uint32_t sequence,
   if (channels_.count(channel_id) == 0) {
     fail("write_message", "unknown channel id " + std::to_string(channel_id));
   }
+  // A message that would take the chunk past the buffer reserved for it closes the chunk first. The buffer then
+  // never grows; growing, it doubled to 9 MB, and the soak saw that as a step in the recorder's memory.
+  const std::size_t record_size = kRecordPrefixSize + kMessageFixedSize + size;
+  if (chunk_message_count_ > 0 && chunk_records_.size() + record_size > chunk_buffer_size()) flush_chunk();
   if (chunk_message_count_ == 0) {
     chunk_start_time_ = log_time;
     chunk_end_time_ = log_time;

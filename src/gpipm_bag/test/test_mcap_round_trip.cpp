@@ -344,4 +344,42 @@ TEST(McapWriterTest, ManyChannelsEmptyFileAndErrors) {
   std::remove(empty.c_str());
 }
 
+// A chunk closes before a message that would overflow its buffer (chunk_size + 1/8), not after: the buffer never
+// grows, and each chunk stays within it. Every message still comes back, in order, with its own bytes.
+TEST(McapWriterTest, ChunksCloseBeforeAMessageThatWouldOverflowThem) {
+  for (const Compression compression : {Compression::zstd, Compression::none}) {
+    const std::string path = temp_path("chunk_bound");
+    McapWriterOptions options;
+    options.compression = compression;
+    options.chunk_size = 1000;
+    std::vector<std::size_t> sizes;
+    {
+      McapWriter writer(path, options);
+      const std::uint16_t schema = writer.add_schema("S", "omgidl", std::string("struct S {};"));
+      writer.add_channel(schema, "/t", "cdr");
+      for (std::uint32_t i = 0; i < 200; ++i) {
+        sizes.push_back(60 + (i * 37) % 240);  // 60..299 bytes: some land past 1000 but within 1125, some not
+        writer.write_message(0, i, 1000 + i, 0, payload(sizes.back(), i));
+      }
+    }
+    McapReader reader(path);
+    ASSERT_GT(reader.chunk_indexes().size(), 10u);
+    for (const ChunkIndex& chunk : reader.chunk_indexes()) EXPECT_LE(chunk.uncompressed_size, 1125u);
+    std::uint32_t next = 0;
+    reader.read_messages(
+        [&](const MessageView& m) {
+          EXPECT_EQ(m.sequence, next);
+          EXPECT_EQ(m.log_time, 1000u + next);
+          const std::vector<std::uint8_t> expected = payload(sizes.at(next), next);
+          EXPECT_TRUE(m.size == expected.size() && std::equal(expected.begin(), expected.end(), m.data));
+          ++next;
+          return true;
+        },
+        ReadOrder::file);
+    EXPECT_EQ(next, 200u);
+    std::remove(path.c_str());
+  }
+}
+
 }  // namespace
+

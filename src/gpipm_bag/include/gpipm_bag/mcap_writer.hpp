@@ -22,7 +22,8 @@ class WriteOnlyFile;
 struct McapWriterOptions {
   Compression compression = Compression::zstd;
   int zstd_level = 1;
-  // A chunk is closed, compressed and written once its uncompressed records reach this size.
+  // A chunk is closed, compressed and written once its uncompressed records reach this size, or before a message
+  // that would take them past chunk_size + chunk_size / 8 (a larger message then has a chunk of its own).
   std::size_t chunk_size = 4 * 1024 * 1024;
   std::string profile;
   std::string library = "gpipm_bag";
@@ -83,6 +84,8 @@ class McapWriter {
   // Writes the open chunk's prefix, its stored records (1 to 2 pieces) and its message indexes, in one call.
   void write_chunk(const iovec* stored, int pieces, std::size_t uncompressed_size, bool stored_uncompressed);
   [[noreturn]] void fail(const char* operation, const std::string& detail) const;
+  // The open chunk's buffer, reserved once: room past chunk_size for the message that reaches it.
+  std::size_t chunk_buffer_size() const { return options_.chunk_size + options_.chunk_size / 8; }
 
   std::string path_;
   McapWriterOptions options_;
