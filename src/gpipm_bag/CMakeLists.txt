@@ -52,7 +52,6 @@ if(GIT_FOUND)
 endif()
 add_library(gpipm_bag_dds SHARED
   src/dds/player.cpp
-  src/dds/raw_cdr_type.cpp
   src/dds/recorder.cpp
   src/dds/session_metadata.cpp
 )

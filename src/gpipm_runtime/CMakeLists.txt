@@ -14,6 +14,7 @@ find_package(Threads REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # only to keep it alive until DDS Security's threads end
 
 add_library(gpipm_runtime SHARED
+  src/cdr_buffer_pool.cpp
   src/clock.cpp
   src/component_loader.cpp
   src/context.cpp
@@ -32,6 +33,7 @@ add_library(gpipm_runtime SHARED
   src/peer_status.cpp
   src/publisher.cpp
   src/qos.cpp
+  src/raw_cdr_type.cpp
   src/ros_args.cpp
   src/security.cpp
   src/service.cpp

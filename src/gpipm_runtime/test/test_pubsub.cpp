@@ -2,6 +2,7 @@
 // latched history for late joiners, QoS matching rules.
 #include <gtest/gtest.h>
 
+#include <gpipm/cdr_buffer_pool.hpp>
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/point_cloud2.hpp>
@@ -224,4 +225,53 @@ TEST(IntraProcess, LoanedMessagesComeBackOnlyWhenNobodyHoldsThem) {
   std::shared_ptr<PointCloud2> again = pub->loan();
   EXPECT_TRUE(again.get() == first || again.get() == second);
   EXPECT_GE(again->data.capacity(), 4096u);
+}
+
+// A publisher that serializes into pooled blocks: typed readers in another participant get every message intact,
+// a late joiner gets the latched history, and once the pool is warm no block is allocated any more.
+TEST(Dds, APublisherWithABufferPoolReachesTypedReadersAndStopsAllocating) {
+  auto other = std::make_shared<Context>(Context::Options{});
+  Node a("pool_pub", "/t10", quiet());
+  Node b("pool_sub", "/t10", quiet(other));
+  SingleThreadedExecutor ex(other);
+  ex.add_node(b);
+  std::vector<std::shared_ptr<const PointCloud2>> got;
+  auto sub = b.create_subscription<PointCloud2>("cloud", QoS::reliable(2),
+                                                [&](const std::shared_ptr<const PointCloud2>& m) { got.push_back(m); });
+  auto pub = a.create_publisher<PointCloud2>("cloud", QoS::reliable(2), PublisherOptions{true});
+  ASSERT_NE(pub->buffer_pool(), nullptr);
+  ASSERT_TRUE(pub->wait_for_subscriptions(1, 5s));
+  auto cloud = [](uint32_t i) {
+    PointCloud2 c;
+    c.header.frame_id = "camera_" + std::to_string(i);
+    c.width = i;
+    c.height = 1;
+    c.point_step = 16;
+    c.is_dense = i % 2 == 0;
+    c.data.assign(300000 + (i % 3), static_cast<uint8_t>(i));  // sizes differ by a byte or two: padding varies
+    return c;
+  };
+  uint64_t allocated_when_warm = 0;
+  for (uint32_t i = 0; i < 30; ++i) {
+    pub->publish(cloud(i));
+    ASSERT_TRUE(ex.spin_until([&] { return got.size() == i + 1; }, 5s)) << "message " << i;
+    if (i == 9) allocated_when_warm = pub->buffer_pool()->allocated_count();
+  }
+  for (uint32_t i = 0; i < 30; ++i) {
+    const PointCloud2 expected = cloud(i);
+    EXPECT_EQ(got[i]->header.frame_id, expected.header.frame_id);
+    EXPECT_EQ(got[i]->width, i);
+    EXPECT_EQ(got[i]->is_dense, expected.is_dense);
+    EXPECT_EQ(got[i]->data, expected.data) << "message " << i;
+  }
+  EXPECT_EQ(sub->rejected_count(), 0u);
+  EXPECT_GT(allocated_when_warm, 0u);
+  EXPECT_EQ(pub->buffer_pool()->allocated_count(), allocated_when_warm) << "blocks allocated after the warm-up";
+
+  auto latched = a.create_publisher<String>("state", QoS::latched(2), PublisherOptions{true});
+  for (int i = 0; i < 4; ++i) latched->publish(text("state " + std::to_string(i)));
+  std::vector<std::string> late;
+  auto late_sub = b.create_subscription<String>("state", QoS::latched(2), [&](const String& m) { late.push_back(m.data); });
+  ASSERT_TRUE(ex.spin_until([&] { return late.size() >= 2; }, 5s));
+  EXPECT_EQ(late, (std::vector<std::string>{"state 2", "state 3"}));
 }

@@ -15,7 +15,7 @@
 #include "gpipm/dds_error.hpp"
 #include "gpipm/names.hpp"
 #include "gpipm_bag/mcap_reader.hpp"
-#include "raw_cdr_type.hpp"
+#include "gpipm/raw_cdr_type.hpp"
 
 namespace gpipm::bag {
 namespace {
@@ -38,7 +38,7 @@ RawWriter make_writer(dds_entity_t participant, const std::string& dds_topic, co
                       bool reliable, bool latched, std::int32_t depth) {
   RawWriter w;
   w.name = dds_topic;
-  ddsi_sertype* st = detail::make_raw_cdr_sertype(type_name);
+  ddsi_sertype* st = gpipm::make_raw_cdr_sertype(type_name);
   const dds_entity_t topic = dds_create_topic_sertype(participant, dds_topic.c_str(), &st, nullptr, nullptr, nullptr);
   w.topic = DdsEntity(dds_check_entity(topic, "creating topic " + dds_topic + " of type " + type_name));
   w.sertype = st;
@@ -54,7 +54,7 @@ RawWriter make_writer(dds_entity_t participant, const std::string& dds_topic, co
 }
 
 void write_raw(const RawWriter& w, const std::uint8_t* data, std::size_t size) {
-  ddsi_serdata* sd = detail::make_raw_cdr_serdata(w.sertype, data, size);
+  ddsi_serdata* sd = gpipm::make_raw_cdr_serdata(w.sertype, data, size);
   if (!sd) throw std::bad_alloc();
   dds_check(dds_writecdr(w.writer.get(), sd), "publishing on " + w.name);  // consumes the reference
 }

@@ -73,8 +73,9 @@ class Node {
   std::string resolve_name(const std::string& name) const;
 
   template <class T>
-  std::shared_ptr<Publisher<T>> create_publisher(const std::string& topic, const QoS& qos = QoS::reliable()) {
-    return std::make_shared<Publisher<T>>(context_, resolve_name(topic), qos);
+  std::shared_ptr<Publisher<T>> create_publisher(const std::string& topic, const QoS& qos = QoS::reliable(),
+                                                 const PublisherOptions& options = {}) {
+    return std::make_shared<Publisher<T>>(context_, resolve_name(topic), qos, options);
   }
 
   // callback: void(const std::shared_ptr<const T>&) or void(const T&)

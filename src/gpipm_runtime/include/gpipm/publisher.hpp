@@ -18,13 +18,25 @@
 #include "gpipm/peer_status.hpp"
 #include "gpipm/qos.hpp"
 
+struct ddsi_sertype;
+
 namespace gpipm {
+
+class CdrBufferPool;
+
+struct PublisherOptions {
+  // Serialize each sample into a block of a pool that gets it back once DDS is done with the sample, instead of a
+  // block that DDS allocates and frees per sample. For large messages published again and again (camera frames):
+  // per-sample blocks of megabytes fragment the heap. Such a writer announces no XTypes type information; readers
+  // match it by type name, as they match a recording played back. Keyless types only (all gpipm messages are).
+  bool buffer_pool = false;
+};
 
 // Type-independent part: the DDS writer, its topic, matching and the intra-process registration.
 class PublisherBase {
  public:
   PublisherBase(std::shared_ptr<Context> context, const std::string& topic_fqn, const char* type_name,
-                const dds_topic_descriptor_t* descriptor, const QoS& qos);
+                const dds_topic_descriptor_t* descriptor, const QoS& qos, const PublisherOptions& options = {});
   virtual ~PublisherBase();
   PublisherBase(const PublisherBase&) = delete;
   PublisherBase& operator=(const PublisherBase&) = delete;
@@ -43,6 +55,8 @@ class PublisherBase {
   void on_peers_changed(std::function<void(const PeerChange&)> callback) { peers_->set_callback(std::move(callback)); }
   // Subscriptions in other processes that went away so far (deleted, or their process or host lost).
   uint64_t lost_subscription_count() const { return peers_->lost(); }
+  // The serialization blocks (PublisherOptions::buffer_pool), or null.
+  const CdrBufferPool* buffer_pool() const { return pool_.get(); }
 
  protected:
   void write_c(const void* c_sample);
@@ -56,6 +70,10 @@ class PublisherBase {
   DdsEntity writer_;
   uint64_t intra_id_ = 0;
   std::atomic<uint64_t> published_{0};
+  // With a buffer pool: the topic's raw CDR type and what serializes into it.
+  const dds_topic_descriptor_t* descriptor_ = nullptr;
+  const ddsi_sertype* raw_type_ = nullptr;
+  std::shared_ptr<CdrBufferPool> pool_;
 };
 
 template <class T>
@@ -64,8 +82,9 @@ class Publisher : public PublisherBase {
   using Traits = MessageTraits<T>;
 
  public:
-  Publisher(std::shared_ptr<Context> context, const std::string& topic_fqn, const QoS& qos)
-      : PublisherBase(std::move(context), topic_fqn, Traits::type_name, Traits::descriptor(), qos) {}
+  Publisher(std::shared_ptr<Context> context, const std::string& topic_fqn, const QoS& qos,
+            const PublisherOptions& options = {})
+      : PublisherBase(std::move(context), topic_fqn, Traits::type_name, Traits::descriptor(), qos, options) {}
 
   // A message to fill and publish that keeps its vectors' capacity from the last time (message_pool.hpp): one this
   // publisher published before and nobody holds any more, with its old contents, or a new one. For large messages

@@ -1,6 +1,7 @@
-#include "raw_cdr_type.hpp"
+#include "gpipm/raw_cdr_type.hpp"
 
 #include <dds/dds.h>
+#include <dds/ddsi/ddsi_cdrstream.h>
 #include <dds/ddsi/ddsi_serdata.h>
 #include <dds/ddsi/ddsi_sertype.h>
 
@@ -8,8 +9,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <stdexcept>
 
-namespace gpipm::bag::detail {
+namespace gpipm {
 namespace {
 
 // `c` first, so Cyclone's pointer to the ddsi_serdata is a pointer to the whole object.
@@ -17,6 +19,9 @@ struct RawSerdata {
   ddsi_serdata c;
   std::size_t size;
   unsigned char* bytes;  // size rounded up to 4 (the protocol sends whole words), padding zeroed
+  // Where `bytes` lives when it is not a block of its own: a pooled block (bytes a few bytes into it).
+  CdrBufferPool::Block block;
+  std::shared_ptr<CdrBufferPool> pool;
 };
 
 struct RawSertype {
@@ -33,7 +38,8 @@ RawSerdata* new_serdata(const ddsi_sertype* type, ddsi_serdata_kind kind, std::s
   auto* d = new (std::nothrow) RawSerdata{};
   if (!d) return nullptr;
   const std::size_t padded = (size + 3) & ~std::size_t{3};
-  d->bytes = padded ? static_cast<unsigned char*>(std::calloc(1, padded)) : nullptr;
+  // Not calloc: from_ser_iov writes every byte (a received cloud is megabytes; zeroing it first is a wasted pass).
+  d->bytes = padded ? static_cast<unsigned char*>(std::malloc(padded)) : nullptr;
   if (padded && !d->bytes) {
     delete d;
     return nullptr;
@@ -62,6 +68,8 @@ ddsi_serdata* from_ser_iov(const ddsi_sertype* type, ddsi_serdata_kind kind, dds
     std::memcpy(d->bytes + off, iov[i].iov_base, n);
     off += n;
   }
+  const std::size_t padded = (size + 3) & ~std::size_t{3};
+  if (padded > off) std::memset(d->bytes + off, 0, padded - off);  // what the pieces did not cover, and the padding
   return &d->c;
 }
 
@@ -112,7 +120,8 @@ bool untyped_to_sample(const ddsi_sertype*, const ddsi_serdata*, void* sample, v
 
 void free_serdata(ddsi_serdata* d) {
   RawSerdata* r = raw(d);
-  std::free(r->bytes);
+  if (r->pool) r->pool->give(r->block);
+  else std::free(r->bytes);
   delete r;
 }
 
@@ -197,4 +206,52 @@ ddsi_serdata* make_raw_cdr_serdata(const ddsi_sertype* type, const std::uint8_t*
   return from_ser_iov(type, SDK_DATA, 1, &iov, size);
 }
 
-}  // namespace gpipm::bag::detail
+// DDSI wants the data 8-aligned for XCDR1's 8-byte members: it starts 8 bytes into the block, after 4 unused
+// bytes and the 4-byte encapsulation header (identifier, options).
+ddsi_serdata* serialize_into_pool(const ddsi_sertype* type, const dds_topic_descriptor* descriptor,
+                                  const void* c_sample, const std::shared_ptr<CdrBufferPool>& pool) {
+  constexpr uint32_t kDataStart = 8;
+  CdrBufferPool::Block block = pool->take(kDataStart + 256);
+  dds_ostream_t os{};
+  os.m_buffer = block.data;
+  os.m_size = static_cast<uint32_t>(block.capacity);
+  os.m_index = kDataStart;
+  os.m_xcdr_version = 1;  // XCDR1, what Cyclone 0.10 writes for these (final, keyless) types
+  // Grows the block with realloc when the sample is larger than any before (the pool keeps the larger one).
+  const bool ok = dds_stream_write(&os, static_cast<const char*>(c_sample), descriptor->m_ops) != nullptr;
+  const uint32_t pad = (4 - (os.m_index - kDataStart) % 4) % 4;
+  if (ok && os.m_index + pad > os.m_size) {
+    auto* grown = static_cast<unsigned char*>(std::realloc(os.m_buffer, os.m_index + pad));
+    if (grown != nullptr) {
+      os.m_buffer = grown;
+      os.m_size = os.m_index + pad;
+    }
+  }
+  block.data = os.m_buffer;
+  block.capacity = os.m_size;
+  if (!ok || os.m_index + pad > os.m_size) {
+    pool->give(block);
+    throw std::runtime_error(std::string("cannot serialize a sample of ") + descriptor->m_typename);
+  }
+  std::memset(block.data + os.m_index, 0, pad);
+  unsigned char* header = block.data + kDataStart - 4;
+  header[0] = 0x00;  // CDR_LE / CDR_BE: the identifier is big-endian on the wire
+  header[1] = DDSRT_ENDIAN == DDSRT_LITTLE_ENDIAN ? 0x01 : 0x00;
+  header[2] = 0x00;
+  header[3] = static_cast<unsigned char>(pad);  // options: how many padding bytes end the data
+
+  auto* d = new (std::nothrow) RawSerdata{};
+  if (d == nullptr) {
+    pool->give(block);
+    throw std::bad_alloc();
+  }
+  d->size = os.m_index + pad - (kDataStart - 4);
+  d->bytes = header;
+  d->block = block;
+  d->pool = pool;
+  ddsi_serdata_init(&d->c, type, SDK_DATA);
+  d->c.hash = type->serdata_basehash;
+  return &d->c;
+}
+
+}  // namespace gpipm
