@@ -209,8 +209,9 @@ class Recorder::Impl {
         if (item->new_topic) {
           bag_->add_topic(std::move(*item->new_topic));
         } else {
-          bag_->write(item->topic_index, item->sequence, item->log_time, item->publish_time, item->bytes.data(),
-                      item->bytes.size());
+          item->sample.with_bytes([&](const std::uint8_t* data, std::size_t size) {
+            bag_->write(item->topic_index, item->sequence, item->log_time, item->publish_time, data, size);
+          });
           std::lock_guard<std::mutex> lock(files_mutex_);
           if (bag_->files().size() != files_.size()) files_ = bag_->files();
         }
@@ -278,9 +279,8 @@ class Recorder::Impl {
         item.sequence = t.sequence++;
         item.log_time = log_time;
         item.publish_time = static_cast<std::uint64_t>(infos[i].source_timestamp);
-        item.bytes.resize(ddsi_serdata_size(samples[i]));
-        ddsi_serdata_to_ser(samples[i], 0, item.bytes.size(), item.bytes.data());
-        t.bytes += item.bytes.size();
+        item.sample = detail::SerializedSample(samples[i]);
+        t.bytes += item.sample.size();
         t.received.fetch_add(1);
         if (!queue_.push(std::move(item))) return total;
         ++total;

@@ -6,9 +6,9 @@
 #include <deque>
 #include <mutex>
 #include <optional>
-#include <vector>
 
 #include "gpipm_bag/split_bag_writer.hpp"
+#include "serialized_sample.hpp"
 
 namespace gpipm::bag::detail {
 
@@ -18,7 +18,7 @@ struct QueuedItem {
   std::uint32_t sequence = 0;
   std::uint64_t log_time = 0;
   std::uint64_t publish_time = 0;
-  std::vector<std::uint8_t> bytes;
+  SerializedSample sample;
 };
 
 class SampleQueue {
@@ -30,7 +30,7 @@ class SampleQueue {
     std::unique_lock<std::mutex> lock(mutex_);
     not_full_.wait(lock, [&] { return closed_ || bytes_ < max_bytes_ || items_.empty(); });
     if (closed_) return false;
-    bytes_ += item.bytes.size();
+    bytes_ += item.sample.size();
     items_.push_back(std::move(item));
     not_empty_.notify_one();
     return true;
@@ -43,7 +43,7 @@ class SampleQueue {
     if (items_.empty()) return std::nullopt;
     QueuedItem item = std::move(items_.front());
     items_.pop_front();
-    bytes_ -= item.bytes.size();
+    bytes_ -= item.sample.size();
     not_full_.notify_one();
     return item;
   }
