@@ -35,10 +35,12 @@ class RgbdSensor : public gpipm::Node {
     sim::DepthNoiseOptions noise_options;
     noise_options.enabled = noise;
     camera_.emplace(sim::CameraIntrinsics{}, Eigen::Isometry3d::Identity(), noise_options, static_cast<uint64_t>(seed));
-    points_ = create_publisher<msg::PointCloud2>("points", gpipm::QoS::reliable(2));
-    image_ = create_publisher<msg::Image>("image", gpipm::QoS::reliable(2));
-    depth_ = create_publisher<msg::Image>("depth", gpipm::QoS::reliable(2));
-    ids_ = create_publisher<msg::Image>("ground_truth", gpipm::QoS::reliable(2));
+    // Frames are megabytes, every cycle: serialized into pooled blocks, not a fresh block per frame.
+    const gpipm::PublisherOptions frames{true};
+    points_ = create_publisher<msg::PointCloud2>("points", gpipm::QoS::reliable(2), frames);
+    image_ = create_publisher<msg::Image>("image", gpipm::QoS::reliable(2), frames);
+    depth_ = create_publisher<msg::Image>("depth", gpipm::QoS::reliable(2), frames);
+    ids_ = create_publisher<msg::Image>("ground_truth", gpipm::QoS::reliable(2), frames);
     info_ = create_publisher<msg::CameraInfo>("camera_info", gpipm::QoS::latched());
     tf_ = std::make_unique<gpipm::StaticTransformBroadcaster>(*this);
     world_sub_ = create_subscription<msg::String>("world", gpipm::QoS::latched(), [this](const msg::String& m) {
