@@ -2,9 +2,20 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 
 namespace gpipm {
+
+namespace {
+
+unsigned char* allocate(std::size_t capacity) {
+  auto* data = static_cast<unsigned char*>(std::malloc(capacity));
+  if (data == nullptr) throw std::bad_alloc();
+  return data;
+}
+
+}  // namespace
 
 CdrBufferPool::~CdrBufferPool() {
   for (const Block& b : spares_) std::free(b.data);
@@ -16,31 +27,52 @@ CdrBufferPool::Block CdrBufferPool::take(std::size_t size) {
     auto best = spares_.end();
     for (auto it = spares_.begin(); it != spares_.end(); ++it)
       if (it->capacity >= size && (best == spares_.end() || it->capacity < best->capacity)) best = it;
+    // None large enough: the largest spare, which DDS's serializer grows (one realloc instead of a new block).
+    if (best == spares_.end() && !spares_.empty())
+      best = std::max_element(spares_.begin(), spares_.end(),
+                              [](const Block& a, const Block& b) { return a.capacity < b.capacity; });
     if (best != spares_.end()) {
       const Block b = *best;
       spares_.erase(best);
       return b;
     }
+    ++blocks_;
     ++allocated_;
   }
   const std::size_t capacity = std::max<std::size_t>(size, 64);
-  auto* data = static_cast<unsigned char*>(std::malloc(capacity));
-  if (data == nullptr) throw std::bad_alloc();
-  return Block{data, capacity};
+  try {
+    return Block{allocate(capacity), capacity};
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    --blocks_;
+    throw;
+  }
 }
 
 void CdrBufferPool::give(Block block) noexcept {
   if (block.data == nullptr) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (spares_.size() < max_spare_) {
+  if (blocks_ <= max_blocks_) {
     spares_.push_back(block);
     return;
   }
-  // Full: keep the larger blocks (they serve any sample), free the smallest.
+  // More blocks than the pool keeps (a reader held many samples in flight): free the smallest of them.
+  --blocks_;
   auto smallest = std::min_element(spares_.begin(), spares_.end(),
                                    [](const Block& a, const Block& b) { return a.capacity < b.capacity; });
-  if (smallest->capacity < block.capacity) std::swap(*smallest, block);
+  if (smallest != spares_.end() && smallest->capacity < block.capacity) std::swap(*smallest, block);
   std::free(block.data);
+}
+
+void CdrBufferPool::fill(std::size_t capacity) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  while (blocks_ < max_blocks_) {
+    Block b{allocate(capacity), capacity};
+    std::memset(b.data, 0, capacity);  // touched now: resident from the start, not at some later cycle
+    spares_.push_back(b);
+    ++blocks_;
+    ++allocated_;
+  }
 }
 
 std::size_t CdrBufferPool::spare_count() const {

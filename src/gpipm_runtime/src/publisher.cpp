@@ -17,7 +17,9 @@ PublisherBase::PublisherBase(std::shared_ptr<Context> context, const std::string
   if (options.buffer_pool) {
     topic_entity_ = create_raw_cdr_topic(*context_, topic_fqn, type_name, &raw_type_);
     descriptor_ = descriptor;
-    pool_ = std::make_shared<CdrBufferPool>();
+    // What a keep-last writer can have in flight: its history, and the sample being written.
+    const std::size_t blocks = qos.history == QoS::History::KeepLast ? static_cast<std::size_t>(qos.depth) + 1 : 4;
+    pool_ = std::make_shared<CdrBufferPool>(blocks);
   } else {
     topic_entity_ = create_dds_topic(*context_, topic_fqn, NameKind::Topic, type_name, descriptor);
   }

@@ -233,6 +233,7 @@ ddsi_serdata* serialize_into_pool(const ddsi_sertype* type, const dds_topic_desc
     pool->give(block);
     throw std::runtime_error(std::string("cannot serialize a sample of ") + descriptor->m_typename);
   }
+  pool->fill(block.capacity);
   std::memset(block.data + os.m_index, 0, pad);
   unsigned char* header = block.data + kDataStart - 4;
   header[0] = 0x00;  // CDR_LE / CDR_BE: the identifier is big-endian on the wire

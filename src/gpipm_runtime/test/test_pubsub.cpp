@@ -228,7 +228,7 @@ TEST(IntraProcess, LoanedMessagesComeBackOnlyWhenNobodyHoldsThem) {
 }
 
 // A publisher that serializes into pooled blocks: typed readers in another participant get every message intact,
-// a late joiner gets the latched history, and once the pool is warm no block is allocated any more.
+// a late joiner gets the latched history, and the pool's blocks are all there from the first sample on.
 TEST(Dds, APublisherWithABufferPoolReachesTypedReadersAndStopsAllocating) {
   auto other = std::make_shared<Context>(Context::Options{});
   Node a("pool_pub", "/t10", quiet());
@@ -265,7 +265,7 @@ TEST(Dds, APublisherWithABufferPoolReachesTypedReadersAndStopsAllocating) {
     EXPECT_EQ(got[i]->data, expected.data) << "message " << i;
   }
   EXPECT_EQ(sub->rejected_count(), 0u);
-  EXPECT_GT(allocated_when_warm, 0u);
+  EXPECT_EQ(allocated_when_warm, 3u) << "the pool holds the history's depth plus one, all from the first sample";
   EXPECT_EQ(pub->buffer_pool()->allocated_count(), allocated_when_warm) << "blocks allocated after the warm-up";
 
   auto latched = a.create_publisher<String>("state", QoS::latched(2), PublisherOptions{true});

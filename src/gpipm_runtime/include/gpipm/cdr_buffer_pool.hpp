@@ -19,24 +19,30 @@ class CdrBufferPool {
     std::size_t capacity = 0;
   };
 
-  explicit CdrBufferPool(std::size_t max_spare = 4) : max_spare_(max_spare) {}
+  // `blocks`: how many the pool keeps (in use and spare); a block given back beyond that is freed.
+  explicit CdrBufferPool(std::size_t blocks = 4) : max_blocks_(blocks) {}
   ~CdrBufferPool();
   CdrBufferPool(const CdrBufferPool&) = delete;
   CdrBufferPool& operator=(const CdrBufferPool&) = delete;
 
   // The smallest spare block of at least `size` bytes, else a new one of `size` (throws std::bad_alloc).
   Block take(std::size_t size);
-  // Kept as a spare, or freed when max_spare are kept already and all of them are at least as large.
+  // Kept as a spare, or freed when the pool holds its number of blocks already (the smallest one goes).
   void give(Block block) noexcept;
+  // Allocates and touches blocks of `capacity` until the pool holds its number of blocks, so that its memory is
+  // all there from the first sample on, not when a slow reader first keeps more samples in flight (which the
+  // soak saw as a frame-sized step long after the start). Once the pool is full, does nothing.
+  void fill(std::size_t capacity);
 
   std::size_t spare_count() const;
   // Blocks allocated so far: constant once the pool is warm (what the soak relies on).
   std::uint64_t allocated_count() const;
 
  private:
-  const std::size_t max_spare_;
+  const std::size_t max_blocks_;
   mutable std::mutex mutex_;
   std::vector<Block> spares_;
+  std::size_t blocks_ = 0;  // spares and blocks handed out
   std::uint64_t allocated_ = 0;
 };
 
