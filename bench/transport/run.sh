@@ -13,7 +13,7 @@
 #   GPIPM_BENCH_MALLOC    1 (default): also run gpipm's cloud transfers with GPIPM_MALLOC_TUNING=0 (glibc's default
 #                         malloc thresholds) and ddsperf with the thresholds gpipm sets; 0: skip those runs
 #   GPIPM_BENCH_OUT       directory for the raw outputs (default: a new directory under /tmp)
-# About 2.5 minutes. Every process this script starts is ended on exit, by pid.
+# About 2.7 minutes. Every process this script starts is ended on exit, by pid.
 set -u
 
 script_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -112,12 +112,14 @@ timeout 60 "$BENCH" intra > "$OUT/intra.txt" 2>&1 || echo "    intra FAILED (exi
 show "$OUT/intra.txt"
 
 # ---- 2. inter-process throughput ----------------------------------------------------------------------------
-gpipm_throughput() {  # NAME [VAR=value...]
+PUB_ARGS=()
+gpipm_throughput() {  # NAME [VAR=value...]; the publisher also gets PUB_ARGS
   local name=$1; shift
   bg timeout $((SECS + 50)) env "$@" "$BENCH" sub --seconds "$SECS" "${QOS_ARGS[@]}" > "$OUT/$name-sub.txt" 2>&1
   local sub_pid=$!
   sleep 0.5
-  timeout $((SECS + 40)) env "$@" "$BENCH" pub --seconds "$SECS" "${QOS_ARGS[@]}" > "$OUT/$name-pub.txt" 2>&1
+  timeout $((SECS + 40)) env "$@" "$BENCH" pub --seconds "$SECS" "${QOS_ARGS[@]}" "${PUB_ARGS[@]}" \
+    > "$OUT/$name-pub.txt" 2>&1
   wait "$sub_pid"
   show "$OUT/$name-pub.txt"; show "$OUT/$name-sub.txt"
 }
@@ -165,6 +167,13 @@ dds_tp_msgs=$(echo "$dd_runs_msgs" | median)
 # The gpipm run that gave the median, for its counts.
 tp_run=1
 for r in $(seq 1 "$REPEAT"); do [[ "$(get "$OUT/tp-$r-sub.txt" tp_mbps)" == "$tp" ]] && tp_run=$r; done
+load
+echo "== gpipm throughput, the publisher serializing into a buffer pool ($BENCH pub ... --buffer-pool)"
+PUB_ARGS=(--buffer-pool)
+gpipm_throughput tp-pool
+PUB_ARGS=()
+tp_pool=$(get "$OUT/tp-pool-sub.txt" tp_mbps)
+
 dds_tpm_msgs=nan; dds_tpm_mbps=nan; dds_tpm_lost=nan
 if [[ "$MALLOC_RUNS" == 1 ]]; then
   load
@@ -269,6 +278,9 @@ row "inter throughput, Gbit/s" "$(awk -v m="$tp" 'BEGIN { if (m == "nan") print 
 row "inter throughput, msg/s" "$(awk -v m="$tp" 'BEGIN { if (m == "nan") print "nan"; else printf "%.1f", m * 1e6 / 4915200 }')" "$dds_tp_msgs" "" ""
 row "  sent/received/missing/dropped | lost" "$(counts "$OUT/tp-$tp_run-pub.txt" "$T")" "$(echo $dd_lost_all | tr ' ' '/')" "" \
     "missing: sequence gaps at the subscriber"
+row "inter throughput, buffer pool, MB/s" "$(fmt "$tp_pool")" "$dds_tp_mbps" "$(ratio "$tp_pool" "$dds_tp_mbps")" \
+    "PublisherOptions{true}: one run"
+row "  sent/received/missing/dropped | lost" "$(counts "$OUT/tp-pool-pub.txt" "$OUT/tp-pool-sub.txt")" "" "" ""
 if [[ "$MALLOC_RUNS" == 1 ]]; then
   row "inter throughput, malloc swapped, MB/s" "$(fmt "$tp_untuned")" "$dds_tpm_mbps" \
       "$(ratio "$tp_untuned" "$dds_tpm_mbps")" "gpipm: GPIPM_MALLOC_TUNING=0, ddsperf: gpipm's thresholds"

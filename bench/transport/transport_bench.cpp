@@ -1,7 +1,8 @@
 // transport_bench ROLE [--option value ...]: gpipm's transport cost for 640x480 x/y/z/rgb clouds (4.9 MB).
 //   intra  [--count N]                         intra-process handover latency, and a plain copy for reference
 //   sub    [--seconds S] [--depth D|--keep-all] inter-process throughput, receiving side (start it first)
-//   pub    [--seconds S] [--depth D|--keep-all] inter-process throughput, sends as fast as it can
+//   pub    [--seconds S] [--depth D|--keep-all] [--buffer-pool]
+//                                              inter-process throughput, sends as fast as it can
 //   pong   [--type cloud|string] [--seconds S]  echoes /bench/ping_<type> onto /bench/pong_<type>
 //   ping   [--type cloud|string] [--count N]    round-trip latency against a pong process
 // Human-readable lines go to stdout, and every figure also as "RESULT key=value" for run.sh to collect.
@@ -54,7 +55,7 @@ class Options {
       const std::string key = argv[i];
       if (std::find(known.begin(), known.end(), key) == known.end())
         throw std::invalid_argument("unknown option '" + key + "' (argument " + std::to_string(i) + ")");
-      if (key == "--keep-all") {
+      if (key == "--keep-all" || key == "--buffer-pool") {
         values_[key] = "1";
         continue;
       }
@@ -345,8 +346,10 @@ int run_pub(const Options& o) {
   const gpipm::QoS qos = throughput_qos(o);
   print_context();
   gpipm::Node node("throughput_pub", "/bench", quiet_node());
-  auto pub = node.create_publisher<PointCloud2>("throughput", qos);
-  std::printf("# pub: QoS %s, waiting for the subscriber\n", qos.to_string().c_str());
+  const bool pooled = o.has("--buffer-pool");
+  auto pub = node.create_publisher<PointCloud2>("throughput", qos, gpipm::PublisherOptions{pooled});
+  std::printf("# pub: QoS %s%s, waiting for the subscriber\n", qos.to_string().c_str(),
+              pooled ? ", serializing into a buffer pool" : "");
   std::fflush(stdout);
   const int64_t wait_end = now_ns() + 30'000'000'000;
   while (pub->remote_subscription_count() < 1) {
@@ -547,7 +550,7 @@ int run(int argc, char** argv) {
   }
   const std::string role = argv[1];
   if (role == "intra") return run_intra(Options(argc, argv, 2, {"--count"}));
-  if (role == "pub") return run_pub(Options(argc, argv, 2, {"--seconds", "--depth", "--keep-all"}));
+  if (role == "pub") return run_pub(Options(argc, argv, 2, {"--seconds", "--depth", "--keep-all", "--buffer-pool"}));
   if (role == "sub") return run_sub(Options(argc, argv, 2, {"--seconds", "--depth", "--keep-all"}));
   if (role == "ping" || role == "pong") {
     const Options o(argc, argv, 2, {"--type", "--count", "--seconds"});
