@@ -34,10 +34,13 @@ struct RawSample {
   std::size_t size;
 };
 
+// The protocol sends whole 4-byte words.
+std::size_t padded_size(std::size_t size) { return (size + 3) & ~std::size_t{3}; }
+
 RawSerdata* new_serdata(const ddsi_sertype* type, ddsi_serdata_kind kind, std::size_t size) {
   auto* d = new (std::nothrow) RawSerdata{};
   if (!d) return nullptr;
-  const std::size_t padded = (size + 3) & ~std::size_t{3};
+  const std::size_t padded = padded_size(size);
   // Not calloc: from_ser_iov writes every byte (a received cloud is megabytes; zeroing it first is a wasted pass).
   d->bytes = padded ? static_cast<unsigned char*>(std::malloc(padded)) : nullptr;
   if (padded && !d->bytes) {
@@ -68,7 +71,7 @@ ddsi_serdata* from_ser_iov(const ddsi_sertype* type, ddsi_serdata_kind kind, dds
     std::memcpy(d->bytes + off, iov[i].iov_base, n);
     off += n;
   }
-  const std::size_t padded = (size + 3) & ~std::size_t{3};
+  const std::size_t padded = padded_size(size);
   if (padded > off) std::memset(d->bytes + off, 0, padded - off);  // what the pieces did not cover, and the padding
   return &d->c;
 }
@@ -219,7 +222,7 @@ ddsi_serdata* serialize_into_pool(const ddsi_sertype* type, const dds_topic_desc
   os.m_xcdr_version = 1;  // XCDR1, what Cyclone 0.10 writes for these (final, keyless) types
   // Grows the block with realloc when the sample is larger than any before (the pool keeps the larger one).
   const bool ok = dds_stream_write(&os, static_cast<const char*>(c_sample), descriptor->m_ops) != nullptr;
-  const uint32_t pad = (4 - (os.m_index - kDataStart) % 4) % 4;
+  const uint32_t pad = static_cast<uint32_t>(padded_size(os.m_index) - os.m_index);  // kDataStart is word-aligned
   if (ok && os.m_index + pad > os.m_size) {
     auto* grown = static_cast<unsigned char*>(std::realloc(os.m_buffer, os.m_index + pad));
     if (grown != nullptr) {
