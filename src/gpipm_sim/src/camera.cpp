@@ -38,4 +38,26 @@ Eigen::Isometry3d default_camera_pose(const Table& table, double distance, doubl
   return look_at(target + distance * from, target);
 }
 
+bool CameraView::sees(const std::vector<Eigen::Vector3d>& world_points) const {
+  const Eigen::Isometry3d camera_T_world = world_T_camera.inverse();
+  const double lo_u = margin_pixels - 0.5, hi_u = intrinsics.width - 0.5 - margin_pixels;
+  const double lo_v = margin_pixels - 0.5, hi_v = intrinsics.height - 0.5 - margin_pixels;
+  for (const auto& w : world_points) {
+    const Eigen::Vector3d p = camera_T_world * w;
+    if (!(p.z() > intrinsics.near_plane)) return false;
+    const double u = intrinsics.fx * p.x() / p.z() + intrinsics.cx;
+    const double v = intrinsics.fy * p.y() / p.z() + intrinsics.cy;
+    if (!(u >= lo_u && u <= hi_u && v >= lo_v && v <= hi_v)) return false;
+  }
+  return true;
+}
+
+bool CameraView::sees(const WorldObject& object) const {
+  if (!object.hull) throw std::invalid_argument("CameraView::sees: object " + std::to_string(object.id) + " is not prepared");
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(object.hull->vertices.size());
+  for (const auto& v : object.hull->vertices) points.push_back(object.pose * v.cast<double>());
+  return sees(points);
+}
+
 }  // namespace gpipm::sim

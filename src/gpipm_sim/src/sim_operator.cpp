@@ -85,9 +85,15 @@ ActionResult SimOperator::move(World& world, const Action& action) {
   hi -= Eigen::Vector2d::Constant(options_.edge_margin);
   double best_gap = -std::numeric_limits<double>::infinity();
   Eigen::Vector2d best = Eigen::Vector2d::Zero();
+  int in_view = 0;
   if (lo.x() <= hi.x() && lo.y() <= hi.y()) {
     for (int k = 0; k < options_.candidates; ++k) {
       const Eigen::Vector2d xy(random_.uniform(lo.x(), hi.x()), random_.uniform(lo.y(), hi.y()));
+      if (options_.view) {
+        candidate.pose.translation().head<2>() = xy;
+        if (!options_.view->sees(candidate)) continue;
+        ++in_view;
+      }
       Polygon2 moved = here;
       for (auto& p : moved) p += xy - object.pose.translation().head<2>();
       double gap = std::numeric_limits<double>::infinity();
@@ -98,11 +104,18 @@ ActionResult SimOperator::move(World& world, const Action& action) {
       }
     }
   }
+  if (options_.view && in_view == 0) {
+    std::ostringstream s;
+    s << "move: no spot for object " << object.id << " (" << object.model.category << ") where the camera sees it: "
+      << "none of " << options_.candidates << " spots on the table is in view";
+    result.reason = s.str();
+    return result;
+  }
   if (best_gap < options_.isolation_clearance) {
     std::ostringstream s;
     s << "move: no free spot for object " << object.id << " (" << object.model.category << "): the best of "
-      << options_.candidates << " spots is " << best_gap << " m from its nearest neighbour, "
-      << options_.isolation_clearance << " m needed";
+      << (options_.view ? in_view : options_.candidates) << " spots" << (options_.view ? " in the camera's view" : "")
+      << " is " << best_gap << " m from its nearest neighbour, " << options_.isolation_clearance << " m needed";
     result.reason = s.str();
     return result;
   }

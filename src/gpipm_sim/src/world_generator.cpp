@@ -136,6 +136,11 @@ World generate_world(uint64_t seed, int n_objects, const CategoryMix& mix_in, co
       if (std::abs(xy.x()) > region.x() + 0.1 || std::abs(xy.y()) > region.y() + 0.1) continue;
       const double gap = nearest_gap(outline, placed);
       if (gap < (close ? options.close_gap_min * 0.5 : options.clearance)) continue;
+      if (options.view) {
+        WorldObject seen = object;
+        seen.pose = trial;
+        if (!options.view->sees(seen)) continue;
+      }
       object.pose = trial;
       placed.push_back(outline);
       done = true;
@@ -144,7 +149,8 @@ World generate_world(uint64_t seed, int n_objects, const CategoryMix& mix_in, co
       std::ostringstream s;
       s << "generate_world(seed " << seed << "): could not place object " << object.id << " of " << n_objects << " ("
         << category << ") on the " << world.table.size.x() << " x " << world.table.size.y() << " m table after "
-        << options.attempts << " tries; use fewer objects or a bigger table";
+        << options.attempts << " tries" << (options.view ? ", in the camera's view" : "")
+        << "; use fewer objects or a bigger table";
       throw WorldError(s.str());
     }
     world.objects.push_back(std::move(object));

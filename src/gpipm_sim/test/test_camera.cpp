@@ -398,3 +398,51 @@ TEST(PngWriter, WritesColourDepthAndIdsSideBySide) {
   std::filesystem::remove(path);
   EXPECT_THROW(write_frame_png(frame, "/no/such/dir/frame.png"), std::runtime_error);
 }
+
+TEST(CameraView, SeesWhatProjectsInsideTheImageOnly) {
+  CameraView view;
+  view.world_T_camera = default_camera_pose(Table{});
+  const Eigen::Vector3d centre(0, 0, Table{}.height);
+  EXPECT_TRUE(view.sees({centre}));
+  // The default camera does not see the table's near corners: why placing objects anywhere on it is not enough.
+  EXPECT_FALSE(view.sees({Eigen::Vector3d(-0.55, -0.35, Table{}.height)}));
+  EXPECT_FALSE(view.sees({centre, Eigen::Vector3d(-0.55, -0.35, Table{}.height)}));
+  // Behind the camera, even if it would project inside the image.
+  const Eigen::Vector3d behind = view.world_T_camera * Eigen::Vector3d(0, 0, -0.5);
+  EXPECT_FALSE(view.sees({behind}));
+  // Four pixels from the left border: out with the default 8-pixel margin, in without one.
+  const Eigen::Vector3d near_border = view.world_T_camera * Eigen::Vector3d((4.0 - 319.5) * 0.8 / 525.0, 0, 0.8);
+  EXPECT_FALSE(view.sees({near_border}));
+  view.margin_pixels = 0;
+  EXPECT_TRUE(view.sees({near_border}));
+}
+
+TEST(CameraView, AnObjectItSeesWholeIsRenderedClearOfTheBorder) {
+  // Agreement with the renderer: every object CameraView calls seen has no pixel within its margin of the border,
+  // and the worlds hold objects of both kinds.
+  RgbdCamera camera({}, default_camera_pose(Table{}), no_noise());
+  CameraView view{camera.intrinsics(), camera.pose()};
+  int seen = 0, unseen = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    World world = generate_world(seed, 8);
+    prepare(world);
+    const RgbdFrame frame = camera.render(world);
+    for (const auto& o : world.objects) {
+      if (!view.sees(o)) {
+        ++unseen;
+        continue;
+      }
+      ++seen;
+      for (int v = 0; v < frame.height(); ++v) {
+        for (int u = 0; u < frame.width(); ++u) {
+          const bool border = u < 8 || v < 8 || u >= frame.width() - 8 || v >= frame.height() - 8;
+          if (border) {
+            ASSERT_NE(frame.object_id[frame.index(u, v)], o.id) << "object " << o.id << " at " << u << "," << v;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(seen, 20);
+  EXPECT_GT(unseen, 0);
+}

@@ -119,3 +119,35 @@ TEST(SimOperator, NoFreeSpotOnACrowdedTable) {
   EXPECT_NE(r.reason.find("no free spot"), std::string::npos) << r.reason;
   EXPECT_EQ(world_to_yaml(world), before);
 }
+
+TEST(SimOperator, IsolatesOnlyWhereTheCameraSeesTheObject) {
+  OperatorOptions options;
+  options.view = CameraView{};
+  options.view->world_T_camera = default_camera_pose(Table{});
+  SimOperator in_view(7, options), anywhere(7);
+  int out_without = 0;
+  for (uint64_t seed = 30; seed < 36; ++seed) {
+    World a = generate_world(seed, 6), b = a;
+    for (const auto& o : World(a).objects) {
+      const ActionResult r = in_view.apply(a, Action::move(o.id));
+      ASSERT_TRUE(r.accepted) << r.reason;
+      EXPECT_TRUE(options.view->sees(*a.find(o.id))) << "seed " << seed << " object " << o.id;
+      EXPECT_GE(nearest_gap(a, o.id), options.isolation_clearance);
+      ASSERT_TRUE(anywhere.apply(b, Action::move(o.id)).accepted);
+      out_without += !options.view->sees(*b.find(o.id));
+    }
+  }
+  // Without the view, isolated objects often end up out of sight (about half of them at the default camera).
+  EXPECT_GT(out_without, 3);
+
+  // A camera that sees none of the table: refused, saying so, and nothing moves.
+  OperatorOptions blind = options;
+  blind.view->world_T_camera = look_at({0, 0, 2}, {0, 0, 3});
+  SimOperator cannot(8, blind);
+  World world = generate_world(30, 4);
+  const Eigen::Isometry3d before = world.objects[0].pose;
+  const ActionResult r = cannot.apply(world, Action::move(world.objects[0].id));
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.reason.find("where the camera sees it"), std::string::npos) << r.reason;
+  EXPECT_TRUE(world.objects[0].pose.isApprox(before));
+}

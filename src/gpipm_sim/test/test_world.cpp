@@ -181,3 +181,21 @@ TEST(WorldYaml, BadValuesAreNamed) {
     EXPECT_TRUE(contains(e.what(), "/no/such/world.yaml"));
   }
 }
+
+TEST(WorldGenerator, ObjectsOnlyWhereTheCameraSeesThem) {
+  WorldGeneratorOptions options;
+  options.view = CameraView{};
+  options.view->world_T_camera = default_camera_pose(options.table);
+  int out_without = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    const World world = generate_world(seed, 6, {}, options);
+    ASSERT_EQ(world.objects.size(), 6u);
+    for (const auto& o : world.objects) EXPECT_TRUE(options.view->sees(o)) << "seed " << seed << " object " << o.id;
+    EXPECT_TRUE(check_world(world).empty());
+    World anywhere = generate_world(seed, 6);
+    prepare(anywhere);
+    for (const auto& o : anywhere.objects) out_without += !options.view->sees(o);
+  }
+  // Without the view some objects land where the camera cannot see them whole (the near corners).
+  EXPECT_GT(out_without, 0);
+}

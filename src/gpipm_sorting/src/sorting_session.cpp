@@ -37,8 +37,11 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
   scene::SceneParameters scene_parameters = options.scene;
   scene_parameters.class_count = static_cast<int>(classes.size());
   scene::SceneModel model(scene_parameters);
-  sim::SimOperator arm(options.seed);
-  sim::SimOperator stranger(options.seed + 1);  // makes the unannounced moves
+  // The arm (and the stranger) put objects only where the camera sees them: out of sight they could never be sorted.
+  sim::OperatorOptions in_view;
+  in_view.view = sim::CameraView{camera.intrinsics(), camera.pose()};
+  sim::SimOperator arm(options.seed, in_view);
+  sim::SimOperator stranger(options.seed + 1, in_view);  // makes the unannounced moves
   std::mt19937_64 disturb_rng(options.seed ^ 0x5eedULL);
   std::map<int, int> investigations;
   // Tracks the operator found nothing at, twice: phantoms of the segmentation, not offered to the policy again.

@@ -2,6 +2,8 @@
 // Pinhole camera model and where the camera is: the optical frame has z forward, x right, y down (as PCL clouds).
 #include <Eigen/Geometry>
 
+#include <vector>
+
 #include "gpipm_sim/world.hpp"
 
 namespace gpipm::sim {
@@ -24,5 +26,18 @@ Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& tar
 // table plane, looking at the centre of the table top (like a robot's head camera or a Kinect on a tripod).
 Eigen::Isometry3d default_camera_pose(const Table& table, double distance = 0.9, double elevation_degrees = 50.0,
                                       double azimuth_degrees = 0.0);
+
+// What one camera sees: used to keep objects where the robot can look at them again.
+struct CameraView {
+  CameraIntrinsics intrinsics;
+  Eigen::Isometry3d world_T_camera = Eigen::Isometry3d::Identity();
+  double margin_pixels = 8.0;  // a point this close to the image border counts as out of view
+
+  // True when every point (world frame) is beyond the near plane and projects at least margin_pixels inside the
+  // image. Occlusion is not considered.
+  bool sees(const std::vector<Eigen::Vector3d>& world_points) const;
+  // The object's hull, at its pose, seen whole; the object must be prepared.
+  bool sees(const WorldObject& object) const;
+};
 
 }  // namespace gpipm::sim

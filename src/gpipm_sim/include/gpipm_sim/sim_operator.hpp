@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gpipm_sim/camera.hpp"
 #include "gpipm_sim/random.hpp"
 #include "gpipm_sim/world.hpp"
 
@@ -42,6 +43,9 @@ struct OperatorOptions {
   // An isolated object is also turned about the vertical by 90 to 270 degrees, as a hand setting it apart would:
   // the camera then sees another side of it, which is what makes looking again informative.
   bool turn_on_isolate = true;
+  // When set, an isolated object is only put where this camera sees its whole hull: set apart out of the robot's
+  // sight, it could never be looked at again (nor sorted).
+  std::optional<CameraView> view;
   // log() keeps the most recent results only: a soak of thousands of actions would otherwise grow by each one.
   std::size_t log_capacity = 1000;
 };

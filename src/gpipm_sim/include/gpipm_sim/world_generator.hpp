@@ -3,8 +3,10 @@
 // from each other, some of them right next to another (touching or occluding, as in cluttered scenes).
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
+#include "gpipm_sim/camera.hpp"
 #include "gpipm_sim/world.hpp"
 
 namespace gpipm::sim {
@@ -24,6 +26,9 @@ struct WorldGeneratorOptions {
   // Share of objects set down on their own base (the model's -z face, how people put cans and cups on a table)
   // when that pose is stable; the others take a stable pose drawn by its probability (as if dropped).
   double upright_share = 0.6;
+  // When set, every object is placed where this camera sees its whole hull: a robot that cannot see an object
+  // cannot sort it.
+  std::optional<CameraView> view;
   int attempts = 400;            // placement tries per object
   // Share of objects taken from the YCB meshes (ycb_directory/categories.csv) instead of parametric models;
   // only categories the table lists can be drawn from it.

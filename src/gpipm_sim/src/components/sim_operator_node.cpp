@@ -4,6 +4,8 @@
 // LOOK_AGAIN / NONE: nothing) and answers on `result`, with the reason when it refuses. A message on `disturb`
 // ("move <id>" or "remove <id>") changes the world without being asked, to test how the rest notices. A message
 // "round N" on `new_world` replaces the table: a world generated from seed + N - 1 (or the world file again).
+// Generated and isolated objects go only where the camera (camera_distance, camera_elevation and camera_azimuth,
+// which must be the RgbdSensor's) sees them whole; keep_in_view: false places them anywhere on the table.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/action_result.hpp>
@@ -33,13 +35,30 @@ class SimOperatorNode : public gpipm::Node {
     const auto categories = declare_parameter<std::vector<std::string>>(
         "categories", {}, "categories of a generated world (equal shares); empty: all built-in ones");
     pick_radius_ = declare_parameter<double>("pick_radius", 0.08, "an action's target must be this close (m)");
+    // Where the robot's camera is (as the RgbdSensor's distance, elevation and azimuth): generated objects and
+    // isolated ones are put where it sees them whole.
+    const bool keep_in_view = declare_parameter<bool>(
+        "keep_in_view", true, "place generated and isolated objects only where the camera sees them whole");
+    const double distance = declare_parameter<double>("camera_distance", 0.9, "the sensor's distance, metres");
+    const double elevation = declare_parameter<double>("camera_elevation", 50.0, "the sensor's elevation, degrees");
+    const double azimuth = declare_parameter<double>("camera_azimuth", 0.0, "the sensor's azimuth, degrees");
     if (objects < 1 || objects > 30) throw std::invalid_argument("parameter objects must be in [1, 30]");
     world_file_ = file;
     seed_ = static_cast<uint64_t>(seed);
     objects_ = static_cast<int>(objects);
     for (const auto& c : categories) mix_[c] = 1.0;
+    if (keep_in_view) {
+      sim::CameraView view;
+      view.world_T_camera = sim::default_camera_pose(generator_.table, distance, elevation, azimuth);
+      generator_.view = view;
+    }
     world_ = make_world(seed_);
-    operator_.emplace(static_cast<uint64_t>(seed));
+    sim::OperatorOptions arm;
+    if (keep_in_view) {
+      arm.view = sim::CameraView{};
+      arm.view->world_T_camera = sim::default_camera_pose(world_.table, distance, elevation, azimuth);
+    }
+    operator_.emplace(static_cast<uint64_t>(seed), arm);
     world_pub_ = create_publisher<msg::String>("world", gpipm::QoS::latched());
     result_pub_ = create_publisher<msg::ActionResult>("result", gpipm::QoS::reliable(10));
     action_sub_ = create_subscription<msg::SortingAction>("action", gpipm::QoS::reliable(10),
@@ -55,7 +74,7 @@ class SimOperatorNode : public gpipm::Node {
 
  private:
   sim::World make_world(uint64_t seed) const {
-    return world_file_.empty() ? sim::generate_world(seed, objects_, mix_) : sim::load_world(world_file_);
+    return world_file_.empty() ? sim::generate_world(seed, objects_, mix_, generator_) : sim::load_world(world_file_);
   }
 
   void on_new_world(const std::string& command) {
@@ -150,6 +169,7 @@ class SimOperatorNode : public gpipm::Node {
   uint64_t seed_ = 1;
   int objects_ = 6;
   sim::CategoryMix mix_;
+  sim::WorldGeneratorOptions generator_;
   sim::World world_;
   std::optional<sim::SimOperator> operator_;
   double pick_radius_ = 0.08;

@@ -144,10 +144,16 @@ int evaluate(const std::vector<std::string>& args) {
   std::map<std::string, Totals> totals;
   std::map<std::string, std::vector<double>> stage_ms;
   std::vector<double> perception_ms;
+  // Every object where the session's camera sees it whole, as the arm puts them.
+  gpipm::sim::WorldGeneratorOptions placement;
+  placement.view = gpipm::sim::CameraView{};
+  placement.view->world_T_camera = gpipm::sim::default_camera_pose(
+      placement.table, options.camera_distance, options.camera_elevation, options.camera_azimuth);
   const auto start = Clock::now();
   for (int w = 0; w < worlds; ++w) {
     const int n = std::uniform_int_distribution<int>(min_objects, max_objects)(rng);
-    const gpipm::sim::World world = gpipm::sim::generate_world(options.seed * 7919 + static_cast<std::uint64_t>(w), n, mix);
+    const gpipm::sim::World world =
+        gpipm::sim::generate_world(options.seed * 7919 + static_cast<std::uint64_t>(w), n, mix, placement);
     for (const std::string& name : policies) {
       PolicyOptions po = options.policy;
       po.seed = options.seed + static_cast<std::uint64_t>(w);
