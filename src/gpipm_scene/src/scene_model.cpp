@@ -176,17 +176,18 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
   }
 
   // 2. Tracks whose place was seen empty and that nothing matched there (nor were sorted off the table): look for
-  // them among the objects no track claimed, by size and class belief.
+  // them among the objects no track claimed, by size and class belief; more leniently for one the robot moved.
   candidates.clear();
   for (std::size_t a = 0; a < active.size(); ++a) {
     const Track& t = tracks_[active[a]];
     if (place[a] != PlaceEvidence::empty || sighting[a] != Sighting::none || t.expectation == Expectation::removal)
       continue;
+    const double max_cost = t.expectation == Expectation::move ? parameters_.refind_max_cost_after_move
+                                                                : parameters_.refind_max_cost;
     for (std::size_t o = 0; o < n_objects; ++o) {
       if (object_track[o] >= 0 || object_voxels[o].empty()) continue;
       const SegmentedObject& object = observation.objects[o];
-      const auto cost = appearance_cost(object.box.size, object.class_probabilities, t.box.size, t.belief,
-                                        parameters_.refind_max_cost);
+      const auto cost = appearance_cost(object.box.size, object.class_probabilities, t.box.size, t.belief, max_cost);
       if (cost) candidates.push_back({o, a, *cost});
     }
   }

@@ -61,6 +61,7 @@ void SceneParameters::validate() const {
   if (free_fraction == 0) bad("free_fraction", 0, "must be > 0");
   positive("move_distance", move_distance);
   positive("refind_max_cost", refind_max_cost);
+  positive("refind_max_cost_after_move", refind_max_cost_after_move);
   share("appear_free_share", appear_free_share);
   if (appear_free_share == 0) bad("appear_free_share", 0, "must be > 0 (0 would call every new object appeared)");
   if (appear_min_voxels < 1) bad("appear_min_voxels", appear_min_voxels, "must be >= 1");

@@ -239,6 +239,41 @@ TEST(SceneModel, AnnouncedMoveKeepsTheTrackAndItsBelief) {
   EXPECT_LT(xy_distance(t.position, moved.new_pose->translation()), 0.06);
 }
 
+TEST(SceneModel, AnnouncedMoveReFindsTheObjectThoughItLooksDifferent) {
+  // Re-finding by appearance is made strict here, so the moved object (turned, seen from another side) does not
+  // pass it. After an announced move it must still be taken for the track, not start a new one and leave the old
+  // track behind as a track of nothing; an unannounced move under the same strictness starts a new track.
+  SceneParameters strict;
+  strict.refind_max_cost = 1e-3;
+  for (const bool announced : {true, false}) {
+    SCOPED_TRACE(announced ? "announced" : "unannounced");
+    sim::World world = sim::generate_world(15, 6);
+    sim::prepare(world);
+    sim::RgbdCamera camera;
+    SceneModel model(strict);
+    const auto view = observe(world, camera, by_category);
+    const IntegrationResult r = model.integrate(view.observation);
+    const auto tracks = tracks_by_object(view, r);
+    const int object_id = tracks.begin()->first, track_id = tracks.begin()->second;
+    if (announced) model.expect_move(track_id);
+    const sim::ActionResult moved = move_in_view(world, camera, object_id);
+    ASSERT_TRUE(moved.accepted) << moved.reason;
+    const auto view2 = observe(world, camera, by_category);
+    const IntegrationResult r2 = model.integrate(view2.observation);
+    ASSERT_TRUE(view2.object_of_id.count(object_id));
+    const int found_as = r2.track_of_object[view2.object_of_id.at(object_id)];
+    if (announced) {
+      EXPECT_EQ(found_as, track_id);
+      EXPECT_TRUE(r2.created.empty());
+      EXPECT_EQ(model.track(track_id).status, TrackStatus::present);
+      EXPECT_EQ(model.track(track_id).views(), 2);
+    } else {
+      EXPECT_NE(found_as, track_id);
+      EXPECT_EQ(r2.created.size(), 1u);
+    }
+  }
+}
+
 namespace {
 
 // A can behind a tall box (seen from the -y side), both on the default table.

@@ -41,6 +41,11 @@ struct SceneParameters {
   // Re-finding a track that left its place among the objects no other track claimed: the largest accepted
   // appearance distance (see association.hpp: relative size difference + belief distance).
   double refind_max_cost = 1.0;
+  // ... and for a track the robot announced it would move (isolate): the robot knows it went somewhere, so the
+  // most similar object nobody claimed is taken for it up to this cost (2 = any: the distance's largest value).
+  // An isolated object can look very different from where it stood: turned, or no longer merged with a neighbour
+  // it was segmented together with. Not re-found, it would stay behind as a track of nothing.
+  double refind_max_cost_after_move = 2.0;
   // A new object after the first view is reported as appeared when at least this share of its voxels were known
   // free in the map before the view (it was not hidden there), it has at least appear_min_voxels voxels (not
   // segmentation noise), and no object the robot moved is still missing (that one would be it).
