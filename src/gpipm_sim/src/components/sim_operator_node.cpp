@@ -47,17 +47,15 @@ class SimOperatorNode : public gpipm::Node {
     seed_ = static_cast<uint64_t>(seed);
     objects_ = static_cast<int>(objects);
     for (const auto& c : categories) mix_[c] = 1.0;
-    if (keep_in_view) {
+    const auto view_of = [&](const sim::Table& table) {
       sim::CameraView view;
-      view.world_T_camera = sim::default_camera_pose(generator_.table, distance, elevation, azimuth);
-      generator_.view = view;
-    }
+      view.world_T_camera = sim::default_camera_pose(table, distance, elevation, azimuth);
+      return view;
+    };
+    if (keep_in_view) generator_.view = view_of(generator_.table);
     world_ = make_world(seed_);
     sim::OperatorOptions arm;
-    if (keep_in_view) {
-      arm.view = sim::CameraView{};
-      arm.view->world_T_camera = sim::default_camera_pose(world_.table, distance, elevation, azimuth);
-    }
+    if (keep_in_view) arm.view = view_of(world_.table);  // a world file's table may differ from the generator's
     operator_.emplace(static_cast<uint64_t>(seed), arm);
     world_pub_ = create_publisher<msg::String>("world", gpipm::QoS::latched());
     result_pub_ = create_publisher<msg::ActionResult>("result", gpipm::QoS::reliable(10));
