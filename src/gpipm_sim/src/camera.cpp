@@ -52,6 +52,13 @@ bool CameraView::sees(const std::vector<Eigen::Vector3d>& world_points) const {
   return true;
 }
 
+CameraView default_camera_view(const Table& table, double distance, double elevation_degrees,
+                               double azimuth_degrees) {
+  CameraView view;
+  view.world_T_camera = default_camera_pose(table, distance, elevation_degrees, azimuth_degrees);
+  return view;
+}
+
 bool CameraView::sees(const WorldObject& object) const {
   if (!object.hull) throw std::invalid_argument("CameraView::sees: object " + std::to_string(object.id) + " is not prepared");
   std::vector<Eigen::Vector3d> points;

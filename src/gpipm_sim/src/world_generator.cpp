@@ -136,12 +136,8 @@ World generate_world(uint64_t seed, int n_objects, const CategoryMix& mix_in, co
       if (std::abs(xy.x()) > region.x() + 0.1 || std::abs(xy.y()) > region.y() + 0.1) continue;
       const double gap = nearest_gap(outline, placed);
       if (gap < (close ? options.close_gap_min * 0.5 : options.clearance)) continue;
-      if (options.view) {
-        WorldObject seen = object;
-        seen.pose = trial;
-        if (!options.view->sees(seen)) continue;
-      }
-      object.pose = trial;
+      object.pose = trial;  // only kept when the object is placed
+      if (options.view && !options.view->sees(object)) continue;
       placed.push_back(outline);
       done = true;
     }

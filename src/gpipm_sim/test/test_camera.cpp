@@ -400,8 +400,7 @@ TEST(PngWriter, WritesColourDepthAndIdsSideBySide) {
 }
 
 TEST(CameraView, SeesWhatProjectsInsideTheImageOnly) {
-  CameraView view;
-  view.world_T_camera = default_camera_pose(Table{});
+  CameraView view = default_camera_view(Table{});
   const Eigen::Vector3d centre(0, 0, Table{}.height);
   EXPECT_TRUE(view.sees({centre}));
   // The default camera does not see the table's near corners: why placing objects anywhere on it is not enough.

@@ -122,8 +122,7 @@ TEST(SimOperator, NoFreeSpotOnACrowdedTable) {
 
 TEST(SimOperator, IsolatesOnlyWhereTheCameraSeesTheObject) {
   OperatorOptions options;
-  options.view = CameraView{};
-  options.view->world_T_camera = default_camera_pose(Table{});
+  options.view = default_camera_view(Table{});
   SimOperator in_view(7, options), anywhere(7);
   int out_without = 0;
   for (uint64_t seed = 30; seed < 36; ++seed) {

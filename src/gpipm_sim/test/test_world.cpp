@@ -184,8 +184,7 @@ TEST(WorldYaml, BadValuesAreNamed) {
 
 TEST(WorldGenerator, ObjectsOnlyWhereTheCameraSeesThem) {
   WorldGeneratorOptions options;
-  options.view = CameraView{};
-  options.view->world_T_camera = default_camera_pose(options.table);
+  options.view = default_camera_view(options.table);
   int out_without = 0;
   for (uint64_t seed = 1; seed <= 12; ++seed) {
     const World world = generate_world(seed, 6, {}, options);

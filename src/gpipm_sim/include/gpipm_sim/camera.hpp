@@ -40,4 +40,8 @@ struct CameraView {
   bool sees(const WorldObject& object) const;
 };
 
+// The default camera (default_camera_pose, default intrinsics) as a CameraView.
+CameraView default_camera_view(const Table& table, double distance = 0.9, double elevation_degrees = 50.0,
+                               double azimuth_degrees = 0.0);
+
 }  // namespace gpipm::sim

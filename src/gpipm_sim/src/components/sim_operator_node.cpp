@@ -47,15 +47,10 @@ class SimOperatorNode : public gpipm::Node {
     seed_ = static_cast<uint64_t>(seed);
     objects_ = static_cast<int>(objects);
     for (const auto& c : categories) mix_[c] = 1.0;
-    const auto view_of = [&](const sim::Table& table) {
-      sim::CameraView view;
-      view.world_T_camera = sim::default_camera_pose(table, distance, elevation, azimuth);
-      return view;
-    };
-    if (keep_in_view) generator_.view = view_of(generator_.table);
+    if (keep_in_view) generator_.view = sim::default_camera_view(generator_.table, distance, elevation, azimuth);
     world_ = make_world(seed_);
     sim::OperatorOptions arm;
-    if (keep_in_view) arm.view = view_of(world_.table);  // a world file's table may differ from the generator's
+    if (keep_in_view) arm.view = sim::default_camera_view(world_.table, distance, elevation, azimuth);  // a world file's table may differ from the generator's
     operator_.emplace(static_cast<uint64_t>(seed), arm);
     world_pub_ = create_publisher<msg::String>("world", gpipm::QoS::latched());
     result_pub_ = create_publisher<msg::ActionResult>("result", gpipm::QoS::reliable(10));

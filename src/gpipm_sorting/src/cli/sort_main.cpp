@@ -146,9 +146,8 @@ int evaluate(const std::vector<std::string>& args) {
   std::vector<double> perception_ms;
   // Every object where the session's camera sees it whole, as the arm puts them.
   gpipm::sim::WorldGeneratorOptions placement;
-  placement.view = gpipm::sim::CameraView{};
-  placement.view->world_T_camera = gpipm::sim::default_camera_pose(
-      placement.table, options.camera_distance, options.camera_elevation, options.camera_azimuth);
+  placement.view = gpipm::sim::default_camera_view(placement.table, options.camera_distance, options.camera_elevation,
+                                                   options.camera_azimuth);
   const auto start = Clock::now();
   for (int w = 0; w < worlds; ++w) {
     const int n = std::uniform_int_distribution<int>(min_objects, max_objects)(rng);
