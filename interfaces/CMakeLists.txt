@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(gpipm_interfaces VERSION 0.1.0 LANGUAGES C CXX)
+project(gpipm_interfaces VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -7,115 +7,109 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 
-find_package(CycloneDDS REQUIRED)
+find_package(CycloneDDS REQUIRED)  # idlc and libidl: the IDL front end; no DDS is linked here
+if(TARGET CycloneDDS::idlc)
+  set(GPIPM_IDLC $<TARGET_FILE:CycloneDDS::idlc>)
+else()
+  find_program(GPIPM_IDLC idlc REQUIRED)
+endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(GPIPM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python used to run the C++ generator")
-set(generator ${CMAKE_CURRENT_SOURCE_DIR}/cmake/generate_cpp.py)
+# The messages: idl/<package>/<kind>/<Name>.idl, one struct each, in ROS 2's packages and names.
+file(GLOB idl_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/idl
+     ${CMAKE_CURRENT_SOURCE_DIR}/idl/*/msg/*.idl)
+list(SORT idl_sources)
 
-# One message per file; the file name is the type name.
-set(message_names
-  Time Duration Header String
-  PointField PointCloud2 Image RegionOfInterest CameraInfo
-  Vector3 Point Quaternion Pose Transform TransformStamped TFMessage JointState Clock Log
-  ParameterValue Parameter ParameterDescriptor
-  RequestHeader
-  LoadNodeRequest LoadNodeReply UnloadNodeRequest UnloadNodeReply ListNodesRequest ListNodesReply
-  ListParametersRequest ListParametersReply GetParametersRequest GetParametersReply
-  Plane BoundingBox3D StageTiming SegmentedObject SegmentedObjects
-  ObjectDescriptor ObjectDescriptors ClassHypothesis ClassHypotheses
-  ObjectTrack SceneState SortingAction ActionResult CycleReport
-)
+# ROS's header naming rule: PointCloud2 -> point_cloud2, TFMessage -> tf_message, BoundingBox3D -> bounding_box3_d.
+function(gpipm_snake_case name out)
+  string(REGEX REPLACE "([a-z0-9])([A-Z])" "\\1_\\2" s "${name}")
+  string(REGEX REPLACE "([A-Z])([A-Z][a-z])" "\\1_\\2" s "${s}")
+  string(TOLOWER "${s}" s)
+  set(${out} "${s}" PARENT_SCOPE)
+endfunction()
 
-# The IDL files #include "gpipm_interfaces/msg/X.idl", so they are staged under that path in the
-# build tree; idlc's -b then recreates gpipm_interfaces/msg/ for the generated C files.
-set(idl_root ${CMAKE_CURRENT_BINARY_DIR}/idl)
-set(idl_sources "")
-set(staged_idl "")
-foreach(name IN LISTS message_names)
-  set(source ${CMAKE_CURRENT_SOURCE_DIR}/msg/${name}.idl)
-  set(staged ${idl_root}/gpipm_interfaces/msg/${name}.idl)
-  configure_file(${source} ${staged} COPYONLY)
-  list(APPEND idl_sources ${source})
-  list(APPEND staged_idl ${staged})
-endforeach()
+# The IDL front end: libidl's tree as gpipm_interfaces::model messages (also used by gpipm_bag for foreign schemas).
+add_library(gpipm_idl_model SHARED src/idl_walk.c src/idl_model.cpp src/type_model.cpp)
+set_target_properties(gpipm_idl_model PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(gpipm_idl_model PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(gpipm_idl_model PRIVATE CycloneDDS::idl)
+target_compile_options(gpipm_idl_model PRIVATE -Wall -Wextra -Wpedantic)
 
-# C types. case-sensitive: ROS names such as PointField::INT8, String and Clock.clock differ
-# from IDL keywords (or their struct) only in case.
-idlc_generate(TARGET gpipm_interfaces_c_types
-  FILES ${staged_idl}
-  BASE_DIR ${idl_root}
-  INCLUDES ${idl_root}
-  FEATURES case-sensitive
-  DEFAULT_EXTENSIBILITY final)
-get_target_property(c_type_sources gpipm_interfaces_c_types INTERFACE_SOURCES)
-list(FILTER c_type_sources INCLUDE REGEX "\\.c$")
-set(c_type_headers "")
-foreach(name IN LISTS message_names)
-  list(APPEND c_type_headers ${CMAKE_CURRENT_BINARY_DIR}/gpipm_interfaces/msg/${name}.h)
-endforeach()
+# The generator: an idlc plugin (idlc -l <plugin>) that writes the C++ layer (generator/cpp_generator.hpp).
+add_library(gpipm_idlc_cpp MODULE generator/plugin.c generator/generate.cpp generator/cpp_generator.cpp
+                                  generator/schema_text.cpp)
+target_include_directories(gpipm_idlc_cpp PRIVATE generator)
+target_link_libraries(gpipm_idlc_cpp PRIVATE gpipm_idl_model CycloneDDS::idl)
+target_compile_options(gpipm_idlc_cpp PRIVATE -Wall -Wextra -Wpedantic)
 
-# C++ layer. The output list comes from the generator itself (it also checks the IDL early).
+# One idlc run over a file that includes every message; the plugin writes what it defines.
+set(idl_root ${CMAKE_CURRENT_SOURCE_DIR}/idl)
 set(cpp_root ${CMAKE_CURRENT_BINARY_DIR}/cpp)
-execute_process(
-  COMMAND ${GPIPM_PYTHON} ${generator} --include-dir ${idl_root} --output-dir ${cpp_root}
-          --print-outputs ${staged_idl}
-  OUTPUT_VARIABLE cpp_outputs
-  ERROR_VARIABLE generator_errors
-  RESULT_VARIABLE generator_result)
-if(NOT generator_result EQUAL 0)
-  message(FATAL_ERROR "generate_cpp.py rejected the IDL:\n${generator_errors}")
-endif()
-string(STRIP "${cpp_outputs}" cpp_outputs)
-string(REPLACE "\n" ";" cpp_outputs "${cpp_outputs}")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${generator})
+set(umbrella ${CMAKE_CURRENT_BINARY_DIR}/all_messages.idl)
+set(umbrella_text "// Generated by CMake: every message of gpipm_interfaces.\n")
+set(cpp_outputs ${cpp_root}/src/type_registry.cpp)
+set(cpp_sources ${cpp_root}/src/type_registry.cpp)
+set(msg_files "")
+foreach(rel IN LISTS idl_sources)
+  string(APPEND umbrella_text "#include \"${rel}\"\n")
+  get_filename_component(name ${rel} NAME_WE)
+  get_filename_component(dir ${rel} DIRECTORY)
+  gpipm_snake_case(${name} snake)
+  list(APPEND cpp_outputs
+    ${cpp_root}/include/${dir}/${snake}.hpp
+    ${cpp_root}/include/${dir}/detail/${snake}__struct.hpp
+    ${cpp_root}/include/${dir}/detail/${snake}__type_support.hpp
+    ${cpp_root}/src/${dir}/${snake}.cpp
+    ${cpp_root}/share/${dir}/${name}.msg)
+  list(APPEND cpp_sources ${cpp_root}/src/${dir}/${snake}.cpp)
+  list(APPEND msg_files ${dir}/${name}.msg)
+endforeach()
+file(CONFIGURE OUTPUT ${umbrella} CONTENT "${umbrella_text}")
+list(TRANSFORM idl_sources PREPEND ${idl_root}/ OUTPUT_VARIABLE idl_paths)
+# case-sensitive: ROS names such as PointField::INT8, String and Clock.clock differ from IDL keywords (or their
+# struct) only in case.
 add_custom_command(
   OUTPUT ${cpp_outputs}
-  COMMAND ${GPIPM_PYTHON} ${generator} --include-dir ${idl_root} --output-dir ${cpp_root}
-          ${staged_idl}
-  DEPENDS ${generator} ${staged_idl}
-  COMMENT "Generating the gpipm_interfaces C++ layer"
+  COMMAND ${GPIPM_IDLC} -f case-sensitive -x final -I ${idl_root} -l $<TARGET_FILE:gpipm_idlc_cpp>
+          -o ${cpp_root} ${umbrella}
+  DEPENDS gpipm_idlc_cpp ${idl_paths} ${umbrella}
+  COMMENT "Generating the C++ layer of gpipm_interfaces (idlc + gpipm_idlc_cpp)"
   VERBATIM)
-set(cpp_headers ${cpp_outputs})
-list(FILTER cpp_headers INCLUDE REGEX "\\.hpp$")
-set(cpp_sources ${cpp_outputs})
-list(FILTER cpp_sources INCLUDE REGEX "\\.cpp$")
 
 add_library(gpipm_interfaces SHARED
-  src/c_conversion.cpp
   src/cdr_reader.cpp
+  src/cdr_writer.cpp
   src/yaml_writer.cpp
-  ${cpp_sources}
-  ${c_type_sources})
-add_dependencies(gpipm_interfaces gpipm_interfaces_c_types_generate)
-set_target_properties(gpipm_interfaces PROPERTIES
-  VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR})
+  ${cpp_sources})
+set_target_properties(gpipm_interfaces PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(gpipm_interfaces PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${cpp_root}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(gpipm_interfaces PUBLIC CycloneDDS::ddsc)
 target_compile_features(gpipm_interfaces PUBLIC cxx_std_17)
 target_compile_options(gpipm_interfaces PRIVATE -Wall -Wextra -Wpedantic)
 
-install(TARGETS gpipm_interfaces EXPORT gpipm_interfacesTargets
+install(TARGETS gpipm_interfaces gpipm_idl_model EXPORT gpipm_interfacesTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS gpipm_idlc_cpp LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/gpipm_interfaces)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${cpp_root}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${c_type_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gpipm_interfaces/msg)
-install(FILES ${idl_sources} DESTINATION ${CMAKE_INSTALL_DATADIR}/gpipm_interfaces/idl/gpipm_interfaces/msg)
+install(DIRECTORY ${idl_root}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gpipm_interfaces/idl)
+# The ROS 2 definitions (share/<pkg>/msg/<Name>.msg), where rosbag2 and `ros2 interface` look for them.
+foreach(msg IN LISTS msg_files)
+  get_filename_component(dir ${msg} DIRECTORY)
+  install(FILES ${cpp_root}/share/${msg} DESTINATION ${CMAKE_INSTALL_DATADIR}/${dir})
+endforeach()
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/gpipm_interfaces)
 
 set(config_dir ${CMAKE_INSTALL_DATADIR}/gpipm_interfaces/cmake)
-install(EXPORT gpipm_interfacesTargets
-  NAMESPACE gpipm_interfaces::
-  DESTINATION ${config_dir})
+install(EXPORT gpipm_interfacesTargets NAMESPACE gpipm_interfaces:: DESTINATION ${config_dir})
 configure_package_config_file(cmake/gpipm_interfacesConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/gpipm_interfacesConfig.cmake
   INSTALL_DESTINATION ${config_dir}

@@ -106,4 +106,12 @@ uint32_t CdrReader::struct_sequence_length(const char* where) {
   return length(1, where);
 }
 
+namespace detail {
+void check_read_bound(std::size_t size, std::size_t bound, const char* where) {
+  if (size > bound)
+    throw CdrError(std::string(where) + ": " + std::to_string(size) + " elements, more than its bound of " +
+                   std::to_string(bound));
+}
+}  // namespace detail
+
 }  // namespace gpipm_interfaces

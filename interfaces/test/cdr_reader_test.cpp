@@ -1,73 +1,33 @@
-// The CDR reader against Cyclone's own serializer: samples written by a real DDS writer in plain CDR and in
-// XCDR2, taken as serialized bytes (dds_takecdr) and read with from_cdr, must equal what was written; bad
-// buffers must be refused with the type and member named.
+// The CDR writer and reader: messages written by CdrSizer/CdrWriter read back equal with CdrReader, the bytes of
+// a small message are the plain-CDR layout byte for byte, and bad buffers are refused with the type and member
+// named. (Byte equality with independent serializers, and with rmw_cyclonedds on the wire, is tested across
+// processes in gpipm_system_tests.)
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <chrono>
-#include <cstdlib>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include "dds/dds.h"
-#include "dds/ddsi/ddsi_serdata.h"
 #include "gpipm_interfaces/cdr_reader.hpp"
+#include "gpipm_interfaces/cdr_writer.hpp"
 #include "gpipm_interfaces/msg/parameter_value.hpp"
 #include "gpipm_interfaces/msg/scene_state.hpp"
+#include "std_msgs/msg/header.hpp"
 #include "test_messages.hpp"
 
 namespace gpipm_interfaces {
 namespace {
 
-dds_domainid_t test_domain() {
-  const char* text = std::getenv("GPIPM_DOMAIN_ID");
-  return text != nullptr && *text != '\0' ? static_cast<dds_domainid_t>(std::atoi(text)) : 201;
-}
-
-// The bytes of `msg` as a Cyclone writer with data representation `representation` puts them on the wire.
+// `msg` as DDS carries it: the 4-byte XCDR1 little-endian header, then the body.
 template <class T>
-std::vector<unsigned char> serialized_by_cyclone(const T& msg, dds_data_representation_id_t representation) {
-  using Traits = gpipm::MessageTraits<T>;
-  const dds_entity_t participant = dds_create_participant(test_domain(), nullptr, nullptr);
-  EXPECT_GT(participant, 0) << dds_strretcode(participant);
-  std::string topic_name = "cdr_reader_test_" + std::to_string(getpid()) + "_" + std::to_string(representation) +
-                           "_" + Traits::type_name;
-  for (char& c : topic_name) c = c == ':' ? '_' : c;
-  const dds_entity_t topic = dds_create_topic(participant, Traits::descriptor(), topic_name.c_str(), nullptr, nullptr);
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(5));
-  dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
-  dds_qset_data_representation(qos, 1, &representation);
-  const dds_entity_t writer = dds_create_writer(participant, topic, qos, nullptr);
-  const dds_entity_t reader = dds_create_reader(participant, topic, qos, nullptr);
-  dds_delete_qos(qos);
-  EXPECT_GT(writer, 0) << dds_strretcode(writer);
-  EXPECT_GT(reader, 0) << dds_strretcode(reader);
-
-  std::vector<unsigned char> bytes;
-  {
-    gpipm::CArena arena;
-    typename Traits::CType sample{};
-    Traits::to_c(msg, sample, arena);
-    EXPECT_EQ(dds_write(writer, &sample), DDS_RETCODE_OK);
-  }
-  ddsi_serdata* serdata = nullptr;
-  dds_sample_info_t info;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (dds_takecdr(reader, &serdata, 1, &info, DDS_ANY_STATE) != 1) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      ADD_FAILURE() << "no sample within 10 s";
-      dds_delete(participant);
-      return bytes;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  bytes.resize(ddsi_serdata_size(serdata));
-  ddsi_serdata_to_ser(serdata, 0, bytes.size(), bytes.data());
-  ddsi_serdata_unref(serdata);
-  dds_delete(participant);
+std::vector<unsigned char> serialized(const T& msg) {
+  CdrSizer sizer;
+  gpipm::MessageTraits<T>::cdr_size(msg, sizer);
+  std::vector<unsigned char> bytes(4 + sizer.size());
+  bytes[1] = 0x01;
+  CdrWriter writer(bytes.data() + 4, sizer.size());
+  gpipm::MessageTraits<T>::to_cdr(msg, writer);
+  EXPECT_EQ(writer.written(), sizer.size());
   return bytes;
 }
 
@@ -116,39 +76,39 @@ msg::SceneState make_scene_state() {
   return s;
 }
 
-class CdrReaderRepresentation : public ::testing::TestWithParam<dds_data_representation_id_t> {};
-
-TEST_P(CdrReaderRepresentation, ReadsWhatCycloneWrote) {
-  const auto representation = GetParam();
-  {
-    const msg::ParameterValue v = make_parameter_value();
-    const auto bytes = serialized_by_cyclone(v, representation);
-    ASSERT_GE(bytes.size(), 4u);
-    EXPECT_EQ(CdrReader(bytes.data(), bytes.size(), "ParameterValue").xcdr2(),
-              representation == DDS_DATA_REPRESENTATION_XCDR2);
-    EXPECT_EQ(read_back<msg::ParameterValue>(bytes), v);
-  }
-  {
-    const msg::SceneState s = make_scene_state();
-    EXPECT_EQ(read_back<msg::SceneState>(serialized_by_cyclone(s, representation)), s);
-  }
-  {
-    const msg::TFMessage tf = test::make_tf_message();
-    EXPECT_EQ(read_back<msg::TFMessage>(serialized_by_cyclone(tf, representation)), tf);
-  }
-  {
-    const msg::CameraInfo info = test::make_camera_info();
-    EXPECT_EQ(read_back<msg::CameraInfo>(serialized_by_cyclone(info, representation)), info);
-  }
-  {
-    const msg::PointCloud2 cloud = test::make_cloud(640 * 480 * 16);
-    EXPECT_TRUE(read_back<msg::PointCloud2>(serialized_by_cyclone(cloud, representation)) == cloud);
-  }
+TEST(CdrRoundTrip, ReadsBackWhatWasWritten) {
+  const msg::ParameterValue v = make_parameter_value();
+  EXPECT_EQ(read_back<msg::ParameterValue>(serialized(v)), v);
+  const msg::SceneState s = make_scene_state();
+  EXPECT_EQ(read_back<msg::SceneState>(serialized(s)), s);
+  const tf2_msgs::msg::TFMessage tf = test::make_tf_message();
+  EXPECT_EQ(read_back<tf2_msgs::msg::TFMessage>(serialized(tf)), tf);
+  const sensor_msgs::msg::CameraInfo info = test::make_camera_info();
+  EXPECT_EQ(read_back<sensor_msgs::msg::CameraInfo>(serialized(info)), info);
+  const sensor_msgs::msg::PointCloud2 cloud = test::make_cloud(640 * 480 * 16);
+  EXPECT_TRUE(read_back<sensor_msgs::msg::PointCloud2>(serialized(cloud)) == cloud);
 }
 
-INSTANTIATE_TEST_SUITE_P(Representations, CdrReaderRepresentation,
-                         ::testing::Values(DDS_DATA_REPRESENTATION_XCDR1, DDS_DATA_REPRESENTATION_XCDR2),
-                         [](const auto& info) { return info.param == DDS_DATA_REPRESENTATION_XCDR1 ? "Xcdr1" : "Xcdr2"; });
+TEST(CdrWriter, WritesPlainCdrByteForByte) {
+  std_msgs::msg::Header h;
+  h.stamp.sec = 1;
+  h.stamp.nanosec = 2;
+  h.frame_id = "ab";
+  const std::vector<unsigned char> expected = {0x00, 0x01, 0, 0,  // XCDR1 little endian
+                                               1, 0, 0, 0, 2, 0, 0, 0, 3, 0, 0, 0, 'a', 'b', 0};
+  EXPECT_EQ(serialized(h), expected);
+  // An int64 after a 3-byte string is aligned to 8 from the start of the body.
+  msg::ParameterValue v;
+  v.type = 4;
+  v.bool_value = true;
+  v.integer_value = -2;
+  const auto bytes = serialized(v);
+  ASSERT_GE(bytes.size(), 4u + 16u);
+  EXPECT_EQ(bytes[4], 4);
+  EXPECT_EQ(bytes[5], 1);
+  for (int i = 6; i < 12; ++i) EXPECT_EQ(bytes[i], 0) << "padding at " << i;
+  EXPECT_EQ(bytes[12], 0xfe);
+}
 
 std::string error_of(const std::vector<unsigned char>& bytes) {
   try {
@@ -160,14 +120,14 @@ std::string error_of(const std::vector<unsigned char>& bytes) {
 }
 
 TEST(CdrReader, TruncatedSampleNamesTypeAndMember) {
-  auto bytes = serialized_by_cyclone(make_parameter_value(), DDS_DATA_REPRESENTATION_XCDR1);
+  auto bytes = serialized(make_parameter_value());
   bool saw_member = false;
   // Every strict prefix must be refused, never read past the end.
   for (std::size_t n = 0; n + 1 < bytes.size(); ++n) {
     const std::vector<unsigned char> prefix(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
     const std::string error = error_of(prefix);
     ASSERT_FALSE(error.empty()) << "prefix of " << n << " bytes was accepted";
-    EXPECT_NE(error.find("gpipm_interfaces::msg::ParameterValue"), std::string::npos) << error;
+    EXPECT_NE(error.find("gpipm_interfaces::msg::dds_::ParameterValue_"), std::string::npos) << error;
     saw_member = saw_member || error.find("ParameterValue.string_array_value") != std::string::npos;
   }
   EXPECT_TRUE(saw_member);

@@ -3,21 +3,21 @@
 #include <cstdint>
 #include <string>
 
-#include "gpipm_interfaces/msg/log.hpp"
+#include "rcl_interfaces/msg/log.hpp"
 
 namespace gpipm_interfaces::test {
 
-msg::PointCloud2 make_cloud(std::size_t data_bytes) {
-  msg::PointCloud2 cloud;
+sensor_msgs::msg::PointCloud2 make_cloud(std::size_t data_bytes) {
+  sensor_msgs::msg::PointCloud2 cloud;
   cloud.header.stamp.sec = 1700000000;
   cloud.header.stamp.nanosec = 123456789;
   cloud.header.frame_id = "camera_depth_optical_frame";
   const char* names[] = {"x", "y", "z", "rgb"};
   for (uint32_t i = 0; i < 4; ++i) {
-    msg::PointField field;
+    sensor_msgs::msg::PointField field;
     field.name = names[i];
     field.offset = 4 * i;
-    field.datatype = msg::PointField::FLOAT32;
+    field.datatype = sensor_msgs::msg::PointField::FLOAT32;
     field.count = 1;
     cloud.fields.push_back(field);
   }
@@ -34,10 +34,10 @@ msg::PointCloud2 make_cloud(std::size_t data_bytes) {
   return cloud;
 }
 
-msg::TFMessage make_tf_message() {
-  msg::TFMessage tf;
+tf2_msgs::msg::TFMessage make_tf_message() {
+  tf2_msgs::msg::TFMessage tf;
   for (int i = 0; i < 3; ++i) {
-    msg::TransformStamped t;
+    geometry_msgs::msg::TransformStamped t;
     t.header.stamp.sec = 10 + i;
     t.header.stamp.nanosec = 500u * static_cast<uint32_t>(i);
     t.header.frame_id = i == 0 ? "world" : "link" + std::to_string(i - 1);
@@ -56,13 +56,11 @@ msg::TFMessage make_tf_message() {
 
 msg::LoadNodeRequest make_load_node_request() {
   msg::LoadNodeRequest request;
-  request.header.client_id = "launcher-4242";
-  request.header.sequence_number = 17;
   request.package_name = "gpipm_perception";
   request.plugin_name = "gpipm_perception::TableSegmenter";
   request.node_name = "segmenter";
   request.node_namespace = "/perception";
-  request.log_level = msg::Log::DEBUG;
+  request.log_level = rcl_interfaces::msg::Log::DEBUG;
   request.remap_rules = {"cloud:=/sensor/points", "objects:=/perception/objects"};
 
   msg::Parameter flag;
@@ -91,13 +89,13 @@ msg::LoadNodeRequest make_load_node_request() {
   return request;
 }
 
-msg::CameraInfo make_camera_info() {
-  msg::CameraInfo info;
+sensor_msgs::msg::CameraInfo make_camera_info() {
+  sensor_msgs::msg::CameraInfo info;
   info.header.frame_id = "camera_color_optical_frame";
   info.header.stamp.sec = 5;
   info.width = 640;
   info.height = 480;
-  info.distortion_model = msg::CameraInfo::PLUMB_BOB;
+  info.distortion_model = sensor_msgs::msg::CameraInfo::PLUMB_BOB;
   info.d = {-0.1, 0.01, 0.001, -0.0005, 0.0};
   info.k = {525.0, 0.0, 319.5, 0.0, 525.0, 239.5, 0.0, 0.0, 1.0};
   info.r = {1, 0, 0, 0, 1, 0, 0, 0, 1};

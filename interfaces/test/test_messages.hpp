@@ -5,18 +5,18 @@
 
 #include <cstddef>
 
-#include "gpipm_interfaces/msg/camera_info.hpp"
+#include "sensor_msgs/msg/camera_info.hpp"
 #include "gpipm_interfaces/msg/load_node_request.hpp"
-#include "gpipm_interfaces/msg/point_cloud2.hpp"
-#include "gpipm_interfaces/msg/tf_message.hpp"
+#include "sensor_msgs/msg/point_cloud2.hpp"
+#include "tf2_msgs/msg/tf_message.hpp"
 
 namespace gpipm_interfaces::test {
 
 // An unorganized x/y/z/rgb cloud with `data_bytes` bytes of data (rounded down to whole points).
-msg::PointCloud2 make_cloud(std::size_t data_bytes);
-msg::TFMessage make_tf_message();
+sensor_msgs::msg::PointCloud2 make_cloud(std::size_t data_bytes);
+tf2_msgs::msg::TFMessage make_tf_message();
 msg::LoadNodeRequest make_load_node_request();
-msg::CameraInfo make_camera_info();
+sensor_msgs::msg::CameraInfo make_camera_info();
 
 }  // namespace gpipm_interfaces::test
 

@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::size_t kMessageCount = 47;
+constexpr std::size_t kMessageCount = 46;
 
 std::size_t count_of(const std::string& text, const std::string& needle) {
   std::size_t count = 0;
@@ -23,7 +23,7 @@ std::size_t count_of(const std::string& text, const std::string& needle) {
   return count;
 }
 
-TEST(TypeRegistry, FindsEveryTypeByItsDdsName) {
+TEST(TypeRegistry, FindsEveryTypeByItsDdsAndRosNames) {
   const auto& types = all_types();
   ASSERT_EQ(types.size(), kMessageCount);
   std::string previous;
@@ -33,67 +33,75 @@ TEST(TypeRegistry, FindsEveryTypeByItsDdsName) {
     EXPECT_LT(previous, type->type_name);  // sorted, unique
     previous = type->type_name;
     EXPECT_EQ(find_type(type->type_name), type);
-    ASSERT_NE(type->descriptor, nullptr);
-    EXPECT_STREQ(type->descriptor->m_typename, type->type_name);
-    EXPECT_NE(type->c_sample_to_yaml, nullptr);
-    EXPECT_TRUE(fs::is_regular_file(fs::path(GPIPM_TEST_IDL_ROOT) / type->idl_path)) << type->idl_path;
+    EXPECT_EQ(find_type(type->ros_type_name), type);
+    EXPECT_NE(type->cdr_to_yaml, nullptr);
+    const std::string ros = type->ros_type_name;
+    // share/<pkg>/msg/<Name>.msg is installed for rosbag2 and ros2 interface; the registry holds the same text
+    EXPECT_NE(std::string(type->ros2msg_schema).find(type->msg_definition), std::string::npos);
   }
-  for (const char* name : {"gpipm_interfaces::msg::Time", "gpipm_interfaces::msg::PointCloud2",
-                           "gpipm_interfaces::msg::TFMessage", "gpipm_interfaces::msg::CycleReport",
-                           "gpipm_interfaces::msg::BoundingBox3D", "gpipm_interfaces::msg::String"}) {
+  for (const char* name : {"builtin_interfaces::msg::dds_::Time_", "sensor_msgs/msg/PointCloud2",
+                           "tf2_msgs/TFMessage", "gpipm_interfaces::msg::dds_::CycleReport_",
+                           "gpipm_interfaces/msg/BoundingBox3D", "std_msgs::msg::dds_::String_"}) {
     EXPECT_NE(find_type(name), nullptr) << name;
   }
 }
 
 TEST(TypeRegistry, UnknownNamesAreNotFound) {
   EXPECT_EQ(find_type(""), nullptr);
-  EXPECT_EQ(find_type("gpipm_interfaces::msg::pointcloud2"), nullptr);
-  EXPECT_EQ(find_type("sensor_msgs::msg::PointCloud2"), nullptr);
-  EXPECT_EQ(find_type("gpipm_interfaces::msg::PointCloud2 "), nullptr);
-  try {
-    idl_schema_text("gpipm_interfaces::msg::Nope");
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("gpipm_interfaces::msg::Nope"), std::string::npos);
-  }
+  EXPECT_EQ(find_type("sensor_msgs/msg/pointcloud2"), nullptr);
+  EXPECT_EQ(find_type("sensor_msgs::msg::PointCloud2"), nullptr);  // the C++ name is not a wire name
+  EXPECT_EQ(find_type("sensor_msgs/msg/PointCloud2 "), nullptr);
+  EXPECT_EQ(find_type("sensor_msgs/PointCloud"), nullptr);
 }
 
-TEST(TypeRegistry, SchemaTextPutsDependenciesFirst) {
-  const std::string text = idl_schema_text("gpipm_interfaces::msg::PointCloud2");
-  const std::size_t time = text.find("struct Time {");
-  const std::size_t header = text.find("struct Header {");
-  const std::size_t field = text.find("struct PointField {");
-  const std::size_t cloud = text.find("struct PointCloud2 {");
+// What rosbag2 writes for sensor_msgs/msg/PointCloud2: its own text, then each dependency sorted by name, depth
+// first, after a blank line, 80 '=' and "MSG: pkg/Name".
+TEST(TypeRegistry, Ros2msgSchemaIsRosbag2s) {
+  const std::string text = find_type("sensor_msgs/msg/PointCloud2")->ros2msg_schema;
+  const std::string sep = "\n" + std::string(80, '=') + "\n";
+  EXPECT_EQ(text.substr(0, 23), "std_msgs/Header header\n");
+  const std::size_t field = text.find(sep + "MSG: sensor_msgs/PointField\n");
+  const std::size_t header = text.find(sep + "MSG: std_msgs/Header\n");
+  const std::size_t time = text.find(sep + "MSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n");
+  ASSERT_NE(field, std::string::npos) << text;
+  ASSERT_NE(header, std::string::npos) << text;
+  ASSERT_NE(time, std::string::npos) << text;
+  EXPECT_LT(field, header);
+  EXPECT_LT(header, time);
+  EXPECT_EQ(count_of(text, "MSG: "), 3u);
+  EXPECT_NE(text.find("uint8 FLOAT32=7\n"), std::string::npos);
+  EXPECT_NE(text.find("sensor_msgs/PointField[] fields\n"), std::string::npos);
+  EXPECT_NE(text.find("uint8[] data\n"), std::string::npos);
+  EXPECT_NE(std::string(find_type("sensor_msgs/msg/CameraInfo")->msg_definition).find("float64[9] k\n"),
+            std::string::npos);
+  EXPECT_NE(std::string(find_type("geometry_msgs/msg/Quaternion")->msg_definition).find("float64 w 1.0\n"),
+            std::string::npos);
+}
+
+TEST(TypeRegistry, OmgidlSchemaPutsDependenciesFirstInDdsNames) {
+  const std::string text = find_type("sensor_msgs/msg/PointCloud2")->omgidl_schema;
+  const std::size_t time = text.find("struct Time_ {");
+  const std::size_t header = text.find("struct Header_ {");
+  const std::size_t cloud = text.find("struct PointCloud2_ {");
   ASSERT_NE(time, std::string::npos) << text;
   ASSERT_NE(header, std::string::npos) << text;
-  ASSERT_NE(field, std::string::npos) << text;
   ASSERT_NE(cloud, std::string::npos) << text;
   EXPECT_LT(time, header);
   EXPECT_LT(header, cloud);
-  EXPECT_LT(field, cloud);
-  EXPECT_EQ(count_of(text, "struct Time {"), 1u);
-  EXPECT_EQ(text.find('#'), std::string::npos) << "preprocessor lines must be gone:\n" << text;
-  EXPECT_NE(text.find("const uint8 FLOAT32 = 7;"), std::string::npos);
-  // only what PointCloud2 needs
+  EXPECT_EQ(count_of(text, "struct Time_ {"), 1u);
+  EXPECT_NE(text.find("::std_msgs::msg::dds_::Header_ header;"), std::string::npos) << text;
   EXPECT_EQ(text.find("struct Pose"), std::string::npos);
 }
 
-TEST(TypeRegistry, SchemaTextOfAPlainTypeIsJustThatType) {
-  const std::string text = idl_schema_text("gpipm_interfaces::msg::Time");
-  EXPECT_EQ(count_of(text, "struct "), 1u) << text;
-}
-
-// Every schema must compile on its own, as a reader of an MCAP file would do with it.
-TEST(TypeRegistry, EverySchemaTextCompilesWithIdlc) {
+// Every omgidl schema must compile on its own, as a reader of an MCAP file would do with it.
+TEST(TypeRegistry, EveryOmgidlSchemaCompilesWithIdlc) {
   test::TempDir dir;
   for (const TypeSupport* type : all_types()) {
     SCOPED_TRACE(type->type_name);
     std::string file_name = type->type_name;
-    for (char& c : file_name) {
-      c = c == ':' ? '_' : c;
-    }
+    for (char& c : file_name) c = c == ':' ? '_' : c;
     const fs::path idl = dir.path() / (file_name + ".idl");
-    test::write_text_file(idl, idl_schema_text(type->type_name));
+    test::write_text_file(idl, type->omgidl_schema);
     std::string output;
     const std::string command = test::shell_quote(GPIPM_TEST_IDLC) + " -f case-sensitive -x final -o " +
                                 test::shell_quote(dir.path().string()) + " " + test::shell_quote(idl.string());

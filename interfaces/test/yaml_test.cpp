@@ -6,12 +6,12 @@
 #include <limits>
 #include <string>
 
-#include "gpipm_interfaces/msg/header.hpp"
-#include "gpipm_interfaces/msg/joint_state.hpp"
+#include "std_msgs/msg/header.hpp"
+#include "sensor_msgs/msg/joint_state.hpp"
 #include "gpipm_interfaces/msg/load_node_request.hpp"
-#include "gpipm_interfaces/msg/point_cloud2.hpp"
-#include "gpipm_interfaces/msg/tf_message.hpp"
-#include "gpipm_interfaces/msg/vector3.hpp"
+#include "sensor_msgs/msg/point_cloud2.hpp"
+#include "tf2_msgs/msg/tf_message.hpp"
+#include "geometry_msgs/msg/vector3.hpp"
 #include "gpipm_interfaces/yaml_writer.hpp"
 #include "test_messages.hpp"
 
@@ -19,7 +19,7 @@ namespace gpipm_interfaces {
 namespace {
 
 TEST(Yaml, NestedStructsAreIndentedMappings) {
-  msg::Header header;
+  std_msgs::msg::Header header;
   header.stamp.sec = 1;
   header.stamp.nanosec = 2;
   header.frame_id = "base_link";
@@ -30,7 +30,7 @@ TEST(Yaml, NestedStructsAreIndentedMappings) {
 }
 
 TEST(Yaml, SequencesOfStructsAreItemsAndScalarsAreFlow) {
-  msg::PointCloud2 cloud = test::make_cloud(40 * 16);
+  sensor_msgs::msg::PointCloud2 cloud = test::make_cloud(40 * 16);
   cloud.fields.resize(2);
   YamlOptions options;
   options.max_array_elements = 4;
@@ -50,7 +50,7 @@ TEST(Yaml, SequencesOfStructsAreItemsAndScalarsAreFlow) {
 }
 
 TEST(Yaml, LongSequencesOfStructsAreSummarised) {
-  msg::TFMessage tf = test::make_tf_message();
+  tf2_msgs::msg::TFMessage tf = test::make_tf_message();
   YamlOptions options;
   options.max_array_elements = 1;
   const std::string yaml = to_yaml(tf, options);
@@ -65,9 +65,9 @@ TEST(Yaml, LongSequencesOfStructsAreSummarised) {
 }
 
 TEST(Yaml, EmptySequencesAreEmptyFlowLists) {
-  const msg::TFMessage empty;
+  const tf2_msgs::msg::TFMessage empty;
   EXPECT_EQ(to_yaml(empty), "transforms: []\n");
-  const msg::JointState joints;
+  const sensor_msgs::msg::JointState joints;
   EXPECT_NE(to_yaml(joints).find("name: []\nposition: []\n"), std::string::npos);
 }
 
@@ -92,7 +92,7 @@ TEST(Yaml, StringsAreQuotedWhenAmbiguous) {
 }
 
 TEST(Yaml, NumbersReadBackAsTheSameValue) {
-  msg::Vector3 v;
+  geometry_msgs::msg::Vector3 v;
   v.x = 1.0;
   v.y = 0.1;
   v.z = std::numeric_limits<double>::quiet_NaN();

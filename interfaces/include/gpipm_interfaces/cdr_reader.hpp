@@ -23,6 +23,11 @@ class CdrError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+namespace detail {
+// A bounded string or sequence read with more elements than its bound: CdrError.
+void check_read_bound(std::size_t size, std::size_t bound, const char* where);
+}  // namespace detail
+
 class CdrReader {
  public:
   // `data` holds `size` bytes starting with the 4-byte encapsulation header; `type_name` is for errors.

@@ -1,35 +1,37 @@
 #ifndef GPIPM_INTERFACES__TYPE_SUPPORT_HPP_
 #define GPIPM_INTERFACES__TYPE_SUPPORT_HPP_
 
+// The message types built into gpipm, for tools that do not know a type at compile time (topic echo, the
+// recorder, bag export): found by DDS name or by ROS 2 name, with their schema texts and a decoder to YAML.
+
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "dds/ddsc/dds_public_impl.h"
 #include "gpipm_interfaces/yaml_options.hpp"
 
 namespace gpipm_interfaces {
 
-// What tools that do not know a message type at compile time (topic echo, recorder) need.
 struct TypeSupport {
-  const char* type_name;                     // "gpipm_interfaces::msg::X", the DDS type name
-  const dds_topic_descriptor_t* descriptor;  // idlc's topic descriptor
-  const char* idl_path;                      // relative path under share/gpipm_interfaces/idl
-  // YAML of a C sample of this type (e.g. one taken with dds_take into a loan).
-  std::string (*c_sample_to_yaml)(const void* c_sample, const YamlOptions& options);
+  const char* type_name;      // DDS type name, "sensor_msgs::msg::dds_::PointCloud2_"
+  const char* ros_type_name;  // "sensor_msgs/msg/PointCloud2"
+  // The ROS 2 definition as rosbag2 stores it (MCAP schema encoding `ros2msg`): the type's own .msg text, then
+  // each type it uses, after a line of 80 '=' and "MSG: pkg/Name".
+  const char* ros2msg_schema;
+  // The IDL of the type and everything it uses, dependencies first, in its DDS names (MCAP encoding `omgidl`).
+  const char* omgidl_schema;
+  // The type's own .msg text (what `ros2 interface show` prints, without the types it uses).
+  const char* msg_definition;
+  // YAML of a serialized sample (encapsulation header first), like `ros2 topic echo`. Throws CdrError.
+  std::string (*cdr_to_yaml)(const void* data, std::size_t size, const YamlOptions& options);
 };
 
-// The type registered under `type_name`, or nullptr if there is none.
-const TypeSupport* find_type(std::string_view type_name);
+// The type registered under a DDS name or a ROS 2 name ("pkg/msg/Name"; "pkg/Name" too), or nullptr.
+const TypeSupport* find_type(std::string_view name);
 
-// Every message type, sorted by type name.
+// Every message type, sorted by DDS type name.
 const std::vector<const TypeSupport*>& all_types();
-
-// The IDL text of the type, preceded by every type it depends on (dependencies first, each
-// once, preprocessor lines removed): the `omgidl` schema form MCAP expects. Embedded at build
-// time. Identifiers are case-sensitive (idlc -f case-sensitive). Throws std::invalid_argument
-// naming the type if it is unknown.
-std::string idl_schema_text(std::string_view type_name);
 
 }  // namespace gpipm_interfaces
 

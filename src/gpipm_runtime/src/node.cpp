@@ -4,8 +4,8 @@
 #include <gpipm_interfaces/msg/get_parameters_request.hpp>
 #include <gpipm_interfaces/msg/list_parameters_reply.hpp>
 #include <gpipm_interfaces/msg/list_parameters_request.hpp>
-#include <gpipm_interfaces/msg/clock.hpp>
-#include <gpipm_interfaces/msg/log.hpp>
+#include <rosgraph_msgs/msg/clock.hpp>
+#include <rcl_interfaces/msg/log.hpp>
 
 #include <algorithm>
 
@@ -107,12 +107,12 @@ Node::Node(NodeIdentity id, NodeOptions options)
       logger_(fqn_.substr(1), options.log_level) {
   parameters_ = std::make_unique<ParameterStore>(fqn_, collect_overrides(options, fqn_));
   if (options.publish_logs) {
-    rosout_ = std::make_shared<Publisher<msg::Log>>(context_, "/rosout", QoS::reliable(100));
-    std::weak_ptr<Publisher<msg::Log>> weak = rosout_;
+    rosout_ = std::make_shared<Publisher<rcl_interfaces::msg::Log>>(context_, "/rosout", QoS::reliable(100));
+    std::weak_ptr<Publisher<rcl_interfaces::msg::Log>> weak = rosout_;
     logger_.set_sink([weak](LogLevel level, const std::string& logger, const std::string& text) {
       auto pub = weak.lock();
       if (!pub) return;
-      msg::Log m;
+      rcl_interfaces::msg::Log m;
       const auto [sec, nsec] = system_now().to_sec_nanosec();
       m.stamp.sec = sec;
       m.stamp.nanosec = nsec;
@@ -130,7 +130,7 @@ Node::Node(NodeIdentity id, NodeOptions options)
   clock_ = std::make_shared<Clock>(sim ? Clock::Source::Simulated : Clock::Source::System);
   if (sim) {
     std::weak_ptr<Clock> weak = clock_;
-    clock_sub_ = create_subscription<msg::Clock>("/clock", QoS::reliable(1), [weak](const msg::Clock& c) {
+    clock_sub_ = create_subscription<rosgraph_msgs::msg::Clock>("/clock", QoS::reliable(1), [weak](const rosgraph_msgs::msg::Clock& c) {
       if (auto clock = weak.lock()) clock->set_simulated_time(Time::from_sec_nanosec(c.clock.sec, c.clock.nanosec));
     });
   }

@@ -9,19 +9,13 @@
 namespace gpipm {
 
 PublisherBase::PublisherBase(std::shared_ptr<Context> context, const std::string& topic_fqn, const char* type_name,
-                             const dds_topic_descriptor_t* descriptor, const QoS& qos, const PublisherOptions& options)
+                             const QoS& qos, const PublisherOptions& options)
     : context_(std::move(context)), topic_(topic_fqn), qos_(qos) {
-  if (options.buffer_pool && descriptor->m_nkeys != 0)
-    throw std::invalid_argument("publisher on '" + topic_fqn + "': a buffer pool needs a keyless type, " + type_name +
-                                " has keys");
+  topic_entity_ = create_dds_topic(*context_, topic_fqn, NameKind::Topic, type_name, &raw_type_);
   if (options.buffer_pool) {
-    topic_entity_ = create_raw_cdr_topic(*context_, topic_fqn, type_name, &raw_type_);
-    descriptor_ = descriptor;
     // What a keep-last writer can have in flight: its history, and the sample being written.
     const std::size_t blocks = qos.history == QoS::History::KeepLast ? static_cast<std::size_t>(qos.depth) + 1 : 4;
     pool_ = std::make_shared<CdrBufferPool>(blocks);
-  } else {
-    topic_entity_ = create_dds_topic(*context_, topic_fqn, NameKind::Topic, type_name, descriptor);
   }
   auto dds_qos = to_dds_qos(qos);
   peers_ = std::make_unique<PeerStatus>(topic_fqn);
@@ -54,18 +48,8 @@ bool PublisherBase::wait_for_subscriptions(size_t n, std::chrono::milliseconds t
   return true;
 }
 
-void PublisherBase::write_c(const void* c_sample) {
-  if (pool_) {
-    ddsi_serdata* serdata = nullptr;
-    try {
-      serdata = serialize_into_pool(raw_type_, descriptor_, c_sample, pool_);
-    } catch (const std::exception& e) {
-      throw std::runtime_error("publishing on '" + topic_ + "': " + e.what());
-    }
-    dds_check(dds_writecdr(writer_.get(), serdata), "publishing on '" + topic_ + "'");  // consumes the reference
-    return;
-  }
-  dds_check(dds_write(writer_.get(), c_sample), "publishing on '" + topic_ + "'");
+void PublisherBase::write_serdata(ddsi_serdata* sample) {
+  dds_check(dds_writecdr(writer_.get(), sample), "publishing on '" + topic_ + "'");  // consumes the reference
 }
 
 }  // namespace gpipm

@@ -4,6 +4,7 @@
 #include <dds/ddsi/ddsi_cdrstream.h>
 #include <dds/ddsi/ddsi_serdata.h>
 #include <dds/ddsi/ddsi_sertype.h>
+#include <dds/ddsi/q_radmin.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -58,8 +59,22 @@ RawSerdata* raw(const ddsi_serdata* d) { return reinterpret_cast<RawSerdata*>(co
 bool eqkey(const ddsi_serdata*, const ddsi_serdata*) { return true; }
 uint32_t get_size(const ddsi_serdata* d) { return static_cast<uint32_t>(raw(d)->size); }
 
-// Received fragments are not needed: no reader of this type is ever created.
-ddsi_serdata* from_ser(const ddsi_sertype*, ddsi_serdata_kind, const struct nn_rdata*, size_t) { return nullptr; }
+// A received sample: its fragments, in order, possibly overlapping, copied into one block.
+ddsi_serdata* from_ser(const ddsi_sertype* type, ddsi_serdata_kind kind, const struct nn_rdata* fragchain, size_t size) {
+  RawSerdata* d = new_serdata(type, kind, size);
+  if (!d) return nullptr;
+  std::size_t off = 0;
+  for (const nn_rdata* f = fragchain; f != nullptr && off < size; f = f->nextfrag) {
+    if (f->maxp1 <= off) continue;  // adds nothing new
+    const unsigned char* payload = NN_RMSG_PAYLOADOFF(f->rmsg, NN_RDATA_PAYLOAD_OFF(f));
+    const std::size_t end = f->maxp1 < size ? f->maxp1 : size;
+    std::memcpy(d->bytes + off, payload + (off - f->min), end - off);
+    off = end;
+  }
+  const std::size_t padded = padded_size(size);
+  if (padded > off) std::memset(d->bytes + off, 0, padded - off);
+  return &d->c;
+}
 
 ddsi_serdata* from_ser_iov(const ddsi_sertype* type, ddsi_serdata_kind kind, ddsrt_msg_iovlen_t niov,
                            const ddsrt_iovec_t* iov, size_t size) {
@@ -209,53 +224,54 @@ ddsi_serdata* make_raw_cdr_serdata(const ddsi_sertype* type, const std::uint8_t*
   return from_ser_iov(type, SDK_DATA, 1, &iov, size);
 }
 
-// DDSI wants the data 8-aligned for XCDR1's 8-byte members: it starts 8 bytes into the block, after 4 unused
-// bytes and the 4-byte encapsulation header (identifier, options).
-ddsi_serdata* serialize_into_pool(const ddsi_sertype* type, const dds_topic_descriptor* descriptor,
-                                  const void* c_sample, const std::shared_ptr<CdrBufferPool>& pool) {
-  constexpr uint32_t kDataStart = 8;
-  CdrBufferPool::Block block = pool->take(kDataStart + 256);
-  dds_ostream_t os{};
-  os.m_buffer = block.data;
-  os.m_size = static_cast<uint32_t>(block.capacity);
-  os.m_index = kDataStart;
-  os.m_xcdr_version = 1;  // XCDR1, what Cyclone 0.10 writes for these (final, keyless) types
-  // Grows the block with realloc when the sample is larger than any before (the pool keeps the larger one).
-  const bool ok = dds_stream_write(&os, static_cast<const char*>(c_sample), descriptor->m_ops) != nullptr;
-  const uint32_t pad = static_cast<uint32_t>(padded_size(os.m_index) - os.m_index);  // kDataStart is word-aligned
-  if (ok && os.m_index + pad > os.m_size) {
-    auto* grown = static_cast<unsigned char*>(std::realloc(os.m_buffer, os.m_index + pad));
-    if (grown != nullptr) {
-      os.m_buffer = grown;
-      os.m_size = os.m_index + pad;
+// With a pool, the body starts 8 bytes into the block (4 unused bytes, then the 4-byte encapsulation header), so
+// that 8-byte members are 8-aligned in memory as they are on the wire.
+ddsi_serdata* make_cdr_serdata(const ddsi_sertype* type, std::size_t body_size, const CdrBodyWriter& fill,
+                               const std::shared_ptr<CdrBufferPool>& pool) {
+  constexpr std::size_t kHeader = 4;
+  const std::size_t pad = padded_size(body_size) - body_size;
+  const std::size_t total = kHeader + body_size + pad;
+  if (total > UINT32_MAX) throw std::length_error("a serialized sample of " + std::to_string(total) + " bytes is more than DDS takes");
+  auto* d = new RawSerdata{};
+  unsigned char* header = nullptr;
+  if (pool) {
+    constexpr std::size_t kDataStart = 8;
+    d->block = pool->take(kDataStart + body_size + pad);
+    pool->fill(d->block.capacity);
+    d->pool = pool;
+    header = d->block.data + kDataStart - kHeader;
+  } else {
+    d->bytes = static_cast<unsigned char*>(std::malloc(total));
+    if (!d->bytes) {
+      delete d;
+      throw std::bad_alloc();
     }
+    header = d->bytes;
   }
-  block.data = os.m_buffer;
-  block.capacity = os.m_size;
-  if (!ok || os.m_index + pad > os.m_size) {
-    pool->give(block);
-    throw std::runtime_error(std::string("cannot serialize a sample of ") + descriptor->m_typename);
-  }
-  pool->fill(block.capacity);
-  std::memset(block.data + os.m_index, 0, pad);
-  unsigned char* header = block.data + kDataStart - 4;
+  d->bytes = header;
+  d->size = total;
   header[0] = 0x00;  // CDR_LE / CDR_BE: the identifier is big-endian on the wire
   header[1] = DDSRT_ENDIAN == DDSRT_LITTLE_ENDIAN ? 0x01 : 0x00;
   header[2] = 0x00;
   header[3] = static_cast<unsigned char>(pad);  // options: how many padding bytes end the data
-
-  auto* d = new (std::nothrow) RawSerdata{};
-  if (d == nullptr) {
-    pool->give(block);
-    throw std::bad_alloc();
+  try {
+    fill(header + kHeader, body_size);
+  } catch (...) {
+    if (d->pool) d->pool->give(d->block);
+    else std::free(d->bytes);
+    delete d;
+    throw;
   }
-  d->size = os.m_index + pad - (kDataStart - 4);
-  d->bytes = header;
-  d->block = block;
-  d->pool = pool;
+  std::memset(header + kHeader + body_size, 0, pad);
   ddsi_serdata_init(&d->c, type, SDK_DATA);
   d->c.hash = type->serdata_basehash;
   return &d->c;
+}
+
+const unsigned char* raw_cdr_bytes(const ddsi_serdata* serdata, std::size_t* size) {
+  const RawSerdata* r = raw(serdata);
+  *size = r->size;
+  return r->bytes;
 }
 
 }  // namespace gpipm

@@ -14,9 +14,9 @@
 namespace gpipm {
 
 SubscriptionBase::SubscriptionBase(std::shared_ptr<Context> context, const std::string& topic_fqn,
-                                   const char* type_name, const dds_topic_descriptor_t* descriptor, const QoS& qos)
+                                   const char* type_name, const QoS& qos)
     : context_(std::move(context)), topic_(topic_fqn), qos_(qos) {
-  topic_entity_ = create_dds_topic(*context_, topic_fqn, NameKind::Topic, type_name, descriptor);
+  topic_entity_ = create_dds_topic(*context_, topic_fqn, NameKind::Topic, type_name, nullptr);
   auto dds_qos = to_dds_qos(qos);
   // Samples written in this process arrive intra-process; DDS must not deliver them a second time.
   dds_qset_ignorelocal(dds_qos.get(), DDS_IGNORELOCAL_PARTICIPANT);

@@ -6,8 +6,8 @@ namespace gpipm {
 
 namespace msg = gpipm_interfaces::msg;
 
-msg::TransformStamped to_msg(const StampedTransform& t) {
-  msg::TransformStamped m;
+geometry_msgs::msg::TransformStamped to_msg(const StampedTransform& t) {
+  geometry_msgs::msg::TransformStamped m;
   const auto [sec, nsec] = t.stamp.to_sec_nanosec();
   m.header.stamp.sec = sec;
   m.header.stamp.nanosec = nsec;
@@ -25,7 +25,7 @@ msg::TransformStamped to_msg(const StampedTransform& t) {
   return m;
 }
 
-StampedTransform from_msg(const msg::TransformStamped& m) {
+StampedTransform from_msg(const geometry_msgs::msg::TransformStamped& m) {
   const auto& r = m.transform.rotation;
   Eigen::Quaterniond q(r.w, r.x, r.y, r.z);
   const double n = q.norm();
@@ -45,16 +45,16 @@ StampedTransform from_msg(const msg::TransformStamped& m) {
 }
 
 TransformBroadcaster::TransformBroadcaster(Node& node)
-    : pub_(node.create_publisher<msg::TFMessage>("/tf", QoS::reliable(100))) {}
+    : pub_(node.create_publisher<tf2_msgs::msg::TFMessage>("/tf", QoS::reliable(100))) {}
 
 void TransformBroadcaster::send(const std::vector<StampedTransform>& transforms) {
-  msg::TFMessage m;
+  tf2_msgs::msg::TFMessage m;
   for (const auto& t : transforms) m.transforms.push_back(to_msg(t));
   pub_->publish(std::move(m));
 }
 
 StaticTransformBroadcaster::StaticTransformBroadcaster(Node& node)
-    : pub_(node.create_publisher<msg::TFMessage>("/tf_static", QoS::latched(1))) {}
+    : pub_(node.create_publisher<tf2_msgs::msg::TFMessage>("/tf_static", QoS::latched(1))) {}
 
 void StaticTransformBroadcaster::send(const std::vector<StampedTransform>& transforms) {
   for (const auto& t : transforms) {
@@ -71,14 +71,14 @@ void StaticTransformBroadcaster::send(const std::vector<StampedTransform>& trans
 }
 
 TransformListener::TransformListener(Node& node, TransformBuffer& buffer) : node_(node), buffer_(buffer) {
-  dynamic_ = node.create_subscription<msg::TFMessage>("/tf", QoS::reliable(100),
-                                                      [this](const msg::TFMessage& m) { ingest(m, false); });
+  dynamic_ = node.create_subscription<tf2_msgs::msg::TFMessage>("/tf", QoS::reliable(100),
+                                                      [this](const tf2_msgs::msg::TFMessage& m) { ingest(m, false); });
   // Several static broadcasters each latch their own set: keep enough history for all of them.
-  static_ = node.create_subscription<msg::TFMessage>("/tf_static", QoS::latched(100),
-                                                     [this](const msg::TFMessage& m) { ingest(m, true); });
+  static_ = node.create_subscription<tf2_msgs::msg::TFMessage>("/tf_static", QoS::latched(100),
+                                                     [this](const tf2_msgs::msg::TFMessage& m) { ingest(m, true); });
 }
 
-void TransformListener::ingest(const msg::TFMessage& m, bool is_static) {
+void TransformListener::ingest(const tf2_msgs::msg::TFMessage& m, bool is_static) {
   for (const auto& t : m.transforms) {
     try {
       buffer_.set_transform(from_msg(t), is_static ? "/tf_static" : "/tf", is_static);

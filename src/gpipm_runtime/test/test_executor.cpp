@@ -5,13 +5,13 @@
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/list_nodes_reply.hpp>
 #include <gpipm_interfaces/msg/list_nodes_request.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <atomic>
 #include <thread>
 
 using namespace gpipm;
-using gpipm_interfaces::msg::String;
+using std_msgs::msg::String;
 using namespace std::chrono_literals;
 namespace msg = gpipm_interfaces::msg;
 

@@ -5,15 +5,15 @@
 #include <gpipm/cdr_buffer_pool.hpp>
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <algorithm>
 #include <atomic>
 
 using namespace gpipm;
-using gpipm_interfaces::msg::PointCloud2;
-using gpipm_interfaces::msg::String;
+using sensor_msgs::msg::PointCloud2;
+using std_msgs::msg::String;
 using namespace std::chrono_literals;
 
 namespace {

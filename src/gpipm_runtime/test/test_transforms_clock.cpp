@@ -4,7 +4,7 @@
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm/transforms.hpp>
-#include <gpipm_interfaces/msg/clock.hpp>
+#include <rosgraph_msgs/msg/clock.hpp>
 
 using namespace gpipm;
 using namespace std::chrono_literals;
@@ -56,10 +56,10 @@ TEST(Clock, NodeWithUseSimTimeFollowsTheClockTopic) {
   EXPECT_TRUE(n.get_clock()->is_simulated());
   EXPECT_EQ(n.now().nanoseconds, 0);
   Node player("clock_player", "/", quiet());
-  auto pub = player.create_publisher<gpipm_interfaces::msg::Clock>("/clock", QoS::reliable(1));
+  auto pub = player.create_publisher<rosgraph_msgs::msg::Clock>("/clock", QoS::reliable(1));
   SingleThreadedExecutor ex;
   ex.add_node(n);
-  gpipm_interfaces::msg::Clock c;
+  rosgraph_msgs::msg::Clock c;
   c.clock.sec = 42;
   c.clock.nanosec = 500;
   pub->publish(c);

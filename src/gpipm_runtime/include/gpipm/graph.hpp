@@ -16,7 +16,7 @@ struct GraphEndpoint {
   std::string dds_topic;      // "rt/sensor/points"
   std::string name;           // "/sensor/points" (empty when not one of ours)
   NameKind kind = NameKind::Topic;
-  std::string type_name;      // "gpipm_interfaces::msg::PointCloud2"
+  std::string type_name;      // "sensor_msgs::msg::PointCloud2"
   bool is_publication = false;
   bool reliable = false;
   bool transient_local = false;

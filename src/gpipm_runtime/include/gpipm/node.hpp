@@ -131,10 +131,10 @@ class Node {
   std::shared_ptr<WaitableSet> waitables_;
   std::unique_ptr<ParameterStore> parameters_;
   Logger logger_;
-  std::shared_ptr<Publisher<gpipm_interfaces::msg::Log>> rosout_;
+  std::shared_ptr<Publisher<rcl_interfaces::msg::Log>> rosout_;
   std::unique_ptr<ParameterServices> parameter_services_;
   std::shared_ptr<Clock> clock_;
-  std::shared_ptr<Subscription<gpipm_interfaces::msg::Clock>> clock_sub_;
+  std::shared_ptr<Subscription<rosgraph_msgs::msg::Clock>> clock_sub_;
 };
 
 }  // namespace gpipm

@@ -17,8 +17,10 @@
 #include "gpipm/names.hpp"
 #include "gpipm/peer_status.hpp"
 #include "gpipm/qos.hpp"
+#include "gpipm/serialized_message.hpp"
 
 struct ddsi_sertype;
+struct ddsi_serdata;
 
 namespace gpipm {
 
@@ -26,9 +28,8 @@ class CdrBufferPool;
 
 struct PublisherOptions {
   // Serialize each sample into a block of a pool that gets it back once DDS is done with the sample, instead of a
-  // block that DDS allocates and frees per sample. For large messages published again and again (camera frames):
-  // per-sample blocks of megabytes fragment the heap. Such a writer announces no XTypes type information; readers
-  // match it by type name, as they match a recording played back. Keyless types only (all gpipm messages are).
+  // block allocated and freed per sample. For large messages published again and again (camera frames): per-sample
+  // blocks of megabytes fragment the heap.
   bool buffer_pool = false;
 };
 
@@ -36,7 +37,7 @@ struct PublisherOptions {
 class PublisherBase {
  public:
   PublisherBase(std::shared_ptr<Context> context, const std::string& topic_fqn, const char* type_name,
-                const dds_topic_descriptor_t* descriptor, const QoS& qos, const PublisherOptions& options = {});
+                const QoS& qos, const PublisherOptions& options = {});
   virtual ~PublisherBase();
   PublisherBase(const PublisherBase&) = delete;
   PublisherBase& operator=(const PublisherBase&) = delete;
@@ -59,7 +60,8 @@ class PublisherBase {
   const CdrBufferPool* buffer_pool() const { return pool_.get(); }
 
  protected:
-  void write_c(const void* c_sample);
+  // Writes a serialized sample (consumes the reference).
+  void write_serdata(ddsi_serdata* sample);
   bool needs_dds() const { return qos_.is_latched() || remote_subscription_count() > 0; }
 
   std::shared_ptr<Context> context_;
@@ -70,10 +72,8 @@ class PublisherBase {
   DdsEntity writer_;
   uint64_t intra_id_ = 0;
   std::atomic<uint64_t> published_{0};
-  // With a buffer pool: the topic's raw CDR type and what serializes into it.
-  const dds_topic_descriptor_t* descriptor_ = nullptr;
-  const ddsi_sertype* raw_type_ = nullptr;
-  std::shared_ptr<CdrBufferPool> pool_;
+  const ddsi_sertype* raw_type_ = nullptr;  // the topic's raw CDR type
+  std::shared_ptr<CdrBufferPool> pool_;      // with PublisherOptions::buffer_pool
 };
 
 template <class T>
@@ -84,7 +84,7 @@ class Publisher : public PublisherBase {
  public:
   Publisher(std::shared_ptr<Context> context, const std::string& topic_fqn, const QoS& qos,
             const PublisherOptions& options = {})
-      : PublisherBase(std::move(context), topic_fqn, Traits::type_name, Traits::descriptor(), qos, options) {}
+      : PublisherBase(std::move(context), topic_fqn, Traits::type_name, qos, options) {}
 
   // A message to fill and publish that keeps its vectors' capacity from the last time (message_pool.hpp): one this
   // publisher published before and nobody holds any more, with its old contents, or a new one. For large messages
@@ -94,10 +94,13 @@ class Publisher : public PublisherBase {
   void publish(std::shared_ptr<const T> message) {
     context_->intra_process().publish(intra_id_, message);
     if (needs_dds()) {
-      CArena arena;
-      typename Traits::CType c{};
-      Traits::to_c(*message, c, arena);
-      write_c(&c);
+      ddsi_serdata* sample = nullptr;
+      try {
+        sample = serialize_message(raw_type_, *message, pool_);
+      } catch (const std::length_error& e) {
+        throw std::length_error("publishing on '" + topic_ + "': " + e.what());
+      }
+      write_serdata(sample);
     }
     ++published_;
   }

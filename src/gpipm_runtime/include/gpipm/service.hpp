@@ -1,8 +1,9 @@
 #pragma once
-// Request/reply over a pair of topics ("rq/<name>Request", "rr/<name>Reply"), the ROS 2 "service". Every request
-// carries a RequestHeader {client_id, sequence_number} that the reply repeats, so a client picks out its own
-// replies. Calls always have a timeout; the client waits on its own waitset, so a call never needs an executor
-// (and cannot deadlock one).
+// Request/reply over a pair of topics ("rq/<name>Request", "rr/<name>Reply"), the ROS 2 "service", framed as
+// rmw_cyclonedds frames it: every request carries a RequestId (the client's writer id and a sequence number) in
+// front of its payload, and the reply repeats it, so a client picks out its own replies; ROS 2 clients and
+// services interoperate with ours. Calls always have a timeout; the client waits on its own waitset, so a call
+// never needs an executor (and cannot deadlock one).
 #include <gpipm_interfaces/message_traits.hpp>
 
 #include <chrono>
@@ -14,6 +15,7 @@
 #include <thread>
 #include <atomic>
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -21,6 +23,7 @@
 #include "gpipm/dds_entity.hpp"
 #include "gpipm/dds_error.hpp"
 #include "gpipm/qos.hpp"
+#include "gpipm/serialized_message.hpp"
 #include "gpipm/waitable.hpp"
 
 namespace gpipm {
@@ -33,96 +36,93 @@ class TimeoutError : public std::runtime_error {
 // The DDS entities of one side of a request/reply pair (no types involved).
 struct ServiceEndpoints {
   DdsEntity request_topic, reply_topic, writer, reader, read_condition;
+  const ddsi_sertype* writer_type = nullptr;  // the raw CDR type of what `writer` writes
   // Server: reads requests, writes replies. Client: writes requests, reads replies.
-  static ServiceEndpoints create(Context& ctx, const std::string& service_fqn, bool server,
-                                 const char* request_type, const dds_topic_descriptor_t* request_desc,
-                                 const char* reply_type, const dds_topic_descriptor_t* reply_desc);
+  static ServiceEndpoints create(Context& ctx, const std::string& service_fqn, bool server, const char* request_type,
+                                 const char* reply_type);
   bool matched() const;  // writer and reader both matched with the other side
   // Server side: discovery can be one-sided for a moment (the client sees us before we see its reply reader), and
   // a reply written then would be lost. Waits (bounded) until the reply writer matches as many readers as the
   // request reader matches writers.
   void wait_for_reply_match(std::chrono::milliseconds limit) const;
+  // Takes what the reader has, a batch at a time, and hands each valid sample's bytes to `read`. A sample that
+  // `read` rejects with CdrError is dropped and reported once per endpoint.
+  void take(const std::function<void(const void* bytes, std::size_t size)>& read, const std::string& service_fqn);
+  // Writes the serdata (consumes the reference); throws DdsError naming the service.
+  void write(ddsi_serdata* sample, const std::string& what) const;
+
+ private:
+  bool reported_bad_sample_ = false;
 };
 
 std::chrono::milliseconds default_service_timeout();
 
 template <class Req, class Rep>
 class Service : public Waitable {
-  using ReqTraits = MessageTraits<Req>;
-  using RepTraits = MessageTraits<Rep>;
-
  public:
   using Handler = std::function<void(const Req&, Rep&)>;
 
   Service(std::shared_ptr<Context> context, const std::string& service_fqn, Handler handler)
       : context_(std::move(context)), name_(service_fqn), handler_(std::move(handler)) {
-    ep_ = ServiceEndpoints::create(*context_, service_fqn, true, ReqTraits::type_name, ReqTraits::descriptor(),
-                                   RepTraits::type_name, RepTraits::descriptor());
+    ep_ = ServiceEndpoints::create(*context_, service_fqn, true, MessageTraits<Req>::type_name,
+                                   MessageTraits<Rep>::type_name);
   }
   const std::string& service_name() const { return name_; }
   void conditions(std::vector<dds_entity_t>& out) const override { out.push_back(ep_.read_condition.get()); }
 
   bool collect() override {
-    void* samples[8] = {nullptr};
-    dds_sample_info_t infos[8];
-    for (;;) {
-      const dds_return_t n = dds_take(ep_.reader.get(), samples, infos, 8, 8);
-      if (n <= 0) break;
-      DdsLoan loan(ep_.reader.get(), samples, n);
-      for (dds_return_t i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;
-        Req r;
-        ReqTraits::from_c(*static_cast<const typename ReqTraits::CType*>(samples[i]), r);
-        std::lock_guard<std::mutex> lock(mutex_);
-        pending_.push_back(std::move(r));
-      }
-      if (n < 8) break;
-    }
+    ep_.take(
+        [this](const void* bytes, std::size_t size) {
+          Pending p;
+          p.id = deserialize_request(bytes, size, p.request);
+          std::lock_guard<std::mutex> lock(mutex_);
+          pending_.push_back(std::move(p));
+        },
+        name_);
     std::lock_guard<std::mutex> lock(mutex_);
     return !pending_.empty();
   }
 
   void execute() override {
     for (;;) {
-      Req req;
+      Pending p;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (pending_.empty()) return;
-        req = std::move(pending_.front());
+        p = std::move(pending_.front());
         pending_.pop_front();
       }
       Rep rep;
-      handler_(req, rep);
-      rep.header = req.header;
+      handler_(p.request, rep);
       ep_.wait_for_reply_match(std::chrono::milliseconds(500));
-      CArena arena;
-      typename RepTraits::CType c{};
-      RepTraits::to_c(rep, c, arena);
-      dds_check(dds_write(ep_.writer.get(), &c), "sending reply of service '" + name_ + "'");
+      ep_.write(serialize_request(ep_.writer_type, p.id, rep), "sending reply of service '" + name_ + "'");
     }
   }
 
  private:
+  struct Pending {
+    RequestId id;
+    Req request;
+  };
   std::shared_ptr<Context> context_;
   std::string name_;
   Handler handler_;
   ServiceEndpoints ep_;
   std::mutex mutex_;
-  std::deque<Req> pending_;
+  std::deque<Pending> pending_;
 };
 
 template <class Req, class Rep>
 class Client {
-  using ReqTraits = MessageTraits<Req>;
-  using RepTraits = MessageTraits<Rep>;
-
  public:
   Client(std::shared_ptr<Context> context, const std::string& service_fqn)
       : context_(std::move(context)), name_(service_fqn) {
-    ep_ = ServiceEndpoints::create(*context_, service_fqn, false, ReqTraits::type_name, ReqTraits::descriptor(),
-                                   RepTraits::type_name, RepTraits::descriptor());
-    static std::atomic<uint64_t> counter{0};
-    client_id_ = context_->process_id() + "/" + std::to_string(++counter);
+    ep_ = ServiceEndpoints::create(*context_, service_fqn, false, MessageTraits<Req>::type_name,
+                                   MessageTraits<Rep>::type_name);
+    // As rmw_cyclonedds: the request writer's instance handle, unique in this process, names this client.
+    dds_instance_handle_t handle = 0;
+    dds_check(dds_get_instance_handle(ep_.writer.get(), &handle), "naming client of service '" + name_ + "'");
+    writer_id_ = handle;
     waitset_ = DdsEntity(dds_check_entity(dds_create_waitset(context_->participant()), "creating client waitset"));
     dds_check(dds_waitset_attach(waitset_.get(), ep_.read_condition.get(), 0), "attaching client reader");
   }
@@ -139,33 +139,22 @@ class Client {
   }
 
   // Sends the request and waits for its reply. Throws TimeoutError naming the service when none arrives.
-  Rep call(Req request, std::chrono::milliseconds timeout = default_service_timeout()) {
+  Rep call(const Req& request, std::chrono::milliseconds timeout = default_service_timeout()) {
     std::lock_guard<std::mutex> lock(call_mutex_);
     const auto end = std::chrono::steady_clock::now() + timeout;
     if (!wait_for_service(timeout))
       throw TimeoutError("service '" + name_ + "' is not available (waited " + std::to_string(timeout.count()) +
                          " ms)");
-    request.header.client_id = client_id_;
-    request.header.sequence_number = ++sequence_;
-    {
-      CArena arena;
-      typename ReqTraits::CType c{};
-      ReqTraits::to_c(request, c, arena);
-      dds_check(dds_write(ep_.writer.get(), &c), "sending request to service '" + name_ + "'");
-    }
+    const RequestId id{writer_id_, ++sequence_};
+    ep_.write(serialize_request(ep_.writer_type, id, request), "sending request to service '" + name_ + "'");
     for (;;) {
-      void* samples[8] = {nullptr};
-      dds_sample_info_t infos[8];
-      const dds_return_t n = dds_take(ep_.reader.get(), samples, infos, 8, 8);
-      DdsLoan loan(ep_.reader.get(), samples, n);
       std::optional<Rep> mine;
-      for (dds_return_t i = 0; i < n; ++i) {
-        if (!infos[i].valid_data) continue;
-        const auto* c = static_cast<const typename RepTraits::CType*>(samples[i]);
-        Rep rep;
-        RepTraits::from_c(*c, rep);
-        if (rep.header.client_id == client_id_ && rep.header.sequence_number == sequence_) mine = std::move(rep);
-      }
+      ep_.take(
+          [&](const void* bytes, std::size_t size) {
+            Rep rep;
+            if (deserialize_request(bytes, size, rep) == id) mine = std::move(rep);  // others are other clients'
+          },
+          name_);
       if (mine) return std::move(*mine);
       const auto left = end - std::chrono::steady_clock::now();
       if (!context_->ok()) throw TimeoutError("call to service '" + name_ + "' interrupted: shutdown");
@@ -184,7 +173,7 @@ class Client {
   std::string name_;
   ServiceEndpoints ep_;
   DdsEntity waitset_;
-  std::string client_id_;
+  uint64_t writer_id_ = 0;
   int64_t sequence_ = 0;
   std::mutex call_mutex_;
 };

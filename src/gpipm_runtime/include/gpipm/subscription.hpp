@@ -26,7 +26,7 @@ namespace gpipm {
 class SubscriptionBase : public Waitable {
  public:
   SubscriptionBase(std::shared_ptr<Context> context, const std::string& topic_fqn, const char* type_name,
-                   const dds_topic_descriptor_t* descriptor, const QoS& qos);
+                   const QoS& qos);
   ~SubscriptionBase() override;
 
   const std::string& topic_name() const { return topic_; }
@@ -83,7 +83,7 @@ class Subscription : public SubscriptionBase, public std::enable_shared_from_thi
   using Callback = std::function<void(const std::shared_ptr<const T>&)>;
 
   Subscription(std::shared_ptr<Context> context, const std::string& topic_fqn, const QoS& qos, Callback cb)
-      : SubscriptionBase(std::move(context), topic_fqn, Traits::type_name, Traits::descriptor(), qos),
+      : SubscriptionBase(std::move(context), topic_fqn, Traits::type_name, qos),
         callback_(std::move(cb)) {}
 
   // Must be called after construction by a shared_ptr owner (Node does): local delivery holds a weak reference.

@@ -1,8 +1,8 @@
 #pragma once
 // Transforms over DDS, as tf2_ros does it: a broadcaster for /tf, a static broadcaster for /tf_static (latched,
 // republishing the whole set so a late joiner gets every static frame), and a listener feeding a TransformBuffer.
-#include <gpipm_interfaces/msg/tf_message.hpp>
-#include <gpipm_interfaces/msg/transform_stamped.hpp>
+#include <tf2_msgs/msg/tf_message.hpp>
+#include <geometry_msgs/msg/transform_stamped.hpp>
 
 #include <memory>
 #include <vector>
@@ -12,9 +12,9 @@
 
 namespace gpipm {
 
-gpipm_interfaces::msg::TransformStamped to_msg(const StampedTransform& t);
+geometry_msgs::msg::TransformStamped to_msg(const StampedTransform& t);
 // Normalises the quaternion; throws std::invalid_argument for a zero or non-finite one.
-StampedTransform from_msg(const gpipm_interfaces::msg::TransformStamped& m);
+StampedTransform from_msg(const geometry_msgs::msg::TransformStamped& m);
 
 class TransformBroadcaster {
  public:
@@ -23,7 +23,7 @@ class TransformBroadcaster {
   void send(const StampedTransform& t) { send(std::vector<StampedTransform>{t}); }
 
  private:
-  std::shared_ptr<Publisher<gpipm_interfaces::msg::TFMessage>> pub_;
+  std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> pub_;
 };
 
 class StaticTransformBroadcaster {
@@ -34,8 +34,8 @@ class StaticTransformBroadcaster {
   void send(const StampedTransform& t) { send(std::vector<StampedTransform>{t}); }
 
  private:
-  std::shared_ptr<Publisher<gpipm_interfaces::msg::TFMessage>> pub_;
-  gpipm_interfaces::msg::TFMessage all_;
+  std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> pub_;
+  tf2_msgs::msg::TFMessage all_;
 };
 
 class TransformListener {
@@ -43,10 +43,10 @@ class TransformListener {
   TransformListener(Node& node, TransformBuffer& buffer);
 
  private:
-  void ingest(const gpipm_interfaces::msg::TFMessage& m, bool is_static);
+  void ingest(const tf2_msgs::msg::TFMessage& m, bool is_static);
   Node& node_;
   TransformBuffer& buffer_;
-  std::shared_ptr<Subscription<gpipm_interfaces::msg::TFMessage>> dynamic_, static_;
+  std::shared_ptr<Subscription<tf2_msgs::msg::TFMessage>> dynamic_, static_;
 };
 
 }  // namespace gpipm
