@@ -16,9 +16,10 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# The messages: idl/<package>/<kind>/<Name>.idl, one struct each, in ROS 2's packages and names.
+# The messages and services: idl/<package>/msg/<Name>.idl (one struct) and idl/<package>/srv/<Name>.idl (structs
+# <Name>_Request and <Name>_Response), in ROS 2's packages and names.
 file(GLOB idl_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/idl
-     ${CMAKE_CURRENT_SOURCE_DIR}/idl/*/msg/*.idl)
+     ${CMAKE_CURRENT_SOURCE_DIR}/idl/*/msg/*.idl ${CMAKE_CURRENT_SOURCE_DIR}/idl/*/srv/*.idl)
 list(SORT idl_sources)
 
 # ROS's header naming rule: PointCloud2 -> point_cloud2, TFMessage -> tf_message, BoundingBox3D -> bounding_box3_d.
@@ -57,15 +58,25 @@ foreach(rel IN LISTS idl_sources)
   string(APPEND umbrella_text "#include \"${rel}\"\n")
   get_filename_component(name ${rel} NAME_WE)
   get_filename_component(dir ${rel} DIRECTORY)
-  gpipm_snake_case(${name} snake)
-  list(APPEND cpp_outputs
-    ${cpp_root}/include/${dir}/${snake}.hpp
-    ${cpp_root}/include/${dir}/detail/${snake}__struct.hpp
-    ${cpp_root}/include/${dir}/detail/${snake}__type_support.hpp
-    ${cpp_root}/src/${dir}/${snake}.cpp
-    ${cpp_root}/share/${dir}/${name}.msg)
-  list(APPEND cpp_sources ${cpp_root}/src/${dir}/${snake}.cpp)
-  list(APPEND msg_files ${dir}/${name}.msg)
+  if(dir MATCHES "/srv$")
+    set(structs ${name}_Request ${name}_Response)
+    gpipm_snake_case(${name} snake)
+    list(APPEND cpp_outputs ${cpp_root}/include/${dir}/${snake}.hpp ${cpp_root}/share/${dir}/${name}.srv)
+    list(APPEND msg_files ${dir}/${name}.srv)
+  else()
+    set(structs ${name})
+    list(APPEND cpp_outputs ${cpp_root}/share/${dir}/${name}.msg)
+    list(APPEND msg_files ${dir}/${name}.msg)
+  endif()
+  foreach(struct IN LISTS structs)
+    gpipm_snake_case(${struct} snake)
+    list(APPEND cpp_outputs
+      ${cpp_root}/include/${dir}/${snake}.hpp
+      ${cpp_root}/include/${dir}/detail/${snake}__struct.hpp
+      ${cpp_root}/include/${dir}/detail/${snake}__type_support.hpp
+      ${cpp_root}/src/${dir}/${snake}.cpp)
+    list(APPEND cpp_sources ${cpp_root}/src/${dir}/${snake}.cpp)
+  endforeach()
 endforeach()
 file(CONFIGURE OUTPUT ${umbrella} CONTENT "${umbrella_text}")
 list(TRANSFORM idl_sources PREPEND ${idl_root}/ OUTPUT_VARIABLE idl_paths)
@@ -82,6 +93,7 @@ add_custom_command(
 add_library(gpipm_interfaces SHARED
   src/cdr_reader.cpp
   src/cdr_writer.cpp
+  src/type_names.cpp
   src/yaml_writer.cpp
   ${cpp_sources})
 set_target_properties(gpipm_interfaces PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
@@ -101,7 +113,8 @@ install(TARGETS gpipm_idlc_cpp LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/gpipm
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${cpp_root}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${idl_root}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gpipm_interfaces/idl)
-# The ROS 2 definitions (share/<pkg>/msg/<Name>.msg), where rosbag2 and `ros2 interface` look for them.
+# The ROS 2 definitions (share/<pkg>/msg/<Name>.msg, share/<pkg>/srv/<Name>.srv), where rosbag2 and
+# `ros2 interface` look for them.
 foreach(msg IN LISTS msg_files)
   get_filename_component(dir ${msg} DIRECTORY)
   install(FILES ${cpp_root}/share/${msg} DESTINATION ${CMAKE_INSTALL_DATADIR}/${dir})

@@ -356,6 +356,59 @@ std::string registry(const std::vector<Message>& messages, const Messages& all) 
   return o.str();
 }
 
+// A service: the pair of structs pkg::srv::Name_Request and pkg::srv::Name_Response, as rosidl names them.
+struct Service {
+  std::string package, name;
+  const Message* request = nullptr;
+  const Message* response = nullptr;
+};
+
+std::vector<Service> services(const std::vector<Message>& messages, const Messages& all) {
+  std::vector<Service> out;
+  for (const Message& m : messages) {
+    if (m.kind != "srv") continue;
+    const std::string suffix = "_Request";
+    if (m.name.size() <= suffix.size() || m.name.compare(m.name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+      const std::string reply = "_Response";
+      if (m.name.size() > reply.size() && m.name.compare(m.name.size() - reply.size(), reply.size(), reply) == 0)
+        continue;
+      throw std::runtime_error(m.source + ": error: " + m.full_name() +
+                               ": a struct in module srv must be named <Service>_Request or <Service>_Response");
+    }
+    Service srv;
+    srv.package = m.package;
+    srv.name = m.name.substr(0, m.name.size() - suffix.size());
+    srv.request = &m;
+    const auto response = all.find(m.package + "::srv::" + srv.name + "_Response");
+    if (response == all.end())
+      throw std::runtime_error(m.source + ": error: " + m.full_name() + " has no " + srv.name + "_Response beside it");
+    srv.response = response->second;
+    out.push_back(srv);
+  }
+  return out;
+}
+
+std::string service_header(const Service& srv) {
+  const std::string guard = [&] {
+    std::string g = srv.package + "__SRV__" + snake_case(srv.name) + "_HPP_";
+    for (char& c : g) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return g;
+  }();
+  std::ostringstream o;
+  o << kBanner << "#ifndef " << guard << "\n#define " << guard << "\n\n"
+    << "#include \"gpipm_interfaces/message_traits.hpp\"\n"
+    << "#include \"" << srv.package << "/srv/" << snake(*srv.request) << ".hpp\"\n"
+    << "#include \"" << srv.package << "/srv/" << snake(*srv.response) << ".hpp\"\n\n"
+    << "namespace " << srv.package << "::srv {\n\n"
+    << "// " << srv.package << "/srv/" << srv.name << ": what a client sends and what the service answers.\n"
+    << "struct " << srv.name << " {\n  using Request = " << srv.name << "_Request;\n  using Response = "
+    << srv.name << "_Response;\n};\n\n}  // namespace " << srv.package << "::srv\n\n"
+    << "template <>\nstruct gpipm::ServiceTraits<::" << srv.package << "::srv::" << srv.name << "> {\n"
+    << "  static constexpr const char* ros_type_name = \"" << srv.package << "/srv/" << srv.name << "\";\n};\n\n"
+    << "#endif  // " << guard << "\n";
+  return o.str();
+}
+
 }  // namespace
 
 void generate_cpp(const std::vector<Message>& messages, const std::string& output_dir) {
@@ -373,7 +426,12 @@ void generate_cpp(const std::vector<Message>& messages, const std::string& outpu
     files.write("include/" + dir + "/detail/" + snake(m) + "__type_support.hpp", type_support_header(m, all));
     files.write("include/" + dir + "/" + snake(m) + ".hpp", main_header(m, all));
     files.write("src/" + dir + "/" + snake(m) + ".cpp", source(m, all));
-    files.write("share/" + dir + "/" + m.name + ".msg", msg_text(m));
+    if (m.kind != "srv") files.write("share/" + dir + "/" + m.name + ".msg", msg_text(m));
+  }
+  for (const Service& srv : services(messages, all)) {
+    files.write("include/" + srv.package + "/srv/" + snake_case(srv.name) + ".hpp", service_header(srv));
+    files.write("share/" + srv.package + "/srv/" + srv.name + ".srv",
+                msg_text(*srv.request) + "---\n" + msg_text(*srv.response));
   }
   files.write("src/type_registry.cpp", registry(messages, all));
 }

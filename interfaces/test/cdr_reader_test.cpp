@@ -10,7 +10,8 @@
 
 #include "gpipm_interfaces/cdr_reader.hpp"
 #include "gpipm_interfaces/cdr_writer.hpp"
-#include "gpipm_interfaces/msg/parameter_value.hpp"
+#include "rcl_interfaces/msg/parameter_type.hpp"
+#include "rcl_interfaces/msg/parameter_value.hpp"
 #include "gpipm_interfaces/msg/scene_state.hpp"
 #include "std_msgs/msg/header.hpp"
 #include "test_messages.hpp"
@@ -40,9 +41,9 @@ T read_back(const std::vector<unsigned char>& bytes) {
   return out;
 }
 
-msg::ParameterValue make_parameter_value() {
-  msg::ParameterValue v;
-  v.type = msg::ParameterValue::STRING_ARRAY;
+rcl_interfaces::msg::ParameterValue make_parameter_value() {
+  rcl_interfaces::msg::ParameterValue v;
+  v.type = rcl_interfaces::msg::ParameterType::PARAMETER_STRING_ARRAY;
   v.bool_value = true;
   v.integer_value = -1234567890123;
   v.double_value = 0.1;
@@ -77,8 +78,8 @@ msg::SceneState make_scene_state() {
 }
 
 TEST(CdrRoundTrip, ReadsBackWhatWasWritten) {
-  const msg::ParameterValue v = make_parameter_value();
-  EXPECT_EQ(read_back<msg::ParameterValue>(serialized(v)), v);
+  const rcl_interfaces::msg::ParameterValue v = make_parameter_value();
+  EXPECT_EQ(read_back<rcl_interfaces::msg::ParameterValue>(serialized(v)), v);
   const msg::SceneState s = make_scene_state();
   EXPECT_EQ(read_back<msg::SceneState>(serialized(s)), s);
   const tf2_msgs::msg::TFMessage tf = test::make_tf_message();
@@ -98,7 +99,7 @@ TEST(CdrWriter, WritesPlainCdrByteForByte) {
                                                1, 0, 0, 0, 2, 0, 0, 0, 3, 0, 0, 0, 'a', 'b', 0};
   EXPECT_EQ(serialized(h), expected);
   // An int64 after a 3-byte string is aligned to 8 from the start of the body.
-  msg::ParameterValue v;
+  rcl_interfaces::msg::ParameterValue v;
   v.type = 4;
   v.bool_value = true;
   v.integer_value = -2;
@@ -112,7 +113,7 @@ TEST(CdrWriter, WritesPlainCdrByteForByte) {
 
 std::string error_of(const std::vector<unsigned char>& bytes) {
   try {
-    read_back<msg::ParameterValue>(bytes);
+    read_back<rcl_interfaces::msg::ParameterValue>(bytes);
   } catch (const CdrError& e) {
     return e.what();
   }
@@ -127,7 +128,7 @@ TEST(CdrReader, TruncatedSampleNamesTypeAndMember) {
     const std::vector<unsigned char> prefix(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
     const std::string error = error_of(prefix);
     ASSERT_FALSE(error.empty()) << "prefix of " << n << " bytes was accepted";
-    EXPECT_NE(error.find("gpipm_interfaces::msg::dds_::ParameterValue_"), std::string::npos) << error;
+    EXPECT_NE(error.find("rcl_interfaces::msg::dds_::ParameterValue_"), std::string::npos) << error;
     saw_member = saw_member || error.find("ParameterValue.string_array_value") != std::string::npos;
   }
   EXPECT_TRUE(saw_member);

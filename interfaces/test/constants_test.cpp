@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "gpipm_interfaces/type_names.hpp"
+
 #include "geometry_msgs/msg/quaternion.hpp"
 #include "gpipm_interfaces/msg/cycle_report.hpp"
 
@@ -11,7 +13,8 @@
 #include "rosgraph_msgs/msg/clock.hpp"
 #include "rcl_interfaces/msg/log.hpp"
 #include "gpipm_interfaces/msg/object_track.hpp"
-#include "gpipm_interfaces/msg/parameter_value.hpp"
+#include "rcl_interfaces/msg/parameter_type.hpp"
+#include "rcl_interfaces/msg/parameter_value.hpp"
 #include "sensor_msgs/msg/point_cloud2.hpp"
 #include "gpipm_interfaces/msg/sorting_action.hpp"
 #include "std_msgs/msg/string.hpp"
@@ -34,10 +37,10 @@ TEST(Constants, MatchTheRosValues) {
   EXPECT_EQ(rcl_interfaces::msg::Log::WARN, 30);
   EXPECT_EQ(rcl_interfaces::msg::Log::ERROR, 40);
   EXPECT_EQ(rcl_interfaces::msg::Log::FATAL, 50);
-  EXPECT_EQ(msg::ParameterValue::NOT_SET, 0);
-  EXPECT_EQ(msg::ParameterValue::DOUBLE, 3);
-  EXPECT_EQ(msg::ParameterValue::STRING, 4);
-  EXPECT_EQ(msg::ParameterValue::STRING_ARRAY, 9);
+  EXPECT_EQ(rcl_interfaces::msg::ParameterType::PARAMETER_NOT_SET, 0);
+  EXPECT_EQ(rcl_interfaces::msg::ParameterType::PARAMETER_DOUBLE, 3);
+  EXPECT_EQ(rcl_interfaces::msg::ParameterType::PARAMETER_STRING, 4);
+  EXPECT_EQ(rcl_interfaces::msg::ParameterType::PARAMETER_STRING_ARRAY, 9);
   EXPECT_EQ(msg::ObjectTrack::STATUS_PRESENT, 0);
   EXPECT_EQ(msg::ObjectTrack::STATUS_VANISHED, 4);
   EXPECT_EQ(msg::SortingAction::LOOK_AGAIN, 2);
@@ -64,6 +67,17 @@ TEST(Defaults, FollowTheIdlDefaultAnnotation) {
   const geometry_msgs::msg::Quaternion q;  // ROS 2: float64 w 1.0
   EXPECT_EQ(q.x, 0.0);
   EXPECT_EQ(q.w, 1.0);
+}
+
+TEST(TypeNames, DdsAndRosSpellings) {
+  EXPECT_EQ(dds_type_name("sensor_msgs/msg/PointCloud2"), "sensor_msgs::msg::dds_::PointCloud2_");
+  EXPECT_EQ(dds_type_name("composition_interfaces/srv/LoadNode_Request"),
+            "composition_interfaces::srv::dds_::LoadNode_Request_");
+  EXPECT_EQ(dds_type_name("gpipm_interfaces::msg::CycleReport"), "gpipm_interfaces::msg::CycleReport");
+  EXPECT_EQ(dds_type_name("NoSlash"), "NoSlash");
+  EXPECT_EQ(ros_type_name("sensor_msgs::msg::dds_::PointCloud2_"), "sensor_msgs/msg/PointCloud2");
+  EXPECT_EQ(ros_type_name("gpipm_interfaces::msg::PointCloud2"), "gpipm_interfaces::msg::PointCloud2");
+  EXPECT_EQ(ros_type_name("Unrelated"), "Unrelated");
 }
 
 TEST(Traits, TypeNamesAreRos2s) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "rcl_interfaces/msg/log.hpp"
+#include "rcl_interfaces/msg/parameter_type.hpp"
 
 namespace gpipm_interfaces::test {
 
@@ -54,8 +55,8 @@ tf2_msgs::msg::TFMessage make_tf_message() {
   return tf;
 }
 
-msg::LoadNodeRequest make_load_node_request() {
-  msg::LoadNodeRequest request;
+composition_interfaces::srv::LoadNode::Request make_load_node_request() {
+  composition_interfaces::srv::LoadNode::Request request;
   request.package_name = "gpipm_perception";
   request.plugin_name = "gpipm_perception::TableSegmenter";
   request.node_name = "segmenter";
@@ -63,13 +64,13 @@ msg::LoadNodeRequest make_load_node_request() {
   request.log_level = rcl_interfaces::msg::Log::DEBUG;
   request.remap_rules = {"cloud:=/sensor/points", "objects:=/perception/objects"};
 
-  msg::Parameter flag;
+  rcl_interfaces::msg::Parameter flag;
   flag.name = "use_gpu";
-  flag.value.type = msg::ParameterValue::BOOL;
+  flag.value.type = rcl_interfaces::msg::ParameterType::PARAMETER_BOOL;
   flag.value.bool_value = true;
-  msg::Parameter arrays;
+  rcl_interfaces::msg::Parameter arrays;
   arrays.name = "everything";
-  arrays.value.type = msg::ParameterValue::STRING_ARRAY;
+  arrays.value.type = rcl_interfaces::msg::ParameterType::PARAMETER_STRING_ARRAY;
   arrays.value.integer_value = -9000000000LL;
   arrays.value.double_value = 0.125;
   arrays.value.string_value = "kitchen_mixed";
@@ -79,11 +80,9 @@ msg::LoadNodeRequest make_load_node_request() {
   arrays.value.double_array_value = {1.5, -2.25, 1e-300};
   arrays.value.string_array_value = {"a", "", "with space", "ünïcødé"};
   request.parameters = {flag, arrays};
-  request.parameter_sources = {"bringup/sorting_sim.launch.yaml:12", "config/sim.params.yaml:3"};
-  request.parameter_files = {"config/perception.params.yaml"};
-  msg::Parameter intra;
+  rcl_interfaces::msg::Parameter intra;
   intra.name = "use_intra_process_comms";
-  intra.value.type = msg::ParameterValue::BOOL;
+  intra.value.type = rcl_interfaces::msg::ParameterType::PARAMETER_BOOL;
   intra.value.bool_value = true;
   request.extra_arguments = {intra};
   return request;

@@ -13,7 +13,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::size_t kMessageCount = 46;
+// 42 messages and 9 services (a request and a response each).
+constexpr std::size_t kMessageCount = 60;
 
 std::size_t count_of(const std::string& text, const std::string& needle) {
   std::size_t count = 0;

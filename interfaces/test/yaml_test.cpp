@@ -8,7 +8,7 @@
 
 #include "std_msgs/msg/header.hpp"
 #include "sensor_msgs/msg/joint_state.hpp"
-#include "gpipm_interfaces/msg/load_node_request.hpp"
+#include "composition_interfaces/srv/load_node.hpp"
 #include "sensor_msgs/msg/point_cloud2.hpp"
 #include "tf2_msgs/msg/tf_message.hpp"
 #include "geometry_msgs/msg/vector3.hpp"
@@ -72,7 +72,7 @@ TEST(Yaml, EmptySequencesAreEmptyFlowLists) {
 }
 
 TEST(Yaml, StringsAreQuotedWhenAmbiguous) {
-  msg::LoadNodeRequest request = test::make_load_node_request();
+  composition_interfaces::srv::LoadNode::Request request = test::make_load_node_request();
   request.node_name = "";
   request.package_name = "yes";
   request.node_namespace = "/perception";

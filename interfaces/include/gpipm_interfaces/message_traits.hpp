@@ -23,6 +23,11 @@ namespace gpipm {
 template <class T>
 struct MessageTraits;
 
+// Specialised for every service by the generated <pkg>/srv/<snake_case>.hpp: `ros_type_name`, "pkg/srv/Name".
+// The service type itself has `Request` and `Response`, both messages.
+template <class S>
+struct ServiceTraits;
+
 namespace detail {
 template <class T, class = void>
 struct IsMessage : std::false_type {};
