@@ -21,8 +21,6 @@
       <Peers>
         <Peer address="127.0.0.1" />
       </Peers>
-      <!-- The type-agnostic recorder needs topic discovery. -->
-      <EnableTopicDiscoveryEndpoints>true</EnableTopicDiscoveryEndpoints>
     </Discovery>
     <Internal>
       <!-- Only a maximum: a minimum above net.core.rmem_max would make participant creation fail. -->

@@ -28,7 +28,6 @@
            within the lease: subscriptions then report the loss (liveliness) and the coordinator pauses. -->
       <SPDPInterval>1s</SPDPInterval>
       <LeaseDuration>3s</LeaseDuration>
-      <EnableTopicDiscoveryEndpoints>true</EnableTopicDiscoveryEndpoints>
     </Discovery>
     <Internal>
       <SocketReceiveBufferSize min="default" max="32MB" />

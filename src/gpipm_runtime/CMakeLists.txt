@@ -34,6 +34,7 @@ add_library(gpipm_runtime SHARED
   src/publisher.cpp
   src/qos.cpp
   src/raw_cdr_type.cpp
+  src/ros_graph.cpp
   src/ros_args.cpp
   src/security.cpp
   src/service.cpp

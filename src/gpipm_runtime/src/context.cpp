@@ -121,10 +121,14 @@ Context::Context(const Options& options) : intra_process_(std::make_unique<Intra
   if (security) {
     config_source_ += ", DDS Security enclave '" + security->enclave + "' of " + security->keystore;
   }
+  // As rmw_cyclonedds: the ROS 2 security enclave in the participant's user data ("enclave=/;" without security).
+  const std::string user_data = "enclave=/" + (security ? security->enclave : std::string()) + ";";
+  dds_qset_userdata(qos.get(), user_data.data(), user_data.size());
   participant_ = DdsEntity(dds_check_entity(
       dds_create_participant(static_cast<dds_domainid_t>(domain_id_), qos.get(), nullptr),
       "creating DDS participant on domain " + std::to_string(domain_id_) + " (configuration: " + config_source_ +
           ")"));
+  ros_graph_ = std::make_unique<RosGraph>(participant_.get());
   char host[256] = {0};
   ::gethostname(host, sizeof host - 1);
   process_id_ = std::string(host) + "/" + std::to_string(::getpid()) + "/" +

@@ -1,13 +1,17 @@
 #include "gpipm/node.hpp"
 
-#include <gpipm_interfaces/msg/get_parameters_reply.hpp>
-#include <gpipm_interfaces/msg/get_parameters_request.hpp>
-#include <gpipm_interfaces/msg/list_parameters_reply.hpp>
-#include <gpipm_interfaces/msg/list_parameters_request.hpp>
+#include <rcl_interfaces/msg/parameter_event.hpp>
+#include <rcl_interfaces/srv/describe_parameters.hpp>
+#include <rcl_interfaces/srv/get_parameter_types.hpp>
+#include <rcl_interfaces/srv/get_parameters.hpp>
+#include <rcl_interfaces/srv/list_parameters.hpp>
+#include <rcl_interfaces/srv/set_parameters.hpp>
+#include <rcl_interfaces/srv/set_parameters_atomically.hpp>
 #include <rosgraph_msgs/msg/clock.hpp>
 #include <rcl_interfaces/msg/log.hpp>
 
 #include <algorithm>
+#include <tuple>
 
 #include "gpipm/parameter_file.hpp"
 #include "gpipm/parameter_msg.hpp"
@@ -15,44 +19,126 @@
 
 namespace gpipm {
 
-namespace msg = gpipm_interfaces::msg;
+namespace ri = rcl_interfaces;
 
-// ~/list_parameters and ~/get_parameters, answered from the node's ParameterStore.
+// The six ROS 2 parameter services of a node (what `ros2 param` and rclcpp's parameter clients call), answered
+// from its ParameterStore, and the node's changes on /parameter_events.
 class ParameterServices {
+  template <class Srv>
+  using ServicePtr = std::shared_ptr<Service<typename Srv::Request, typename Srv::Response>>;
+
  public:
-  explicit ParameterServices(Node& node) {
-    list_ = node.create_service<msg::ListParametersRequest, msg::ListParametersReply>(
-        "~/list_parameters", [&node](const msg::ListParametersRequest& req, msg::ListParametersReply& rep) {
-          for (const auto& d : node.parameters().list(req.prefix)) {
-            msg::ParameterDescriptor m;
-            m.name = d.name;
-            m.type = static_cast<uint8_t>(d.type);  // ParameterType follows the message's type codes
-            m.description = d.description;
-            m.read_only = d.read_only;
-            rep.descriptors.push_back(std::move(m));
-          }
-        });
-    get_ = node.create_service<msg::GetParametersRequest, msg::GetParametersReply>(
-        "~/get_parameters", [&node](const msg::GetParametersRequest& req, msg::GetParametersReply& rep) {
-          rep.success = true;
-          try {
-            for (const auto& name : req.names) {
-              msg::Parameter p;
-              p.name = name;
-              p.value = to_msg(node.parameters().get(name));
-              rep.parameters.push_back(std::move(p));
-            }
-          } catch (const std::exception& e) {
-            rep.success = false;
-            rep.error_message = e.what();
-            rep.parameters.clear();
-          }
-        });
+  explicit ParameterServices(Node& node) : node_(node) {
+    // rclcpp's parameter services and events: reliable, keep last 1000.
+    events_ = node.create_publisher<ri::msg::ParameterEvent>("/parameter_events", QoS::reliable(1000));
+    list_ = serve<ri::srv::ListParameters>("~/list_parameters", [this](const auto& rq, auto& rp) { list(rq, rp); });
+    get_ = serve<ri::srv::GetParameters>("~/get_parameters", [this](const auto& rq, auto& rp) {
+      for (const auto& name : rq.names) rp.values.push_back(value_of(name));
+    });
+    types_ = serve<ri::srv::GetParameterTypes>("~/get_parameter_types", [this](const auto& rq, auto& rp) {
+      for (const auto& name : rq.names) rp.types.push_back(value_of(name).type);
+    });
+    describe_ = serve<ri::srv::DescribeParameters>("~/describe_parameters", [this](const auto& rq, auto& rp) {
+      for (const auto& name : rq.names) rp.descriptors.push_back(descriptor_of(name));
+    });
+    set_ = serve<ri::srv::SetParameters>("~/set_parameters", [this](const auto& rq, auto& rp) {
+      for (const auto& p : rq.parameters) rp.results.push_back(set({p}));
+    });
+    set_atomically_ = serve<ri::srv::SetParametersAtomically>(
+        "~/set_parameters_atomically", [this](const auto& rq, auto& rp) { rp.result = set(rq.parameters); });
   }
 
  private:
-  std::shared_ptr<Service<msg::ListParametersRequest, msg::ListParametersReply>> list_;
-  std::shared_ptr<Service<msg::GetParametersRequest, msg::GetParametersReply>> get_;
+  template <class Srv, class F>
+  ServicePtr<Srv> serve(const std::string& name, F&& f) {
+    return node_.create_service<typename Srv::Request, typename Srv::Response>(name, std::forward<F>(f));
+  }
+
+  ri::msg::ParameterValue value_of(const std::string& name) const {
+    if (!node_.parameters().has(name)) return ri::msg::ParameterValue{};  // PARAMETER_NOT_SET, as rclcpp answers
+    return to_msg(node_.parameters().get(name));
+  }
+
+  ri::msg::ParameterDescriptor descriptor_of(const std::string& name) const {
+    ri::msg::ParameterDescriptor d;
+    d.name = name;
+    for (const ParameterDescriptor& p : node_.parameters().list(name)) {
+      if (p.name != name) continue;
+      d.type = static_cast<uint8_t>(p.type == ParameterType::NotSet ? node_.parameters().get(name).type() : p.type);
+      d.description = p.description;
+      d.read_only = p.read_only;
+      d.dynamic_typing = p.type == ParameterType::NotSet;
+    }
+    return d;
+  }
+
+  // rclcpp's rule: names under any prefix (or all, with none), down to `depth` dot-separated levels below it.
+  void list(const ri::srv::ListParameters::Request& rq, ri::srv::ListParameters::Response& rp) const {
+    const auto levels = [](const std::string& s) { return std::count(s.begin(), s.end(), '.'); };
+    std::vector<std::string> prefixes_seen;
+    for (const ParameterDescriptor& p : node_.parameters().list()) {
+      bool wanted = rq.prefixes.empty();
+      for (const std::string& prefix : rq.prefixes) {
+        if (p.name == prefix || p.name.rfind(prefix + ".", 0) == 0) {
+          const auto below = levels(p.name) - levels(prefix) - (p.name == prefix ? 0 : 1);
+          if (rq.depth == ri::srv::ListParameters::Request::DEPTH_RECURSIVE || below < static_cast<long>(rq.depth))
+            wanted = true;
+        }
+      }
+      if (rq.prefixes.empty() && rq.depth != ri::srv::ListParameters::Request::DEPTH_RECURSIVE &&
+          levels(p.name) >= static_cast<long>(rq.depth))
+        wanted = false;
+      if (!wanted) continue;
+      rp.result.names.push_back(p.name);
+      const std::size_t dot = p.name.rfind('.');
+      if (dot != std::string::npos) {
+        const std::string prefix = p.name.substr(0, dot);
+        if (std::find(prefixes_seen.begin(), prefixes_seen.end(), prefix) == prefixes_seen.end())
+          prefixes_seen.push_back(prefix);
+      }
+    }
+    rp.result.prefixes = prefixes_seen;
+  }
+
+  // All of `parameters` or none: a refused one puts back those set before it. Publishes what changed.
+  ri::msg::SetParametersResult set(const std::vector<ri::msg::Parameter>& parameters) {
+    ri::msg::SetParametersResult result;
+    std::vector<std::pair<std::string, ParameterValue>> previous;
+    ri::msg::ParameterEvent event;
+    try {
+      for (const auto& p : parameters) {
+        const ParameterValue value = from_msg(p.value);
+        previous.emplace_back(p.name, node_.parameters().get(p.name));
+        node_.parameters().set(p.name, value);
+        event.changed_parameters.push_back(ri::msg::Parameter{p.name, to_msg(node_.parameters().get(p.name))});
+      }
+      result.successful = true;
+    } catch (const std::exception& e) {
+      for (auto it = previous.rbegin(); it != previous.rend(); ++it) {
+        try {
+          node_.parameters().set(it->first, it->second);
+        } catch (const std::exception&) {
+          // the old value was accepted before; nothing better to do than keep what is there
+        }
+      }
+      result.successful = false;
+      result.reason = e.what();
+      return result;
+    }
+    event.node = node_.get_fully_qualified_name();
+    std::tie(event.stamp.sec, event.stamp.nanosec) = node_.now().to_sec_nanosec();
+    events_->publish(std::move(event));
+    return result;
+  }
+
+  Node& node_;
+  std::shared_ptr<Publisher<ri::msg::ParameterEvent>> events_;
+  ServicePtr<ri::srv::ListParameters> list_;
+  ServicePtr<ri::srv::GetParameters> get_;
+  ServicePtr<ri::srv::GetParameterTypes> types_;
+  ServicePtr<ri::srv::DescribeParameters> describe_;
+  ServicePtr<ri::srv::SetParameters> set_;
+  ServicePtr<ri::srv::SetParametersAtomically> set_atomically_;
 };
 
 namespace {
@@ -102,12 +188,14 @@ Node::Node(NodeIdentity id, NodeOptions options)
       name_(std::move(id.name)),
       namespace_(std::move(id.ns)),
       fqn_(fully_qualified_node_name(namespace_, name_)),
+      graph_node_(context_->ros_graph(), namespace_, name_),
       remaps_(std::move(id.remaps)),
       waitables_(std::make_shared<WaitableSet>()),
       logger_(fqn_.substr(1), options.log_level) {
   parameters_ = std::make_unique<ParameterStore>(fqn_, collect_overrides(options, fqn_));
   if (options.publish_logs) {
     rosout_ = std::make_shared<Publisher<rcl_interfaces::msg::Log>>(context_, "/rosout", QoS::reliable(100));
+    graph_node_.add_writer(rosout_->writer());
     std::weak_ptr<Publisher<rcl_interfaces::msg::Log>> weak = rosout_;
     logger_.set_sink([weak](LogLevel level, const std::string& logger, const std::string& text) {
       auto pub = weak.lock();

@@ -4,7 +4,6 @@
 
 namespace gpipm {
 
-namespace msg = gpipm_interfaces::msg;
 
 geometry_msgs::msg::TransformStamped to_msg(const StampedTransform& t) {
   geometry_msgs::msg::TransformStamped m;

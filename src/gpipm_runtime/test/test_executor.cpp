@@ -3,8 +3,7 @@
 
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
-#include <gpipm_interfaces/msg/list_nodes_reply.hpp>
-#include <gpipm_interfaces/msg/list_nodes_request.hpp>
+#include <composition_interfaces/srv/list_nodes.hpp>
 #include <std_msgs/msg/string.hpp>
 
 #include <atomic>
@@ -13,7 +12,7 @@
 using namespace gpipm;
 using std_msgs::msg::String;
 using namespace std::chrono_literals;
-namespace msg = gpipm_interfaces::msg;
+using composition_interfaces::srv::ListNodes;
 
 namespace {
 NodeOptions quiet() {
@@ -121,14 +120,14 @@ TEST(Service, CallGetsItsReplyAcrossParticipants) {
   Node server("srv", "/e5", so);
   SingleThreadedExecutor ex(other);
   ex.add_node(server);
-  auto s = server.create_service<msg::ListNodesRequest, msg::ListNodesReply>(
-      "~/list", [](const msg::ListNodesRequest&, msg::ListNodesReply& rep) {
+  auto s = server.create_service<ListNodes::Request, ListNodes::Response>(
+      "~/list", [](const ListNodes::Request&, ListNodes::Response& rep) {
         rep.full_node_names = {"/a", "/b"};
         rep.unique_ids = {1, 2};
       });
   std::thread spinner([&] { ex.spin(); });
   Node client_node("cli", "/e5", quiet());
-  auto client = client_node.create_client<msg::ListNodesRequest, msg::ListNodesReply>("/e5/srv/list");
+  auto client = client_node.create_client<ListNodes::Request, ListNodes::Response>("/e5/srv/list");
   ASSERT_TRUE(client->wait_for_service(5s));
   for (int i = 0; i < 3; ++i) {
     const auto rep = client->call({}, 5s);
@@ -140,7 +139,7 @@ TEST(Service, CallGetsItsReplyAcrossParticipants) {
 
 TEST(Service, CallToAbsentServiceTimesOutNamingIt) {
   Node n("cli2", "/e6", quiet());
-  auto client = n.create_client<msg::ListNodesRequest, msg::ListNodesReply>("/nobody/home");
+  auto client = n.create_client<ListNodes::Request, ListNodes::Response>("/nobody/home");
   const auto start = std::chrono::steady_clock::now();
   try {
     client->call({}, 300ms);

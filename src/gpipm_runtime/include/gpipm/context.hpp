@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gpipm/dds_entity.hpp"
+#include "gpipm/ros_graph.hpp"
 
 namespace gpipm {
 
@@ -34,6 +35,8 @@ class Context {
   int domain_id() const noexcept { return domain_id_; }
   const std::string& config_source() const noexcept { return config_source_; }
   IntraProcessManager& intra_process() noexcept { return *intra_process_; }
+  // This participant's nodes in the ROS 2 graph (ros_discovery_info).
+  RosGraph& ros_graph() noexcept { return *ros_graph_; }
   // A string unique to this process (used as request/reply client id prefix).
   const std::string& process_id() const noexcept { return process_id_; }
 
@@ -53,6 +56,7 @@ class Context {
   std::string config_source_;
   std::string process_id_;
   std::unique_ptr<IntraProcessManager> intra_process_;
+  std::unique_ptr<RosGraph> ros_graph_;
   std::atomic<bool> shutdown_{false};
   mutable std::mutex mutex_;
   std::string shutdown_reason_;

@@ -23,8 +23,10 @@
 #include "gpipm/timer.hpp"
 #include "gpipm/waitable.hpp"
 
-namespace gpipm_interfaces::msg {
+namespace rcl_interfaces::msg {
 struct Log;
+}
+namespace rosgraph_msgs::msg {
 struct Clock;
 }
 
@@ -75,7 +77,9 @@ class Node {
   template <class T>
   std::shared_ptr<Publisher<T>> create_publisher(const std::string& topic, const QoS& qos = QoS::reliable(),
                                                  const PublisherOptions& options = {}) {
-    return std::make_shared<Publisher<T>>(context_, resolve_name(topic), qos, options);
+    auto pub = std::make_shared<Publisher<T>>(context_, resolve_name(topic), qos, options);
+    graph_node_.add_writer(pub->writer());
+    return pub;
   }
 
   // callback: void(const std::shared_ptr<const T>&) or void(const T&)
@@ -89,6 +93,7 @@ class Node {
       cb = [f = std::forward<F>(callback)](const std::shared_ptr<const T>& m) mutable { f(*m); };
     }
     auto sub = std::make_shared<Subscription<T>>(context_, resolve_name(topic), qos, std::move(cb));
+    graph_node_.add_reader(sub->reader());
     sub->start();
     waitables_->add(sub);
     return sub;
@@ -100,13 +105,18 @@ class Node {
   std::shared_ptr<Service<Req, Rep>> create_service(const std::string& name,
                                                     typename Service<Req, Rep>::Handler handler) {
     auto s = std::make_shared<Service<Req, Rep>>(context_, resolve_name(name), std::move(handler));
+    graph_node_.add_reader(s->endpoints().reader.get());
+    graph_node_.add_writer(s->endpoints().writer.get());
     waitables_->add(s);
     return s;
   }
 
   template <class Req, class Rep>
   std::shared_ptr<Client<Req, Rep>> create_client(const std::string& name) {
-    return std::make_shared<Client<Req, Rep>>(context_, resolve_name(name));
+    auto c = std::make_shared<Client<Req, Rep>>(context_, resolve_name(name));
+    graph_node_.add_reader(c->endpoints().reader.get());
+    graph_node_.add_writer(c->endpoints().writer.get());
+    return c;
   }
 
   // Declares a parameter; the value is the override from files/launch/NodeOptions when one exists.
@@ -127,6 +137,7 @@ class Node {
 
   std::shared_ptr<Context> context_;
   std::string name_, namespace_, fqn_;
+  RosGraphNode graph_node_;  // this node in the ROS 2 graph (ros_graph.hpp)
   std::vector<RemapRule> remaps_;
   std::shared_ptr<WaitableSet> waitables_;
   std::unique_ptr<ParameterStore> parameters_;

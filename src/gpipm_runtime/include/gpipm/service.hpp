@@ -68,6 +68,7 @@ class Service : public Waitable {
                                    MessageTraits<Rep>::type_name);
   }
   const std::string& service_name() const { return name_; }
+  const ServiceEndpoints& endpoints() const { return ep_; }
   void conditions(std::vector<dds_entity_t>& out) const override { out.push_back(ep_.read_condition.get()); }
 
   bool collect() override {
@@ -128,6 +129,7 @@ class Client {
   }
 
   const std::string& service_name() const { return name_; }
+  const ServiceEndpoints& endpoints() const { return ep_; }
   bool service_is_ready() const { return ep_.matched(); }
   bool wait_for_service(std::chrono::milliseconds timeout) const {
     const auto end = std::chrono::steady_clock::now() + timeout;
