@@ -12,6 +12,7 @@ add_executable(gpipm
   src/component_commands.cpp
   src/launch_command.cpp
   src/main.cpp
+  src/node_commands.cpp
   src/param_commands.cpp
   src/topic_commands.cpp
 )

@@ -66,7 +66,9 @@ int component_types(Args& args);
 int topic_list(Args& args);
 int topic_echo(Args& args);
 int topic_hz(Args& args);
+int node_list(Args& args);
 int param_list(Args& args);
 int param_get(Args& args);
+int param_set(Args& args);
 
 }  // namespace gpipm::cli

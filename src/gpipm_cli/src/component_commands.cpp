@@ -4,12 +4,10 @@
 #include <gpipm/parameter_msg.hpp>
 #include <gpipm/parameter_value.hpp>
 #include <gpipm/service.hpp>
-#include <gpipm_interfaces/msg/list_nodes_reply.hpp>
-#include <gpipm_interfaces/msg/list_nodes_request.hpp>
-#include <gpipm_interfaces/msg/load_node_reply.hpp>
-#include <gpipm_interfaces/msg/load_node_request.hpp>
-#include <gpipm_interfaces/msg/unload_node_reply.hpp>
-#include <gpipm_interfaces/msg/unload_node_request.hpp>
+#include <composition_interfaces/srv/list_nodes.hpp>
+#include <composition_interfaces/srv/load_node.hpp>
+#include <composition_interfaces/srv/unload_node.hpp>
+#include <gpipm_container/load_node_extras.hpp>
 
 #include <iostream>
 
@@ -17,15 +15,16 @@
 
 namespace gpipm::cli {
 
-namespace msg = gpipm_interfaces::msg;
+namespace ci = composition_interfaces::srv;
 
 namespace {
 
-template <class Req, class Rep>
-Rep call_container(const std::string& container, const std::string& service, Req req,
-                   std::chrono::milliseconds timeout) {
-  return call_service<Req, Rep>(absolute_name(container) + "/_container/" + service, std::move(req), timeout,
-                                "container '" + absolute_name(container) + "' (see `gpipm component list`)");
+template <class Srv>
+typename Srv::Response call_container(const std::string& container, const std::string& service,
+                                      typename Srv::Request req, std::chrono::milliseconds timeout) {
+  return call_service<typename Srv::Request, typename Srv::Response>(
+      absolute_name(container) + "/_container/" + service, std::move(req), timeout,
+      "container '" + absolute_name(container) + "' (see `gpipm component list`)");
 }
 
 }  // namespace
@@ -43,11 +42,10 @@ int component_list(Args& args) {
       containers.push_back(s.substr(0, s.size() - std::string("/_container/list_nodes").size()));
   }
   for (const auto& c : containers) {
-    const auto rep = call_container<msg::ListNodesRequest, msg::ListNodesReply>(c, "list_nodes", {}, timeout);
+    const auto rep = call_container<ci::ListNodes>(c, "list_nodes", {}, timeout);
     std::cout << c << "\n";
-    for (size_t i = 0; i < rep.unique_ids.size(); ++i)
-      std::cout << "  " << rep.unique_ids[i] << "  " << rep.full_node_names[i] << "  ("
-                << (i < rep.plugin_names.size() ? rep.plugin_names[i] : "?") << ")\n";
+    for (size_t i = 0; i < rep.unique_ids.size() && i < rep.full_node_names.size(); ++i)
+      std::cout << "  " << rep.unique_ids[i] << "  " << rep.full_node_names[i] << "\n";
   }
   if (containers.empty()) std::cout << "no containers found\n";
   return 0;
@@ -62,25 +60,30 @@ int component_types(Args& args) {
 
 int component_load(Args& args) {
   const auto timeout = timeout_option(args, 30);
-  msg::LoadNodeRequest rq;
+  ci::LoadNode::Request rq;
   rq.node_name = args.option("--node-name", "-n").value_or("");
   rq.node_namespace = args.option("--namespace").value_or("");
   rq.remap_rules = args.options("--remap", "-r");
-  rq.parameter_files = args.options("--params-file");
+  const std::vector<std::string> files = args.options("--params-file");
+  std::vector<std::string> sources;
   for (const auto& p : args.options("--param", "-p")) {
     const auto eq = p.find(":=");
     if (eq == std::string::npos || eq == 0) throw UsageError("parameter '" + p + "' is not NAME:=VALUE");
-    msg::Parameter m;
+    rcl_interfaces::msg::Parameter m;
     m.name = p.substr(0, eq);
     m.value = to_msg(parse_parameter_value(p.substr(eq + 2)));
     rq.parameters.push_back(std::move(m));
-    rq.parameter_sources.push_back("command line -p " + p);
+    sources.push_back("command line -p " + p);
   }
+  if (!files.empty())
+    rq.extra_arguments.push_back(container::string_array_argument(container::kParameterFilesArgument, files));
+  if (!sources.empty())
+    rq.extra_arguments.push_back(container::string_array_argument(container::kParameterSourcesArgument, sources));
   auto words = args.positionals();
   if (words.size() != 3) throw UsageError("expected CONTAINER PACKAGE PLUGIN");
   rq.package_name = words[1];
   rq.plugin_name = words[2];
-  const auto rep = call_container<msg::LoadNodeRequest, msg::LoadNodeReply>(words[0], "load_node", rq, timeout);
+  const auto rep = call_container<ci::LoadNode>(words[0], "load_node", rq, timeout);
   if (!rep.success) {
     std::cerr << "failed: " << rep.error_message << "\n";
     return 1;
@@ -94,14 +97,13 @@ int component_unload(Args& args) {
   const auto timeout = timeout_option(args, 10);
   auto words = args.positionals();
   if (words.size() != 2) throw UsageError("expected CONTAINER ID");
-  msg::UnloadNodeRequest rq;
+  ci::UnloadNode::Request rq;
   try {
     rq.unique_id = std::stoull(words[1]);
   } catch (const std::exception&) {
     throw UsageError("component id '" + words[1] + "' is not a number");
   }
-  const auto rep =
-      call_container<msg::UnloadNodeRequest, msg::UnloadNodeReply>(words[0], "unload_node", rq, timeout);
+  const auto rep = call_container<ci::UnloadNode>(words[0], "unload_node", rq, timeout);
   if (!rep.success) {
     std::cerr << "failed: " << rep.error_message << "\n";
     return 1;

@@ -44,10 +44,16 @@ const std::vector<Command>& commands() {
        "usage: gpipm topic echo TOPIC [--count N] [--timeout SECONDS] [--max-array N]", topic_echo},
       {"topic hz", "message rate of a topic",
        "usage: gpipm topic hz TOPIC [--window N] [--duration SECONDS]", topic_hz},
+      {"node list", "nodes on the network (gpipm's and ROS 2's, from ros_discovery_info)",
+       "usage: gpipm node list [--timeout SECONDS]", node_list},
       {"param list", "parameters of a node",
        "usage: gpipm param list NODE [--prefix P] [--timeout SECONDS]", param_list},
       {"param get", "values of parameters of a node",
        "usage: gpipm param get NODE NAME [NAME ...] [--timeout SECONDS]", param_get},
+      {"param set", "set a parameter of a running node (ROS 2 set_parameters)",
+       "usage: gpipm param set NODE NAME VALUE [--timeout SECONDS]\n"
+       "  VALUE is read as a launch file reads it: 3, 0.5, true, text, [1, 2].",
+       param_set},
   };
   return table;
 }

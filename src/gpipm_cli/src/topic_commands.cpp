@@ -4,7 +4,12 @@
 #include <gpipm/dds_topic.hpp>
 #include <gpipm/graph.hpp>
 #include <gpipm/qos.hpp>
+#include <gpipm/raw_cdr_type.hpp>
+#include <gpipm_interfaces/cdr_reader.hpp>
+#include <gpipm_interfaces/type_names.hpp>
 #include <gpipm_interfaces/type_support.hpp>
+
+#include <dds/ddsi/ddsi_serdata.h>
 
 #include <algorithm>
 #include <cmath>
@@ -47,7 +52,7 @@ TopicReader open_topic(const std::string& name, std::chrono::milliseconds timeou
   QoS qos = QoS::reliable(100);
   if (std::any_of(pubs.begin(), pubs.end(), [](auto& p) { return !p.reliable; })) qos.best_effort();
   if (std::all_of(pubs.begin(), pubs.end(), [](auto& p) { return p.transient_local; })) qos.transient_local();
-  r.topic = create_dds_topic(*ctx, name, NameKind::Topic, r.type->type_name, r.type->descriptor);
+  r.topic = create_dds_topic(*ctx, name, NameKind::Topic, r.type->type_name, nullptr);
   auto q = to_dds_qos(qos);
   r.reader = DdsEntity(dds_check_entity(dds_create_reader(ctx->participant(), r.topic.get(), q.get(), nullptr),
                                         "creating reader for " + name));
@@ -57,19 +62,28 @@ TopicReader open_topic(const std::string& name, std::chrono::milliseconds timeou
   return r;
 }
 
-// Takes whatever is there, calling f(c_sample) for each valid sample; waits up to `wait` when nothing is.
+// Takes whatever is there, calling f(bytes, size) with each valid sample's CDR (encapsulation header first);
+// waits up to `wait` when nothing is.
 template <class F>
 void take_samples(TopicReader& r, std::chrono::milliseconds wait, F&& f) {
   dds_attach_t x;
   (void)dds_waitset_wait(r.waitset.get(), &x, 1, std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count());
   for (;;) {
-    void* samples[16] = {nullptr};
+    ddsi_serdata* samples[16] = {nullptr};
     dds_sample_info_t infos[16];
-    const dds_return_t n = dds_take(r.reader.get(), samples, infos, 16, 16);
+    const dds_return_t n = dds_takecdr(r.reader.get(), samples, 16, infos, DDS_ANY_STATE);
     if (n <= 0) return;
-    for (dds_return_t i = 0; i < n; ++i)
-      if (infos[i].valid_data) f(samples[i]);
-    (void)dds_return_loan(r.reader.get(), samples, n);
+    struct Release {
+      ddsi_serdata** s;
+      dds_return_t n;
+      ~Release() { for (dds_return_t i = 0; i < n; ++i) ddsi_serdata_unref(s[i]); }
+    } release{samples, n};
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      std::size_t size = 0;
+      const unsigned char* bytes = raw_cdr_bytes(samples[i], &size);
+      f(bytes, size);
+    }
     if (n < 16) return;
   }
 }
@@ -84,7 +98,7 @@ int topic_list(Args& args) {
   graph.endpoints_after(timeout);
   for (const auto& [name, type] : graph.topics()) {
     std::cout << name;
-    if (with_types) std::cout << " [" << type << "]";
+    if (with_types) std::cout << " [" << gpipm_interfaces::ros_type_name(type) << "]";  // as `ros2 topic list -t`
     std::cout << "\n";
   }
   return 0;
@@ -102,9 +116,14 @@ int topic_echo(Args& args) {
   TopicReader r = open_topic(words[0], timeout);
   long printed = 0;
   while (ctx->ok() && (count == 0 || printed < count)) {
-    take_samples(r, std::chrono::milliseconds(200), [&](const void* s) {
+    take_samples(r, std::chrono::milliseconds(200), [&](const void* bytes, std::size_t size) {
       if (count != 0 && printed >= count) return;
-      std::cout << r.type->c_sample_to_yaml(s, yaml) << "---\n";
+      try {
+        std::cout << r.type->cdr_to_yaml(bytes, size, yaml) << "---\n";
+      } catch (const gpipm_interfaces::CdrError& e) {
+        std::cerr << "skipping a sample that does not decode as " << r.type->ros_type_name << ": " << e.what() << "\n";
+        return;
+      }
       ++printed;
     });
     std::cout.flush();
@@ -127,7 +146,7 @@ int topic_hz(Args& args) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   while (ctx->ok() && (duration <= 0 || seconds_since(start) < duration)) {
-    take_samples(r, std::chrono::milliseconds(100), [&](const void*) {
+    take_samples(r, std::chrono::milliseconds(100), [&](const void*, std::size_t) {
       stamps.push_back(seconds_since(start));
       if (stamps.size() > window) stamps.erase(stamps.begin());
     });

@@ -2,18 +2,22 @@
 
 #include <gpipm/parameter_msg.hpp>
 
+#include "gpipm_container/load_node_extras.hpp"
+
 namespace gpipm::container {
 
 ComponentManager::ComponentManager(const std::string& name, const std::string& ns,
                                    std::shared_ptr<Executor> executor, Threading threading, NodeOptions options)
     : Node(name, ns, std::move(options)), executor_(std::move(executor)), threading_(threading) {
-  load_service_ = create_service<msg::LoadNodeRequest, msg::LoadNodeReply>(
-      "~/_container/load_node", [this](const msg::LoadNodeRequest& rq, msg::LoadNodeReply& rp) { rp = load(rq); });
-  unload_service_ = create_service<msg::UnloadNodeRequest, msg::UnloadNodeReply>(
+  load_service_ = create_service<ci::LoadNode::Request, ci::LoadNode::Response>(
+      "~/_container/load_node",
+      [this](const ci::LoadNode::Request& rq, ci::LoadNode::Response& rp) { rp = load(rq); });
+  unload_service_ = create_service<ci::UnloadNode::Request, ci::UnloadNode::Response>(
       "~/_container/unload_node",
-      [this](const msg::UnloadNodeRequest& rq, msg::UnloadNodeReply& rp) { rp = unload(rq); });
-  list_service_ = create_service<msg::ListNodesRequest, msg::ListNodesReply>(
-      "~/_container/list_nodes", [this](const msg::ListNodesRequest&, msg::ListNodesReply& rp) { rp = list(); });
+      [this](const ci::UnloadNode::Request& rq, ci::UnloadNode::Response& rp) { rp = unload(rq); });
+  list_service_ = create_service<ci::ListNodes::Request, ci::ListNodes::Response>(
+      "~/_container/list_nodes",
+      [this](const ci::ListNodes::Request&, ci::ListNodes::Response& rp) { rp = list(); });
 }
 
 ComponentManager::~ComponentManager() {
@@ -22,32 +26,53 @@ ComponentManager::~ComponentManager() {
   unload_all();
 }
 
-msg::LoadNodeReply ComponentManager::load(const msg::LoadNodeRequest& rq) {
-  msg::LoadNodeReply rp;
+namespace {
+
+std::vector<std::string> string_array(const ParameterValue& v, const std::string& name) {
+  if (v.type() != ParameterType::StringArray && !(v.type() == ParameterType::NotSet))
+    throw std::invalid_argument("extra argument '" + name + "' must be a string array, not " + v.to_string());
+  return v.type() == ParameterType::NotSet ? std::vector<std::string>{} : v.get<std::vector<std::string>>();
+}
+
+}  // namespace
+
+ci::LoadNode::Response ComponentManager::load(const ci::LoadNode::Request& rq) {
+  ci::LoadNode::Response rp;
   const std::string what = "loading " + rq.plugin_name + " from package " + rq.package_name;
   try {
-    if (rq.parameter_sources.size() != rq.parameters.size() && !rq.parameter_sources.empty())
-      throw std::invalid_argument("request has " + std::to_string(rq.parameters.size()) + " parameters but " +
-                                  std::to_string(rq.parameter_sources.size()) + " parameter sources");
-    // ROS 2 launch files pass use_intra_process_comms; here intra-process delivery is always on.
+    std::vector<std::string> parameter_sources, parameter_files;
+    // What ROS 2 launch and `ros2 component load` may pass (rclcpp's container knows these), and gpipm's own.
     for (const auto& extra : rq.extra_arguments) {
       const ParameterValue v = from_msg(extra.value);
-      if (extra.name != "use_intra_process_comms" || v.type() != ParameterType::Bool)
+      if (extra.name == kParameterSourcesArgument) {
+        parameter_sources = string_array(v, extra.name);
+      } else if (extra.name == kParameterFilesArgument) {
+        parameter_files = string_array(v, extra.name);
+      } else if (extra.name == "use_intra_process_comms" || extra.name == "forward_global_arguments" ||
+                 extra.name == "enable_rosout") {
+        if (v.type() != ParameterType::Bool)
+          throw std::invalid_argument("extra argument '" + extra.name + "' must be a boolean, not " + v.to_string());
+        // Intra-process delivery is always on inside a container; a process has no global arguments to forward.
+        if (extra.name == "use_intra_process_comms" && !v.get<bool>())
+          throw std::invalid_argument("use_intra_process_comms: false is not supported; intra-process delivery is "
+                                      "always on inside a container");
+      } else {
         throw std::invalid_argument("unknown extra argument '" + extra.name + "' = " + v.to_string() +
-                                    " (supported: use_intra_process_comms: true)");
-      if (!v.get<bool>())
-        throw std::invalid_argument("use_intra_process_comms: false is not supported; intra-process delivery is "
-                                    "always on inside a container");
+                                    " (supported: use_intra_process_comms, forward_global_arguments, enable_rosout)");
+      }
     }
+    if (parameter_sources.size() != rq.parameters.size() && !parameter_sources.empty())
+      throw std::invalid_argument("request has " + std::to_string(rq.parameters.size()) + " parameters but " +
+                                  std::to_string(parameter_sources.size()) + " parameter sources");
     const ComponentInfo info = find_component(rq.package_name, rq.plugin_name);
     NodeOptions options;
     options.context = context();
     options.remap_rules = rq.remap_rules;
     if (!rq.node_name.empty()) options.remap_rules.push_back("__node:=" + rq.node_name);
     if (!rq.node_namespace.empty()) options.remap_rules.push_back("__ns:=" + rq.node_namespace);
-    options.parameter_files = rq.parameter_files;
+    options.parameter_files = parameter_files;
     for (size_t i = 0; i < rq.parameters.size(); ++i) {
-      const std::string source = rq.parameter_sources.empty() ? "load request" : rq.parameter_sources[i];
+      const std::string source = parameter_sources.empty() ? "load request" : parameter_sources[i];
       options.parameter_overrides.push_back({rq.parameters[i].name, from_msg(rq.parameters[i].value), source});
     }
     if (rq.log_level != 0) options.log_level = static_cast<LogLevel>(rq.log_level);
@@ -111,8 +136,8 @@ void ComponentManager::destroy(Loaded& c) {
   c.node.reset();
 }
 
-msg::UnloadNodeReply ComponentManager::unload(const msg::UnloadNodeRequest& rq) {
-  msg::UnloadNodeReply rp;
+ci::UnloadNode::Response ComponentManager::unload(const ci::UnloadNode::Request& rq) {
+  ci::UnloadNode::Response rp;
   Loaded c;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -133,13 +158,12 @@ msg::UnloadNodeReply ComponentManager::unload(const msg::UnloadNodeRequest& rq) 
   return rp;
 }
 
-msg::ListNodesReply ComponentManager::list() const {
-  msg::ListNodesReply rp;
+ci::ListNodes::Response ComponentManager::list() const {
+  ci::ListNodes::Response rp;
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [id, c] : loaded_) {
     rp.full_node_names.push_back(c.node->get_fully_qualified_name());
     rp.unique_ids.push_back(id);
-    rp.plugin_names.push_back(c.plugin);
   }
   return rp;
 }
@@ -156,6 +180,13 @@ void ComponentManager::unload_all() {
     }
     destroy(c);
   }
+}
+
+rcl_interfaces::msg::Parameter string_array_argument(const std::string& name, const std::vector<std::string>& values) {
+  rcl_interfaces::msg::Parameter p;
+  p.name = name;
+  p.value = to_msg(ParameterValue(values));
+  return p;
 }
 
 }  // namespace gpipm::container

@@ -28,14 +28,14 @@
 #include <gpipm/security.hpp>
 #include <gpipm/service.hpp>
 #include <gpipm/signal_pipe.hpp>
-#include <gpipm_interfaces/msg/load_node_reply.hpp>
-#include <gpipm_interfaces/msg/load_node_request.hpp>
+#include <composition_interfaces/srv/load_node.hpp>
 
 #include "gpipm_container/child_process.hpp"
+#include "gpipm_container/load_node_extras.hpp"
 
 namespace gpipm::launch {
 
-namespace msg = gpipm_interfaces::msg;
+using composition_interfaces::srv::LoadNode;
 
 namespace {
 
@@ -51,26 +51,30 @@ std::vector<std::string> ros_args(const std::string& name, const std::string& ns
   return a;
 }
 
-msg::LoadNodeRequest make_load_request(const ComposableNodeSpec& n) {
-  msg::LoadNodeRequest rq;
+LoadNode::Request make_load_request(const ComposableNodeSpec& n) {
+  LoadNode::Request rq;
   rq.package_name = n.pkg;
   rq.plugin_name = n.plugin;
   rq.node_name = n.name;
   rq.node_namespace = n.ns;
   for (const auto& r : n.remaps) rq.remap_rules.push_back(r.from + ":=" + r.to);
+  std::vector<std::string> files, sources;
   for (const auto& p : n.params) {
     if (!p.file.empty()) {
-      rq.parameter_files.push_back(p.file);
+      files.push_back(p.file);
       continue;
     }
-    msg::Parameter m;
+    rcl_interfaces::msg::Parameter m;
     m.name = p.name;
     m.value = to_msg(parse_parameter_value(p.value_text));
     rq.parameters.push_back(std::move(m));
-    rq.parameter_sources.push_back(p.source);
+    sources.push_back(p.source);
   }
+  if (!files.empty()) rq.extra_arguments.push_back(container::string_array_argument(container::kParameterFilesArgument, files));
+  if (!sources.empty())
+    rq.extra_arguments.push_back(container::string_array_argument(container::kParameterSourcesArgument, sources));
   for (const auto& p : n.extra_args) {
-    msg::Parameter m;
+    rcl_interfaces::msg::Parameter m;
     m.name = p.name;
     m.value = to_msg(parse_parameter_value(p.value_text));
     rq.extra_arguments.push_back(std::move(m));
@@ -211,7 +215,7 @@ int Launcher::run() {
   // Loads a container's components, one request each; false (and load_failed) when one fails.
   auto load_components = [&](const std::shared_ptr<Context>& ctx, const ContainerSpec& c) {
     const std::string service = load_service_name(c);
-    Client<msg::LoadNodeRequest, msg::LoadNodeReply> client(ctx, service);
+    Client<LoadNode::Request, LoadNode::Response> client(ctx, service);
     if (!client.wait_for_service(options_.container_timeout)) {
       if (stop_loading) return false;
       say("error: container '" + c.name + "' did not offer " + service + " within " +

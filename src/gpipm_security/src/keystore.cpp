@@ -24,8 +24,10 @@ std::string utc_date(std::time_t t) {
   return buf;
 }
 
+// Every participant publishes and reads the ROS 2 graph (which nodes it holds) on ros_discovery_info, a DDS topic
+// without the "rt/" prefix; as sros2 does, a limited enclave may still use it.
 std::string topic_list(const std::vector<std::string>& patterns) {
-  std::string out = "<topics>";
+  std::string out = "<topics><topic>ros_discovery_info</topic>";
   for (const auto& p : patterns) out += "<topic>" + dds_topic_pattern(p) + "</topic>";
   return out + "</topics>";
 }

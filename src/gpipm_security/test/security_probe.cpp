@@ -7,7 +7,7 @@
 #include <gpipm/dds_topic.hpp>
 #include <gpipm/publisher.hpp>
 #include <gpipm/qos.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -26,11 +26,11 @@ int main(int argc, char** argv) {
   try {
     auto context = gpipm::Context::default_context();
     if (mode == "pub") {
-      gpipm::Publisher<gpipm_interfaces::msg::String> pub(context, topic, gpipm::QoS::reliable());
+      gpipm::Publisher<std_msgs::msg::String> pub(context, topic, gpipm::QoS::reliable());
       size_t matched = 0;
       long n = 0;
       while (std::chrono::steady_clock::now() < until) {
-        gpipm_interfaces::msg::String m;
+        std_msgs::msg::String m;
         m.data = "probe " + std::to_string(n++);
         pub.publish(m);
         matched = std::max(matched, pub.remote_subscription_count());
@@ -39,9 +39,8 @@ int main(int argc, char** argv) {
       std::cout << "published " << n << " matched " << matched << std::endl;
       return 0;
     }
-    using Traits = gpipm::MessageTraits<gpipm_interfaces::msg::String>;
-    gpipm::DdsEntity t = gpipm::create_dds_topic(*context, topic, gpipm::NameKind::Topic, Traits::type_name,
-                                                 Traits::descriptor());
+    using Traits = gpipm::MessageTraits<std_msgs::msg::String>;
+    gpipm::DdsEntity t = gpipm::create_dds_topic(*context, topic, gpipm::NameKind::Topic, Traits::type_name, nullptr);
     const dds_entity_t reader = dds_create_reader(context->participant(), t.get(), nullptr, nullptr);
     if (reader < 0)
       throw std::runtime_error("creating a reader of " + topic + ": " + dds_strretcode(reader));

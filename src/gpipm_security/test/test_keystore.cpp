@@ -121,7 +121,8 @@ TEST(Keystore, TopicPatternsBecomeDdsNamesAndOnlyThoseAreGranted) {
   Keystore ks = Keystore::open_or_create(dir.path.string());
   ks.create_enclave("camera", TopicPermissions{{"/sensor/*"}, {}});
   const std::string p = slurp(ks.layout().permissions_xml("camera"));
-  EXPECT_NE(p.find("<publish><topics><topic>rt/sensor/*</topic></topics></publish>"), std::string::npos);
+  EXPECT_NE(p.find("<publish><topics><topic>ros_discovery_info</topic><topic>rt/sensor/*</topic></topics></publish>"),
+            std::string::npos);
   EXPECT_EQ(p.find("<subscribe>"), std::string::npos);
   EXPECT_EQ(dds_topic_pattern("*"), "*");
   EXPECT_EQ(dds_topic_pattern("/perception/objects"), "rt/perception/objects");

@@ -1,14 +1,12 @@
 #pragma once
-// The heart of a component container: serves ~/_container/load_node, unload_node and list_nodes, creates
-// components from the installed index, and runs them on the container's executor (or, isolated, each on its
-// own single-threaded executor thread). Any failure while loading is returned to the caller with the reason;
-// the container keeps serving.
-#include <gpipm_interfaces/msg/list_nodes_reply.hpp>
-#include <gpipm_interfaces/msg/list_nodes_request.hpp>
-#include <gpipm_interfaces/msg/load_node_reply.hpp>
-#include <gpipm_interfaces/msg/load_node_request.hpp>
-#include <gpipm_interfaces/msg/unload_node_reply.hpp>
-#include <gpipm_interfaces/msg/unload_node_request.hpp>
+// The heart of a component container: serves ~/_container/load_node, unload_node and list_nodes as rclcpp's
+// container does (composition_interfaces, so `ros2 component` works against it), creates components from the
+// installed index, and runs them on the container's executor (or, isolated, each on its own single-threaded
+// executor thread). Any failure while loading is returned to the caller with the reason; the container keeps
+// serving.
+#include <composition_interfaces/srv/list_nodes.hpp>
+#include <composition_interfaces/srv/load_node.hpp>
+#include <composition_interfaces/srv/unload_node.hpp>
 
 #include <gpipm/component_loader.hpp>
 #include <gpipm/executor.hpp>
@@ -21,7 +19,7 @@
 
 namespace gpipm::container {
 
-namespace msg = gpipm_interfaces::msg;
+namespace ci = composition_interfaces::srv;
 
 class ComponentManager : public Node {
  public:
@@ -32,9 +30,9 @@ class ComponentManager : public Node {
                    Threading threading, NodeOptions options = {});
   ~ComponentManager() override;
 
-  msg::LoadNodeReply load(const msg::LoadNodeRequest& request);
-  msg::UnloadNodeReply unload(const msg::UnloadNodeRequest& request);
-  msg::ListNodesReply list() const;
+  ci::LoadNode::Response load(const ci::LoadNode::Request& request);
+  ci::UnloadNode::Response unload(const ci::UnloadNode::Request& request);
+  ci::ListNodes::Response list() const;
   // Unloads every component, newest first (on shutdown).
   void unload_all();
 
@@ -53,9 +51,9 @@ class ComponentManager : public Node {
   mutable std::mutex mutex_;
   uint64_t next_id_ = 1;
   std::map<uint64_t, Loaded> loaded_;
-  std::shared_ptr<Service<msg::LoadNodeRequest, msg::LoadNodeReply>> load_service_;
-  std::shared_ptr<Service<msg::UnloadNodeRequest, msg::UnloadNodeReply>> unload_service_;
-  std::shared_ptr<Service<msg::ListNodesRequest, msg::ListNodesReply>> list_service_;
+  std::shared_ptr<Service<ci::LoadNode::Request, ci::LoadNode::Response>> load_service_;
+  std::shared_ptr<Service<ci::UnloadNode::Request, ci::UnloadNode::Response>> unload_service_;
+  std::shared_ptr<Service<ci::ListNodes::Request, ci::ListNodes::Response>> list_service_;
 };
 
 }  // namespace gpipm::container
