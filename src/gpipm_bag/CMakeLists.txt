@@ -10,6 +10,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(ZLIB REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 add_library(gpipm_bag SHARED
   src/compression.cpp
@@ -20,12 +21,13 @@ add_library(gpipm_bag SHARED
   src/mcap_recover.cpp
   src/mcap_writer.cpp
   src/posix_file.cpp
+  src/rosbag2_conventions.cpp
   src/split_bag_writer.cpp
   src/topic_selection.cpp
 )
 target_include_directories(gpipm_bag PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(gpipm_bag PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
+target_link_libraries(gpipm_bag PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB yaml-cpp)
 
 install(TARGETS gpipm_bag EXPORT gpipm_bagTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
@@ -68,6 +70,11 @@ install(TARGETS gpipm_bag_components LIBRARY DESTINATION lib)
 add_executable(gpipm-bag src/cli/bag_main.cpp src/cli/record_command.cpp src/cli/play_command.cpp)
 target_link_libraries(gpipm-bag PRIVATE gpipm_bag_dds)
 install(TARGETS gpipm-bag DESTINATION lib/gpipm_bag)
+# The independent peers (npm: @mcap/core, Foxglove's ROS 2 message libraries) and the scripts that drive them, for
+# the interoperability tests of this package and of gpipm_system_tests; `./run test` runs `npm ci` here.
+install(FILES test/interop/package.json test/interop/package-lock.json test/interop/read_with_mcap_core.cjs
+              test/interop/read_mcap.mjs test/interop/golden_cdr.mjs
+        DESTINATION share/gpipm_bag/interop)
 
 include(CTest)
 if(BUILD_TESTING)
@@ -81,13 +88,20 @@ if(BUILD_TESTING)
   # The independent reader: package.json and the lock file are copied to the build tree, where the test runs
   # `npm ci` once (node_modules stays there, out of the source tree).
   set(interop_dir ${CMAKE_CURRENT_BINARY_DIR}/interop)
-  foreach(f package.json package-lock.json read_with_mcap_core.cjs)
+  foreach(f package.json package-lock.json read_with_mcap_core.cjs read_mcap.mjs golden_cdr.mjs)
     configure_file(test/interop/${f} ${interop_dir}/${f} COPYONLY)
   endforeach()
   add_executable(test_mcap_interop test/test_mcap_interop.cpp)
   target_link_libraries(test_mcap_interop PRIVATE gpipm_bag GTest::gtest_main)
   target_compile_definitions(test_mcap_interop PRIVATE GPIPM_BAG_INTEROP_DIR="${interop_dir}")
   gtest_discover_tests(test_mcap_interop DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+  # Real rosbag2 recordings (../shared/data/ros2; GPIPM_DATA overrides the folder) through info and export.
+  get_filename_component(GPIPM_BAG_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
+  add_executable(test_rosbag2_recordings test/test_rosbag2_recordings.cpp)
+  target_link_libraries(test_rosbag2_recordings PRIVATE gpipm_bag GTest::gtest_main)
+  target_compile_definitions(test_rosbag2_recordings PRIVATE GPIPM_BAG_COMMAND="$<TARGET_FILE:gpipm-bag>"
+                             GPIPM_BAG_DEFAULT_DATA="${GPIPM_BAG_DEFAULT_DATA}")
+  gtest_discover_tests(test_rosbag2_recordings DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
   add_executable(test_bag_command test/test_bag_command.cpp)
   target_link_libraries(test_bag_command PRIVATE gpipm_bag GTest::gtest_main)
   target_compile_definitions(test_bag_command PRIVATE GPIPM_BAG_COMMAND="$<TARGET_FILE:gpipm-bag>")

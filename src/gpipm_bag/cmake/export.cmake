@@ -1,4 +1,4 @@
-# `gpipm bag export`: omgidl schema parser, CDR decoder, JSONL/CSV/PCD/PNG writers (all DDS-free).
+# `gpipm bag export`: omgidl and ros2msg schema parsers, CDR decoder, JSONL/CSV/PCD/PNG writers (all DDS-free).
 # Included from gpipm_bag's CMakeLists.txt after the gpipm_bag target (and gpipm-bag, if it exists)
 # is defined; tests are added when BUILD_TESTING is on.
 set(_bag_export_root "${CMAKE_CURRENT_LIST_DIR}/..")
@@ -9,6 +9,7 @@ target_sources(gpipm_bag PRIVATE
   ${_bag_export_root}/src/export/media_files.cpp
   ${_bag_export_root}/src/export/message_export.cpp
   ${_bag_export_root}/src/export/omgidl_schema.cpp
+  ${_bag_export_root}/src/export/ros2msg_schema.cpp
   ${_bag_export_root}/src/export/png_writer.cpp
 )
 
@@ -20,7 +21,7 @@ endif()
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # Real CDR comes from Cyclone's serializer for our generated types; without gpipm_interfaces those
+  # Real CDR comes from gpipm_interfaces's serializer for our generated types; without gpipm_interfaces those
   # tests are compiled out (they say so when run).
   find_package(gpipm_interfaces QUIET)
   # PCL reads the exported PCD files back independently of our writer.
@@ -31,12 +32,12 @@ if(BUILD_TESTING)
   endif()
   find_package(PCL 1.10 QUIET COMPONENTS common io)
 
-  foreach(name test_omgidl_schema test_cdr_decoder test_bag_export)
+  foreach(name test_omgidl_schema test_ros2msg_schema test_cdr_decoder test_bag_export)
     add_executable(${name} ${_bag_export_root}/test/${name}.cpp)
     target_include_directories(${name} PRIVATE ${_bag_export_root}/src)
     target_link_libraries(${name} PRIVATE gpipm_bag GTest::gtest_main)
     if(gpipm_interfaces_FOUND)
-      target_link_libraries(${name} PRIVATE gpipm_interfaces::gpipm_interfaces CycloneDDS::ddsc)
+      target_link_libraries(${name} PRIVATE gpipm_interfaces::gpipm_interfaces)
       target_compile_definitions(${name} PRIVATE GPIPM_BAG_HAVE_INTERFACES=1)
     endif()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)

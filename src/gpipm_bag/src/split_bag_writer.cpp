@@ -58,8 +58,10 @@ std::uint16_t SplitBagWriter::channel_in_current_file(std::size_t topic_index) {
   int& id = channel_ids_.at(topic_index);
   if (id < 0) {
     const BagTopic& t = topics_[topic_index];
+    // A type without a known definition still gets a schema record naming it (encoding and data empty), as rosbag2
+    // writes one: `ros2 bag play` needs every channel's type name.
     const std::uint16_t schema =
-        t.schema_encoding.empty() ? 0 : writer_->add_schema(t.type_name, t.schema_encoding, t.schema_text);
+        t.type_name.empty() ? 0 : writer_->add_schema(t.type_name, t.schema_encoding, t.schema_text);
     id = writer_->add_channel(schema, t.topic, "cdr", t.channel_metadata);
   }
   return static_cast<std::uint16_t>(id);

@@ -12,15 +12,14 @@
 #include "gpipm/dds_error.hpp"
 #include "gpipm/node.hpp"
 #include "gpipm/publisher.hpp"
-#include "gpipm_interfaces/msg/point_cloud2.hpp"
-#include "gpipm_interfaces/msg/string.hpp"
+#include "sensor_msgs/msg/point_cloud2.hpp"
+#include "std_msgs/msg/string.hpp"
 
-namespace msg = gpipm_interfaces::msg;
 
 // A 640x480 xyz+rgb cloud with a depth camera's content (a noisy table plane with a bump), so that
 // compression sees realistic bytes, not zeros.
-msg::PointCloud2 camera_like_cloud() {
-  msg::PointCloud2 m;
+sensor_msgs::msg::PointCloud2 camera_like_cloud() {
+  sensor_msgs::msg::PointCloud2 m;
   m.header.frame_id = "camera";
   m.height = 480;
   m.width = 640;
@@ -28,7 +27,7 @@ msg::PointCloud2 camera_like_cloud() {
   m.row_step = 640 * 16;
   m.is_dense = true;
   for (const char* f : {"x", "y", "z", "rgb"}) {
-    msg::PointField pf;
+    sensor_msgs::msg::PointField pf;
     pf.name = f;
     pf.offset = static_cast<uint32_t>(4 * m.fields.size());
     pf.datatype = 7;
@@ -83,8 +82,8 @@ int main(int argc, char** argv) {
   gpipm::QoS qos = latched ? gpipm::QoS::latched(static_cast<int32_t>(count)) : gpipm::QoS::keep_all();
   if (best_effort) qos = gpipm::QoS::sensor_data().keep_last(1000);
   gpipm::Node node("bag_test_publisher_" + std::to_string(::getpid()));
-  auto strings = kind == "string" ? node.create_publisher<msg::String>(topic, qos) : nullptr;
-  auto clouds = kind == "cloud" ? node.create_publisher<msg::PointCloud2>(topic, qos) : nullptr;
+  auto strings = kind == "string" ? node.create_publisher<std_msgs::msg::String>(topic, qos) : nullptr;
+  auto clouds = kind == "cloud" ? node.create_publisher<sensor_msgs::msg::PointCloud2>(topic, qos) : nullptr;
   if (!strings && !clouds) {
     std::fprintf(stderr, "--kind must be string or cloud\n");
     return 2;
@@ -97,7 +96,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  const msg::PointCloud2 cloud_template = clouds ? camera_like_cloud() : msg::PointCloud2{};
+  const sensor_msgs::msg::PointCloud2 cloud_template = clouds ? camera_like_cloud() : sensor_msgs::msg::PointCloud2{};
   std::printf("matched\n");
   std::fflush(stdout);
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate));
@@ -106,16 +105,16 @@ int main(int argc, char** argv) {
   auto next = started;
   for (long seq = 0; seq < count; ++seq) {
     if (strings) {
-      msg::String m;
+      std_msgs::msg::String m;
       m.data = std::to_string(seq);
       strings->publish(std::move(m));
     } else {
-      auto m = std::make_shared<msg::PointCloud2>(cloud_template);
+      auto m = std::make_shared<sensor_msgs::msg::PointCloud2>(cloud_template);
       m->header.stamp.sec = static_cast<int32_t>(seq);
       for (size_t i = 0; i + 8 <= m->data.size(); i += 4096) std::memcpy(&m->data[i], &seq, sizeof seq);
       // A reliable writer whose readers fall behind blocks; past its blocking time the write fails.
       // Retrying keeps every cloud (the recorder's backpressure shows as a lower achieved rate).
-      for (std::shared_ptr<const msg::PointCloud2> shared(std::move(m));;) {
+      for (std::shared_ptr<const sensor_msgs::msg::PointCloud2> shared(std::move(m));;) {
         try {
           clouds->publish(shared);
           break;

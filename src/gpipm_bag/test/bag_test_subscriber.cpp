@@ -1,7 +1,7 @@
 // A typed subscriber for the player's system tests: creates the topic with the installed type (idlc's
 // descriptor), takes serialized samples and appends each as <uint32 size><bytes> to OUT, until COUNT
 // samples arrived or TIMEOUT seconds passed. Prints "ready" once created and "received N" at the end.
-//   bag_test_subscriber --topic /chatter --type gpipm_interfaces::msg::String --count N --out FILE
+//   bag_test_subscriber --topic /chatter --type std_msgs::msg::String --count N --out FILE
 //                       [--timeout S] [--latched]
 #include <dds/dds.h>
 #include <dds/ddsi/ddsi_serdata.h>
@@ -13,10 +13,11 @@
 
 #include "gpipm/context.hpp"
 #include "gpipm/names.hpp"
+#include "gpipm/raw_cdr_type.hpp"
 #include "gpipm_interfaces/type_support.hpp"
 
 int main(int argc, char** argv) {
-  std::string topic = "/chatter", type = "gpipm_interfaces::msg::String", out_path;
+  std::string topic = "/chatter", type = "std_msgs::msg::dds_::String_", out_path;
   long count = 1;
   double timeout = 20;
   bool latched = false;
@@ -37,7 +38,8 @@ int main(int argc, char** argv) {
   auto context = gpipm::Context::default_context();
   const dds_entity_t pp = context->participant();
   const std::string dds_topic = gpipm::to_dds_topic_name(topic, gpipm::NameKind::Topic);
-  const dds_entity_t t = dds_create_topic(pp, ts->descriptor, dds_topic.c_str(), nullptr, nullptr);
+  ddsi_sertype* st = gpipm::make_raw_cdr_sertype(ts->type_name);
+  const dds_entity_t t = dds_create_topic_sertype(pp, dds_topic.c_str(), &st, nullptr, nullptr, nullptr);
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);

@@ -9,10 +9,10 @@
 #include <vector>
 
 #if GPIPM_BAG_HAVE_INTERFACES
-#include "dds/ddsi/ddsi_cdrstream.h"
-#include "gpipm_interfaces/c_arena.hpp"
+#include "gpipm_interfaces/cdr_writer.hpp"
+
 #include "gpipm_interfaces/message_traits.hpp"
-#include "gpipm_interfaces/msg/point_field.hpp"
+#include "sensor_msgs/msg/point_field.hpp"
 #endif
 
 namespace gpipm::bag::test {
@@ -60,43 +60,27 @@ class CdrBuilder {
 };
 
 #if GPIPM_BAG_HAVE_INTERFACES
-// The serialized sample (encapsulation header first) as Cyclone writes it: xcdr_version 1 (plain
-// CDR) or 2, in either byte order.
+// The serialized sample (encapsulation header first) as gpipm writes it: plain CDR, little endian.
 template <class T>
-std::vector<std::uint8_t> cyclone_cdr(const T& msg, std::uint32_t xcdr_version, bool big_endian) {
+std::vector<std::uint8_t> cdr_of(const T& msg) {
   using Traits = gpipm::MessageTraits<T>;
-  gpipm::CArena arena;
-  typename Traits::CType sample{};
-  Traits::to_c(msg, sample, arena);
-  const std::uint32_t* ops = Traits::descriptor()->m_ops;
-  std::vector<std::uint8_t> out = {
-      0x00, static_cast<std::uint8_t>((xcdr_version == 2 ? 0x06 : 0x00) | (big_endian ? 0 : 1)), 0x00, 0x00};
-  dds_ostream_t* os = nullptr;
-  dds_ostreamBE_t be;
-  dds_ostreamLE_t le;
-  if (big_endian) {
-    dds_ostreamBE_init(&be, 0, xcdr_version);
-    dds_stream_writeBE(&be, reinterpret_cast<const char*>(&sample), ops);
-    os = &be.x;
-  } else {
-    dds_ostreamLE_init(&le, 0, xcdr_version);
-    dds_stream_writeLE(&le, reinterpret_cast<const char*>(&sample), ops);
-    os = &le.x;
-  }
-  out.insert(out.end(), os->m_buffer, os->m_buffer + os->m_index);
-  if (big_endian) dds_ostreamBE_fini(&be);
-  else dds_ostreamLE_fini(&le);
+  gpipm_interfaces::CdrSizer sizer;
+  Traits::cdr_size(msg, sizer);
+  std::vector<std::uint8_t> out(4 + sizer.size());
+  out[1] = 0x01;
+  gpipm_interfaces::CdrWriter writer(out.data() + 4, sizer.size());
+  Traits::to_cdr(msg, writer);
   return out;
 }
 #endif
 
 #ifdef GPIPM_BAG_HAVE_INTERFACES
 // x, y, z, intensity as float32 at offsets 0, 4, 8, 12 (a 16-byte point).
-inline std::vector<gpipm_interfaces::msg::PointField> xyzi_float_fields() {
-  std::vector<gpipm_interfaces::msg::PointField> fields;
+inline std::vector<sensor_msgs::msg::PointField> xyzi_float_fields() {
+  std::vector<sensor_msgs::msg::PointField> fields;
   const char* names[] = {"x", "y", "z", "intensity"};
   for (std::uint32_t i = 0; i < 4; ++i) {
-    gpipm_interfaces::msg::PointField f;
+    sensor_msgs::msg::PointField f;
     f.name = names[i];
     f.offset = 4 * i;
     f.datatype = 7;  // FLOAT32

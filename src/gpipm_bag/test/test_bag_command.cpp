@@ -28,7 +28,7 @@ void write_session(const std::string& path, Compression compression) {
   options.chunk_size = 1 << 20;
   options.profile = "gpipm";
   McapWriter writer(path, options);
-  const uint16_t s = writer.add_schema("gpipm_interfaces::msg::String", "omgidl", std::string("struct String { string data; };"));
+  const uint16_t s = writer.add_schema("std_msgs/msg/String", "ros2msg", std::string("string data\n"));
   const uint16_t a = writer.add_channel(s, "/chatter", "cdr");
   const uint16_t b = writer.add_channel(s, "/big", "cdr");
   writer.add_metadata("session", {{"launch", "bringup/demo.launch.yaml"}, {"host", "test"}});
@@ -52,7 +52,7 @@ TEST(BagCommand, InfoPrintsTopicsCountsRatesAndMetadata) {
   EXPECT_NE(r.output.find("launch: bringup/demo.launch.yaml"), std::string::npos) << r.output;
   r = run("info " + path + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("\"topic\": \"/big\", \"type\": \"gpipm_interfaces::msg::String\", \"encoding\": \"cdr\", "
+  EXPECT_NE(r.output.find("\"topic\": \"/big\", \"type\": \"std_msgs/msg/String\", \"encoding\": \"cdr\", "
                           "\"messages\": 10"),
             std::string::npos)
       << r.output;

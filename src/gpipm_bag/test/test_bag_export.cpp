@@ -21,10 +21,10 @@
 #include "shell_command.hpp"
 
 #if GPIPM_BAG_HAVE_INTERFACES
-#include "gpipm_interfaces/msg/camera_info.hpp"
-#include "gpipm_interfaces/msg/image.hpp"
-#include "gpipm_interfaces/msg/joint_state.hpp"
-#include "gpipm_interfaces/msg/point_cloud2.hpp"
+#include "sensor_msgs/msg/camera_info.hpp"
+#include "sensor_msgs/msg/image.hpp"
+#include "sensor_msgs/msg/joint_state.hpp"
+#include "sensor_msgs/msg/point_cloud2.hpp"
 #include "gpipm_interfaces/type_support.hpp"
 #endif
 
@@ -176,8 +176,7 @@ TEST(BagExport, BadPayloadAndBadSchemaAreReportedWithTheMessage) {
 
 #if GPIPM_BAG_HAVE_INTERFACES
 
-namespace msg = gpipm_interfaces::msg;
-using gpipm::bag::test::cyclone_cdr;
+using gpipm::bag::test::cdr_of;
 
 namespace {
 
@@ -190,8 +189,8 @@ void cloud_point(float seed, std::uint32_t p, float v[4]) {
 }
 
 // `big_endian`: the point data is stored big-endian (is_bigendian), as some sensors send it.
-msg::PointCloud2 make_cloud(std::uint32_t width, std::uint32_t height, float seed, bool big_endian = false) {
-  msg::PointCloud2 c;
+sensor_msgs::msg::PointCloud2 make_cloud(std::uint32_t width, std::uint32_t height, float seed, bool big_endian = false) {
+  sensor_msgs::msg::PointCloud2 c;
   c.header.frame_id = "camera";
   c.height = height;
   c.width = width;
@@ -212,8 +211,8 @@ msg::PointCloud2 make_cloud(std::uint32_t width, std::uint32_t height, float see
   return c;
 }
 
-msg::Image make_image(const std::string& encoding, std::uint32_t width, std::uint32_t height, std::uint32_t bytes_per_pixel) {
-  msg::Image m;
+sensor_msgs::msg::Image make_image(const std::string& encoding, std::uint32_t width, std::uint32_t height, std::uint32_t bytes_per_pixel) {
+  sensor_msgs::msg::Image m;
   m.header.frame_id = "cam";
   m.width = width;
   m.height = height;
@@ -230,33 +229,33 @@ class ExportOfRealMessages : public ::testing::Test {
     bag_ = (dir_.path() / "session.mcap").string();
     McapWriter writer(bag_);
     const auto channel = [&](const char* type, const char* topic) {
-      const std::uint16_t schema = writer.add_schema(type, "omgidl", gpipm_interfaces::idl_schema_text(type));
+      const std::uint16_t schema = writer.add_schema(type, "omgidl", gpipm_interfaces::find_type(type)->omgidl_schema);
       return writer.add_channel(schema, topic, "cdr");
     };
-    const std::uint16_t points = channel("gpipm_interfaces::msg::PointCloud2", "/camera/points");
-    const std::uint16_t joints = channel("gpipm_interfaces::msg::JointState", "/joint_states");
-    const std::uint16_t info = channel("gpipm_interfaces::msg::CameraInfo", "/camera/info");
-    const std::uint16_t rgb = channel("gpipm_interfaces::msg::Image", "/camera/rgb");
-    const std::uint16_t bgr = channel("gpipm_interfaces::msg::Image", "/camera/bgr");
-    const std::uint16_t mono16 = channel("gpipm_interfaces::msg::Image", "/camera/mono16");
-    const std::uint16_t depth = channel("gpipm_interfaces::msg::Image", "/camera/depth");
-    const std::uint16_t yuv = channel("gpipm_interfaces::msg::Image", "/camera/yuv");
+    const std::uint16_t points = channel("sensor_msgs::msg::dds_::PointCloud2_", "/camera/points");
+    const std::uint16_t joints = channel("sensor_msgs::msg::dds_::JointState_", "/joint_states");
+    const std::uint16_t info = channel("sensor_msgs::msg::dds_::CameraInfo_", "/camera/info");
+    const std::uint16_t rgb = channel("sensor_msgs::msg::dds_::Image_", "/camera/rgb");
+    const std::uint16_t bgr = channel("sensor_msgs::msg::dds_::Image_", "/camera/bgr");
+    const std::uint16_t mono16 = channel("sensor_msgs::msg::dds_::Image_", "/camera/mono16");
+    const std::uint16_t depth = channel("sensor_msgs::msg::dds_::Image_", "/camera/depth");
+    const std::uint16_t yuv = channel("sensor_msgs::msg::dds_::Image_", "/camera/yuv");
 
     clouds_ = {make_cloud(40, 3, 1.0f), make_cloud(7, 1, 2.0f), make_cloud(5, 2, 3.0f, true)};
     seeds_ = {1.0f, 2.0f, 3.0f};
-    writer.write_message(points, 0, 100, 100, cyclone_cdr(clouds_[0], 1, false));
-    writer.write_message(points, 1, 200, 200, cyclone_cdr(clouds_[1], 2, true));
-    writer.write_message(points, 2, 250, 250, cyclone_cdr(clouds_[2], 1, false));
+    writer.write_message(points, 0, 100, 100, cdr_of(clouds_[0]));
+    writer.write_message(points, 1, 200, 200, cdr_of(clouds_[1]));
+    writer.write_message(points, 2, 250, 250, cdr_of(clouds_[2]));
 
-    msg::JointState js;
+    sensor_msgs::msg::JointState js;
     js.header.stamp.sec = 12;
     js.header.frame_id = "base";
     js.name = {"a", "b"};
     js.position = {0.25, std::numeric_limits<double>::infinity()};
     js.velocity = {std::nan(""), 1.0};
-    writer.write_message(joints, 0, 150, 140, cyclone_cdr(js, 2, false));
+    writer.write_message(joints, 0, 150, 140, cdr_of(js));
 
-    msg::CameraInfo ci;
+    sensor_msgs::msg::CameraInfo ci;
     ci.header.stamp.sec = 5;
     ci.header.stamp.nanosec = 6;
     ci.header.frame_id = "optical";
@@ -265,28 +264,28 @@ class ExportOfRealMessages : public ::testing::Test {
     ci.distortion_model = "plumb_bob";
     ci.d = {0.5, -0.25};
     ci.k = {1, 0, 320, 0, 1, 240, 0, 0, 1};
-    writer.write_message(info, 0, 160, 160, cyclone_cdr(ci, 1, true));
+    writer.write_message(info, 0, 160, 160, cdr_of(ci));
 
     rgb_ = make_image("rgb8", 5, 4, 3);
-    writer.write_message(rgb, 0, 300, 300, cyclone_cdr(rgb_, 1, false));
+    writer.write_message(rgb, 0, 300, 300, cdr_of(rgb_));
     bgr_ = make_image("bgr8", 3, 2, 3);
-    writer.write_message(bgr, 0, 300, 300, cyclone_cdr(bgr_, 2, false));
+    writer.write_message(bgr, 0, 300, 300, cdr_of(bgr_));
     mono16_ = make_image("mono16", 4, 3, 2);
     mono16_.is_bigendian = 0;
-    writer.write_message(mono16, 0, 300, 300, cyclone_cdr(mono16_, 1, true));
+    writer.write_message(mono16, 0, 300, 300, cdr_of(mono16_));
     depth_ = make_image("32FC1", 3, 2, 4);
     const float depths[6] = {1.5f, 0.0f, std::nanf(""), 2.25f, -1.0f, 0.001f};
     for (std::uint32_t y = 0; y < 2; ++y) std::memcpy(&depth_.data[y * depth_.step], &depths[y * 3], 12);
-    writer.write_message(depth, 0, 300, 300, cyclone_cdr(depth_, 1, false));
-    writer.write_message(yuv, 0, 300, 300, cyclone_cdr(make_image("yuv422", 2, 2, 2), 1, false));
+    writer.write_message(depth, 0, 300, 300, cdr_of(depth_));
+    writer.write_message(yuv, 0, 300, 300, cdr_of(make_image("yuv422", 2, 2, 2)));
     writer.close();
   }
 
   TempDir dir_;
   std::string bag_;
-  std::vector<msg::PointCloud2> clouds_;
+  std::vector<sensor_msgs::msg::PointCloud2> clouds_;
   std::vector<float> seeds_;
-  msg::Image rgb_, bgr_, mono16_, depth_;
+  sensor_msgs::msg::Image rgb_, bgr_, mono16_, depth_;
 };
 
 }  // namespace
@@ -407,7 +406,7 @@ TEST_F(ExportOfRealMessages, ImagesGoToPngFilesNextToTheOutput) {
   if (!python_has("PIL")) GTEST_SKIP() << "Pillow is not installed for " << kPython << ": PNG files not read back";
   struct Expect {
     const char* topic;
-    const msg::Image* image;
+    const sensor_msgs::msg::Image* image;
   };
   const Expect cases[] = {{"/camera/rgb", &rgb_}, {"/camera/bgr", &bgr_}, {"/camera/mono16", &mono16_}, {"/camera/depth", &depth_}};
   for (const Expect& c : cases) {
@@ -420,7 +419,7 @@ TEST_F(ExportOfRealMessages, ImagesGoToPngFilesNextToTheOutput) {
     const fs::path png = out_dir / (topic_slug(c.topic) + "_000000.png");
     ASSERT_TRUE(fs::exists(png)) << png;
     // The expected pixels, computed here from the message, row by row.
-    const msg::Image& m = *c.image;
+    const sensor_msgs::msg::Image& m = *c.image;
     std::string expected = "[";
     for (std::uint32_t y = 0; y < m.height; ++y)
       for (std::uint32_t x = 0; x < m.width; ++x) {

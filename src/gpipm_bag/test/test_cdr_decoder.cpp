@@ -1,6 +1,6 @@
-// The schema-driven CDR decoder: bytes Cyclone's serializer writes for our generated messages (plain
-// CDR and XCDR2, both byte orders) decode to the values that went in; hand-made payloads cover the
-// rest; malformed payloads fail with the member path and the offset.
+// The schema-driven CDR decoder: the bytes gpipm writes for its generated messages decode to the values that
+// went in; hand-made payloads cover the other representations (XCDR2, big endian) and the rest of IDL; malformed
+// payloads fail with the member path and the offset.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -10,16 +10,17 @@
 
 #include "cdr_samples.hpp"
 #include "gpipm_bag/cdr_decoder.hpp"
-#include "gpipm_bag/omgidl_schema.hpp"
+#include "gpipm_bag/message_schema.hpp"
 
 #if GPIPM_BAG_HAVE_INTERFACES
-#include "gpipm_interfaces/msg/camera_info.hpp"
-#include "gpipm_interfaces/msg/image.hpp"
-#include "gpipm_interfaces/msg/joint_state.hpp"
-#include "gpipm_interfaces/msg/parameter_value.hpp"
-#include "gpipm_interfaces/msg/point_cloud2.hpp"
+#include "sensor_msgs/msg/camera_info.hpp"
+#include "sensor_msgs/msg/image.hpp"
+#include "sensor_msgs/msg/joint_state.hpp"
+#include "rcl_interfaces/msg/parameter_type.hpp"
+#include "rcl_interfaces/msg/parameter_value.hpp"
+#include "sensor_msgs/msg/point_cloud2.hpp"
 #include "gpipm_interfaces/msg/segmented_objects.hpp"
-#include "gpipm_interfaces/msg/tf_message.hpp"
+#include "tf2_msgs/msg/tf_message.hpp"
 #include "gpipm_interfaces/type_support.hpp"
 #endif
 
@@ -72,7 +73,7 @@ class HandMade : public ::testing::TestWithParam<std::tuple<bool, bool>> {};
 
 TEST_P(HandMade, DecodesEveryKindOfMember) {
   const auto [big, xcdr2] = GetParam();
-  const OmgIdlSchema schema = OmgIdlSchema::parse(kSmallSchema);
+  const MessageSchema schema = MessageSchema::from_omgidl(kSmallSchema);
   const StructDef& small = schema.root("t::Small");
   CdrBuilder b(big, xcdr2);
   b.i32(-7).f64(2.5);
@@ -114,7 +115,7 @@ INSTANTIATE_TEST_SUITE_P(ByteOrderAndVersion, HandMade,
                          });
 
 TEST(CdrDecoder, AppendableStructsInXcdr2SkipMembersTheSchemaDoesNotKnow) {
-  const OmgIdlSchema schema = OmgIdlSchema::parse(kSmallSchema);
+  const MessageSchema schema = MessageSchema::from_omgidl(kSmallSchema);
   CdrBuilder b(false, true);
   b.u32(8).i32(11).i32(99);  // DHEADER says 8 bytes: x and a member a newer version added
   b.i32(42);
@@ -124,7 +125,7 @@ TEST(CdrDecoder, AppendableStructsInXcdr2SkipMembersTheSchemaDoesNotKnow) {
 }
 
 TEST(CdrDecoder, MutableTypesAndUnknownEncapsulationsAreRefused) {
-  const OmgIdlSchema schema = OmgIdlSchema::parse(kSmallSchema);
+  const MessageSchema schema = MessageSchema::from_omgidl(kSmallSchema);
   CdrBuilder b(false, true);
   b.i32(1);
   EXPECT_NE(std::string(decode_error(schema.root("t::Mutable"), b.bytes()).what()).find("@mutable"), std::string::npos);
@@ -137,7 +138,7 @@ TEST(CdrDecoder, MutableTypesAndUnknownEncapsulationsAreRefused) {
 }
 
 TEST(CdrDecoder, StringLengthPastTheEndNamesPathAndOffset) {
-  const OmgIdlSchema schema = OmgIdlSchema::parse(kSmallSchema);
+  const MessageSchema schema = MessageSchema::from_omgidl(kSmallSchema);
   CdrBuilder b(false, false);
   b.i32(1).f64(0).u32(3).str("a").u32(0).str("b").u32(1).u32(0xFFFFFFFFu);
   const CdrDecodeError e = decode_error(schema.root("t::Small"), b.bytes());
@@ -150,7 +151,7 @@ TEST(CdrDecoder, StringLengthPastTheEndNamesPathAndOffset) {
 }
 
 TEST(CdrDecoder, SequenceLengthPastTheEndIsRefusedBeforeAllocating) {
-  const OmgIdlSchema schema = OmgIdlSchema::parse(kSmallSchema);
+  const MessageSchema schema = MessageSchema::from_omgidl(kSmallSchema);
   CdrBuilder b(true, false);
   b.i32(1).f64(0).u32(0).u32(2000000000u).u8(1);
   const CdrDecodeError e = decode_error(schema.root("t::Small"), b.bytes());
@@ -162,7 +163,7 @@ TEST(CdrDecoder, SequenceLengthPastTheEndIsRefusedBeforeAllocating) {
 }
 
 TEST(CdrDecoder, BadBooleanAndNonTerminatedString) {
-  const OmgIdlSchema schema = OmgIdlSchema::parse(
+  const MessageSchema schema = MessageSchema::from_omgidl(
       "struct B { boolean b; }; struct S { string s; };");
   CdrBuilder b(false, false);
   b.u8(2);
@@ -173,7 +174,7 @@ TEST(CdrDecoder, BadBooleanAndNonTerminatedString) {
 }
 
 TEST(CdrDecoder, EveryTruncationOfAPayloadFailsCleanly) {
-  const OmgIdlSchema schema = OmgIdlSchema::parse(kSmallSchema);
+  const MessageSchema schema = MessageSchema::from_omgidl(kSmallSchema);
   CdrBuilder b(false, false);
   b.i32(-7).f64(2.5).u32(2).str("x").u32(0).str("yz").u32(4).u32(3).u8(1).u8(2).u8(3);
   b.f32(1).f32(2).f32(3).f32(4).u32(1).u8(1).u32(1).str("a");
@@ -188,41 +189,36 @@ TEST(CdrDecoder, EveryTruncationOfAPayloadFailsCleanly) {
 #if GPIPM_BAG_HAVE_INTERFACES
 
 namespace msg = gpipm_interfaces::msg;
-using gpipm::bag::test::cyclone_cdr;
+using gpipm::bag::test::cdr_of;
 
 namespace {
 
-struct Case {
-  std::uint32_t version;
-  bool big;
-};
-const Case kCases[] = {{1, false}, {1, true}, {2, false}, {2, true}};
-
+// What gpipm writes (plain CDR, little endian) decoded with the type's installed schema; the other
+// representations (XCDR2, big endian) are covered by the hand-built payloads above.
 template <class T>
-DecodedValue decode_as_cyclone_writes(const T& m, const OmgIdlSchema& schema, const Case& c,
-                                      std::vector<std::uint8_t>& bytes) {
-  bytes = cyclone_cdr(m, c.version, c.big);
+DecodedValue decode_as_gpipm_writes(const T& m, const MessageSchema& schema, std::vector<std::uint8_t>& bytes) {
+  bytes = cdr_of(m);
   return decode_cdr(schema.root(gpipm::MessageTraits<T>::type_name), bytes.data(), bytes.size());
 }
 
-OmgIdlSchema schema_of(const char* type) { return OmgIdlSchema::parse(gpipm_interfaces::idl_schema_text(type)); }
+MessageSchema schema_of(const char* type) { return MessageSchema::from_omgidl(gpipm_interfaces::find_type(type)->omgidl_schema); }
 
-msg::Header header(int sec, const std::string& frame) {
-  msg::Header h;
+std_msgs::msg::Header header(int sec, const std::string& frame) {
+  std_msgs::msg::Header h;
   h.stamp.sec = sec;
   h.stamp.nanosec = 123456789u;
   h.frame_id = frame;
   return h;
 }
 
-void expect_header(const DecodedValue& v, const msg::Header& h) {
+void expect_header(const DecodedValue& v, const std_msgs::msg::Header& h) {
   EXPECT_EQ(at(at(v, "stamp"), "sec").signed_integer, h.stamp.sec);
   EXPECT_EQ(at(at(v, "stamp"), "nanosec").unsigned_integer, h.stamp.nanosec);
   EXPECT_EQ(text(at(v, "frame_id")), h.frame_id);
 }
 
-msg::PointCloud2 make_cloud(std::size_t points) {
-  msg::PointCloud2 c;
+sensor_msgs::msg::PointCloud2 make_cloud(std::size_t points) {
+  sensor_msgs::msg::PointCloud2 c;
   c.header = header(17, "camera");
   c.height = 1;
   c.width = static_cast<std::uint32_t>(points);
@@ -235,7 +231,7 @@ msg::PointCloud2 make_cloud(std::size_t points) {
   return c;
 }
 
-void expect_cloud(const DecodedValue& v, const msg::PointCloud2& c) {
+void expect_cloud(const DecodedValue& v, const sensor_msgs::msg::PointCloud2& c) {
   expect_header(at(v, "header"), c.header);
   EXPECT_EQ(at(v, "width").unsigned_integer, c.width);
   ASSERT_EQ(at(v, "fields").items.size(), c.fields.size());
@@ -257,9 +253,9 @@ void expect_cloud(const DecodedValue& v, const msg::PointCloud2& c) {
 
 }  // namespace
 
-TEST(CdrDecoderCyclone, Image) {
-  const OmgIdlSchema schema = schema_of("gpipm_interfaces::msg::Image");
-  msg::Image m;
+TEST(CdrDecoderOfGpipmMessages, Image) {
+  const MessageSchema schema = schema_of("sensor_msgs::msg::dds_::Image_");
+  sensor_msgs::msg::Image m;
   m.header = header(5, "cam0");
   m.height = 2;
   m.width = 3;
@@ -267,10 +263,9 @@ TEST(CdrDecoderCyclone, Image) {
   m.is_bigendian = 0;
   m.step = 9;
   for (int i = 0; i < 18; ++i) m.data.push_back(static_cast<std::uint8_t>(i * 13));
-  for (const Case& c : kCases) {
-    SCOPED_TRACE("xcdr" + std::to_string(c.version) + (c.big ? " big" : " little"));
+  {
     std::vector<std::uint8_t> bytes;
-    const DecodedValue v = decode_as_cyclone_writes(m, schema, c, bytes);
+    const DecodedValue v = decode_as_gpipm_writes(m, schema, bytes);
     expect_header(at(v, "header"), m.header);
     EXPECT_EQ(at(v, "height").unsigned_integer, 2u);
     EXPECT_EQ(text(at(v, "encoding")), "rgb8");
@@ -280,19 +275,18 @@ TEST(CdrDecoderCyclone, Image) {
   }
 }
 
-TEST(CdrDecoderCyclone, PointCloud2) {
-  const OmgIdlSchema schema = schema_of("gpipm_interfaces::msg::PointCloud2");
-  const msg::PointCloud2 m = make_cloud(50);
-  for (const Case& c : kCases) {
-    SCOPED_TRACE("xcdr" + std::to_string(c.version) + (c.big ? " big" : " little"));
+TEST(CdrDecoderOfGpipmMessages, PointCloud2) {
+  const MessageSchema schema = schema_of("sensor_msgs::msg::dds_::PointCloud2_");
+  const sensor_msgs::msg::PointCloud2 m = make_cloud(50);
+  {
     std::vector<std::uint8_t> bytes;
-    expect_cloud(decode_as_cyclone_writes(m, schema, c, bytes), m);
+    expect_cloud(decode_as_gpipm_writes(m, schema, bytes), m);
   }
 }
 
-TEST(CdrDecoderCyclone, CameraInfoFixedArrays) {
-  const OmgIdlSchema schema = schema_of("gpipm_interfaces::msg::CameraInfo");
-  msg::CameraInfo m;
+TEST(CdrDecoderOfGpipmMessages, CameraInfoFixedArrays) {
+  const MessageSchema schema = schema_of("sensor_msgs::msg::dds_::CameraInfo_");
+  sensor_msgs::msg::CameraInfo m;
   m.header = header(9, "optical");
   m.height = 480;
   m.width = 640;
@@ -305,10 +299,9 @@ TEST(CdrDecoderCyclone, CameraInfoFixedArrays) {
   m.roi.x_offset = 10;
   m.roi.width = 20;
   m.roi.do_rectify = true;
-  for (const Case& c : kCases) {
-    SCOPED_TRACE("xcdr" + std::to_string(c.version) + (c.big ? " big" : " little"));
+  {
     std::vector<std::uint8_t> bytes;
-    const DecodedValue v = decode_as_cyclone_writes(m, schema, c, bytes);
+    const DecodedValue v = decode_as_gpipm_writes(m, schema, bytes);
     expect_header(at(v, "header"), m.header);
     EXPECT_EQ(text(at(v, "distortion_model")), "plumb_bob");
     ASSERT_EQ(at(v, "d").count, 5u);
@@ -326,18 +319,17 @@ TEST(CdrDecoderCyclone, CameraInfoFixedArrays) {
   }
 }
 
-TEST(CdrDecoderCyclone, JointStateSequencesOfStringsAndDoubles) {
-  const OmgIdlSchema schema = schema_of("gpipm_interfaces::msg::JointState");
-  msg::JointState m;
+TEST(CdrDecoderOfGpipmMessages, JointStateSequencesOfStringsAndDoubles) {
+  const MessageSchema schema = schema_of("sensor_msgs::msg::dds_::JointState_");
+  sensor_msgs::msg::JointState m;
   m.header = header(3, "base");
   m.name = {"shoulder", "elbow", "", "wrist_with_a_long_name"};
   m.position = {0.5, -1.25, 3.0, 1e-9};
   m.velocity = {};
   m.effort = {7.0};
-  for (const Case& c : kCases) {
-    SCOPED_TRACE("xcdr" + std::to_string(c.version) + (c.big ? " big" : " little"));
+  {
     std::vector<std::uint8_t> bytes;
-    const DecodedValue v = decode_as_cyclone_writes(m, schema, c, bytes);
+    const DecodedValue v = decode_as_gpipm_writes(m, schema, bytes);
     expect_header(at(v, "header"), m.header);
     ASSERT_EQ(at(v, "name").items.size(), m.name.size());
     for (std::size_t i = 0; i < m.name.size(); ++i) EXPECT_EQ(text(at(v, "name").items[i]), m.name[i]);
@@ -349,11 +341,11 @@ TEST(CdrDecoderCyclone, JointStateSequencesOfStringsAndDoubles) {
   }
 }
 
-TEST(CdrDecoderCyclone, TFMessage) {
-  const OmgIdlSchema schema = schema_of("gpipm_interfaces::msg::TFMessage");
-  msg::TFMessage m;
+TEST(CdrDecoderOfGpipmMessages, TFMessage) {
+  const MessageSchema schema = schema_of("tf2_msgs::msg::dds_::TFMessage_");
+  tf2_msgs::msg::TFMessage m;
   for (int i = 0; i < 3; ++i) {
-    msg::TransformStamped t;
+    geometry_msgs::msg::TransformStamped t;
     t.header = header(i, "world");
     t.child_frame_id = "link" + std::to_string(i);
     t.transform.translation.x = i + 0.5;
@@ -362,10 +354,9 @@ TEST(CdrDecoderCyclone, TFMessage) {
     t.transform.rotation.y = 0.25 * i;
     m.transforms.push_back(t);
   }
-  for (const Case& c : kCases) {
-    SCOPED_TRACE("xcdr" + std::to_string(c.version) + (c.big ? " big" : " little"));
+  {
     std::vector<std::uint8_t> bytes;
-    const DecodedValue v = decode_as_cyclone_writes(m, schema, c, bytes);
+    const DecodedValue v = decode_as_gpipm_writes(m, schema, bytes);
     const DecodedValue& transforms = at(v, "transforms");
     ASSERT_EQ(transforms.items.size(), 3u);
     for (std::size_t i = 0; i < 3; ++i) {
@@ -380,14 +371,14 @@ TEST(CdrDecoderCyclone, TFMessage) {
   }
 }
 
-TEST(CdrDecoderCyclone, SegmentedObjectsNestedSequencesOfStructs) {
-  const OmgIdlSchema schema = schema_of("gpipm_interfaces::msg::SegmentedObjects");
+TEST(CdrDecoderOfGpipmMessages, SegmentedObjectsNestedSequencesOfStructs) {
+  const MessageSchema schema = schema_of("gpipm_interfaces::msg::dds_::SegmentedObjects_");
   msg::SegmentedObjects m;
   m.header = header(44, "table");
   m.table_plane.a = 0.1;
   m.table_plane.d = -0.75;
   for (int i = 0; i < 4; ++i) {
-    msg::Point p;
+    geometry_msgs::msg::Point p;
     p.x = i;
     p.y = -i * 0.5;
     m.table_hull.push_back(p);
@@ -407,10 +398,9 @@ TEST(CdrDecoderCyclone, SegmentedObjectsNestedSequencesOfStructs) {
   t.stage = "cluster";
   t.milliseconds = 3.5;
   m.timings.push_back(t);
-  for (const Case& c : kCases) {
-    SCOPED_TRACE("xcdr" + std::to_string(c.version) + (c.big ? " big" : " little"));
+  {
     std::vector<std::uint8_t> bytes;
-    const DecodedValue v = decode_as_cyclone_writes(m, schema, c, bytes);
+    const DecodedValue v = decode_as_gpipm_writes(m, schema, bytes);
     expect_header(at(v, "header"), m.header);
     EXPECT_EQ(at(at(v, "table_plane"), "d").real, -0.75);
     ASSERT_EQ(at(v, "table_hull").items.size(), 4u);
@@ -433,9 +423,9 @@ TEST(CdrDecoderCyclone, SegmentedObjectsNestedSequencesOfStructs) {
   }
 }
 
-TEST(CdrDecoderCyclone, ParameterValueBooleanAndStringSequences) {
-  const OmgIdlSchema schema = schema_of("gpipm_interfaces::msg::ParameterValue");
-  msg::ParameterValue m;
+TEST(CdrDecoderOfGpipmMessages, ParameterValueBooleanAndStringSequences) {
+  const MessageSchema schema = schema_of("rcl_interfaces::msg::dds_::ParameterValue_");
+  rcl_interfaces::msg::ParameterValue m;
   m.type = 6;
   m.bool_value = true;
   m.integer_value = -1234567890123;
@@ -445,10 +435,9 @@ TEST(CdrDecoderCyclone, ParameterValueBooleanAndStringSequences) {
   m.integer_array_value = {1, -2};
   m.double_array_value = {0.5};
   m.string_array_value = {"a", "bc"};
-  for (const Case& c : kCases) {
-    SCOPED_TRACE("xcdr" + std::to_string(c.version) + (c.big ? " big" : " little"));
+  {
     std::vector<std::uint8_t> bytes;
-    const DecodedValue v = decode_as_cyclone_writes(m, schema, c, bytes);
+    const DecodedValue v = decode_as_gpipm_writes(m, schema, bytes);
     EXPECT_EQ(at(v, "integer_value").signed_integer, m.integer_value);
     ASSERT_EQ(at(v, "bool_array_value").count, 3u);
     EXPECT_EQ(at(v, "bool_array_value").number_as_uint64(1), 0u);
@@ -459,28 +448,28 @@ TEST(CdrDecoderCyclone, ParameterValueBooleanAndStringSequences) {
   }
 }
 
-TEST(CdrDecoderCyclone, TruncatedRealPayloadsFailCleanly) {
-  const OmgIdlSchema schema = schema_of("gpipm_interfaces::msg::TFMessage");
-  msg::TFMessage m;
-  msg::TransformStamped t;
+TEST(CdrDecoderOfGpipmMessages, TruncatedRealPayloadsFailCleanly) {
+  const MessageSchema schema = schema_of("tf2_msgs::msg::dds_::TFMessage_");
+  tf2_msgs::msg::TFMessage m;
+  geometry_msgs::msg::TransformStamped t;
   t.header = header(1, "w");
   t.child_frame_id = "c";
   m.transforms = {t, t};
-  for (const Case& c : kCases) {
-    const std::vector<std::uint8_t> full = cyclone_cdr(m, c.version, c.big);
+  {
+    const std::vector<std::uint8_t> full = cdr_of(m);
     for (std::size_t n = 0; n < full.size(); ++n)
-      EXPECT_THROW(decode_cdr(schema.root("gpipm_interfaces::msg::TFMessage"), full.data(), n), CdrDecodeError)
+      EXPECT_THROW(decode_cdr(schema.root("tf2_msgs::msg::dds_::TFMessage_"), full.data(), n), CdrDecodeError)
           << n << " of " << full.size() << " bytes";
   }
 }
 
-TEST(CdrDecoderCyclone, FiveMegabyteCloudDecodesAsOneByteSpan) {
-  const OmgIdlSchema schema = schema_of("gpipm_interfaces::msg::PointCloud2");
-  const msg::PointCloud2 m = make_cloud(5 * 1024 * 1024 / 16);
-  const std::vector<std::uint8_t> bytes = cyclone_cdr(m, 1, false);
+TEST(CdrDecoderOfGpipmMessages, FiveMegabyteCloudDecodesAsOneByteSpan) {
+  const MessageSchema schema = schema_of("sensor_msgs::msg::dds_::PointCloud2_");
+  const sensor_msgs::msg::PointCloud2 m = make_cloud(5 * 1024 * 1024 / 16);
+  const std::vector<std::uint8_t> bytes = cdr_of(m);
   const auto start = std::chrono::steady_clock::now();
   DecodedValue v;
-  for (int i = 0; i < 10; ++i) v = decode_cdr(schema.root("gpipm_interfaces::msg::PointCloud2"), bytes.data(), bytes.size());
+  for (int i = 0; i < 10; ++i) v = decode_cdr(schema.root("sensor_msgs::msg::dds_::PointCloud2_"), bytes.data(), bytes.size());
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / 10;
   const DecodedValue& data = at(v, "data");
   // A view into the payload, not a copy.

@@ -40,7 +40,7 @@ std::map<std::string, Expected> write_file(const std::string& path, Compression 
   options.profile = "gpipm";
   McapWriter writer(path, options);
   const uint16_t schema =
-      writer.add_schema("gpipm_interfaces::msg::String", "omgidl", std::string("module m { struct String { string data; }; };"));
+      writer.add_schema("std_msgs/msg/String", "ros2msg", std::string("string data\n"));
   const uint16_t chatter = writer.add_channel(schema, "/chatter", "cdr", {{"qos", "reliable"}});
   const uint16_t big = writer.add_channel(schema, "/big", "cdr");
   writer.add_metadata("session", {{"launch", "demo.launch.yaml"}});
@@ -84,7 +84,7 @@ TEST(McapInterop, McapCoreReadsEveryCompressionModeWithCrcsValidated) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string& o = r.output;
     EXPECT_NE(o.find("\"statistics_messages\":110"), std::string::npos) << o;
-    EXPECT_NE(o.find("\"schemas\":[\"gpipm_interfaces::msg::String|omgidl\"]"), std::string::npos) << o;
+    EXPECT_NE(o.find("\"schemas\":[\"std_msgs/msg/String|ros2msg\"]"), std::string::npos) << o;
     EXPECT_NE(o.find("\"channels\":[\"/chatter|cdr\",\"/big|cdr\"]"), std::string::npos) << o;
     EXPECT_NE(o.find("\"metadata\":[\"session\"]"), std::string::npos) << o;
     for (const auto& [topic, e] : expected) {

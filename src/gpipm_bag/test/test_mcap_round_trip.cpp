@@ -71,8 +71,8 @@ TEST_P(RoundTrip, EveryRecordTypeComesBackIdentical) {
   std::vector<WrittenMessage> written;
   {
     McapWriter writer(path, options);
-    const std::uint16_t point = writer.add_schema("pkg::msg::Point", "omgidl", idl);
-    const std::uint16_t cloud = writer.add_schema("pkg::msg::Cloud", "omgidl", std::string("struct Cloud {};"));
+    const std::uint16_t point = writer.add_schema("pkg::msg::dds_::Point_", "omgidl", idl);
+    const std::uint16_t cloud = writer.add_schema("pkg::msg::dds_::Cloud_", "omgidl", std::string("struct Cloud {};"));
     EXPECT_EQ(point, 1);
     EXPECT_EQ(cloud, 2);
     const std::uint16_t a = writer.add_channel(point, "/points", "cdr", {{"qos", "reliable"}, {"offered", "2"}});
@@ -101,7 +101,7 @@ TEST_P(RoundTrip, EveryRecordTypeComesBackIdentical) {
   EXPECT_EQ(reader.header().profile, "x-gpipm");
   EXPECT_EQ(reader.header().library, "gpipm_bag test");
   ASSERT_EQ(reader.schemas().size(), 2u);
-  EXPECT_EQ(reader.schemas().at(1).name, "pkg::msg::Point");
+  EXPECT_EQ(reader.schemas().at(1).name, "pkg::msg::dds_::Point_");
   EXPECT_EQ(reader.schemas().at(1).encoding, "omgidl");
   EXPECT_EQ(std::string(reader.schemas().at(1).data.begin(), reader.schemas().at(1).data.end()), idl);
   ASSERT_EQ(reader.channels().size(), 3u);

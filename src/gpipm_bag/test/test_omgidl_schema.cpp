@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "gpipm_bag/omgidl_schema.hpp"
+#include "gpipm_bag/message_schema.hpp"
 
 #if GPIPM_BAG_HAVE_INTERFACES
 #include "gpipm_interfaces/type_support.hpp"
@@ -16,7 +16,7 @@ namespace {
 
 SchemaError parse_error(const std::string& text) {
   try {
-    OmgIdlSchema::parse(text);
+    MessageSchema::from_omgidl(text);
   } catch (const SchemaError& e) {
     return e;
   }
@@ -32,13 +32,13 @@ const MemberDef& member(const StructDef& s, const std::string& name) {
 
 }  // namespace
 
-TEST(OmgIdlSchema, ParsesEveryInstalledType) {
+TEST(MessageSchema, ParsesEveryInstalledType) {
 #if GPIPM_BAG_HAVE_INTERFACES
   std::size_t parsed = 0;
   for (const gpipm_interfaces::TypeSupport* type : gpipm_interfaces::all_types()) {
     SCOPED_TRACE(type->type_name);
-    const std::string text = gpipm_interfaces::idl_schema_text(type->type_name);
-    const OmgIdlSchema schema = OmgIdlSchema::parse(text);
+    const std::string text = type->omgidl_schema;
+    const MessageSchema schema = MessageSchema::from_omgidl(text);
     const StructDef& root = schema.root(type->type_name);
     EXPECT_EQ(root.name, type->type_name);
     EXPECT_FALSE(root.members.empty());
@@ -52,22 +52,22 @@ TEST(OmgIdlSchema, ParsesEveryInstalledType) {
 }
 
 #if GPIPM_BAG_HAVE_INTERFACES
-TEST(OmgIdlSchema, InstalledCameraInfoHasItsFixedArraysAndNestedStructs) {
-  const OmgIdlSchema schema = OmgIdlSchema::parse(gpipm_interfaces::idl_schema_text("gpipm_interfaces::msg::CameraInfo"));
-  const StructDef& info = schema.root("gpipm_interfaces::msg::CameraInfo");
+TEST(MessageSchema, InstalledCameraInfoHasItsFixedArraysAndNestedStructs) {
+  const MessageSchema schema = MessageSchema::from_omgidl(gpipm_interfaces::find_type("sensor_msgs::msg::dds_::CameraInfo_")->omgidl_schema);
+  const StructDef& info = schema.root("sensor_msgs::msg::dds_::CameraInfo_");
   ASSERT_EQ(info.members.size(), 11u);
   EXPECT_EQ(info.members[0].name, "header");
-  EXPECT_EQ(info.members[0].type->spelling(), "gpipm_interfaces::msg::Header");
+  EXPECT_EQ(info.members[0].type->spelling(), "std_msgs::msg::dds_::Header_");
   EXPECT_EQ(member(info, "d").type->spelling(), "sequence<double>");
   EXPECT_EQ(member(info, "p").type->spelling(), "double[12]");
   EXPECT_EQ(member(info, "distortion_model").type->kind, TypeNode::Kind::string);
   EXPECT_EQ(member(info, "roi").type->structure->members.back().name, "do_rectify");
-  // The ROS spelling of the name finds the same struct.
-  EXPECT_EQ(schema.find_struct("gpipm_interfaces/msg/CameraInfo"), &info);
+  // The ROS spelling of the name finds the same struct, also when the IDL names it as rmw does (dds_, X_).
+  EXPECT_EQ(schema.find_struct("sensor_msgs/msg/CameraInfo"), &info);
 }
 #endif
 
-TEST(OmgIdlSchema, ModelsTheIdlConstructsOfTheBrief) {
+TEST(MessageSchema, ModelsTheIdlConstructsOfTheBrief) {
   const std::string text = R"idl(
     #include "other.idl"
     /* a block
@@ -97,7 +97,7 @@ TEST(OmgIdlSchema, ModelsTheIdlConstructsOfTheBrief) {
       };
     };
   )idl";
-  const OmgIdlSchema schema = OmgIdlSchema::parse(text);
+  const MessageSchema schema = MessageSchema::from_omgidl(text);
   const StructDef& e = schema.root("outer::Everything");
   EXPECT_EQ(e.extensibility, Extensibility::appendable);
   EXPECT_EQ(schema.root("::outer::inner::Item").extensibility, Extensibility::final_type);
@@ -126,7 +126,7 @@ TEST(OmgIdlSchema, ModelsTheIdlConstructsOfTheBrief) {
   EXPECT_EQ(*color->name_of(6), "BLUE");
 }
 
-TEST(OmgIdlSchema, SyntaxErrorNamesLineColumnAndToken) {
+TEST(MessageSchema, SyntaxErrorNamesLineColumnAndToken) {
   const SchemaError e = parse_error("module m {\n  struct S {\n    double x\n    long y;\n  };\n};\n");
   EXPECT_EQ(e.line(), 4);
   EXPECT_EQ(e.column(), 5);
@@ -136,7 +136,7 @@ TEST(OmgIdlSchema, SyntaxErrorNamesLineColumnAndToken) {
   EXPECT_NE(std::string(e.what()).find("member 'x'"), std::string::npos) << e.what();
 }
 
-TEST(OmgIdlSchema, UnknownTypeReferenceIsNamed) {
+TEST(MessageSchema, UnknownTypeReferenceIsNamed) {
   const SchemaError e = parse_error("module m { struct S { Missing field; }; };");
   EXPECT_EQ(e.line(), 1);
   EXPECT_EQ(e.column(), 23);
@@ -144,7 +144,7 @@ TEST(OmgIdlSchema, UnknownTypeReferenceIsNamed) {
   EXPECT_NE(std::string(e.what()).find("unknown type"), std::string::npos) << e.what();
 }
 
-TEST(OmgIdlSchema, RejectsWhatItCannotModel) {
+TEST(MessageSchema, RejectsWhatItCannotModel) {
   EXPECT_NE(std::string(parse_error("union U switch (long) { case 1: long a; };").what()).find("not supported"),
             std::string::npos);
   EXPECT_NE(std::string(parse_error("struct S { wstring w; };").what()).find("wstring"), std::string::npos);
@@ -158,8 +158,8 @@ TEST(OmgIdlSchema, RejectsWhatItCannotModel) {
   EXPECT_NE(std::string(e.what()).find("integer constant"), std::string::npos) << e.what();
 }
 
-TEST(OmgIdlSchema, UnknownRootListsTheDefinedStructs) {
-  const OmgIdlSchema schema = OmgIdlSchema::parse("module m { struct A { long x; }; struct B { A a; }; };");
+TEST(MessageSchema, UnknownRootListsTheDefinedStructs) {
+  const MessageSchema schema = MessageSchema::from_omgidl("module m { struct A { long x; }; struct B { A a; }; };");
   try {
     schema.root("m::C");
     FAIL() << "no error";

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "gpipm_bag/omgidl_schema.hpp"
+#include "gpipm_bag/message_schema.hpp"
 
 namespace gpipm::bag {
 

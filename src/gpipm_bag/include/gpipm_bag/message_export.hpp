@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "gpipm_bag/mcap_reader.hpp"
-#include "gpipm_bag/omgidl_schema.hpp"
+#include "gpipm_bag/message_schema.hpp"
 
 namespace gpipm::bag {
 

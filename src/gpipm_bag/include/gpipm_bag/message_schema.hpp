@@ -1,10 +1,12 @@
 #pragma once
 
-// A type model of the `omgidl` schema text MCAP files carry (the IDL of a type, its dependencies
-// first): modules, structs (ordered members, single inheritance), enums, typedefs and integer
-// constants; member types are primitives, strings, named structs or enums, sequences (bounded or
-// not) and fixed arrays (any number of dimensions). Unions, wide characters, fixed-point and
-// `any` are rejected with a SchemaError.
+// The type model of an MCAP schema, which the CDR decoder reads messages with. Two front ends fill it:
+//  - `omgidl` (the IDL of a type, its dependencies first): modules, structs (ordered members, single inheritance),
+//    enums, typedefs and integer constants; member types are primitives, strings, named structs or enums,
+//    sequences (bounded or not) and fixed arrays (any number of dimensions). Unions, wide characters, fixed-point
+//    and `any` are rejected with a SchemaError.
+//  - `ros2msg` (rosbag2's concatenated .msg definitions): every ROS 2 field type but wstring; constants and
+//    defaults are skipped (they are not on the wire).
 
 #include <cstddef>
 #include <cstdint>
@@ -67,7 +69,7 @@ struct TypeNode {
   const StructDef* structure = nullptr;            // Kind::structure
   const EnumDef* enumeration = nullptr;            // Kind::enumeration
 
-  // "sequence<double>", "double[3][3]", "gpipm_interfaces::msg::Header", for messages.
+  // "sequence<double>", "double[3][3]", "std_msgs::msg::Header", for messages.
   std::string spelling() const;
 };
 
@@ -83,7 +85,7 @@ struct MemberDef {
 };
 
 struct StructDef {
-  std::string name;  // fully qualified, "gpipm_interfaces::msg::Image"
+  std::string name;  // fully qualified, "sensor_msgs::msg::Image"
   // Members of the base struct (if any) come first, as they are serialized.
   std::vector<MemberDef> members;
   // Unannotated structs are final: idlc's default, which is how our types are generated.
@@ -101,17 +103,20 @@ struct EnumDef {
   const std::string* name_of(std::int64_t value) const;
 };
 
-class OmgIdlSchema {
+class MessageSchema {
  public:
   // Parses the whole text; throws SchemaError naming line:column and the offending token.
-  static OmgIdlSchema parse(std::string_view text);
+  static MessageSchema from_omgidl(std::string_view text);
+  // Parses a ros2msg schema whose record is named `root_name` ("pkg/msg/Name"); its structs are named
+  // "pkg::msg::Name". Throws SchemaError naming the line.
+  static MessageSchema from_ros2msg(std::string_view text, std::string_view root_name);
 
-  OmgIdlSchema(OmgIdlSchema&&) noexcept;
-  OmgIdlSchema& operator=(OmgIdlSchema&&) noexcept;
-  ~OmgIdlSchema();
+  MessageSchema(MessageSchema&&) noexcept;
+  MessageSchema& operator=(MessageSchema&&) noexcept;
+  ~MessageSchema();
 
-  // The struct with that fully qualified name ("a::b::C", "::a::b::C" or the ROS form "a/b/C"),
-  // or nullptr.
+  // The struct with that fully qualified name ("a::b::C", "::a::b::C" or the ROS form "a/b/C", which also finds
+  // rmw's DDS spelling "a::b::dds_::C_"), or nullptr.
   const StructDef* find_struct(std::string_view qualified_name) const;
   // As find_struct, but throws SchemaError listing the structs the schema defines.
   const StructDef& root(std::string_view qualified_name) const;
@@ -120,8 +125,13 @@ class OmgIdlSchema {
   std::vector<const StructDef*> structs() const;
 
  private:
-  OmgIdlSchema();
+  MessageSchema();
   friend class OmgIdlParser;
+  friend class Ros2MsgParser;
+
+  // For the front ends: a node owned by the schema, and a primitive one.
+  const TypeNode* add_node(TypeNode n);
+  const TypeNode* add_primitive(PrimitiveKind kind);
 
   // Owned nodes; deque and unique_ptr keep the addresses TypeNode/MemberDef point to stable.
   std::deque<TypeNode> nodes_;

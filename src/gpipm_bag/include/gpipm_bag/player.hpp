@@ -20,7 +20,7 @@ struct PlayerOptions {
   double start_offset_s = 0.0;    // skip this much of the recording's beginning
   TopicSelection selection;
   bool loop = false;
-  bool publish_clock = false;     // /clock (gpipm_interfaces::msg::Clock) in recording time
+  bool publish_clock = false;     // /clock (rosgraph_msgs::msg::Clock) in recording time
   double clock_hz = 100.0;
   // Before the first message, wait until every writer has a matched reader, at most this long.
   std::chrono::milliseconds wait_for_subscribers{0};

@@ -16,10 +16,10 @@ namespace gpipm::bag {
 // One recorded topic as the files describe it.
 struct BagTopic {
   std::string topic;            // "/sensor/points"
-  std::string type_name;        // schema name, e.g. "gpipm_interfaces::msg::PointCloud2"
-  std::string schema_encoding;  // "omgidl", or empty when the type's text is unknown (no schema)
+  std::string type_name;        // schema name, the ROS 2 type: "sensor_msgs/msg/PointCloud2"
+  std::string schema_encoding;  // "ros2msg", or empty when the type's definition is unknown (empty schema)
   std::string schema_text;
-  KeyValueMap channel_metadata;  // offered QoS, DDS topic name
+  KeyValueMap channel_metadata;  // offered_qos_profiles (rosbag2's), DDS topic name
 };
 
 struct SplitOptions {

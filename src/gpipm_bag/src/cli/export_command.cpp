@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 
@@ -17,8 +18,11 @@ using namespace gpipm::bag;
 const char* const kUsage =
     "usage: gpipm bag export FILE --topic T --format csv|jsonl [-o OUT] [--pcd-dir DIR] [--png-dir DIR]\n"
     "                        [--no-media] [--full-bytes] [--bytes-limit N]\n"
-    "  Decodes every message of topic T with the schema stored in FILE (omgidl) and writes one JSON\n"
-    "  object (jsonl) or one row (csv) per message to OUT (default: standard output).\n"
+    "       gpipm bag export FILE --all --format csv|jsonl -o DIR [...]\n"
+    "  Decodes every message of topic T with the schema stored in FILE (ros2msg, as rosbag2 writes, or\n"
+    "  omgidl) and writes one JSON object (jsonl) or one row (csv) per message to OUT (default: standard\n"
+    "  output). With --all, every topic goes to DIR/<topic>.<format>; a topic that cannot be decoded is\n"
+    "  reported with the reason and the others are still exported (exit status 1 then).\n"
     "  PointCloud2 messages are also written as DIR/<topic>_<index>.pcd and Image messages as\n"
     "  DIR/<topic>_<index>.png; DIR defaults to the directory of OUT (none when writing to stdout).\n"
     "  --no-media       write no PCD / PNG files\n"
@@ -50,7 +54,7 @@ const char* export_command_usage() { return kUsage; }
 int run_export_command(const std::vector<std::string>& args) {
   ExportOptions options;
   std::string file, output, pcd_dir, png_dir;
-  bool no_media = false, have_format = false;
+  bool no_media = false, have_format = false, all_topics = false;
   try {
     for (std::size_t i = 0; i < args.size(); ++i) {
       const std::string& a = args[i];
@@ -63,6 +67,8 @@ int run_export_command(const std::vector<std::string>& args) {
         return 0;
       } else if (a == "--topic" || a == "-t") {
         options.topic = value();
+      } else if (a == "--all") {
+        all_topics = true;
       } else if (a == "--format" || a == "-f") {
         const std::string name = value();
         try {
@@ -92,7 +98,9 @@ int run_export_command(const std::vector<std::string>& args) {
       }
     }
     if (file.empty()) throw UsageError("export needs a FILE");
-    if (options.topic.empty()) throw UsageError("export needs --topic T");
+    if (all_topics && !options.topic.empty()) throw UsageError("give --topic T or --all, not both");
+    if (all_topics && output.empty()) throw UsageError("--all needs -o DIR, the directory for the topics' files");
+    if (options.topic.empty() && !all_topics) throw UsageError("export needs --topic T (or --all)");
     if (!have_format) throw UsageError("export needs --format csv|jsonl");
   } catch (const UsageError& e) {
     std::cerr << "gpipm bag export: " << e.what() << "\n" << kUsage;
@@ -121,28 +129,57 @@ int run_export_command(const std::vector<std::string>& args) {
     };
 
     const McapReader reader(file);
-    ExportSummary summary;
-    if (output.empty()) {
-      summary = export_topic(reader, options, std::cout);
-    } else {
-      std::error_code ec;
-      std::filesystem::create_directories(next_to_output, ec);  // a failure shows when the file is opened
-      std::ofstream out(output, std::ios::binary | std::ios::trunc);
-      if (!out) throw std::runtime_error("cannot create " + output);
-      summary = export_topic(reader, options, out);
-      out.close();
-      if (!out) throw std::runtime_error("cannot write " + output);
+    // One topic to `path` (standard output when empty), and its summary line.
+    const auto export_one = [&](const std::string& path) {
+      ExportSummary summary;
+      if (path.empty()) {
+        summary = export_topic(reader, options, std::cout);
+      } else {
+        std::error_code ec;
+        std::filesystem::create_directories(std::filesystem::absolute(path).parent_path(), ec);
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        if (!out) throw std::runtime_error("cannot create " + path);
+        summary = export_topic(reader, options, out);
+        out.close();
+        if (!out) throw std::runtime_error("cannot write " + path);
+      }
+      if (printed) std::fprintf(stderr, "\n");
+      printed = false;
+      std::fprintf(stderr, "exported %llu %s messages of %s%s", static_cast<unsigned long long>(summary.messages),
+                   summary.type_name.c_str(), options.topic.c_str(), path.empty() ? "" : (" to " + path).c_str());
+      if (summary.pcd_files)
+        std::fprintf(stderr, ", %llu PCD files in %s", static_cast<unsigned long long>(summary.pcd_files),
+                     options.pcd_dir.c_str());
+      if (summary.png_files)
+        std::fprintf(stderr, ", %llu PNG files in %s", static_cast<unsigned long long>(summary.png_files),
+                     options.png_dir.c_str());
+      std::fprintf(stderr, "\n");
+    };
+    if (!all_topics) {
+      export_one(output);
+      return 0;
     }
-    if (printed) std::fprintf(stderr, "\n");
-    std::fprintf(stderr, "exported %llu %s messages of %s%s", static_cast<unsigned long long>(summary.messages),
-                 summary.type_name.c_str(), options.topic.c_str(),
-                 output.empty() ? "" : (" to " + output).c_str());
-    if (summary.pcd_files) std::fprintf(stderr, ", %llu PCD files in %s", static_cast<unsigned long long>(summary.pcd_files),
-                                        options.pcd_dir.c_str());
-    if (summary.png_files) std::fprintf(stderr, ", %llu PNG files in %s", static_cast<unsigned long long>(summary.png_files),
-                                        options.png_dir.c_str());
-    std::fprintf(stderr, "\n");
-    return 0;
+    if (!no_media) {
+      options.pcd_dir = pcd_dir.empty() ? output : pcd_dir;
+      options.png_dir = png_dir.empty() ? output : png_dir;
+    }
+    std::set<std::string> topics;
+    for (const auto& [id, channel] : reader.channels()) topics.insert(channel.topic);
+    std::size_t failed = 0;
+    const char* extension = options.format == ExportFormat::csv ? ".csv" : ".jsonl";
+    for (const std::string& topic : topics) {
+      options.topic = topic;
+      try {
+        export_one((std::filesystem::path(output) / (topic_slug(topic) + extension)).string());
+      } catch (const std::exception& e) {
+        if (printed) std::fprintf(stderr, "\n");
+        printed = false;
+        std::cerr << "gpipm bag export: not exported: " << e.what() << "\n";
+        ++failed;
+      }
+    }
+    std::fprintf(stderr, "exported %zu of %zu topics to %s\n", topics.size() - failed, topics.size(), output.c_str());
+    return failed ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << (printed ? "\n" : "") << "gpipm bag export: " << e.what() << "\n";
     return 1;

@@ -1,5 +1,8 @@
 #include "gpipm_bag/player.hpp"
 
+#include "gpipm_bag/rosbag2_conventions.hpp"
+#include "gpipm_interfaces/type_names.hpp"
+
 #include <dds/ddsi/ddsi_serdata.h>
 #include <unistd.h>
 
@@ -59,7 +62,7 @@ void write_raw(const RawWriter& w, const std::uint8_t* data, std::size_t size) {
   dds_check(dds_writecdr(w.writer.get(), sd), "publishing on " + w.name);  // consumes the reference
 }
 
-// gpipm_interfaces::msg::Clock in little-endian plain CDR: { Time { int32 sec; uint32 nanosec } }.
+// rosgraph_msgs::msg::Clock in little-endian plain CDR: { Time { int32 sec; uint32 nanosec } }.
 std::array<std::uint8_t, 12> clock_cdr(std::uint64_t t_ns) {
   std::array<std::uint8_t, 12> b{0x00, 0x01, 0x00, 0x00};
   const std::int32_t sec = static_cast<std::int32_t>(t_ns / 1000000000ull);
@@ -88,25 +91,38 @@ class Player::Impl {
         throw std::invalid_argument(path + ": channel " + channel.topic + " has no schema, so its type name is unknown");
       std::string dds_topic = meta(channel, "dds_topic", "");
       if (dds_topic.empty()) dds_topic = to_dds_topic_name(channel.topic, NameKind::Topic);
-      const bool reliable = meta(channel, "reliability", "reliable") == "reliable";
-      const bool latched = meta(channel, "durability", "volatile") == "transient_local";
+      bool reliable = meta(channel, "reliability", "reliable") == "reliable";
+      bool latched = meta(channel, "durability", "volatile") == "transient_local";
       std::int32_t depth = 10;
       try {
         depth = std::max(1, std::stoi(meta(channel, "history_depth", "10")));
       } catch (const std::exception&) {
       }
+      // rosbag2's record of the writers' QoS wins: as `ros2 bag play`, the first writer's, keep-last.
+      if (const std::string offered = meta(channel, "offered_qos_profiles", ""); !offered.empty()) {
+        try {
+          const std::vector<OfferedQos> profiles = parse_offered_qos_profiles(offered);
+          if (!profiles.empty()) {
+            reliable = profiles.front().reliable;
+            latched = profiles.front().transient_local;
+            depth = profiles.front().depth > 0 ? profiles.front().depth : 10;
+          }
+        } catch (const QosProfileError& e) {
+          throw std::invalid_argument(path + ": channel " + channel.topic + ": " + e.what());
+        }
+      }
       // Channels of the same topic (one per split file) share a writer.
       auto existing = writers_by_topic_.find(dds_topic);
       if (existing == writers_by_topic_.end())
         existing = writers_by_topic_
-                       .emplace(dds_topic, make_writer(participant_, dds_topic, schema->second.name, reliable, latched,
+                       .emplace(dds_topic, make_writer(participant_, dds_topic, gpipm_interfaces::dds_type_name(schema->second.name), reliable, latched,
                                                        std::max(depth, 1)))
                        .first;
       writer_of_channel_[id] = &existing->second;
     }
     if (options_.publish_clock)
       // Reliable keep-last-1: matches reliable and best-effort readers alike, and never blocks.
-      clock_ = make_writer(participant_, "rt/clock", "gpipm_interfaces::msg::Clock", true, false, 1);
+      clock_ = make_writer(participant_, "rt/clock", "rosgraph_msgs::msg::dds_::Clock_", true, false, 1);
     const Statistics& s = reader_.statistics();
     first_time_ = s.message_start_time;
     last_time_ = s.message_end_time;

@@ -1,7 +1,6 @@
 #include "gpipm_bag/recorder.hpp"
 
 #include <dds/ddsi/ddsi_serdata.h>
-#include <dds/ddsi/ddsi_typelib.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,7 +15,10 @@
 #include "gpipm/dds_entity.hpp"
 #include "gpipm/dds_error.hpp"
 #include "gpipm/names.hpp"
+#include "gpipm/raw_cdr_type.hpp"
 #include "gpipm_bag/mcap_error.hpp"
+#include "gpipm_bag/rosbag2_conventions.hpp"
+#include "gpipm_interfaces/type_names.hpp"
 #include "gpipm_interfaces/type_support.hpp"
 #include "sample_queue.hpp"
 #include "session_metadata.hpp"
@@ -90,13 +92,6 @@ class BuiltinLoan {
   dds_return_t n_;
 };
 
-struct TopicDescriptorOwner {
-  dds_topic_descriptor_t* descriptor = nullptr;
-  ~TopicDescriptorOwner() {
-    if (descriptor) (void)dds_delete_topic_descriptor(descriptor);
-  }
-};
-
 }  // namespace
 
 // One DDS topic being recorded.
@@ -132,6 +127,7 @@ class Recorder::Impl {
  public:
   Impl(dds_entity_t participant, RecorderOptions options)
       : participant_(participant), options_(std::move(options)), queue_(options_.max_queue_bytes) {
+    if (options_.writer.profile.empty()) options_.writer.profile = "ros2";  // rosbag2's profile: ROS 2 types, CDR
     session_ = detail::session_metadata(participant_, options_.session_metadata);
     attachments_ = detail::read_attachments(options_.attachments);
     publications_ = DdsEntity(dds_check_entity(
@@ -385,65 +381,30 @@ class Recorder::Impl {
     return !t.writers.empty();
   }
 
-  // The installed type of the writer's type name, if it is exactly the writer's type (the same XTypes type
-  // information), as a topic; else nothing.
-  DdsEntity installed_topic_for(const std::string& dds_name, const std::string& type_name,
-                                const dds_typeinfo_t* writers) {
-    const auto* installed = gpipm_interfaces::find_type(type_name);
-    if (installed == nullptr || writers == nullptr) return DdsEntity();
-    DdsEntity topic(dds_create_topic(participant_, installed->descriptor, dds_name.c_str(), nullptr, nullptr));
-    if (topic.get() <= 0) return DdsEntity();
-    dds_typeinfo_t* ours = nullptr;
-    if (dds_get_typeinfo(topic.get(), &ours) != DDS_RETCODE_OK || ours == nullptr) return DdsEntity();
-    const bool same = ddsi_typeinfo_equal(ours, writers, DDSI_TYPE_IGNORE_DEPS);
-    dds_free_typeinfo(ours);
-    return same ? std::move(topic) : DdsEntity();
-  }
-
-  // The topic, with the type resolved from the writer's type information: the installed type when it is the very
-  // same, else a type lookup request to the writer's node. (Our own types never go through Cyclone 0.10.2's type
-  // builder, which was seen to corrupt the heap: dds_delete_topic_descriptor crashing, cyclonedds issue 2318.)
+  // The topic with the raw CDR type of the writer's type name, as rmw_cyclonedds reads: the bytes are recorded as
+  // they came, whoever wrote them (gpipm, a ROS 2 node, any DDS application with a keyless type). The schema is the
+  // installed definition of that type name when there is one; other types are recorded without a schema.
   std::unique_ptr<RecordedTopic> create_topic(dds_builtintopic_endpoint_t* ep, const std::string& name) {
     auto t = std::make_unique<RecordedTopic>();
     t->dds_name = ep->topic_name;
     t->name = name;
     t->type_name = ep->type_name;
-    const dds_typeinfo_t* type_info = nullptr;
-    TopicDescriptorOwner owned;
-    const dds_topic_descriptor_t* descriptor = nullptr;
-    std::string resolution;
-    const bool has_type_info = dds_builtintopic_get_endpoint_type_info(ep, &type_info) == DDS_RETCODE_OK && type_info;
-    if (has_type_info) t->topic = installed_topic_for(t->dds_name, t->type_name, type_info);
-    if (t->topic.get() > 0) {
-      resolution = "installed_type";
-    } else if (has_type_info) {
-      const dds_return_t rc = dds_create_topic_descriptor(DDS_FIND_SCOPE_GLOBAL, participant_, type_info,
-                                                          DDS_MSECS(options_.type_lookup_timeout.count()),
-                                                          &owned.descriptor);
-      if (rc != DDS_RETCODE_OK)
-        throw DdsError(rc, "resolving type " + t->type_name + " from the writer's type information");
-      descriptor = owned.descriptor;
-      resolution = "type_lookup";
-    } else if (const auto* installed = gpipm_interfaces::find_type(t->type_name)) {
-      // A writer without XTypes information: the installed type of that name is the only source.
-      descriptor = installed->descriptor;
-      resolution = "installed_type";
-    } else {
-      throw std::runtime_error("its writers announce no type information and " + t->type_name +
-                               " is not an installed type");
-    }
-    if (t->topic.get() <= 0)
-      t->topic = DdsEntity(dds_check_entity(dds_create_topic(participant_, descriptor, t->dds_name.c_str(), nullptr, nullptr),
-                                            "creating topic " + t->dds_name));
+    ddsi_sertype* st = gpipm::make_raw_cdr_sertype(t->type_name);
+    t->topic = DdsEntity(dds_check_entity(
+        dds_create_topic_sertype(participant_, t->dds_name.c_str(), &st, nullptr, nullptr, nullptr),
+        "creating topic " + t->dds_name));
     BagTopic bag_topic;
     bag_topic.topic = name;
-    bag_topic.type_name = t->type_name;
-    try {
-      bag_topic.schema_text = gpipm_interfaces::idl_schema_text(t->type_name);
-      bag_topic.schema_encoding = "omgidl";
-    } catch (const std::invalid_argument&) {
-      std::fprintf(stderr, "[record] %s: no IDL text installed for %s; its channel has no schema\n", name.c_str(),
-                   t->type_name.c_str());
+    // As rosbag2 records: the schema is named by the ROS 2 type and holds its .msg definitions.
+    bag_topic.type_name = gpipm_interfaces::ros_type_name(t->type_name);
+    std::string resolution = "installed_type";
+    if (const auto* installed = gpipm_interfaces::find_type(t->type_name)) {
+      bag_topic.schema_text = installed->ros2msg_schema;
+      bag_topic.schema_encoding = "ros2msg";
+    } else {
+      resolution = "none";
+      std::fprintf(stderr, "[record] %s: %s is not a type this gpipm knows; recording its samples without a schema\n",
+                   name.c_str(), t->type_name.c_str());
     }
     bag_topic.channel_metadata = {{"dds_topic", t->dds_name}, {"type_resolution", resolution}};
     t->bag_topic = std::move(bag_topic);
@@ -483,6 +444,9 @@ class Recorder::Impl {
       meta["history_depth"] = std::to_string(depth);
       meta["reliability"] = reliable ? "reliable" : "best_effort";
       meta["durability"] = latched ? "transient_local" : "volatile";
+      std::vector<OfferedQos> offered;
+      for (const auto& [key, w] : t.writers) offered.push_back(OfferedQos{w.reliable, w.transient_local, w.depth});
+      meta["offered_qos_profiles"] = offered_qos_profiles_yaml(offered);
       detail::QueuedItem item;
       item.new_topic = t.bag_topic;
       queue_.push(std::move(item));

@@ -20,9 +20,15 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }
 
 // The IDL name's last component.
+// "PointCloud2" of "sensor_msgs/msg/PointCloud2", "sensor_msgs::msg::dds_::PointCloud2_" or "a::b::PointCloud2".
 std::string short_name(const std::string& qualified) {
-  const std::size_t at = qualified.rfind("::");
-  return at == std::string::npos ? qualified : qualified.substr(at + 2);
+  std::string name = qualified;
+  const std::size_t colons = name.rfind("::");
+  const std::size_t slash = name.rfind('/');
+  if (colons != std::string::npos && (slash == std::string::npos || colons > slash)) name = name.substr(colons + 2);
+  else if (slash != std::string::npos) name = name.substr(slash + 1);
+  if (qualified.find("::dds_::") != std::string::npos && !name.empty() && name.back() == '_') name.pop_back();
+  return name;
 }
 
 void flatten_columns(const StructDef& type, const std::string& prefix, std::vector<std::string>& out, int depth) {
@@ -81,7 +87,7 @@ void flatten_cells(const DecodedValue& value, std::string& row, const detail::Js
 }
 
 struct TopicSchema {
-  OmgIdlSchema schema;
+  MessageSchema schema;
   const StructDef* root;
 };
 
@@ -138,17 +144,18 @@ ExportSummary export_topic(const McapReader& reader, const ExportOptions& option
     if (schema_it == reader.schemas().end())
       throw ExportError(options.topic + ": channel " + std::to_string(id) + " has no schema to decode with");
     const Schema& schema = schema_it->second;
-    if (schema.encoding != "omgidl")
+    if (schema.encoding != "omgidl" && schema.encoding != "ros2msg")
       throw ExportError(options.topic + ": schema '" + schema.name + "' has encoding '" + schema.encoding +
-                        "' (only omgidl is decoded)");
+                        "' (ros2msg and omgidl are decoded)");
     if (!type_name.empty() && type_name != schema.name)
       throw ExportError(options.topic + ": channels carry different types (" + type_name + " and " + schema.name + ")");
     type_name = schema.name;
     auto& parsed = by_schema[schema.id];
     if (!parsed) {
       try {
-        OmgIdlSchema model =
-            OmgIdlSchema::parse(std::string_view(reinterpret_cast<const char*>(schema.data.data()), schema.data.size()));
+        const std::string_view text(reinterpret_cast<const char*>(schema.data.data()), schema.data.size());
+        MessageSchema model = schema.encoding == "ros2msg" ? MessageSchema::from_ros2msg(text, schema.name)
+                                                           : MessageSchema::from_omgidl(text);
         const StructDef* root = &model.root(schema.name);
         parsed = std::make_shared<TopicSchema>(TopicSchema{std::move(model), root});
       } catch (const SchemaError& e) {

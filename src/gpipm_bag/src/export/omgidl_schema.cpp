@@ -1,4 +1,4 @@
-#include "gpipm_bag/omgidl_schema.hpp"
+#include "gpipm_bag/message_schema.hpp"
 
 #include <cctype>
 #include <cerrno>
@@ -72,10 +72,22 @@ const std::string* EnumDef::name_of(std::int64_t value) const {
   return nullptr;
 }
 
-OmgIdlSchema::OmgIdlSchema() = default;
-OmgIdlSchema::OmgIdlSchema(OmgIdlSchema&&) noexcept = default;
-OmgIdlSchema& OmgIdlSchema::operator=(OmgIdlSchema&&) noexcept = default;
-OmgIdlSchema::~OmgIdlSchema() = default;
+MessageSchema::MessageSchema() = default;
+
+const TypeNode* MessageSchema::add_node(TypeNode n) {
+  nodes_.push_back(std::move(n));
+  return &nodes_.back();
+}
+
+const TypeNode* MessageSchema::add_primitive(PrimitiveKind kind) {
+  TypeNode n;
+  n.kind = TypeNode::Kind::primitive;
+  n.primitive = kind;
+  return add_node(std::move(n));
+}
+MessageSchema::MessageSchema(MessageSchema&&) noexcept = default;
+MessageSchema& MessageSchema::operator=(MessageSchema&&) noexcept = default;
+MessageSchema::~MessageSchema() = default;
 
 namespace {
 
@@ -215,7 +227,7 @@ class OmgIdlParser {
  public:
   explicit OmgIdlParser(std::string_view text) : tokens_(tokenize(text)) {}
 
-  OmgIdlSchema run() {
+  MessageSchema run() {
     while (!at_end()) definition();
     for (const auto& [name, def] : schema_.structs_)
       if (!def->defined) {
@@ -496,16 +508,8 @@ class OmgIdlParser {
   }
 
   // ---- types
-  const TypeNode* node(TypeNode n) {
-    schema_.nodes_.push_back(std::move(n));
-    return &schema_.nodes_.back();
-  }
-  const TypeNode* primitive(PrimitiveKind kind) {
-    TypeNode n;
-    n.kind = TypeNode::Kind::primitive;
-    n.primitive = kind;
-    return node(std::move(n));
-  }
+  const TypeNode* node(TypeNode n) { return schema_.add_node(std::move(n)); }
+  const TypeNode* primitive(PrimitiveKind kind) { return schema_.add_primitive(kind); }
 
   // `name[2][3]` wraps `element`; an array of an array typedef becomes one array with all dimensions.
   const TypeNode* array_declarator(const TypeNode* element) {
@@ -712,17 +716,23 @@ class OmgIdlParser {
   std::map<std::string, SymbolKind> symbols_;
   std::map<std::string, const TypeNode*> typedefs_;
   std::map<std::string, ConstValue> constants_;
-  OmgIdlSchema schema_;
+  MessageSchema schema_;
 };
 
-OmgIdlSchema OmgIdlSchema::parse(std::string_view text) { return OmgIdlParser(text).run(); }
+MessageSchema MessageSchema::from_omgidl(std::string_view text) { return OmgIdlParser(text).run(); }
 
-const StructDef* OmgIdlSchema::find_struct(std::string_view qualified_name) const {
-  const auto it = structs_.find(normalized_name(qualified_name));
+const StructDef* MessageSchema::find_struct(std::string_view qualified_name) const {
+  auto it = structs_.find(normalized_name(qualified_name));
+  // A ROS name ("pkg/msg/Name") also finds the struct rmw's DDS IDL names "pkg::msg::dds_::Name_".
+  if (it == structs_.end() && qualified_name.find('/') != std::string_view::npos) {
+    std::string dds = normalized_name(qualified_name);
+    const std::size_t last = dds.rfind("::");
+    if (last != std::string::npos) it = structs_.find(dds.substr(0, last) + "::dds_::" + dds.substr(last + 2) + "_");
+  }
   return it == structs_.end() || !it->second->defined ? nullptr : it->second.get();
 }
 
-const StructDef& OmgIdlSchema::root(std::string_view qualified_name) const {
+const StructDef& MessageSchema::root(std::string_view qualified_name) const {
   if (const StructDef* s = find_struct(qualified_name)) return *s;
   std::string defined;
   for (const StructDef* s : struct_order_) defined += (defined.empty() ? "" : ", ") + s->name;
@@ -731,11 +741,11 @@ const StructDef& OmgIdlSchema::root(std::string_view qualified_name) const {
                     0, 0, std::string(qualified_name));
 }
 
-const EnumDef* OmgIdlSchema::find_enum(std::string_view qualified_name) const {
+const EnumDef* MessageSchema::find_enum(std::string_view qualified_name) const {
   const auto it = enums_.find(normalized_name(qualified_name));
   return it == enums_.end() ? nullptr : it->second.get();
 }
 
-std::vector<const StructDef*> OmgIdlSchema::structs() const { return struct_order_; }
+std::vector<const StructDef*> MessageSchema::structs() const { return struct_order_; }
 
 }  // namespace gpipm::bag
