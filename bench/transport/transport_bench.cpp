@@ -8,8 +8,8 @@
 // Human-readable lines go to stdout, and every figure also as "RESULT key=value" for run.sh to collect.
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <sys/mman.h>
 
@@ -31,9 +31,9 @@
 
 namespace {
 
-using gpipm_interfaces::msg::PointCloud2;
-using gpipm_interfaces::msg::PointField;
-using StringMsg = gpipm_interfaces::msg::String;
+using sensor_msgs::msg::PointCloud2;
+using sensor_msgs::msg::PointField;
+using StringMsg = std_msgs::msg::String;
 
 constexpr uint32_t kWidth = 640;
 constexpr uint32_t kHeight = 480;

@@ -6,8 +6,8 @@
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm/transforms.hpp>
-#include <gpipm_interfaces/msg/joint_state.hpp>
-#include <gpipm_interfaces/msg/log.hpp>
+#include <sensor_msgs/msg/joint_state.hpp>
+#include <rcl_interfaces/msg/log.hpp>
 
 #include <fstream>
 #include <mutex>
@@ -18,7 +18,6 @@
 
 using namespace std::chrono_literals;
 namespace calibration = gpipm::calibration;
-namespace msg = gpipm_interfaces::msg;
 
 namespace {
 
@@ -65,18 +64,18 @@ TEST_F(CameraExtrinsicsTest, PublishesTheCameraTransformsOfEachJointState) {
   gpipm::Node probe("extrinsics_probe", "/", quiet());
   gpipm::TransformBuffer buffer;
   gpipm::TransformListener listener(probe, buffer);
-  auto joints = probe.create_publisher<msg::JointState>("joint_states", gpipm::QoS::reliable(10));
+  auto joints = probe.create_publisher<sensor_msgs::msg::JointState>("joint_states", gpipm::QoS::reliable(10));
   std::mutex mutex;
   std::vector<std::string> errors;
-  auto logs = probe.create_subscription<msg::Log>("/rosout", gpipm::QoS::reliable(100), [&](const msg::Log& m) {
+  auto logs = probe.create_subscription<rcl_interfaces::msg::Log>("/rosout", gpipm::QoS::reliable(100), [&](const rcl_interfaces::msg::Log& m) {
     std::lock_guard<std::mutex> lock(mutex);
-    if (m.level == msg::Log::ERROR) errors.push_back(m.msg);
+    if (m.level == rcl_interfaces::msg::Log::ERROR) errors.push_back(m.msg);
   });
   gpipm::SingleThreadedExecutor executor;
   executor.add_node(*component);
   executor.add_node(probe);
 
-  msg::JointState state;
+  sensor_msgs::msg::JointState state;
   state.header.stamp.sec = 5;
   state.name = {"arm_joint", "head_tilt", "head_pan"};
   state.position = {1.0, -0.2, 0.3};
@@ -97,7 +96,7 @@ TEST_F(CameraExtrinsicsTest, PublishesTheCameraTransformsOfEachJointState) {
     EXPECT_LT(calibration::rotation_difference_deg(t.transform, expected), 1e-6) << to_string(camera);
   }
 
-  msg::JointState partial;
+  sensor_msgs::msg::JointState partial;
   partial.name = {"head_pan"};
   partial.position = {0.1};
   const bool reported = executor.spin_until(

@@ -9,21 +9,20 @@
 
 namespace gpipm_perception {
 
-namespace msg = gpipm_interfaces::msg;
 
-msg::PointCloud2 load_pcd(const std::string& path) {
+sensor_msgs::msg::PointCloud2 load_pcd(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw CloudError("PCD file '" + path + "' does not exist");
   pcl::PCLPointCloud2 pc;
   pcl::PCDReader reader;
   // PCL prints its own diagnostics to stderr; the return code is what we act on.
   if (reader.read(path, pc) < 0) throw CloudError("cannot read PCD file '" + path + "' (malformed header or data)");
-  msg::PointCloud2 m;
+  sensor_msgs::msg::PointCloud2 m;
   m.header.frame_id = pc.header.frame_id;
   m.height = pc.height;
   m.width = pc.width;
   for (const auto& f : pc.fields) {
-    msg::PointField mf;
+    sensor_msgs::msg::PointField mf;
     mf.name = f.name;
     mf.offset = f.offset;
     mf.datatype = f.datatype;
@@ -42,16 +41,16 @@ msg::PointCloud2 load_pcd(const std::string& path) {
 namespace {
 uint32_t field_size(uint8_t datatype) {
   switch (datatype) {
-    case msg::PointField::INT8: case msg::PointField::UINT8: return 1;
-    case msg::PointField::INT16: case msg::PointField::UINT16: return 2;
-    case msg::PointField::INT32: case msg::PointField::UINT32: case msg::PointField::FLOAT32: return 4;
-    case msg::PointField::FLOAT64: return 8;
+    case sensor_msgs::msg::PointField::INT8: case sensor_msgs::msg::PointField::UINT8: return 1;
+    case sensor_msgs::msg::PointField::INT16: case sensor_msgs::msg::PointField::UINT16: return 2;
+    case sensor_msgs::msg::PointField::INT32: case sensor_msgs::msg::PointField::UINT32: case sensor_msgs::msg::PointField::FLOAT32: return 4;
+    case sensor_msgs::msg::PointField::FLOAT64: return 8;
     default: return 0;
   }
 }
 }  // namespace
 
-void validate_cloud(const msg::PointCloud2& c, const std::string& what) {
+void validate_cloud(const sensor_msgs::msg::PointCloud2& c, const std::string& what) {
   for (const auto& f : c.fields) {
     const uint32_t size = field_size(f.datatype);
     if (size == 0)
@@ -70,10 +69,10 @@ void validate_cloud(const msg::PointCloud2& c, const std::string& what) {
                      std::to_string(expected));
 }
 
-size_t count_finite_points(const msg::PointCloud2& c) {
+size_t count_finite_points(const sensor_msgs::msg::PointCloud2& c) {
   int ox = -1, oy = -1, oz = -1;
   for (const auto& f : c.fields) {
-    if (f.datatype != msg::PointField::FLOAT32) continue;
+    if (f.datatype != sensor_msgs::msg::PointField::FLOAT32) continue;
     if (f.name == "x") ox = static_cast<int>(f.offset);
     if (f.name == "y") oy = static_cast<int>(f.offset);
     if (f.name == "z") oz = static_cast<int>(f.offset);
@@ -94,14 +93,14 @@ size_t count_finite_points(const msg::PointCloud2& c) {
   return n;
 }
 
-void set_xyz_color_layout(msg::PointCloud2& cloud, const char* color_name, uint8_t color_datatype) {
+void set_xyz_color_layout(sensor_msgs::msg::PointCloud2& cloud, const char* color_name, uint8_t color_datatype) {
   cloud.fields.clear();
   const char* names[] = {"x", "y", "z", color_name};
   for (uint32_t i = 0; i < 4; ++i) {
-    msg::PointField f;
+    sensor_msgs::msg::PointField f;
     f.name = names[i];
     f.offset = 4 * i;
-    f.datatype = i < 3 ? msg::PointField::FLOAT32 : color_datatype;
+    f.datatype = i < 3 ? sensor_msgs::msg::PointField::FLOAT32 : color_datatype;
     f.count = 1;
     cloud.fields.push_back(std::move(f));
   }

@@ -5,30 +5,29 @@
 
 namespace gpipm_perception {
 
-namespace msg = gpipm_interfaces::msg;
 
 namespace {
 
-const msg::PointField* find_field(const msg::PointCloud2& cloud, const std::string& name) {
+const sensor_msgs::msg::PointField* find_field(const sensor_msgs::msg::PointCloud2& cloud, const std::string& name) {
   for (const auto& f : cloud.fields)
     if (f.name == name) return &f;
   return nullptr;
 }
 
-uint32_t float_field_offset(const msg::PointCloud2& cloud, const std::string& name) {
-  const msg::PointField* f = find_field(cloud, name);
+uint32_t float_field_offset(const sensor_msgs::msg::PointCloud2& cloud, const std::string& name) {
+  const sensor_msgs::msg::PointField* f = find_field(cloud, name);
   if (!f) throw CloudError("cloud has no field '" + name + "'");
-  if (f->datatype != msg::PointField::FLOAT32 || f->count > 1)
+  if (f->datatype != sensor_msgs::msg::PointField::FLOAT32 || f->count > 1)
     throw CloudError("cloud field '" + name + "' must be one FLOAT32, found datatype " +
                      std::to_string(f->datatype) + " count " + std::to_string(f->count));
   return f->offset;
 }
 
-std::optional<uint32_t> colour_field_offset(const msg::PointCloud2& cloud, bool& has_alpha) {
+std::optional<uint32_t> colour_field_offset(const sensor_msgs::msg::PointCloud2& cloud, bool& has_alpha) {
   for (const char* name : {"rgba", "rgb"}) {
-    const msg::PointField* f = find_field(cloud, name);
+    const sensor_msgs::msg::PointField* f = find_field(cloud, name);
     if (!f) continue;
-    if ((f->datatype != msg::PointField::FLOAT32 && f->datatype != msg::PointField::UINT32) || f->count > 1)
+    if ((f->datatype != sensor_msgs::msg::PointField::FLOAT32 && f->datatype != sensor_msgs::msg::PointField::UINT32) || f->count > 1)
       throw CloudError(std::string("cloud field '") + name + "' must be one FLOAT32 or UINT32, found datatype " +
                        std::to_string(f->datatype) + " count " + std::to_string(f->count));
     has_alpha = std::string(name) == "rgba";
@@ -39,7 +38,7 @@ std::optional<uint32_t> colour_field_offset(const msg::PointCloud2& cloud, bool&
 
 }  // namespace
 
-pcl::PointCloud<pcl::PointXYZRGBA>::Ptr to_pcl(const msg::PointCloud2& cloud) {
+pcl::PointCloud<pcl::PointXYZRGBA>::Ptr to_pcl(const sensor_msgs::msg::PointCloud2& cloud) {
   validate_cloud(cloud);
   if (cloud.is_bigendian) throw CloudError("cloud is big-endian; only little-endian data is supported");
   const uint32_t ox = float_field_offset(cloud, "x");
@@ -74,15 +73,15 @@ pcl::PointCloud<pcl::PointXYZRGBA>::Ptr to_pcl(const msg::PointCloud2& cloud) {
   return out;
 }
 
-msg::PointCloud2 to_message(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const std::string& frame_id) {
+sensor_msgs::msg::PointCloud2 to_message(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const std::string& frame_id) {
   if (cloud.size() != static_cast<size_t>(cloud.width) * cloud.height)
     throw CloudError("PCL cloud has " + std::to_string(cloud.size()) + " points but width " +
                      std::to_string(cloud.width) + " x height " + std::to_string(cloud.height));
-  msg::PointCloud2 m;
+  sensor_msgs::msg::PointCloud2 m;
   m.header.frame_id = frame_id;
   m.width = cloud.width;
   m.height = cloud.height;
-  set_xyz_color_layout(m, "rgba", msg::PointField::UINT32);
+  set_xyz_color_layout(m, "rgba", sensor_msgs::msg::PointField::UINT32);
   m.row_step = m.point_step * m.width;
   m.is_bigendian = false;
   m.is_dense = cloud.is_dense;

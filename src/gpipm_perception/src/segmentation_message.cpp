@@ -10,8 +10,8 @@ namespace msg = gpipm_interfaces::msg;
 
 namespace {
 
-msg::Point point(const Eigen::Vector3f& p) {
-  msg::Point out;
+geometry_msgs::msg::Point point(const Eigen::Vector3f& p) {
+  geometry_msgs::msg::Point out;
   out.x = p.x();
   out.y = p.y();
   out.z = p.z();
@@ -35,7 +35,7 @@ msg::BoundingBox3D box(const OrientedBox& b) {
 }  // namespace
 
 msg::SegmentedObjects to_message(const TableSegmentation& s, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
-                                 const msg::Header& header) {
+                                 const std_msgs::msg::Header& header) {
   msg::SegmentedObjects out;
   out.header = header;
   out.table_plane.a = s.plane[0];

@@ -12,7 +12,6 @@
 
 namespace gpipm_perception {
 
-namespace msg = gpipm_interfaces::msg;
 
 namespace {
 
@@ -71,7 +70,7 @@ float pack_rgb(uint32_t rgb) {
 
 }  // namespace
 
-msg::PointCloud2 make_synthetic_tabletop(const SyntheticTabletopOptions& opt) {
+sensor_msgs::msg::PointCloud2 make_synthetic_tabletop(const SyntheticTabletopOptions& opt) {
   // World: table top at z = 0 spanning x in [-0.6, 0.6], y in [-0.4, 0.5]; camera 0.9 m above, 0.8 m back.
   const Eigen::Vector3d eye(0, -0.8, 0.9), target(0, 0.1, 0);
   const Eigen::Vector3d fwd = (target - eye).normalized();
@@ -103,11 +102,11 @@ msg::PointCloud2 make_synthetic_tabletop(const SyntheticTabletopOptions& opt) {
     }
   }
 
-  msg::PointCloud2 m;
+  sensor_msgs::msg::PointCloud2 m;
   m.header.frame_id = "camera_optical";
   m.width = opt.width;
   m.height = opt.height;
-  set_xyz_color_layout(m, "rgb", msg::PointField::FLOAT32);
+  set_xyz_color_layout(m, "rgb", sensor_msgs::msg::PointField::FLOAT32);
   m.row_step = m.point_step * m.width;
   m.data.resize(static_cast<size_t>(m.row_step) * m.height);
   m.is_dense = false;

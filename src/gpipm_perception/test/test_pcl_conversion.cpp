@@ -10,7 +10,6 @@
 #include "gpipm_perception/synthetic_tabletop.hpp"
 
 using namespace gpipm_perception;
-namespace msg = gpipm_interfaces::msg;
 namespace fs = std::filesystem;
 
 namespace {
@@ -21,8 +20,8 @@ std::string data_dir() {
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, 4) == 0; }
 
-msg::PointField field(const std::string& name, uint32_t offset, uint8_t type) {
-  msg::PointField f;
+sensor_msgs::msg::PointField field(const std::string& name, uint32_t offset, uint8_t type) {
+  sensor_msgs::msg::PointField f;
   f.name = name;
   f.offset = offset;
   f.datatype = type;
@@ -31,12 +30,12 @@ msg::PointField field(const std::string& name, uint32_t offset, uint8_t type) {
 }
 
 // Two points in a deliberately odd 24-byte layout: rgba first, z before x, padding between.
-msg::PointCloud2 odd_layout() {
-  msg::PointCloud2 m;
+sensor_msgs::msg::PointCloud2 odd_layout() {
+  sensor_msgs::msg::PointCloud2 m;
   m.width = 2;
   m.height = 1;
-  m.fields = {field("rgba", 0, msg::PointField::UINT32), field("z", 4, msg::PointField::FLOAT32),
-              field("x", 12, msg::PointField::FLOAT32), field("y", 20, msg::PointField::FLOAT32)};
+  m.fields = {field("rgba", 0, sensor_msgs::msg::PointField::UINT32), field("z", 4, sensor_msgs::msg::PointField::FLOAT32),
+              field("x", 12, sensor_msgs::msg::PointField::FLOAT32), field("y", 20, sensor_msgs::msg::PointField::FLOAT32)};
   m.point_step = 24;
   m.row_step = 48;
   m.data.assign(48, 0);
@@ -52,7 +51,7 @@ msg::PointCloud2 odd_layout() {
   return m;
 }
 
-void expect_cloud_error(const msg::PointCloud2& m, const std::string& fragment) {
+void expect_cloud_error(const sensor_msgs::msg::PointCloud2& m, const std::string& fragment) {
   try {
     to_pcl(m);
     FAIL() << "no error, expected one mentioning '" << fragment << "'";
@@ -63,12 +62,12 @@ void expect_cloud_error(const msg::PointCloud2& m, const std::string& fragment) 
 }  // namespace
 
 TEST(PclConversion, SyntheticRoundTripKeepsEveryPointAndTheOrganization) {
-  const msg::PointCloud2 original = make_synthetic_tabletop();
+  const sensor_msgs::msg::PointCloud2 original = make_synthetic_tabletop();
   const auto cloud = to_pcl(original);
   ASSERT_EQ(cloud->width, 640u);
   ASSERT_EQ(cloud->height, 480u);
   EXPECT_TRUE(cloud->isOrganized());
-  const msg::PointCloud2 message = to_message(*cloud, "camera_optical");
+  const sensor_msgs::msg::PointCloud2 message = to_message(*cloud, "camera_optical");
   EXPECT_EQ(message.header.frame_id, "camera_optical");
   EXPECT_NO_THROW(validate_cloud(message));
   const auto back = to_pcl(message);
@@ -86,7 +85,7 @@ TEST(PclConversion, SyntheticRoundTripKeepsEveryPointAndTheOrganization) {
 }
 
 TEST(PclConversion, RgbFieldGivesItsColourWithOpaqueAlpha) {
-  const msg::PointCloud2 m = make_synthetic_tabletop();
+  const sensor_msgs::msg::PointCloud2 m = make_synthetic_tabletop();
   const auto cloud = to_pcl(m);
   bool saw_table = false;
   for (size_t i = 0; i < cloud->size(); ++i) {
@@ -116,7 +115,7 @@ TEST(PclConversion, FieldsAreFoundByNameAtAnyOffset) {
 }
 
 TEST(PclConversion, MissingColourIsWhite) {
-  msg::PointCloud2 m = odd_layout();
+  sensor_msgs::msg::PointCloud2 m = odd_layout();
   m.fields.erase(m.fields.begin());  // drop rgba
   const auto cloud = to_pcl(m);
   for (const auto& p : cloud->points) {
@@ -127,16 +126,16 @@ TEST(PclConversion, MissingColourIsWhite) {
 }
 
 TEST(PclConversion, BadCloudsAreErrorsNamingTheProblem) {
-  msg::PointCloud2 m = odd_layout();
+  sensor_msgs::msg::PointCloud2 m = odd_layout();
   m.fields.erase(m.fields.begin() + 2);  // no x
   expect_cloud_error(m, "'x'");
 
   m = odd_layout();
-  m.fields[1].datatype = msg::PointField::FLOAT64;  // z 8 bytes wide
+  m.fields[1].datatype = sensor_msgs::msg::PointField::FLOAT64;  // z 8 bytes wide
   expect_cloud_error(m, "'z'");
 
   m = odd_layout();
-  m.fields[0].datatype = msg::PointField::UINT16;
+  m.fields[0].datatype = sensor_msgs::msg::PointField::UINT16;
   expect_cloud_error(m, "'rgba'");
 
   m = odd_layout();
@@ -164,7 +163,7 @@ TEST(PclConversion, RealScenesConvert) {
   for (const char* name : {"scenes/pcl/table_scene_mug_stereo_textured.pcd", "scenes/mosd/test0.pcd"}) {
     const fs::path p = fs::path(data_dir()) / name;
     if (!fs::exists(p)) GTEST_SKIP() << "GPIPM_DATA not available (" << p << " missing)";
-    const msg::PointCloud2 m = load_pcd(p.string());
+    const sensor_msgs::msg::PointCloud2 m = load_pcd(p.string());
     const auto cloud = to_pcl(m);
     EXPECT_EQ(cloud->width, 640u) << name;
     EXPECT_EQ(cloud->height, 480u) << name;

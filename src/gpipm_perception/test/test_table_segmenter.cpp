@@ -19,7 +19,6 @@
 
 using namespace gpipm_perception;
 using namespace gpipm_perception::test;
-namespace msg = gpipm_interfaces::msg;
 namespace fs = std::filesystem;
 using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 
@@ -63,8 +62,8 @@ void expect_consistent(const Cloud& cloud, const TableSegmentation& r) {
 }
 
 // Labels of an mOSD scene: 0 no depth, 1..9 table, 10*k..10*k+9 object k.
-std::vector<uint32_t> labels_of(const msg::PointCloud2& m) {
-  const msg::PointField* f = nullptr;
+std::vector<uint32_t> labels_of(const sensor_msgs::msg::PointCloud2& m) {
+  const sensor_msgs::msg::PointField* f = nullptr;
   for (const auto& x : m.fields)
     if (x.name == "label") f = &x;
   if (!f) throw std::runtime_error("scene has no label field");
@@ -273,7 +272,7 @@ Overall score_mosd(const SegmentationParameters& parameters, const char* title) 
        {"learn0", "test0", "test5", "learn17", "test16", "learn25", "test24", "learn33", "test31", "test36"}) {
     const fs::path p = dir / (std::string(name) + ".pcd");
     if (!fs::exists(p)) continue;
-    const msg::PointCloud2 m = load_pcd(p.string());
+    const sensor_msgs::msg::PointCloud2 m = load_pcd(p.string());
     const auto cloud = to_pcl(m);
     const TableSegmentation r = segmenter.segment(*cloud);
     EXPECT_NE(r.status, SegmentationStatus::no_plane) << name << ": " << r.message;

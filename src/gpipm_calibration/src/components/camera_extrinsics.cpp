@@ -8,7 +8,7 @@
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm/transforms.hpp>
-#include <gpipm_interfaces/msg/joint_state.hpp>
+#include <sensor_msgs/msg/joint_state.hpp>
 
 #include <chrono>
 #include <memory>
@@ -21,7 +21,6 @@
 
 namespace gpipm_calibration {
 
-namespace msg = gpipm_interfaces::msg;
 namespace calibration = gpipm::calibration;
 
 class CameraExtrinsics : public gpipm::Node {
@@ -63,14 +62,14 @@ class CameraExtrinsics : public gpipm::Node {
   void start_chain(const std::string& path) {
     head_ = calibration::read_pan_tilt_head_yaml(path);
     tf_ = std::make_unique<gpipm::TransformBroadcaster>(*this);
-    joints_ = create_subscription<msg::JointState>("joint_states", gpipm::QoS::reliable(10),
-                                                   [this](const msg::JointState& m) { on_joint_state(m); });
+    joints_ = create_subscription<sensor_msgs::msg::JointState>("joint_states", gpipm::QoS::reliable(10),
+                                                   [this](const sensor_msgs::msg::JointState& m) { on_joint_state(m); });
     get_logger().info("%s: %s -> {%s, %s} from joints %s, %s on %s", path.c_str(), head_.base_frame.c_str(),
                       head_.left_camera_frame.c_str(), head_.right_camera_frame.c_str(), head_.pan.name.c_str(),
                       head_.tilt.name.c_str(), joints_->topic_name().c_str());
   }
 
-  void on_joint_state(const msg::JointState& m) {
+  void on_joint_state(const sensor_msgs::msg::JointState& m) {
     std::pair<double, double> q;
     try {
       q = head_.joint_positions(m.name, m.position);
@@ -108,7 +107,7 @@ class CameraExtrinsics : public gpipm::Node {
   calibration::PanTiltHead head_;
   std::unique_ptr<gpipm::TransformBroadcaster> tf_;
   std::unique_ptr<gpipm::StaticTransformBroadcaster> static_tf_;
-  std::shared_ptr<gpipm::Subscription<msg::JointState>> joints_;
+  std::shared_ptr<gpipm::Subscription<sensor_msgs::msg::JointState>> joints_;
   std::string last_error_;
   std::chrono::steady_clock::time_point last_report_{};
   size_t suppressed_ = 0;

@@ -1,7 +1,7 @@
 #pragma once
 // Reading point clouds from PCD files into the PointCloud2 message layout (the same field layout PCL uses), and
 // checking that a cloud message is consistent before anyone indexes into it.
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
 
 #include <stdexcept>
 #include <string>
@@ -14,17 +14,17 @@ class CloudError : public std::runtime_error {
 };
 
 // Throws CloudError naming the file and the reason (missing, unreadable, malformed, inconsistent sizes).
-gpipm_interfaces::msg::PointCloud2 load_pcd(const std::string& path);
+sensor_msgs::msg::PointCloud2 load_pcd(const std::string& path);
 
 // Throws CloudError describing the first inconsistency (width*height vs data size, point_step vs fields,
 // row_step, fields past the point end). `what` names the cloud in the message.
-void validate_cloud(const gpipm_interfaces::msg::PointCloud2& cloud, const std::string& what = "cloud");
+void validate_cloud(const sensor_msgs::msg::PointCloud2& cloud, const std::string& what = "cloud");
 
 // The 16-byte point layout PCL uses for coloured clouds: x, y, z FLOAT32 at 0, 4, 8 and a 4-byte colour field
 // `color_name` ("rgb" or "rgba") of type `color_datatype` at 12. Sets fields and point_step, nothing else.
-void set_xyz_color_layout(gpipm_interfaces::msg::PointCloud2& cloud, const char* color_name, uint8_t color_datatype);
+void set_xyz_color_layout(sensor_msgs::msg::PointCloud2& cloud, const char* color_name, uint8_t color_datatype);
 
 // Points whose x, y and z are all finite (a PCL/ROS cloud marks missing depth with NaN).
-size_t count_finite_points(const gpipm_interfaces::msg::PointCloud2& cloud);
+size_t count_finite_points(const sensor_msgs::msg::PointCloud2& cloud);
 
 }  // namespace gpipm_perception

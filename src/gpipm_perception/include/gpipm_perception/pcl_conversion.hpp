@@ -1,6 +1,6 @@
 #pragma once
 // Conversion between the PointCloud2 message and PCL's PointXYZRGBA cloud, the type the segmentation works on.
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -14,10 +14,10 @@ namespace gpipm_perception {
 // Keeps width and height (an organized cloud stays organized). Fields x, y, z must be FLOAT32; the colour comes
 // from a 4-byte field named "rgb" or "rgba" (FLOAT32 or UINT32, the packed PCL layout); without one every point
 // is white. Throws CloudError naming what is wrong (inconsistent sizes, missing or mistyped field, big-endian data).
-pcl::PointCloud<pcl::PointXYZRGBA>::Ptr to_pcl(const gpipm_interfaces::msg::PointCloud2& cloud);
+pcl::PointCloud<pcl::PointXYZRGBA>::Ptr to_pcl(const sensor_msgs::msg::PointCloud2& cloud);
 
 // A dense 16-byte layout: x y z FLOAT32 at 0, 4, 8 and rgba UINT32 at 12. Width, height and is_dense are kept.
-gpipm_interfaces::msg::PointCloud2 to_message(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
+sensor_msgs::msg::PointCloud2 to_message(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                                               const std::string& frame_id);
 
 }  // namespace gpipm_perception

@@ -14,6 +14,6 @@ namespace gpipm_perception {
 // Object ids are 1, 2, ... in the segmentation's order (nearest first). Timings are the segmentation's stages.
 gpipm_interfaces::msg::SegmentedObjects to_message(const TableSegmentation& segmentation,
                                                   const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
-                                                  const gpipm_interfaces::msg::Header& header);
+                                                  const std_msgs::msg::Header& header);
 
 }  // namespace gpipm_perception

@@ -2,7 +2,7 @@
 // A tabletop cloud made without any file: an organized 640x480 x y z rgb cloud, as a Kinect-like camera 1 m
 // above and in front of a table would see it, with a few boxes and cylinders on the table. It lets the demo
 // run with no download; the simulator (gpipm_sim) replaces it with rendered worlds.
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
 
 #include <cstdint>
 
@@ -16,6 +16,6 @@ struct SyntheticTabletopOptions {
   double fx = 525.0, fy = 525.0;  // Kinect-class focal length in pixels
 };
 
-gpipm_interfaces::msg::PointCloud2 make_synthetic_tabletop(const SyntheticTabletopOptions& options = {});
+sensor_msgs::msg::PointCloud2 make_synthetic_tabletop(const SyntheticTabletopOptions& options = {});
 
 }  // namespace gpipm_perception

@@ -2,8 +2,8 @@
 // `report_period` seconds, as a log line and on ~/report.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <cstdio>
 #include <mutex>
@@ -12,7 +12,6 @@
 
 namespace gpipm_perception {
 
-namespace msg = gpipm_interfaces::msg;
 
 class CloudMonitor : public gpipm::Node {
  public:
@@ -20,15 +19,15 @@ class CloudMonitor : public gpipm::Node {
     const double period = declare_parameter<double>("report_period", 1.0, "seconds between reports");
     validate_ = declare_parameter<bool>("validate", true, "check every cloud's sizes and count finite points");
     if (!(period > 0)) throw std::invalid_argument("parameter report_period must be positive");
-    report_pub_ = create_publisher<msg::String>("~/report", gpipm::QoS::reliable(10));
-    sub_ = create_subscription<msg::PointCloud2>("cloud", gpipm::QoS::reliable(2),
-                                                 [this](const std::shared_ptr<const msg::PointCloud2>& c) { on(*c); });
+    report_pub_ = create_publisher<std_msgs::msg::String>("~/report", gpipm::QoS::reliable(10));
+    sub_ = create_subscription<sensor_msgs::msg::PointCloud2>("cloud", gpipm::QoS::reliable(2),
+                                                 [this](const std::shared_ptr<const sensor_msgs::msg::PointCloud2>& c) { on(*c); });
     timer_ = create_wall_timer(std::chrono::nanoseconds(static_cast<int64_t>(period * 1e9)), [this] { report(); });
     window_start_ = gpipm::steady_now();
   }
 
  private:
-  void on(const msg::PointCloud2& c) {
+  void on(const sensor_msgs::msg::PointCloud2& c) {
     size_t finite = c.width * c.height;
     if (validate_) {
       try {
@@ -60,7 +59,7 @@ class CloudMonitor : public gpipm::Node {
                   count_ ? 1e3 * age_sum_ / count_ : 0.0, static_cast<unsigned long long>(total_),
                   static_cast<unsigned long long>(rejected_));
     get_logger().info("%s", line);
-    msg::String s;
+    std_msgs::msg::String s;
     s.data = line;
     report_pub_->publish(std::move(s));
     count_ = 0;
@@ -75,8 +74,8 @@ class CloudMonitor : public gpipm::Node {
   double bytes_ = 0, age_sum_ = 0;
   size_t last_points_ = 0, last_size_ = 0;
   gpipm::Time window_start_;
-  std::shared_ptr<gpipm::Publisher<msg::String>> report_pub_;
-  std::shared_ptr<gpipm::Subscription<msg::PointCloud2>> sub_;
+  std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> report_pub_;
+  std::shared_ptr<gpipm::Subscription<sensor_msgs::msg::PointCloud2>> sub_;
   std::shared_ptr<gpipm::Timer> timer_;
 };
 

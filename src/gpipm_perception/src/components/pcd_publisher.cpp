@@ -2,14 +2,13 @@
 // (parameter `file`) or, when none is given, the built-in synthetic tabletop, so the demo needs no download.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
 
 #include "gpipm_perception/cloud_io.hpp"
 #include "gpipm_perception/synthetic_tabletop.hpp"
 
 namespace gpipm_perception {
 
-namespace msg = gpipm_interfaces::msg;
 
 class PcdPublisher : public gpipm::Node {
  public:
@@ -25,7 +24,7 @@ class PcdPublisher : public gpipm::Node {
     cloud_ = file.empty() ? make_synthetic_tabletop(synthetic) : load_pcd(file);
     if (!frame.empty()) cloud_.header.frame_id = frame;
     if (cloud_.header.frame_id.empty()) cloud_.header.frame_id = "camera_optical";
-    pub_ = create_publisher<msg::PointCloud2>("cloud", reliable ? gpipm::QoS::reliable(2) : gpipm::QoS::sensor_data());
+    pub_ = create_publisher<sensor_msgs::msg::PointCloud2>("cloud", reliable ? gpipm::QoS::reliable(2) : gpipm::QoS::sensor_data());
     timer_ = create_wall_timer(std::chrono::nanoseconds(static_cast<int64_t>(1e9 / rate)), [this] { tick(); });
     get_logger().info("publishing %s (%ux%u, %zu bytes) on %s at %.1f Hz",
                       file.empty() ? "the synthetic tabletop" : file.c_str(), cloud_.width, cloud_.height,
@@ -34,15 +33,15 @@ class PcdPublisher : public gpipm::Node {
 
  private:
   void tick() {
-    auto m = std::make_shared<msg::PointCloud2>(cloud_);
+    auto m = std::make_shared<sensor_msgs::msg::PointCloud2>(cloud_);
     const auto [sec, nsec] = now().to_sec_nanosec();
     m->header.stamp.sec = sec;
     m->header.stamp.nanosec = nsec;
-    pub_->publish(std::shared_ptr<const msg::PointCloud2>(std::move(m)));
+    pub_->publish(std::shared_ptr<const sensor_msgs::msg::PointCloud2>(std::move(m)));
   }
 
-  msg::PointCloud2 cloud_;
-  std::shared_ptr<gpipm::Publisher<msg::PointCloud2>> pub_;
+  sensor_msgs::msg::PointCloud2 cloud_;
+  std::shared_ptr<gpipm::Publisher<sensor_msgs::msg::PointCloud2>> pub_;
   std::shared_ptr<gpipm::Timer> timer_;
 };
 

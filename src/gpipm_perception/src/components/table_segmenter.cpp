@@ -4,7 +4,7 @@
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm/transforms.hpp>
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
 #include <gpipm_interfaces/msg/segmented_objects.hpp>
 
 #include <chrono>
@@ -34,8 +34,8 @@ class TableSegmenter : public gpipm::Node {
     if (!workspace_frame_.empty()) listener_ = std::make_unique<gpipm::TransformListener>(*this, transforms_);
     pub_ = create_publisher<msg::SegmentedObjects>("objects", gpipm::QoS::reliable(5));
     // Best effort accepts reliable and best-effort cloud publishers alike.
-    sub_ = create_subscription<msg::PointCloud2>("cloud", gpipm::QoS::sensor_data(),
-                                                 [this](const msg::PointCloud2& m) { segment(m); });
+    sub_ = create_subscription<sensor_msgs::msg::PointCloud2>("cloud", gpipm::QoS::sensor_data(),
+                                                 [this](const sensor_msgs::msg::PointCloud2& m) { segment(m); });
     get_logger().info("workspace box [%.2f %.2f %.2f] .. [%.2f %.2f %.2f] in %s, voxel %.3f m", parameters_.workspace_min.x(),
                       parameters_.workspace_min.y(), parameters_.workspace_min.z(), parameters_.workspace_max.x(),
                       parameters_.workspace_max.y(), parameters_.workspace_max.z(),
@@ -44,7 +44,7 @@ class TableSegmenter : public gpipm::Node {
   ~TableSegmenter() override { stop_callbacks(); }
 
  private:
-  void segment(const msg::PointCloud2& in) {
+  void segment(const sensor_msgs::msg::PointCloud2& in) {
     const auto start = Clock::now();
     SegmentationParameters p = parameters_;
     if (!workspace_frame_.empty()) {
@@ -91,7 +91,7 @@ class TableSegmenter : public gpipm::Node {
   std::unique_ptr<gpipm::TransformListener> listener_;
   SegmentationStatus last_status_ = SegmentationStatus::ok;
   std::shared_ptr<gpipm::Publisher<msg::SegmentedObjects>> pub_;
-  std::shared_ptr<gpipm::Subscription<msg::PointCloud2>> sub_;
+  std::shared_ptr<gpipm::Subscription<sensor_msgs::msg::PointCloud2>> sub_;
 };
 
 }  // namespace gpipm_perception::components

@@ -4,14 +4,14 @@
 
 namespace gpipm::sim::messages {
 
-void to_cloud(const RgbdFrame& frame, const msg::Header& header, msg::PointCloud2& c) {
+void to_cloud(const RgbdFrame& frame, const std_msgs::msg::Header& header, sensor_msgs::msg::PointCloud2& c) {
   c.header = header;
   c.height = frame.cloud.height;
   c.width = frame.cloud.width;
   const char* names[] = {"x", "y", "z", "rgba"};
   c.fields.resize(4);
   for (uint32_t i = 0; i < 4; ++i) {
-    msg::PointField& f = c.fields[i];
+    sensor_msgs::msg::PointField& f = c.fields[i];
     f.name = names[i];
     f.offset = 4 * i;
     f.datatype = i < 3 ? 7 : 6;  // FLOAT32, UINT32
@@ -33,8 +33,8 @@ void to_cloud(const RgbdFrame& frame, const msg::Header& header, msg::PointCloud
 
 namespace {
 
-void image(const RgbdFrame& frame, const msg::Header& header, const char* encoding, uint32_t bytes_per_pixel,
-           msg::Image& m) {
+void image(const RgbdFrame& frame, const std_msgs::msg::Header& header, const char* encoding, uint32_t bytes_per_pixel,
+           sensor_msgs::msg::Image& m) {
   m.header = header;
   m.height = static_cast<uint32_t>(frame.height());
   m.width = static_cast<uint32_t>(frame.width());
@@ -46,7 +46,7 @@ void image(const RgbdFrame& frame, const msg::Header& header, const char* encodi
 
 }  // namespace
 
-void to_colour_image(const RgbdFrame& frame, const msg::Header& header, msg::Image& m) {
+void to_colour_image(const RgbdFrame& frame, const std_msgs::msg::Header& header, sensor_msgs::msg::Image& m) {
   image(frame, header, "rgb8", 3, m);
   for (size_t i = 0; i < frame.colour.size(); ++i) {
     m.data[3 * i] = frame.colour[i].r;
@@ -55,18 +55,18 @@ void to_colour_image(const RgbdFrame& frame, const msg::Header& header, msg::Ima
   }
 }
 
-void to_depth_image(const RgbdFrame& frame, const msg::Header& header, msg::Image& m) {
+void to_depth_image(const RgbdFrame& frame, const std_msgs::msg::Header& header, sensor_msgs::msg::Image& m) {
   image(frame, header, "32FC1", 4, m);
   std::memcpy(m.data.data(), frame.depth.data(), frame.depth.size() * sizeof(float));
 }
 
-void to_id_image(const RgbdFrame& frame, const msg::Header& header, msg::Image& m) {
+void to_id_image(const RgbdFrame& frame, const std_msgs::msg::Header& header, sensor_msgs::msg::Image& m) {
   image(frame, header, "32SC1", 4, m);
   std::memcpy(m.data.data(), frame.object_id.data(), frame.object_id.size() * sizeof(int32_t));
 }
 
-msg::CameraInfo to_camera_info(const CameraIntrinsics& in, const msg::Header& header) {
-  msg::CameraInfo c;
+sensor_msgs::msg::CameraInfo to_camera_info(const CameraIntrinsics& in, const std_msgs::msg::Header& header) {
+  sensor_msgs::msg::CameraInfo c;
   c.header = header;
   c.height = static_cast<uint32_t>(in.height);
   c.width = static_cast<uint32_t>(in.width);

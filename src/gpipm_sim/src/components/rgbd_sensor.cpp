@@ -6,7 +6,7 @@
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm/transforms.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <mutex>
 #include <optional>
@@ -17,7 +17,6 @@
 
 namespace gpipm_sim {
 
-namespace msg = gpipm_interfaces::msg;
 namespace sim = gpipm::sim;
 
 class RgbdSensor : public gpipm::Node {
@@ -37,17 +36,17 @@ class RgbdSensor : public gpipm::Node {
     camera_.emplace(sim::CameraIntrinsics{}, Eigen::Isometry3d::Identity(), noise_options, static_cast<uint64_t>(seed));
     // Frames are megabytes, every cycle: serialized into pooled blocks, not a fresh block per frame.
     const gpipm::PublisherOptions frames{true};
-    points_ = create_publisher<msg::PointCloud2>("points", gpipm::QoS::reliable(2), frames);
-    image_ = create_publisher<msg::Image>("image", gpipm::QoS::reliable(2), frames);
-    depth_ = create_publisher<msg::Image>("depth", gpipm::QoS::reliable(2), frames);
-    ids_ = create_publisher<msg::Image>("ground_truth", gpipm::QoS::reliable(2), frames);
-    info_ = create_publisher<msg::CameraInfo>("camera_info", gpipm::QoS::latched());
+    points_ = create_publisher<sensor_msgs::msg::PointCloud2>("points", gpipm::QoS::reliable(2), frames);
+    image_ = create_publisher<sensor_msgs::msg::Image>("image", gpipm::QoS::reliable(2), frames);
+    depth_ = create_publisher<sensor_msgs::msg::Image>("depth", gpipm::QoS::reliable(2), frames);
+    ids_ = create_publisher<sensor_msgs::msg::Image>("ground_truth", gpipm::QoS::reliable(2), frames);
+    info_ = create_publisher<sensor_msgs::msg::CameraInfo>("camera_info", gpipm::QoS::latched());
     tf_ = std::make_unique<gpipm::StaticTransformBroadcaster>(*this);
-    world_sub_ = create_subscription<msg::String>("world", gpipm::QoS::latched(), [this](const msg::String& m) {
+    world_sub_ = create_subscription<std_msgs::msg::String>("world", gpipm::QoS::latched(), [this](const std_msgs::msg::String& m) {
       on_world(m.data);
     });
-    trigger_sub_ = create_subscription<msg::String>("trigger", gpipm::QoS::reliable(10),
-                                                    [this](const msg::String&) { publish_frame(); });
+    trigger_sub_ = create_subscription<std_msgs::msg::String>("trigger", gpipm::QoS::reliable(10),
+                                                    [this](const std_msgs::msg::String&) { publish_frame(); });
     if (rate > 0)
       timer_ = create_wall_timer(std::chrono::nanoseconds(static_cast<int64_t>(1e9 / rate)), [this] { publish_frame(); });
   }
@@ -75,7 +74,7 @@ class RgbdSensor : public gpipm::Node {
     t.stamp = now();
     t.transform = camera_->pose();
     tf_->send(t);
-    msg::Header h;
+    std_msgs::msg::Header h;
     h.frame_id = frame_id_;
     info_->publish(sim::messages::to_camera_info(camera_->intrinsics(), h));
   }
@@ -86,16 +85,16 @@ class RgbdSensor : public gpipm::Node {
       return;
     }
     camera_->render(*world_, frame_);
-    msg::Header h;
+    std_msgs::msg::Header h;
     h.frame_id = frame_id_;
     const auto [sec, nsec] = now().to_sec_nanosec();
     h.stamp.sec = sec;
     h.stamp.nanosec = nsec;
     // The frame and its messages are the same buffers every time (loan()): megabytes not allocated again.
-    publish_filled(*image_, [&](msg::Image& m) { sim::messages::to_colour_image(frame_, h, m); });
-    publish_filled(*depth_, [&](msg::Image& m) { sim::messages::to_depth_image(frame_, h, m); });
-    publish_filled(*ids_, [&](msg::Image& m) { sim::messages::to_id_image(frame_, h, m); });
-    publish_filled(*points_, [&](msg::PointCloud2& m) { sim::messages::to_cloud(frame_, h, m); });
+    publish_filled(*image_, [&](sensor_msgs::msg::Image& m) { sim::messages::to_colour_image(frame_, h, m); });
+    publish_filled(*depth_, [&](sensor_msgs::msg::Image& m) { sim::messages::to_depth_image(frame_, h, m); });
+    publish_filled(*ids_, [&](sensor_msgs::msg::Image& m) { sim::messages::to_id_image(frame_, h, m); });
+    publish_filled(*points_, [&](sensor_msgs::msg::PointCloud2& m) { sim::messages::to_cloud(frame_, h, m); });
   }
 
   template <class T, class Fill>
@@ -110,11 +109,11 @@ class RgbdSensor : public gpipm::Node {
   std::optional<sim::RgbdCamera> camera_;
   std::optional<sim::World> world_;
   sim::RgbdFrame frame_;
-  std::shared_ptr<gpipm::Publisher<msg::PointCloud2>> points_;
-  std::shared_ptr<gpipm::Publisher<msg::Image>> image_, depth_, ids_;
-  std::shared_ptr<gpipm::Publisher<msg::CameraInfo>> info_;
+  std::shared_ptr<gpipm::Publisher<sensor_msgs::msg::PointCloud2>> points_;
+  std::shared_ptr<gpipm::Publisher<sensor_msgs::msg::Image>> image_, depth_, ids_;
+  std::shared_ptr<gpipm::Publisher<sensor_msgs::msg::CameraInfo>> info_;
   std::unique_ptr<gpipm::StaticTransformBroadcaster> tf_;
-  std::shared_ptr<gpipm::Subscription<msg::String>> world_sub_, trigger_sub_;
+  std::shared_ptr<gpipm::Subscription<std_msgs::msg::String>> world_sub_, trigger_sub_;
   std::shared_ptr<gpipm::Timer> timer_;
 };
 

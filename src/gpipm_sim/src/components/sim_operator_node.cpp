@@ -10,7 +10,7 @@
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/action_result.hpp>
 #include <gpipm_interfaces/msg/sorting_action.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <cmath>
 #include <map>
@@ -52,14 +52,14 @@ class SimOperatorNode : public gpipm::Node {
     sim::OperatorOptions arm;
     if (keep_in_view) arm.view = sim::default_camera_view(world_.table, distance, elevation, azimuth);  // a world file's table may differ from the generator's
     operator_.emplace(static_cast<uint64_t>(seed), arm);
-    world_pub_ = create_publisher<msg::String>("world", gpipm::QoS::latched());
+    world_pub_ = create_publisher<std_msgs::msg::String>("world", gpipm::QoS::latched());
     result_pub_ = create_publisher<msg::ActionResult>("result", gpipm::QoS::reliable(10));
     action_sub_ = create_subscription<msg::SortingAction>("action", gpipm::QoS::reliable(10),
                                                           [this](const msg::SortingAction& a) { on_action(a); });
-    disturb_sub_ = create_subscription<msg::String>("disturb", gpipm::QoS::reliable(10),
-                                                    [this](const msg::String& m) { on_disturb(m.data); });
-    new_world_sub_ = create_subscription<msg::String>("new_world", gpipm::QoS::reliable(10),
-                                                      [this](const msg::String& m) { on_new_world(m.data); });
+    disturb_sub_ = create_subscription<std_msgs::msg::String>("disturb", gpipm::QoS::reliable(10),
+                                                    [this](const std_msgs::msg::String& m) { on_disturb(m.data); });
+    new_world_sub_ = create_subscription<std_msgs::msg::String>("new_world", gpipm::QoS::reliable(10),
+                                                      [this](const std_msgs::msg::String& m) { on_new_world(m.data); });
     publish_world();
     get_logger().info("world '%s' with %zu objects on a %.2f x %.2f m table", world_.name.c_str(),
                       world_.objects.size(), world_.table.size.x(), world_.table.size.y());
@@ -89,7 +89,7 @@ class SimOperatorNode : public gpipm::Node {
   }
 
   void publish_world() {
-    msg::String m;
+    std_msgs::msg::String m;
     m.data = sim::world_to_yaml(world_);
     world_pub_->publish(std::move(m));
   }
@@ -166,12 +166,12 @@ class SimOperatorNode : public gpipm::Node {
   sim::World world_;
   std::optional<sim::SimOperator> operator_;
   double pick_radius_ = 0.08;
-  std::shared_ptr<gpipm::Publisher<msg::String>> world_pub_;
+  std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> world_pub_;
   std::shared_ptr<gpipm::Publisher<msg::ActionResult>> result_pub_;
   std::map<uint64_t, msg::ActionResult> results_;  // every answer given, by action id
   std::shared_ptr<gpipm::Subscription<msg::SortingAction>> action_sub_;
-  std::shared_ptr<gpipm::Subscription<msg::String>> disturb_sub_;
-  std::shared_ptr<gpipm::Subscription<msg::String>> new_world_sub_;
+  std::shared_ptr<gpipm::Subscription<std_msgs::msg::String>> disturb_sub_;
+  std::shared_ptr<gpipm::Subscription<std_msgs::msg::String>> new_world_sub_;
 };
 
 }  // namespace gpipm_sim

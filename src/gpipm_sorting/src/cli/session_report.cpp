@@ -6,7 +6,7 @@
 #include <gpipm/command_line.hpp>
 #include <gpipm_interfaces/msg/class_hypotheses.hpp>
 #include <gpipm_interfaces/msg/cycle_report.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -55,7 +55,7 @@ int report_command(const std::vector<std::string>& args) {
           for (const auto& t : decode_recorded<msg::ClassHypotheses>(m, path).timings)
             perception_ms[t.stage].push_back(t.milliseconds);
         if (m.channel->topic == world_topic)
-          worlds.push_back(sim::parse_world(decode_recorded<msg::String>(m, path).data, path + ":" + world_topic));
+          worlds.push_back(sim::parse_world(decode_recorded<std_msgs::msg::String>(m, path).data, path + ":" + world_topic));
         return true;
       },
       gpipm::bag::ReadOrder::log_time);

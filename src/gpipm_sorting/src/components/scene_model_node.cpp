@@ -13,11 +13,11 @@
 #include <gpipm/transforms.hpp>
 #include <gpipm_interfaces/msg/action_result.hpp>
 #include <gpipm_interfaces/msg/class_hypotheses.hpp>
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
 #include <gpipm_interfaces/msg/scene_state.hpp>
 #include <gpipm_interfaces/msg/segmented_objects.hpp>
 #include <gpipm_interfaces/msg/sorting_action.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <cstdio>
 #include <deque>
@@ -36,7 +36,7 @@ namespace scene = gpipm::scene;
 
 namespace {
 
-int64_t stamp_key(const msg::Time& t) { return int64_t{t.sec} * 1000000000 + t.nanosec; }
+int64_t stamp_key(const builtin_interfaces::msg::Time& t) { return int64_t{t.sec} * 1000000000 + t.nanosec; }
 
 uint8_t status_code(scene::TrackStatus s) {
   switch (s) {
@@ -68,7 +68,7 @@ class SceneModelNode : public gpipm::Node {
     state_pub_ = create_publisher<msg::SceneState>("state", gpipm::QoS::reliable(10));
     // The three parts of a view arrive in any order (the 5 MB cloud often after the small hypotheses computed
     // from it): each is kept by its stamp until the view is complete.
-    points_sub_ = create_subscription<msg::PointCloud2>("points", gpipm::QoS::reliable(3), [this](const msg::PointCloud2& m) {
+    points_sub_ = create_subscription<sensor_msgs::msg::PointCloud2>("points", gpipm::QoS::reliable(3), [this](const sensor_msgs::msg::PointCloud2& m) {
       keep(clouds_, stamp_key(m.header.stamp), m);
       try_integrate(stamp_key(m.header.stamp));
     });
@@ -86,7 +86,7 @@ class SceneModelNode : public gpipm::Node {
                                                           [this](const msg::SortingAction& a) { on_action(a); });
     result_sub_ = create_subscription<msg::ActionResult>("result", gpipm::QoS::reliable(10),
                                                          [this](const msg::ActionResult& r) { on_result(r); });
-    reset_sub_ = create_subscription<msg::String>("reset", gpipm::QoS::reliable(10), [this](const msg::String& m) {
+    reset_sub_ = create_subscription<std_msgs::msg::String>("reset", gpipm::QoS::reliable(10), [this](const std_msgs::msg::String& m) {
       model_.emplace(parameters_);
       clouds_.clear();
       objects_.clear();
@@ -129,7 +129,7 @@ class SceneModelNode : public gpipm::Node {
     hypotheses_.erase(hypotheses_.begin(), std::next(hypotheses));
   }
 
-  void integrate(const msg::PointCloud2& cloud_msg, const msg::SegmentedObjects& seg, const msg::ClassHypotheses& h) {
+  void integrate(const sensor_msgs::msg::PointCloud2& cloud_msg, const msg::SegmentedObjects& seg, const msg::ClassHypotheses& h) {
     const auto cloud = gpipm_perception::to_pcl(cloud_msg);
     const gpipm::StampedTransform t = buffer_.lookup(world_frame_, cloud_msg.header.frame_id, gpipm::Time{});
     std::map<uint32_t, const msg::ClassHypothesis*> by_object;
@@ -240,17 +240,17 @@ class SceneModelNode : public gpipm::Node {
   scene::SceneParameters parameters_;
   std::optional<scene::SceneModel> model_;
   std::vector<std::string> class_names_;
-  std::map<int64_t, msg::PointCloud2> clouds_;
+  std::map<int64_t, sensor_msgs::msg::PointCloud2> clouds_;
   std::map<int64_t, msg::SegmentedObjects> objects_;
   std::map<int64_t, msg::ClassHypotheses> hypotheses_;
   std::map<uint64_t, int> pending_;  // action id -> track id
   std::shared_ptr<gpipm::Publisher<msg::SceneState>> state_pub_;
-  std::shared_ptr<gpipm::Subscription<msg::PointCloud2>> points_sub_;
+  std::shared_ptr<gpipm::Subscription<sensor_msgs::msg::PointCloud2>> points_sub_;
   std::shared_ptr<gpipm::Subscription<msg::SegmentedObjects>> objects_sub_;
   std::shared_ptr<gpipm::Subscription<msg::ClassHypotheses>> hypotheses_sub_;
   std::shared_ptr<gpipm::Subscription<msg::SortingAction>> action_sub_;
   std::shared_ptr<gpipm::Subscription<msg::ActionResult>> result_sub_;
-  std::shared_ptr<gpipm::Subscription<msg::String>> reset_sub_;
+  std::shared_ptr<gpipm::Subscription<std_msgs::msg::String>> reset_sub_;
 };
 
 }  // namespace gpipm_sorting

@@ -20,7 +20,7 @@
 #include <gpipm_interfaces/msg/cycle_report.hpp>
 #include <gpipm_interfaces/msg/scene_state.hpp>
 #include <gpipm_interfaces/msg/sorting_action.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -78,7 +78,7 @@ class SortingCoordinator : public gpipm::Node {
         "resume_grace", 1.5,
         "seconds the required publishers must be back before a paused cycle resumes (the other hosts, such as a "
         "recorder's, find a rejoined host at its next discovery announcement, up to one SPDP interval later)"));
-    trigger_ = create_publisher<msg::String>("trigger", gpipm::QoS::reliable(10));
+    trigger_ = create_publisher<std_msgs::msg::String>("trigger", gpipm::QoS::reliable(10));
     action_ = create_publisher<msg::SortingAction>("action", gpipm::QoS::reliable(10));
     report_ = create_publisher<msg::CycleReport>("report", gpipm::QoS::reliable(50));
     state_sub_ = create_subscription<msg::SceneState>("state", gpipm::QoS::reliable(10),
@@ -87,8 +87,8 @@ class SortingCoordinator : public gpipm::Node {
                                                          [this](const msg::ActionResult& r) { on_result(r); });
     if (required_.empty()) required_ = {state_sub_->topic_name(), result_sub_->topic_name()};
     for (auto& t : required_) t = resolve_name(t);
-    status_ = create_publisher<msg::String>("~/status", gpipm::QoS::latched(1));
-    round_pub_ = create_publisher<msg::String>("round", gpipm::QoS::reliable(10));
+    status_ = create_publisher<std_msgs::msg::String>("~/status", gpipm::QoS::latched(1));
+    round_pub_ = create_publisher<std_msgs::msg::String>("round", gpipm::QoS::reliable(10));
     phase_started_ = Clock::now();
     if (follow_) {
       phase_ = Phase::observing;  // every state is a view to decide on; results only count refusals
@@ -189,7 +189,7 @@ class SortingCoordinator : public gpipm::Node {
   void set_status(const std::string& text) {
     if (text.rfind("paused", 0) == 0 || text.rfind("waiting", 0) == 0) get_logger().warn("%s", text.c_str());
     else get_logger().info("%s", text.c_str());
-    msg::String m;
+    std_msgs::msg::String m;
     m.data = text;
     status_->publish(std::move(m));
   }
@@ -209,7 +209,7 @@ class SortingCoordinator : public gpipm::Node {
   void send_trigger() {
     phase_started_ = Clock::now();
     trigger_time_ = now();
-    msg::String t;
+    std_msgs::msg::String t;
     t.data = "cycle " + std::to_string(cycle_);
     trigger_->publish(std::move(t));
   }
@@ -332,7 +332,7 @@ class SortingCoordinator : public gpipm::Node {
     empty_views_ = 0;
     investigations_.clear();
     refusals_.clear();
-    msg::String m;
+    std_msgs::msg::String m;
     m.data = "round " + std::to_string(round_);
     round_pub_->publish(std::move(m));
     get_logger().info("round %d of %d: a new table after %d cycles, %d objects sorted so far", round_, rounds_,
@@ -364,13 +364,13 @@ class SortingCoordinator : public gpipm::Node {
   std::vector<std::string> class_names_;
   std::map<uint32_t, int> investigations_, refusals_;
   msg::CycleReport report_msg_;
-  std::shared_ptr<gpipm::Publisher<msg::String>> trigger_;
+  std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> trigger_;
   std::shared_ptr<gpipm::Publisher<msg::SortingAction>> action_;
   std::shared_ptr<gpipm::Publisher<msg::CycleReport>> report_;
   std::shared_ptr<gpipm::Subscription<msg::SceneState>> state_sub_;
   std::shared_ptr<gpipm::Subscription<msg::ActionResult>> result_sub_;
-  std::shared_ptr<gpipm::Publisher<msg::String>> status_;
-  std::shared_ptr<gpipm::Publisher<msg::String>> round_pub_;
+  std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> status_;
+  std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> round_pub_;
   std::shared_ptr<gpipm::Timer> timer_;
   std::vector<std::string> required_;
   std::unique_ptr<gpipm::GraphView> graph_;
