@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(gpipm_system_tests LANGUAGES CXX)
+project(gpipm_system_tests LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,6 +21,29 @@ install(TARGETS gpipm_test_components LIBRARY DESTINATION lib)
 add_executable(discovery_peer src/discovery_peer.cpp)
 target_link_libraries(discovery_peer PRIVATE gpipm_container::gpipm_container)
 install(TARGETS discovery_peer DESTINATION lib/gpipm_system_tests)
+
+# A stand-in for a ROS 2 process on rmw_cyclonedds, with nothing of gpipm in it: its types come from IDL in rmw's
+# DDS names (ros2_peer/idl), compiled by idlc's C generator without type information (-t), as rmw announces none.
+find_package(CycloneDDS REQUIRED)
+find_program(GPIPM_IDLC idlc REQUIRED)
+set(peer_idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/ros2_peer/idl)
+set(peer_out ${CMAKE_CURRENT_BINARY_DIR}/ros2_peer_types)
+file(GLOB peer_idl CONFIGURE_DEPENDS ${peer_idl_dir}/*.idl)
+set(peer_sources "")
+foreach(idl IN LISTS peer_idl)
+  get_filename_component(stem ${idl} NAME_WE)
+  add_custom_command(OUTPUT ${peer_out}/${stem}.c ${peer_out}/${stem}.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${peer_out}
+    COMMAND ${GPIPM_IDLC} -t -f case-sensitive -x final -I ${peer_idl_dir} -o ${peer_out} ${idl}
+    DEPENDS ${peer_idl}
+    COMMENT "idlc (C, no type information): ${stem}.idl"
+    VERBATIM)
+  list(APPEND peer_sources ${peer_out}/${stem}.c)
+endforeach()
+add_executable(ros2_peer ros2_peer/ros2_peer.cpp ${peer_sources})
+target_include_directories(ros2_peer PRIVATE ${peer_out})
+target_link_libraries(ros2_peer PRIVATE CycloneDDS::ddsc)
+install(TARGETS ros2_peer DESTINATION lib/gpipm_system_tests)
 
 if(BUILD_TESTING)
   enable_testing()
@@ -47,6 +70,11 @@ if(BUILD_TESTING)
   # Recorder and player as processes: record, SIGINT and SIGKILL, split, QoS, play byte for byte.
   find_package(gpipm_bag REQUIRED)
   gpipm_system_test(test_bag_system LIBS gpipm_bag::gpipm_bag TIMEOUT 600)
+  # gpipm against a stand-in for a ROS 2 process (ros2_peer) and against Foxglove's libraries (npm, installed by
+  # gpipm_bag in share/gpipm_bag/interop).
+  gpipm_system_test(test_ros2_interop TIMEOUT 600)
+  add_dependencies(test_ros2_interop ros2_peer)
+  target_compile_definitions(test_ros2_interop PRIVATE GPIPM_INTEROP_DIR="${gpipm_bag_DIR}/../interop")
   # The sorting demo end to end, and the scene model's unexpected changes.
   gpipm_system_test(test_sorting_system EXTRA sorting_test_data.cpp LIBS gpipm_bag::gpipm_bag TIMEOUT 900)
   # The demo with DDS Security: every process its own enclave; strangers see nothing.

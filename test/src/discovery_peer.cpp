@@ -2,7 +2,7 @@
 // 1 after the timeout (default 60 s), printing whom it heard.
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <iostream>
 #include <set>
@@ -20,13 +20,13 @@ int run(int argc, char** argv) {
   o.publish_logs = false;
   gpipm::Node node("peer_" + id, "/discovery", o);
   std::set<std::string> heard;
-  auto sub = node.create_subscription<gpipm_interfaces::msg::String>(
+  auto sub = node.create_subscription<std_msgs::msg::String>(
       // Keep-last history is per instance, and this keyless topic has one: the depth must cover every writer.
-      "/peers", gpipm::QoS::latched(100), [&](const gpipm_interfaces::msg::String& m) {
+      "/peers", gpipm::QoS::latched(100), [&](const std_msgs::msg::String& m) {
         if (m.data != id) heard.insert(m.data);
       });
-  auto pub = node.create_publisher<gpipm_interfaces::msg::String>("/peers", gpipm::QoS::latched(1));
-  gpipm_interfaces::msg::String me;
+  auto pub = node.create_publisher<std_msgs::msg::String>("/peers", gpipm::QoS::latched(1));
+  std_msgs::msg::String me;
   me.data = id;
   pub->publish(me);
   gpipm::SingleThreadedExecutor ex;

@@ -44,7 +44,7 @@ std::map<std::string, std::vector<std::vector<uint8_t>>> payloads(const std::str
   return out;
 }
 
-// The text of a gpipm_interfaces::msg::String sample in little-endian CDR.
+// The text of a std_msgs::msg::String sample in little-endian CDR.
 std::string cdr_string(const std::vector<uint8_t>& b) {
   if (b.size() < 9) return "<short>";
   uint32_t n = 0;
@@ -109,9 +109,22 @@ TEST(BagSystem, SigintLosesNoReliableMessage) {
   EXPECT_FALSE(session.at("host").empty());
   EXPECT_TRUE(session.count("git_revision"));
   McapReader reader(out);
+  // As rosbag2 writes them: profile ros2, schemas named by the ROS 2 type, with the .msg definitions.
+  EXPECT_EQ(reader.header().profile, "ros2");
   for (const auto& [id, schema] : reader.schemas()) {
-    EXPECT_EQ(schema.encoding, "omgidl");
-    EXPECT_TRUE(contains(std::string(schema.data.begin(), schema.data.end()), "struct")) << schema.name;
+    EXPECT_EQ(schema.encoding, "ros2msg") << schema.name;
+    const std::string text(schema.data.begin(), schema.data.end());
+    if (schema.name == "std_msgs/msg/String") {
+      EXPECT_EQ(text, "string data\n");
+    } else {
+      EXPECT_EQ(schema.name, "sensor_msgs/msg/PointCloud2");
+    }
+    if (schema.name == "sensor_msgs/msg/PointCloud2") {
+      EXPECT_TRUE(contains(text, "MSG: std_msgs/Header\n")) << text;
+    }
+  }
+  for (const auto& [id, channel] : reader.channels()) {
+    EXPECT_TRUE(contains(channel.metadata.at("offered_qos_profiles"), "reliability: 1")) << channel.topic;
   }
   std::remove(out.c_str());
 }
@@ -212,10 +225,10 @@ TEST(BagSystem, PlayGivesTypedSubscribersTheRecordedBytes) {
   const auto recorded = payloads(out);
   ASSERT_EQ(recorded.at("/chatter").size(), 500u);
 
-  Background sub({bag_tool("bag_test_subscriber"), "--topic", "/chatter", "--type", "gpipm_interfaces::msg::String",
+  Background sub({bag_tool("bag_test_subscriber"), "--topic", "/chatter", "--type", "std_msgs/msg/String",
                   "--count", "500", "--out", received, "--timeout", "30"},
                  "subscriber");
-  Background clock_sub({bag_tool("bag_test_subscriber"), "--topic", "/clock", "--type", "gpipm_interfaces::msg::Clock",
+  Background clock_sub({bag_tool("bag_test_subscriber"), "--topic", "/clock", "--type", "rosgraph_msgs/msg/Clock",
                         "--count", "5", "--out", clock_received, "--timeout", "30"},
                        "clock");
   ASSERT_TRUE(sub.wait_for_text("ready", 10s));

@@ -4,7 +4,7 @@
 
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <atomic>
 #include <thread>
@@ -14,7 +14,6 @@
 using namespace gpipm;
 using namespace gpipm::system_tests;
 using namespace std::chrono_literals;
-namespace msg = gpipm_interfaces::msg;
 
 namespace {
 
@@ -48,13 +47,22 @@ TEST_F(ContainerCli, LoadListUseAndUnloadAComponent) {
   r = gpipm_cmd({"component", "list"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "/cli_container")) << r.output;
-  EXPECT_TRUE(contains(r.output, "1  /echo1  (gpipm_system_tests::Echo)")) << r.output;
+  EXPECT_TRUE(contains(r.output, "1  /echo1\n")) << r.output;
 
   r = gpipm_cmd({"param", "get", "/echo1", "prefix"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "prefix: X-")) << r.output;
   r = gpipm_cmd({"param", "list", "/echo1"});
   EXPECT_TRUE(contains(r.output, "prefix (string): text put before each message")) << r.output;
+  // ros2 param set's service: the new value is the node's; one of another type is refused with the reason.
+  r = gpipm_cmd({"param", "set", "/echo1", "prefix", "Y-"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "set prefix to Y-")) << r.output;
+  r = gpipm_cmd({"param", "get", "/echo1", "prefix"});
+  EXPECT_TRUE(contains(r.output, "prefix: Y-")) << r.output;
+  r = gpipm_cmd({"param", "set", "/echo1", "prefix", "3"});
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "setting parameter 'prefix' of node '/echo1' failed")) << r.output;
 
   // The loaded component works: this process publishes, the component in the container answers.
   NodeOptions o;
@@ -63,11 +71,11 @@ TEST_F(ContainerCli, LoadListUseAndUnloadAComponent) {
   SingleThreadedExecutor ex;
   ex.add_node(n);
   std::vector<std::string> got;
-  auto sub = n.create_subscription<msg::String>("/echo/out", QoS::reliable(100),
-                                                [&](const msg::String& m) { got.push_back(m.data); });
-  auto pub = n.create_publisher<msg::String>("/echo/in", QoS::reliable(100));
+  auto sub = n.create_subscription<std_msgs::msg::String>("/echo/out", QoS::reliable(100),
+                                                [&](const std_msgs::msg::String& m) { got.push_back(m.data); });
+  auto pub = n.create_publisher<std_msgs::msg::String>("/echo/in", QoS::reliable(100));
   ASSERT_TRUE(pub->wait_for_subscriptions(1, 10s));
-  msg::String m;
+  std_msgs::msg::String m;
   m.data = "hello";
   pub->publish(m);
   ASSERT_TRUE(ex.spin_until([&] { return !got.empty(); }, 10s));
@@ -75,11 +83,11 @@ TEST_F(ContainerCli, LoadListUseAndUnloadAComponent) {
 
   // topic list / echo / hz see the same topics from yet another process.
   r = gpipm_cmd({"topic", "list", "-t"});
-  EXPECT_TRUE(contains(r.output, "/echo/in [gpipm_interfaces::msg::String]")) << r.output;
+  EXPECT_TRUE(contains(r.output, "/echo/in [std_msgs/msg/String]")) << r.output;
   std::atomic<bool> stop{false};
   std::thread ticker([&] {
     while (!stop) {
-      msg::String t;
+      std_msgs::msg::String t;
       t.data = "tick";
       pub->publish(t);
       std::this_thread::sleep_for(50ms);

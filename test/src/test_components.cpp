@@ -1,13 +1,12 @@
 // Components for the system tests: one whose constructor throws, one that kills its process, one that echoes.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <cstdlib>
 
 namespace gpipm_system_tests {
 
-namespace msg = gpipm_interfaces::msg;
 
 class Thrower : public gpipm::Node {
  public:
@@ -36,9 +35,9 @@ class Echo : public gpipm::Node {
  public:
   explicit Echo(const gpipm::NodeOptions& o) : Node("echo", o) {
     prefix_ = declare_parameter<std::string>("prefix", "echo:", "text put before each message");
-    pub_ = create_publisher<msg::String>("out", gpipm::QoS::reliable(100));
-    sub_ = create_subscription<msg::String>("in", gpipm::QoS::reliable(100), [this](const msg::String& m) {
-      msg::String r;
+    pub_ = create_publisher<std_msgs::msg::String>("out", gpipm::QoS::reliable(100));
+    sub_ = create_subscription<std_msgs::msg::String>("in", gpipm::QoS::reliable(100), [this](const std_msgs::msg::String& m) {
+      std_msgs::msg::String r;
       r.data = prefix_ + m.data;
       pub_->publish(std::move(r));
     });
@@ -46,8 +45,8 @@ class Echo : public gpipm::Node {
 
  private:
   std::string prefix_;
-  std::shared_ptr<gpipm::Publisher<msg::String>> pub_;
-  std::shared_ptr<gpipm::Subscription<msg::String>> sub_;
+  std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> pub_;
+  std::shared_ptr<gpipm::Subscription<std_msgs::msg::String>> sub_;
 };
 
 }  // namespace gpipm_system_tests

@@ -7,8 +7,8 @@
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_container/child_process.hpp>
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <atomic>
 #include <cstdio>
@@ -20,7 +20,6 @@
 using namespace gpipm;
 using namespace gpipm::system_tests;
 using namespace std::chrono_literals;
-namespace msg = gpipm_interfaces::msg;
 
 TEST(Launch, TwoContainersExchangeCloudsOverDds) {
   Background launcher({gpipm_exe(), "launch", workspace_file("bringup/cloud_demo.launch.yaml"), "--duration", "8",
@@ -34,12 +33,12 @@ TEST(Launch, TwoContainersExchangeCloudsOverDds) {
   ex.add_node(listener);
   std::atomic<int> clouds{0};
   std::vector<std::string> reports;
-  auto s1 = listener.create_subscription<msg::PointCloud2>("/sensor/points", QoS::reliable(2),
-                                                           [&](const msg::PointCloud2& c) {
+  auto s1 = listener.create_subscription<sensor_msgs::msg::PointCloud2>("/sensor/points", QoS::reliable(2),
+                                                           [&](const sensor_msgs::msg::PointCloud2& c) {
                                                              if (c.width == 640 && c.height == 480) ++clouds;
                                                            });
-  auto s2 = listener.create_subscription<msg::String>("/cloud_monitor/report", QoS::reliable(10),
-                                                      [&](const msg::String& r) { reports.push_back(r.data); });
+  auto s2 = listener.create_subscription<std_msgs::msg::String>("/cloud_monitor/report", QoS::reliable(10),
+                                                      [&](const std_msgs::msg::String& r) { reports.push_back(r.data); });
   ex.spin_until([&] { return !launcher.running(); }, 30s);
   const int code = launcher.stop(SIGINT, 10s);
   const std::string out = launcher.output();
@@ -109,9 +108,9 @@ TEST(Launch, PublishersAndSubscriptionsAreToldWhenAPeerProcessIsKilled) {
   std::mutex m;
   std::vector<PeerChange> from_sub, from_pub;
   // The sensor container publishes /sensor/points; the monitor container subscribes to it (so it matches ours too).
-  auto sub = watcher.create_subscription<msg::PointCloud2>("/sensor/points", QoS::reliable(2),
-                                                          [](const msg::PointCloud2&) {});
-  auto pub = watcher.create_publisher<msg::PointCloud2>("/sensor/points", QoS::reliable(2));
+  auto sub = watcher.create_subscription<sensor_msgs::msg::PointCloud2>("/sensor/points", QoS::reliable(2),
+                                                          [](const sensor_msgs::msg::PointCloud2&) {});
+  auto pub = watcher.create_publisher<sensor_msgs::msg::PointCloud2>("/sensor/points", QoS::reliable(2));
   sub->on_peers_changed([&](const PeerChange& c) {
     std::lock_guard<std::mutex> lock(m);
     from_sub.push_back(c);

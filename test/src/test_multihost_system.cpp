@@ -43,7 +43,7 @@ struct RecordedKeys {
 
 RecordedKeys recorded_keys(const std::string& file) {
   namespace msg = gpipm_interfaces::msg;
-  const auto stamp = [](const msg::Header& h) { return RecordedKeys::Stamp{h.stamp.sec, h.stamp.nanosec}; };
+  const auto stamp = [](const std_msgs::msg::Header& h) { return RecordedKeys::Stamp{h.stamp.sec, h.stamp.nanosec}; };
   RecordedKeys k;
   bag::McapReader reader(file);
   reader.read_messages([&](const bag::MessageView& m) {

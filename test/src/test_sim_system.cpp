@@ -6,11 +6,11 @@
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/action_result.hpp>
-#include <gpipm_interfaces/msg/camera_info.hpp>
-#include <gpipm_interfaces/msg/image.hpp>
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
+#include <sensor_msgs/msg/camera_info.hpp>
+#include <sensor_msgs/msg/image.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
 #include <gpipm_interfaces/msg/sorting_action.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -69,17 +69,17 @@ TEST_F(SimSystem, RendersOnTriggerAndExecutesActions) {
   SingleThreadedExecutor ex;
   ex.add_node(n);
   std::string world;
-  std::vector<msg::PointCloud2> clouds;
-  std::vector<msg::Image> truths;
+  std::vector<sensor_msgs::msg::PointCloud2> clouds;
+  std::vector<sensor_msgs::msg::Image> truths;
   std::vector<msg::ActionResult> results;
-  auto world_sub = n.create_subscription<msg::String>("/sim/world", QoS::latched(), [&](const msg::String& m) { world = m.data; });
-  auto cloud_sub = n.create_subscription<msg::PointCloud2>("/sensor/points", QoS::reliable(5),
-                                                           [&](const msg::PointCloud2& m) { clouds.push_back(m); });
-  auto truth_sub = n.create_subscription<msg::Image>("/sensor/ground_truth", QoS::reliable(5),
-                                                     [&](const msg::Image& m) { truths.push_back(m); });
+  auto world_sub = n.create_subscription<std_msgs::msg::String>("/sim/world", QoS::latched(), [&](const std_msgs::msg::String& m) { world = m.data; });
+  auto cloud_sub = n.create_subscription<sensor_msgs::msg::PointCloud2>("/sensor/points", QoS::reliable(5),
+                                                           [&](const sensor_msgs::msg::PointCloud2& m) { clouds.push_back(m); });
+  auto truth_sub = n.create_subscription<sensor_msgs::msg::Image>("/sensor/ground_truth", QoS::reliable(5),
+                                                     [&](const sensor_msgs::msg::Image& m) { truths.push_back(m); });
   auto result_sub = n.create_subscription<msg::ActionResult>("/sim/result", QoS::reliable(10),
                                                              [&](const msg::ActionResult& m) { results.push_back(m); });
-  auto trigger = n.create_publisher<msg::String>("/sensor/trigger", QoS::reliable(10));
+  auto trigger = n.create_publisher<std_msgs::msg::String>("/sensor/trigger", QoS::reliable(10));
   auto action = n.create_publisher<msg::SortingAction>("/sim/action", QoS::reliable(10));
   ASSERT_TRUE(ex.spin_until([&] { return !world.empty(); }, 10s)) << container_->output();
   const auto placed = objects_of(world);
@@ -87,7 +87,7 @@ TEST_F(SimSystem, RendersOnTriggerAndExecutesActions) {
   ASSERT_TRUE(trigger->wait_for_subscriptions(1, 10s));
   ASSERT_TRUE(ex.spin_until([&] { return cloud_sub->remote_publisher_count() > 0 && truth_sub->remote_publisher_count() > 0; }, 10s));
 
-  trigger->publish(msg::String{"observe"});
+  trigger->publish(std_msgs::msg::String{"observe"});
   ASSERT_TRUE(ex.spin_until([&] { return !clouds.empty() && !truths.empty(); }, 10s)) << container_->output();
   EXPECT_EQ(clouds[0].width, 640u);
   EXPECT_EQ(clouds[0].height, 480u);
@@ -133,7 +133,7 @@ TEST_F(SimSystem, RendersOnTriggerAndExecutesActions) {
   // After the action the camera no longer sees the sorted object.
   clouds.clear();
   truths.clear();
-  trigger->publish(msg::String{"observe"});
+  trigger->publish(std_msgs::msg::String{"observe"});
   ASSERT_TRUE(ex.spin_until([&] { return !truths.empty(); }, 10s));
   bool still_seen = false;
   for (size_t i = 0; i + 4 <= truths[0].data.size(); i += 4) {

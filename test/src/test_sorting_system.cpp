@@ -9,10 +9,10 @@
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/class_hypotheses.hpp>
-#include <gpipm_interfaces/msg/point_cloud2.hpp>
+#include <sensor_msgs/msg/point_cloud2.hpp>
 #include <gpipm_interfaces/msg/scene_state.hpp>
 #include <gpipm_interfaces/msg/segmented_objects.hpp>
-#include <gpipm_interfaces/msg/string.hpp>
+#include <std_msgs/msg/string.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -162,21 +162,21 @@ TEST_F(SortingSystem, SceneModelReportsAChangeNobodyAnnounced) {
   std::vector<msg::SceneState> states;
   auto sub = n.create_subscription<msg::SceneState>("/scene/state", QoS::reliable(10),
                                                     [&](const msg::SceneState& s) { states.push_back(s); });
-  auto trigger = n.create_publisher<msg::String>("/sensor/trigger", QoS::reliable(10));
-  auto disturb = n.create_publisher<msg::String>("/sim/disturb", QoS::reliable(10));
+  auto trigger = n.create_publisher<std_msgs::msg::String>("/sensor/trigger", QoS::reliable(10));
+  auto disturb = n.create_publisher<std_msgs::msg::String>("/sim/disturb", QoS::reliable(10));
   ASSERT_TRUE(trigger->wait_for_subscriptions(1, 20s));
   ASSERT_TRUE(disturb->wait_for_subscriptions(1, 20s));
   ASSERT_TRUE(ex.spin_until([&] { return sub->remote_publisher_count() > 0; }, 20s));
-  trigger->publish(msg::String{"look"});
+  trigger->publish(std_msgs::msg::String{"look"});
   ASSERT_TRUE(ex.spin_until([&] { return !states.empty(); }, 30s)) << system.output();
   EXPECT_TRUE(states.back().unexpected_changes.empty());
   const size_t tracks = states.back().tracks.size();
   EXPECT_GE(tracks, 3u);
   // The operator moves object 1 without anyone asking; the next view shows it elsewhere.
-  disturb->publish(msg::String{"move 1"});
+  disturb->publish(std_msgs::msg::String{"move 1"});
   ASSERT_TRUE(system.wait_for_text("disturbed the world: move 1", 10s)) << system.output();
   std::this_thread::sleep_for(300ms);  // the new world reaches the sensor
-  trigger->publish(msg::String{"look again"});
+  trigger->publish(std_msgs::msg::String{"look again"});
   ASSERT_TRUE(ex.spin_until([&] { return states.size() >= 2; }, 30s)) << system.output();
   EXPECT_FALSE(states.back().unexpected_changes.empty()) << system.output();
   EXPECT_TRUE(system.wait_for_text("unexpected change", 5s)) << system.output();
@@ -257,12 +257,12 @@ TEST_F(SortingSystem, AMalformedViewIsRejectedWithTheReason) {
   ex.add_node(n);
   // A cloud whose data is shorter than width x height x point_step, with a segmentation and hypotheses of the
   // same stamp: the scene model must refuse the view and say why, and keep running.
-  auto points = n.create_publisher<msg::PointCloud2>("/sensor/points", QoS::reliable(3));
+  auto points = n.create_publisher<sensor_msgs::msg::PointCloud2>("/sensor/points", QoS::reliable(3));
   auto objects = n.create_publisher<msg::SegmentedObjects>("/perception/objects", QoS::reliable(5));
   auto hypotheses = n.create_publisher<msg::ClassHypotheses>("/perception/hypotheses", QoS::reliable(5));
   ASSERT_TRUE(points->wait_for_subscriptions(2, 20s));  // the segmenter and the scene model
   ASSERT_TRUE(hypotheses->wait_for_subscriptions(1, 20s));
-  msg::PointCloud2 c;
+  sensor_msgs::msg::PointCloud2 c;
   c.header.frame_id = "camera";
   c.header.stamp.sec = 42;
   c.width = 640;
@@ -270,7 +270,7 @@ TEST_F(SortingSystem, AMalformedViewIsRejectedWithTheReason) {
   c.point_step = 16;
   c.row_step = 640 * 16;
   for (const char* f : {"x", "y", "z"}) {
-    msg::PointField pf;
+    sensor_msgs::msg::PointField pf;
     pf.name = f;
     pf.offset = static_cast<uint32_t>(4 * c.fields.size());
     pf.datatype = 7;
