@@ -76,10 +76,34 @@ TEST(Ros2MsgSchema, RefusesWhatItCannotDecodeNamingTheLine) {
   EXPECT_NE(error("int32 a\nNope b\n").find("2: pkg::msg::T uses type Nope, which the schema does not define"),
             std::string::npos)
       << error("int32 a\nNope b\n");
-  EXPECT_NE(error("wstring w\n").find("wide strings"), std::string::npos);
   EXPECT_NE(error("int32 a\n" + kSep + "IDL: pkg/msg/X\nmodule pkg {};\n").find("ros2idl"), std::string::npos);
   EXPECT_NE(error("int32[x] a\n").find("no valid bound"), std::string::npos);
   EXPECT_THROW(MessageSchema::from_ros2msg("int32 a\n", "NoSlash"), SchemaError);
+}
+
+// rmw_cyclonedds writes a wstring in plain CDR as a count of UTF-16 code units, each widened to a 4-byte wchar_t,
+// and in XCDR2 as a byte count and the 2-byte units; export shows it as UTF-8.
+TEST(Ros2MsgSchema, WideStringsDecodeToUtf8) {
+  const MessageSchema schema = MessageSchema::from_ros2msg("wstring w\nwstring<=3 b\n", "pkg/msg/W");
+  EXPECT_EQ(member_names(schema.root("pkg/msg/W")), "w:wstring b:wstring<3>");
+  // "h", "ü" (U+00FC), and U+1F600 as a surrogate pair: 4 code units; then "ab".
+  const std::vector<std::uint8_t> xcdr1 = {0x00, 0x01, 0, 0, 4, 0, 0, 0, 0x68, 0, 0, 0, 0xFC, 0, 0, 0, 0x3D, 0xD8, 0, 0,
+                                           0x00, 0xDE, 0, 0, 2, 0, 0, 0, 'a', 0, 0, 0, 'b', 0, 0, 0};
+  const std::vector<std::uint8_t> xcdr2 = {0x00, 0x07, 0, 0, 8, 0, 0, 0, 0x68, 0, 0xFC, 0, 0x3D, 0xD8, 0x00, 0xDE,
+                                           4, 0, 0, 0, 'a', 0, 'b', 0};
+  for (const auto* bytes : {&xcdr1, &xcdr2}) {
+    const DecodedValue v = decode_cdr(schema.root("pkg/msg/W"), bytes->data(), bytes->size());
+    EXPECT_EQ(std::string(at(v, "w").text), "h\xC3\xBC\xF0\x9F\x98\x80");
+    EXPECT_EQ(std::string(at(v, "b").text), "ab");
+    const DecodedValue copy = v;  // the text lives as long as any copy
+    EXPECT_EQ(std::string(at(copy, "b").text), "ab");
+  }
+  std::vector<std::uint8_t> long_b = xcdr1;
+  long_b[24] = 4;  // 4 code units where 3 at most are allowed
+  long_b.insert(long_b.end(), {'c', 0, 0, 0, 'd', 0, 0, 0});
+  EXPECT_THROW(decode_cdr(schema.root("pkg/msg/W"), long_b.data(), long_b.size()), CdrDecodeError);
+  std::vector<std::uint8_t> cut(xcdr1.begin(), xcdr1.begin() + 14);
+  EXPECT_THROW(decode_cdr(schema.root("pkg/msg/W"), cut.data(), cut.size()), CdrDecodeError);
 }
 
 TEST(Rosbag2Conventions, QosProfiles) {

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -55,7 +56,8 @@ struct DecodedValue {
   std::int64_t signed_integer = 0;
   std::uint64_t unsigned_integer = 0;
   double real = 0.0;
-  std::string_view text;
+  std::string_view text;  // into the payload, or into `storage` (a wstring, converted to UTF-8)
+  std::shared_ptr<const std::string> storage;
   const std::uint8_t* data = nullptr;
   std::size_t count = 0;
   PrimitiveKind element = PrimitiveKind::octet;

@@ -5,7 +5,7 @@
 //    enums, typedefs and integer constants; member types are primitives, strings, named structs or enums,
 //    sequences (bounded or not) and fixed arrays (any number of dimensions). Unions, wide characters, fixed-point
 //    and `any` are rejected with a SchemaError.
-//  - `ros2msg` (rosbag2's concatenated .msg definitions): every ROS 2 field type but wstring; constants and
+//  - `ros2msg` (rosbag2's concatenated .msg definitions): every ROS 2 field type, wstring included; constants and
 //    defaults are skipped (they are not on the wire).
 
 #include <cstddef>
@@ -64,6 +64,7 @@ struct TypeNode {
   Kind kind = Kind::primitive;
   PrimitiveKind primitive = PrimitiveKind::octet;  // Kind::primitive
   std::uint64_t bound = 0;                         // string / sequence: 0 means unbounded
+  bool wide = false;                               // string: a wstring (ros2msg), UTF-16 code units
   std::vector<std::uint64_t> dimensions;           // array: outermost first, never nested arrays
   const TypeNode* element = nullptr;               // sequence / array
   const StructDef* structure = nullptr;            // Kind::structure

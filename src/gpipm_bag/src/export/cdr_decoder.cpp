@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <vector>
 
 #include "byte_order.hpp"
 
@@ -32,7 +34,7 @@ std::size_t min_serialized_size(const TypeNode& t, int depth = 0) {
   if (depth > 32) return 0;
   switch (t.kind) {
     case TypeNode::Kind::primitive: return primitive_size(t.primitive);
-    case TypeNode::Kind::string: return 5;  // length and NUL
+    case TypeNode::Kind::string: return t.wide ? 4 : 5;  // length (and NUL)
     case TypeNode::Kind::sequence: return 4;
     case TypeNode::Kind::enumeration: return 1;
     case TypeNode::Kind::array: {
@@ -247,7 +249,61 @@ class Decoder {
     return v;
   }
 
+  // rmw_cyclonedds's wstring (Serialization.cpp, Humble and Jazzy): in plain CDR a count of UTF-16 code units and
+  // each unit widened to a 4-byte wchar_t; in XCDR2 a byte count and the 2-byte units. Shown as UTF-8.
+  DecodedValue wide_string(const TypeNode& t) {
+    const std::size_t at = (align(4), offset());
+    const std::uint32_t n = u32("wstring length");
+    const std::size_t unit = xcdr2_ ? 2 : 4;
+    if (xcdr2_ && n % 2 != 0)
+      fail_at("wstring of " + std::to_string(n) + " bytes at offset " + std::to_string(at) + " is not whole UTF-16 units",
+              at);
+    const std::uint32_t count = xcdr2_ ? n / 2 : n;
+    if (static_cast<std::uint64_t>(count) * unit > remaining())
+      fail_at("wstring of " + std::to_string(count) + " code units at offset " + std::to_string(at) +
+                  " runs past the end " + end_description(),
+              at);
+    if (t.bound != 0 && count > t.bound)
+      fail_at("wstring of " + std::to_string(count) + " code units at offset " + std::to_string(at) +
+                  " exceeds its bound " + std::to_string(t.bound),
+              at);
+    std::vector<std::uint32_t> units(count);
+    for (std::uint32_t i = 0; i < count; ++i)
+      units[i] = unit == 2 ? load<std::uint16_t>(pos_ + 2 * i, swap_) : load<std::uint32_t>(pos_ + 4 * i, swap_);
+    pos_ += unit * count;
+    const std::uint32_t n_units = count;
+    auto utf8 = std::make_shared<std::string>();
+    for (std::uint32_t i = 0; i < n_units; ++i) {
+      std::uint32_t c = units[i];
+      if (c >= 0xD800 && c < 0xDC00 && i + 1 < n_units && units[i + 1] >= 0xDC00 && units[i + 1] < 0xE000)
+        c = 0x10000 + ((c - 0xD800) << 10) + (units[++i] - 0xDC00);
+      else if ((c >= 0xD800 && c < 0xE000) || c > 0x10FFFF)
+        c = 0xFFFD;  // a lone surrogate, or no character at all
+      if (c < 0x80) {
+        *utf8 += static_cast<char>(c);
+      } else if (c < 0x800) {
+        *utf8 += static_cast<char>(0xC0 | (c >> 6));
+        *utf8 += static_cast<char>(0x80 | (c & 0x3F));
+      } else if (c < 0x10000) {
+        *utf8 += static_cast<char>(0xE0 | (c >> 12));
+        *utf8 += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+        *utf8 += static_cast<char>(0x80 | (c & 0x3F));
+      } else {
+        *utf8 += static_cast<char>(0xF0 | (c >> 18));
+        *utf8 += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+        *utf8 += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+        *utf8 += static_cast<char>(0x80 | (c & 0x3F));
+      }
+    }
+    DecodedValue v;
+    v.kind = DecodedValue::Kind::text;
+    v.storage = utf8;
+    v.text = *utf8;
+    return v;
+  }
+
   DecodedValue string(const TypeNode& t) {
+    if (t.wide) return wide_string(t);
     const std::size_t at = (align(4), offset());
     const std::uint32_t n = u32("string length");
     if (n > remaining())

@@ -52,7 +52,10 @@ const char* primitive_name(PrimitiveKind kind) {
 std::string TypeNode::spelling() const {
   switch (kind) {
     case Kind::primitive: return primitive_name(primitive);
-    case Kind::string: return bound ? "string<" + std::to_string(bound) + ">" : "string";
+    case Kind::string: {
+      const std::string base = wide ? "wstring" : "string";
+      return bound ? base + "<" + std::to_string(bound) + ">" : base;
+    }
     case Kind::sequence:
       return "sequence<" + element->spelling() + (bound ? ", " + std::to_string(bound) : std::string()) + ">";
     case Kind::array: {

@@ -162,8 +162,13 @@ class Ros2MsgParser {
       if (spelling.size() > 6) n.bound = number(spelling.substr(8), l, spelling);
       return node(n);
     }
-    if (spelling == "wstring" || spelling.rfind("wstring<=", 0) == 0)
-      throw SchemaError(s.name + ": wide strings (wstring) are not decoded", l.number, 1, spelling);
+    if (spelling == "wstring" || spelling.rfind("wstring<=", 0) == 0) {
+      TypeNode n;
+      n.kind = TypeNode::Kind::string;
+      n.wide = true;
+      if (spelling.size() > 7) n.bound = number(spelling.substr(9), l, spelling);
+      return node(n);
+    }
     std::string name = qualified(spelling, package_of(s.name));
     // ROS 1's implicit std_msgs/Header, in files converted from ROS 1.
     if (spelling == "Header" && !schema_.structs_.count(name)) name = "std_msgs::msg::Header";
