@@ -176,7 +176,7 @@ class Recorder::Impl {
     std::lock_guard<std::mutex> lock(topics_mutex_);
     std::vector<TopicCounts> out;
     for (const auto& [dds_name, t] : topics_)
-      out.push_back({t->name, t->type_name, t->qos_text(), t->received.load(), t->dropped()});
+      out.push_back({t->name, gpipm_interfaces::ros_type_name(t->type_name), t->qos_text(), t->received.load(), t->dropped()});
     return out;
   }
 
@@ -450,7 +450,7 @@ class Recorder::Impl {
       detail::QueuedItem item;
       item.new_topic = t.bag_topic;
       queue_.push(std::move(item));
-      std::fprintf(stderr, "[record] recording %s (%s, %s)\n", t.name.c_str(), t.type_name.c_str(),
+      std::fprintf(stderr, "[record] recording %s (%s, %s)\n", t.name.c_str(), t.bag_topic.type_name.c_str(),
                    t.qos_text().c_str());
     }
   }
