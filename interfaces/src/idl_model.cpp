@@ -131,7 +131,10 @@ class Builder {
     // scope is "pkg::msg::X_Constants"; the struct is "pkg::msg::X"
     std::string s = scope;
     s.erase(s.size() - mod.size());
-    const std::string key = s + mod.substr(0, mod.size() - suffix.size());
+    std::string key = s + mod.substr(0, mod.size() - suffix.size());
+    // Beside rmw's DDS names the struct is X_ in module dds_, its constants module still X_Constants.
+    const std::string dds = "::dds_::";
+    if (s.size() >= dds.size() && s.compare(s.size() - dds.size(), dds.size(), dds) == 0) key += "_";
     constants_[key].push_back(std::move(c));
     constant_where_[key] = where;
     return 0;

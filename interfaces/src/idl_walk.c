@@ -201,7 +201,9 @@ int gpipm_idl_walk(const struct idl_pstate* pstate, const gpipm_idl_callbacks_t*
 
 int gpipm_idl_walk_text(const char* text, const gpipm_idl_callbacks_t* callbacks) {
   idl_pstate_t* pstate = NULL;
-  if (idl_create_pstate(IDL_FLAG_CASE_SENSITIVE | IDL_FLAG_ANNOTATIONS, NULL, &pstate) != IDL_RETCODE_OK) return -1;
+  /* as idlc parses: case-sensitive, annotations, and IDL 4 types (int8..uint64) */
+  const uint32_t flags = IDL_FLAG_CASE_SENSITIVE | IDL_FLAG_ANNOTATIONS | IDL_FLAG_EXTENDED_DATA_TYPES;
+  if (idl_create_pstate(flags, NULL, &pstate) != IDL_RETCODE_OK) return -1;
   int result = -1;
   if (idl_parse_string(pstate, text) == IDL_RETCODE_OK) result = gpipm_idl_walk(pstate, callbacks);
   idl_delete_pstate(pstate);

@@ -9,7 +9,7 @@ add_executable(gpipm_interfaces_tests
   generator_errors_test.cpp
   test_messages.cpp
   test_support.cpp)
-target_link_libraries(gpipm_interfaces_tests PRIVATE gpipm_interfaces GTest::gtest_main)
+target_link_libraries(gpipm_interfaces_tests PRIVATE gpipm_interfaces gpipm_idl_model GTest::gtest_main)
 target_compile_options(gpipm_interfaces_tests PRIVATE -Wall -Wextra -Wpedantic)
 add_dependencies(gpipm_interfaces_tests gpipm_idlc_cpp)
 target_compile_definitions(gpipm_interfaces_tests PRIVATE

@@ -1,10 +1,12 @@
 // The runtime registry: lookup, and the embedded IDL schema text that MCAP stores.
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 
+#include "gpipm_interfaces/idl_model.hpp"
 #include "gpipm_interfaces/type_support.hpp"
 #include "test_support.hpp"
 
@@ -109,6 +111,38 @@ TEST(TypeRegistry, EveryOmgidlSchemaCompilesWithIdlc) {
     EXPECT_EQ(test::run_command(command, output), 0) << command << "\n" << output;
     EXPECT_TRUE(fs::is_regular_file(dir.path() / (file_name + ".h")));
   }
+}
+
+}  // namespace
+}  // namespace gpipm_interfaces
+
+namespace gpipm_interfaces {
+namespace {
+
+// The omgidl texts parse back through libidl (the front end the bag is to read foreign IDL schemas with) into the
+// same messages: names, fields and constants.
+TEST(TypeRegistry, OmgidlSchemaParsesBackThroughLibidl) {
+  for (const TypeSupport* type : all_types()) {
+    SCOPED_TRACE(type->type_name);
+    const auto messages = model::messages_from_idl_text(type->omgidl_schema, type->type_name);
+    ASSERT_FALSE(messages.empty());
+    const model::Message& root = messages.back();  // dependencies first
+    EXPECT_EQ(root.dds_name(), type->type_name);
+    EXPECT_EQ(root.ros_name(), type->ros_type_name);
+  }
+  const auto cloud = model::messages_from_idl_text(find_type("sensor_msgs/msg/PointCloud2")->omgidl_schema, "cloud");
+  const model::Message& m = cloud.back();
+  ASSERT_EQ(m.fields.size(), 9u);
+  EXPECT_EQ(m.fields[3].name, "fields");
+  EXPECT_EQ(m.fields[3].container, model::Container::Sequence);
+  EXPECT_EQ(m.fields[3].type.struct_name, "sensor_msgs::msg::PointField");
+  const auto field = std::find_if(cloud.begin(), cloud.end(), [](const model::Message& x) { return x.name == "PointField"; });
+  ASSERT_NE(field, cloud.end());
+  ASSERT_EQ(field->constants.size(), 8u);
+  EXPECT_EQ(field->constants[0].name, "INT8");
+  EXPECT_EQ(field->constants[0].value, "1");
+  EXPECT_THROW(model::messages_from_idl_text("module a { struct B { long x; }; };", "bad"), model::IdlModelError);
+  EXPECT_THROW(model::messages_from_idl_text("not idl", "garbage"), model::IdlModelError);
 }
 
 }  // namespace

@@ -33,7 +33,6 @@ struct RecorderOptions {
   // After a stop request: keep taking until no sample arrived for `drain_quiet`, at most `drain_limit`.
   std::chrono::milliseconds drain_quiet{500};
   std::chrono::milliseconds drain_limit{10000};
-  std::chrono::milliseconds type_lookup_timeout{3000};
   std::size_t max_queue_bytes = std::size_t{1} << 30;
   // Stored as the "gpipm.session" metadata record (start time, host and git revision are added).
   KeyValueMap session_metadata;
