@@ -4,18 +4,6 @@
 
 namespace gpipm_interfaces::model {
 
-std::size_t primitive_size(Primitive p) {
-  switch (p) {
-    case Primitive::Bool: case Primitive::Octet: case Primitive::Char: case Primitive::Int8: case Primitive::UInt8:
-      return 1;
-    case Primitive::Int16: case Primitive::UInt16: return 2;
-    case Primitive::Int32: case Primitive::UInt32: case Primitive::Float32: return 4;
-    case Primitive::Int64: case Primitive::UInt64: case Primitive::Float64: return 8;
-    case Primitive::String: case Primitive::WString: case Primitive::Struct: return 0;
-  }
-  return 0;
-}
-
 const char* ros_primitive_name(Primitive p) {
   switch (p) {
     case Primitive::Bool: return "bool";

@@ -55,8 +55,6 @@ struct Message {
   std::string ros_name() const { return package + "/" + kind + "/" + name; }        // rosbag2 schema name
 };
 
-// Size in bytes of a fixed-size primitive on the wire (1 for Bool/Octet/Char, ...); 0 for strings and structs.
-std::size_t primitive_size(Primitive p);
 // The ROS 2 .msg spelling ("float64", "byte", "string"), the IDL spelling ("double", "octet", "string").
 const char* ros_primitive_name(Primitive p);
 const char* idl_primitive_name(Primitive p);
