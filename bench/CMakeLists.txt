@@ -33,6 +33,13 @@ install(TARGETS mcap_write_bench DESTINATION lib/${PROJECT_NAME})
 install(PROGRAMS bag/record_bench.sh DESTINATION lib/${PROJECT_NAME} RENAME bag_record_run.sh)
 install(PROGRAMS bag/fuzz_run.sh DESTINATION lib/${PROJECT_NAME} RENAME bag_fuzz_run.sh)
 
+# Segmentation in clutter against ground truth, beside PCL's LCCP and the thesis's chain (perception/clutter_run.sh).
+find_package(gpipm_perception REQUIRED)
+add_executable(clutter_bench perception/clutter_bench.cpp)
+target_link_libraries(clutter_bench PRIVATE gpipm_perception::gpipm_perception gpipm_perception::gpipm_perception_parameters)
+install(TARGETS clutter_bench DESTINATION lib/${PROJECT_NAME})
+install(PROGRAMS perception/clutter_run.sh DESTINATION lib/${PROJECT_NAME} RENAME clutter_run.sh)
+
 # The simulated RGB-D camera's render time (gpipm_sim).
 find_package(gpipm_sim REQUIRED)
 add_executable(render_bench sim/render_bench.cpp)

@@ -10,6 +10,7 @@
   <depend>gpipm_runtime</depend>
   <depend>gpipm_learning</depend>
   <depend>gpipm_bag</depend>
+  <depend>gpipm_perception</depend>
   <depend>gpipm_sim</depend>
   <depend>gpipm_container</depend>
   <depend>gpipm_cli</depend>

@@ -22,6 +22,26 @@
       tolerance: 0.025
       min_points: 300
       max_points: 500000
+    # Organized clouds (a depth camera's 640x480, one point per pixel) can be segmented in image space: neighbouring
+    # pixels above the table are joined unless the depth jumps, the surface creases concavely, or it folds back (a rim).
+    # On the 51 mOSD scenes (bench/perception/clutter_run.sh) it scores recall 0.93, precision 0.94 at 25 ms, against
+    # 0.88 / 1.00 at 35 ms for the clusters below, because it splits off what mOSD labels as parts (a cup's inside, a
+    # pot's handles); on stacked flat boxes it merges more, and a robot wants a mug whole. Off until it wins on boxes.
+    edges:
+      enabled: false
+      # 3x3 average of the points: more smoothing blurs the narrow side faces of stacked flat boxes.
+      smoothing_pixels: 1
+      # metres per metre of depth: 2 cm at 1 m, about ten times a Kinect's depth step there.
+      depth_jump: 0.02
+      # metres: the span a crease is measured over (and 3x it); about a box edge's rounding plus the sensor's blur.
+      baseline: 0.008
+      # degrees: box-on-box and box-beside-box creases are ~90; a cup's or bowl's inside bends less than 20.
+      concavity_tolerance_deg: 20.0
+      # degrees: normals this far apart across the baseline are a rim between an outside and an inside.
+      fold_angle_deg: 120.0
+      # pixels: smaller regions (crease bands, specks) join the neighbour they touch; 300 keeps a pot's handle.
+      min_region_pixels: 300
+    # Unorganized clouds (or edges.enabled false): Euclidean clusters split where they turn concave.
     convexity:
       split: true
       voxel_resolution: 0.0075

@@ -33,6 +33,8 @@ add_library(gpipm_perception SHARED
   src/codebook.cpp
   src/bag_of_words.cpp
   src/segmentation_image.cpp
+  src/segmentation_score.cpp
+  src/surface_edge_segmentation.cpp
   src/grid_search.cpp)
 target_include_directories(gpipm_perception PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -5,14 +5,134 @@
 
 #include <cmath>
 #include <cstring>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <vector>
 
 namespace gpipm_perception {
 
+namespace {
+
+[[noreturn]] void bad_pcd(const std::string& path, const std::string& why) {
+  throw CloudError("PCD file '" + path + "': " + why);
+}
+
+bool is_number(const std::string& token) {
+  if (token == "nan" || token == "NaN" || token == "-nan" || token == "inf" || token == "-inf") return true;
+  char* end = nullptr;
+  std::strtod(token.c_str(), &end);
+  return !token.empty() && end == token.c_str() + token.size();
+}
+
+}  // namespace
+
+// What PCL's reader trusts without checking (it crashes on some files and reads others as points), checked first:
+// a header with every line the data needs, sizes that agree with each other and with the file's length, and for
+// ASCII data only numbers, as many per line as the fields.
+void check_pcd_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) bad_pcd(path, "is a directory, not a file");
+  if (!std::filesystem::exists(path, ec)) throw CloudError("PCD file '" + path + "' does not exist");
+  const auto file_size = std::filesystem::file_size(path, ec);
+  if (ec) bad_pcd(path, "cannot read its size (" + ec.message() + ")");
+  if (file_size == 0) bad_pcd(path, "is empty");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) bad_pcd(path, "cannot be opened");
+  std::map<std::string, std::vector<std::string>> header;
+  std::string line, data;
+  int line_number = 0;
+  while (data.empty() && std::getline(in, line)) {
+    ++line_number;
+    if (line.size() > 4096 || line.find('\0') != std::string::npos)
+      bad_pcd(path, "line " + std::to_string(line_number) + " is not a PCD header line (binary or overlong)");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string key, word;
+    words >> key;
+    std::vector<std::string> values;
+    while (words >> word) values.push_back(word);
+    static const std::set<std::string> keys = {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT",
+                                               "VIEWPOINT", "POINTS", "DATA"};
+    if (!keys.count(key))
+      bad_pcd(path, "line " + std::to_string(line_number) + " starts with '" + key.substr(0, 40) +
+                        "', not a PCD header keyword (is this a PCD file?)");
+    if (key == "DATA") data = values.empty() ? std::string("?") : values[0];
+    header[key] = std::move(values);
+  }
+  if (data.empty()) bad_pcd(path, "the header has no DATA line");
+  if (data != "ascii" && data != "binary" && data != "binary_compressed")
+    bad_pcd(path, "DATA is '" + data + "'; expected ascii, binary or binary_compressed");
+  for (const char* key : {"FIELDS", "SIZE", "TYPE", "WIDTH"})
+    if (!header.count(key) || header[key].empty()) bad_pcd(path, std::string("the header has no ") + key + " line");
+  const auto whole = [&](const std::string& key, const std::string& text) -> uint64_t {
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 12)
+      bad_pcd(path, key + " is '" + text + "', not a whole number of sensible size");
+    return std::stoull(text);
+  };
+  const size_t fields = header["FIELDS"].size();
+  if (header["SIZE"].size() != fields || header["TYPE"].size() != fields ||
+      (header.count("COUNT") && header["COUNT"].size() != fields))
+    bad_pcd(path, "FIELDS names " + std::to_string(fields) + " fields but SIZE, TYPE or COUNT give another number");
+  uint64_t point_bytes = 0, values_per_point = 0;
+  for (size_t f = 0; f < fields; ++f) {
+    const uint64_t size = whole("SIZE", header["SIZE"][f]);
+    const uint64_t count = header.count("COUNT") ? whole("COUNT", header["COUNT"][f]) : 1;
+    if (size != 1 && size != 2 && size != 4 && size != 8) bad_pcd(path, "field size " + std::to_string(size) + " is not 1, 2, 4 or 8");
+    point_bytes += size * count;
+    values_per_point += count;
+  }
+  const uint64_t width = whole("WIDTH", header["WIDTH"][0]);
+  const uint64_t height = header.count("HEIGHT") && !header["HEIGHT"].empty() ? whole("HEIGHT", header["HEIGHT"][0]) : 1;
+  const uint64_t points = header.count("POINTS") && !header["POINTS"].empty() ? whole("POINTS", header["POINTS"][0])
+                                                                              : width * height;
+  if (points != width * height)
+    bad_pcd(path, "POINTS " + std::to_string(points) + " is not WIDTH x HEIGHT = " + std::to_string(width * height));
+  const uint64_t data_start = static_cast<uint64_t>(in.tellg());
+  const uint64_t remaining = file_size - std::min<uint64_t>(file_size, data_start);
+  if (data == "binary" && points * point_bytes > remaining)
+    bad_pcd(path, std::to_string(points) + " points of " + std::to_string(point_bytes) + " bytes need " +
+                      std::to_string(points * point_bytes) + " bytes of data, the file has " + std::to_string(remaining));
+  if (data == "binary_compressed") {
+    uint32_t sizes[2] = {0, 0};
+    if (remaining < 8 || !in.read(reinterpret_cast<char*>(sizes), 8)) bad_pcd(path, "compressed data ends before its sizes");
+    if (sizes[0] > remaining - 8)
+      bad_pcd(path, "compressed data claims " + std::to_string(sizes[0]) + " bytes, the file has " + std::to_string(remaining - 8));
+    if (sizes[1] != points * point_bytes)
+      bad_pcd(path, "compressed data unpacks to " + std::to_string(sizes[1]) + " bytes, but " + std::to_string(points) +
+                        " points of " + std::to_string(point_bytes) + " bytes are " + std::to_string(points * point_bytes));
+  }
+  if (data == "ascii") {
+    // Each point is a line of at least two bytes (a digit and a newline): a count beyond that is not in the file.
+    if (points * 2 > remaining + 1)
+      bad_pcd(path, std::to_string(points) + " points cannot fit in the " + std::to_string(remaining) + " bytes of data");
+    uint64_t rows = 0;
+    while (rows < points && std::getline(in, line)) {
+      std::istringstream words(line);
+      std::string word;
+      uint64_t n = 0;
+      while (words >> word) {
+        if (!is_number(word))
+          bad_pcd(path, "data line " + std::to_string(rows + 1) + " has '" + word.substr(0, 40) + "', not a number");
+        ++n;
+      }
+      if (n == 0) continue;
+      if (n != values_per_point)
+        bad_pcd(path, "data line " + std::to_string(rows + 1) + " has " + std::to_string(n) + " values, the fields need " +
+                          std::to_string(values_per_point));
+      ++rows;
+    }
+    if (rows < points)
+      bad_pcd(path, "the header promises " + std::to_string(points) + " points, the data has " + std::to_string(rows));
+  }
+}
 
 sensor_msgs::msg::PointCloud2 load_pcd(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw CloudError("PCD file '" + path + "' does not exist");
+  check_pcd_file(path);
   pcl::PCLPointCloud2 pc;
   pcl::PCDReader reader;
   // PCL prints its own diagnostics to stderr; the return code is what we act on.

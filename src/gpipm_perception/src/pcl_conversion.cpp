@@ -97,4 +97,13 @@ sensor_msgs::msg::PointCloud2 to_message(const pcl::PointCloud<pcl::PointXYZRGBA
   return m;
 }
 
+pcl::PointCloud<pcl::PointXYZRGBA>::Ptr load_pcd_as_pcl(const std::string& path) {
+  const sensor_msgs::msg::PointCloud2 message = load_pcd(path);
+  try {
+    return to_pcl(message);
+  } catch (const CloudError& e) {
+    throw CloudError("PCD file '" + path + "': " + e.what());
+  }
+}
+
 }  // namespace gpipm_perception

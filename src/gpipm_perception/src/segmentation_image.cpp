@@ -151,6 +151,51 @@ cv::Mat render_segmentation(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, con
   return image;
 }
 
+cv::Mat render_segmentation_against_truth(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const TableSegmentation& seg,
+                                          const std::vector<uint32_t>& labels, const SegmentationScore& score,
+                                          const std::string& title) {
+  if (!cloud.isOrganized() || cloud.height < 2 || labels.size() != cloud.size())
+    throw std::invalid_argument("a picture against ground truth needs an organized cloud with one label per point (" +
+                                std::to_string(labels.size()) + " labels, " + std::to_string(cloud.size()) + " points)");
+  if (score.segment_matched.size() != seg.objects.size())
+    throw std::invalid_argument("the score is of " + std::to_string(score.segment_matched.size()) +
+                                " segments, the segmentation has " + std::to_string(seg.objects.size()));
+  const int rows = static_cast<int>(cloud.height), cols = static_cast<int>(cloud.width);
+  cv::Mat image(rows, cols, CV_8UC3, cv::Scalar(0, 0, 0));
+  for (size_t i = 0; i < cloud.size(); ++i)
+    if (pcl::isFinite(cloud[i])) image.at<cv::Vec3b>(static_cast<int>(i) / cols, static_cast<int>(i) % cols) = dimmed(cloud[i]);
+  const cv::Vec3b red(40, 40, 230), white(255, 255, 255), yellow(0, 220, 255);
+  for (size_t k = 0; k < seg.objects.size(); ++k) {
+    const cv::Vec3b fill = score.segment_matched[k] ? object_colour(k) : red;
+    for (const auto i : seg.objects[k].indices) {
+      const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
+      // Under-segmenting segments get dark diagonal stripes.
+      const bool stripe = score.segment_under[k] && ((r + c) / 4) % 2 == 0;
+      image.at<cv::Vec3b>(r, c) = stripe ? cv::Vec3b(fill[0] / 3, fill[1] / 3, fill[2] / 3) : fill;
+    }
+  }
+  // Outline of every ground-truth object: its mask's contour.
+  for (const ObjectMatch& m : score.matches) {
+    cv::Mat mask(rows, cols, CV_8UC1, cv::Scalar(0));
+    for (size_t i = 0; i < labels.size(); ++i)
+      if (labels[i] == m.label) mask.at<uint8_t>(static_cast<int>(i) / cols, static_cast<int>(i) % cols) = 255;
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    const cv::Vec3b c = m.best_iou >= 0.5 ? white : red;
+    cv::drawContours(image, contours, -1, cv::Scalar(0, 0, 0), 3);
+    cv::drawContours(image, contours, -1, cv::Scalar(c[0], c[1], c[2]), 1);
+    if (!contours.empty()) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.2f", m.best_iou);
+      std::vector<cv::Rect> none;
+      draw_label(image, none, cv::boundingRect(contours.front()), text, m.best_iou >= 0.5 ? white : yellow);
+    }
+  }
+  cv::rectangle(image, cv::Rect(0, 0, cols, 22), cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(image, title, cv::Point(4, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  return image;
+}
+
 void write_png(const cv::Mat& image, const std::string& path) {
   std::vector<uint8_t> bytes;
   try {

@@ -24,6 +24,7 @@
 #include "gpipm_perception/cloud_io.hpp"
 #include "gpipm_perception/convexity_split.hpp"
 #include "gpipm_perception/grid_search.hpp"
+#include "gpipm_perception/surface_edge_segmentation.hpp"
 
 namespace gpipm_perception {
 
@@ -95,6 +96,201 @@ struct VoxelKey {
 // A shared pointer that does not own: PCL's algorithms take their input that way.
 Cloud::ConstPtr borrow(const Cloud& cloud) { return Cloud::ConstPtr(&cloud, [](const Cloud*) {}); }
 
+
+// The voxel of TableSegmentation::downsampled each point falls in, for the points of a segment.
+class VoxelLookup {
+ public:
+  VoxelLookup(const Cloud& down, float voxel_size) : key_{voxel_size > 0 ? 1.0f / voxel_size : 0.0f} {
+    if (voxel_size <= 0) return;
+    index_.reserve(down.size());
+    for (size_t v = 0; v < down.size(); ++v) index_.emplace(key_(down[v]), static_cast<int>(v));
+  }
+  // Voxels of the points (sorted, unique); with the voxel grid off the points are the downsampled cloud's own
+  // through `workspace_position`.
+  pcl::Indices voxels_of(const Cloud& cloud, const pcl::Indices& points) const {
+    pcl::Indices out;
+    out.reserve(points.size() / 4 + 1);
+    for (const auto i : points) {
+      const auto it = index_.find(key_(cloud[i]));
+      if (it != index_.end()) out.push_back(it->second);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+ private:
+  VoxelKey key_;
+  std::unordered_map<uint64_t, int> index_;
+};
+
+// Whether a point lies over the table's convex hull (its projection on the plane inside the polygon).
+class OverHull {
+ public:
+  OverHull(const Cloud& hull, const Eigen::Vector4f& plane) {
+    const Eigen::Vector3f n = plane.head<3>();
+    u_ = n.unitOrthogonal();
+    v_ = n.cross(u_);
+    for (const auto& p : hull) corners_.emplace_back(u_.dot(p.getVector3fMap()), v_.dot(p.getVector3fMap()));
+    double area = 0;
+    for (size_t k = 0; k < corners_.size(); ++k) {
+      const auto& a = corners_[k];
+      const auto& b = corners_[(k + 1) % corners_.size()];
+      area += static_cast<double>(a.x() * b.y() - b.x() * a.y());
+    }
+    sign_ = area >= 0 ? 1.0f : -1.0f;
+  }
+  bool operator()(const Eigen::Vector3f& p) const {
+    const Eigen::Vector2f q(u_.dot(p), v_.dot(p));
+    for (size_t k = 0; k < corners_.size(); ++k) {
+      const Eigen::Vector2f& a = corners_[k];
+      const Eigen::Vector2f& b = corners_[(k + 1) % corners_.size()];
+      const Eigen::Vector2f e = b - a, d = q - a;
+      if (sign_ * (e.x() * d.y() - e.y() * d.x()) < 0) return false;
+    }
+    return true;
+  }
+
+ private:
+  Eigen::Vector3f u_, v_;
+  std::vector<Eigen::Vector2f> corners_;
+  float sign_ = 1;
+};
+
+// Organized clouds: every workspace pixel over the hull in the object height range, segmented where the surface
+// breaks (surface_edge_segmentation.hpp), at full resolution.
+std::vector<SegmentedObject> segment_in_image(const Cloud& cloud, const pcl::Indices& workspace, const Cloud& down,
+                                              const Eigen::Vector4f& plane, const Cloud& hull,
+                                              const SegmentationParameters& P, StageClock& clock) {
+  const OverHull over_hull(hull, plane);
+  std::vector<uint8_t> candidate(cloud.size(), 0);
+  for (const auto i : workspace) {
+    const Eigen::Vector3f p = cloud[i].getVector3fMap();
+    const float h = p.dot(plane.head<3>()) + plane[3];
+    candidate[static_cast<size_t>(i)] = h >= P.min_object_height && h <= P.max_object_height && over_hull(p);
+  }
+  clock.stage("above_table");
+  std::vector<pcl::Indices> regions = segment_surface_edges(cloud, candidate, P.edges);
+  clock.stage("surface_edges");
+  const VoxelLookup voxels(down, P.voxel_size);
+  std::vector<SegmentedObject> out;
+  for (auto& r : regions) {
+    if (r.size() < P.min_cluster_points || r.size() > P.max_cluster_points) continue;
+    SegmentedObject o;
+    o.indices = std::move(r);
+    o.voxel_indices = P.voxel_size > 0 ? voxels.voxels_of(cloud, o.indices) : o.indices;
+    out.push_back(std::move(o));
+  }
+  clock.stage("voxel_lookup");
+  return out;
+}
+
+// Any cloud: Euclidean clusters of the downsampled points in the prism over the hull, back at full resolution,
+// each split where it turns concave (supervoxels + LCCP) when convexity_split is on.
+std::vector<SegmentedObject> cluster_and_split(const Cloud& cloud, const pcl::Indices& workspace_indices,
+                                               const Cloud::ConstPtr& down_ptr, const Eigen::Vector4f& plane,
+                                               const Cloud::Ptr& hull, const SegmentationParameters& P,
+                                               StageClock& clock) {
+  const Cloud& down = *down_ptr;
+  const pcl::Indices* workspace = &workspace_indices;
+  // 6. Points above the table inside the prism over the hull.
+  auto prism = pcl::make_shared<pcl::PointIndices>();
+  {
+    pcl::ExtractPolygonalPrismData<pcl::PointXYZRGBA> extract;
+    extract.setInputCloud(down_ptr);
+    extract.setInputPlanarHull(hull);
+    extract.setHeightLimits(P.min_object_height, P.max_object_height);
+    extract.setViewPoint(0, 0, 0);
+    extract.segment(*prism);
+  }
+  clock.stage("polygonal_prism");
+
+  // 7. Euclidean clusters of the prism points (sizes are checked at full resolution below).
+  std::vector<pcl::PointIndices> clusters;
+  if (!prism->indices.empty()) {
+    auto tree = pcl::make_shared<GridSearch>(P.cluster_tolerance);
+    tree->setInputCloud(down_ptr, pcl::make_shared<pcl::Indices>(prism->indices));
+    pcl::EuclideanClusterExtraction<pcl::PointXYZRGBA> ec;
+    ec.setClusterTolerance(P.cluster_tolerance);
+    ec.setMinClusterSize(1);
+    ec.setMaxClusterSize(std::numeric_limits<int>::max());
+    ec.setSearchMethod(tree);
+    ec.setInputCloud(down_ptr);
+    ec.setIndices(prism);
+    ec.extract(clusters);
+  }
+  clock.stage("clustering");
+
+  // 8. Back to full resolution: every workspace point in the height range whose voxel belongs to a cluster.
+  std::vector<SegmentedObject> candidates(clusters.size());
+  std::vector<std::vector<int>> point_voxels(clusters.size());  // the voxel of each of a candidate's points
+  const auto in_height = [&](const pcl::PointXYZRGBA& p) {
+    const float h = p.getVector3fMap().dot(plane.head<3>()) + plane[3];
+    return h >= P.min_object_height && h <= P.max_object_height;
+  };
+  if (P.voxel_size > 0) {
+    const VoxelKey key{1.0f / P.voxel_size};
+    std::unordered_map<uint64_t, std::pair<uint32_t, int>> voxel_by_key;  // -> (cluster, voxel)
+    for (size_t c = 0; c < clusters.size(); ++c)
+      for (const auto v : clusters[c].indices) voxel_by_key.emplace(key(down[v]), std::make_pair(uint32_t(c), int(v)));
+    for (const auto i : *workspace) {
+      if (!in_height(cloud[i])) continue;
+      const auto it = voxel_by_key.find(key(cloud[i]));
+      if (it == voxel_by_key.end()) continue;
+      candidates[it->second.first].indices.push_back(i);
+      point_voxels[it->second.first].push_back(it->second.second);
+    }
+  } else {
+    for (size_t c = 0; c < clusters.size(); ++c)
+      for (const auto v : clusters[c].indices) {
+        candidates[c].indices.push_back((*workspace)[v]);
+        point_voxels[c].push_back(v);
+      }
+  }
+  clock.stage("full_resolution");
+
+  // 8b. Convexity split of every cluster; a voxel goes with the segment that holds most of its points.
+  std::vector<SegmentedObject> segments;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    std::vector<pcl::Indices> parts;
+    if (P.convexity_split && candidates[c].indices.size() >= P.min_cluster_points &&
+        candidates[c].indices.size() <= P.max_cluster_points)
+      parts = split_by_convexity(cloud, candidates[c].indices, P);
+    if (parts.size() <= 1) {
+      std::vector<int> voxels = point_voxels[c];
+      std::sort(voxels.begin(), voxels.end());
+      voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+      candidates[c].voxel_indices.assign(voxels.begin(), voxels.end());
+      segments.push_back(std::move(candidates[c]));
+      continue;
+    }
+    std::unordered_map<pcl::index_t, size_t> part_of;
+    for (size_t k = 0; k < parts.size(); ++k)
+      for (const auto i : parts[k]) part_of.emplace(i, k);
+    std::unordered_map<int, std::vector<size_t>> votes;  // voxel -> points per part
+    for (size_t j = 0; j < candidates[c].indices.size(); ++j) {
+      const auto it = part_of.find(candidates[c].indices[j]);
+      if (it == part_of.end()) continue;
+      auto& v = votes[point_voxels[c][j]];
+      v.resize(parts.size(), 0);
+      ++v[it->second];
+    }
+    std::vector<SegmentedObject> split(parts.size());
+    for (size_t k = 0; k < parts.size(); ++k) split[k].indices = std::move(parts[k]);
+    for (const auto& [voxel, counts] : votes)
+      split[static_cast<size_t>(std::max_element(counts.begin(), counts.end()) - counts.begin())]
+          .voxel_indices.push_back(voxel);
+    for (auto& o : split) {
+      std::sort(o.indices.begin(), o.indices.end());
+      std::sort(o.voxel_indices.begin(), o.voxel_indices.end());
+      segments.push_back(std::move(o));
+    }
+  }
+  clock.stage("convexity_split");
+  return segments;
+}
+
+
 }  // namespace
 
 void SegmentationParameters::validate() const {
@@ -138,6 +334,19 @@ void SegmentationParameters::validate() const {
       reject("min_segment_supervoxels", str(min_segment_supervoxels), "must be >= 0");
     if (!(min_segment_fraction >= 0) || min_segment_fraction >= 1)
       reject("min_segment_fraction", str(min_segment_fraction), "must be in [0, 1)");
+  }
+  if (surface_edges) {
+    if (edges.smoothing_pixels < 0 || edges.smoothing_pixels > 10)
+      reject("edges.smoothing_pixels", str(edges.smoothing_pixels), "must be in [0, 10]");
+    if (!(edges.depth_jump > 0) || !std::isfinite(edges.depth_jump))
+      reject("edges.depth_jump", str(edges.depth_jump), "must be > 0");
+    if (!(edges.edge_baseline > 0) || !std::isfinite(edges.edge_baseline))
+      reject("edges.baseline", str(edges.edge_baseline), "must be > 0");
+    if (!(edges.concavity_tolerance_degrees > 0) || edges.concavity_tolerance_degrees >= 180)
+      reject("edges.concavity_tolerance_deg", str(edges.concavity_tolerance_degrees), "must be in (0, 180)");
+    if (!(edges.fold_angle_degrees > 0) || edges.fold_angle_degrees > 180)
+      reject("edges.fold_angle_deg", str(edges.fold_angle_degrees), "must be in (0, 180] (180 = never)");
+    if (edges.min_region_pixels < 1) reject("edges.min_region_pixels", str(edges.min_region_pixels), "must be >= 1");
   }
   if (min_cluster_points < 1) reject("min_cluster_points", str(min_cluster_points), "must be >= 1");
   if (max_cluster_points < min_cluster_points)
@@ -284,103 +493,13 @@ TableSegmentation TableSegmenter::segment(const Cloud& cloud) const {
   }
   pcl::copyPointCloud(*hull, result.hull);
 
-  // 6. Points above the table inside the prism over the hull.
-  auto prism = pcl::make_shared<pcl::PointIndices>();
-  {
-    pcl::ExtractPolygonalPrismData<pcl::PointXYZRGBA> extract;
-    extract.setInputCloud(down_ptr);
-    extract.setInputPlanarHull(hull);
-    extract.setHeightLimits(P.min_object_height, P.max_object_height);
-    extract.setViewPoint(0, 0, 0);
-    extract.segment(*prism);
-  }
-  clock.stage("polygonal_prism");
-
-  // 7. Euclidean clusters of the prism points (sizes are checked at full resolution below).
-  std::vector<pcl::PointIndices> clusters;
-  if (!prism->indices.empty()) {
-    auto tree = pcl::make_shared<GridSearch>(P.cluster_tolerance);
-    tree->setInputCloud(down_ptr, pcl::make_shared<pcl::Indices>(prism->indices));
-    pcl::EuclideanClusterExtraction<pcl::PointXYZRGBA> ec;
-    ec.setClusterTolerance(P.cluster_tolerance);
-    ec.setMinClusterSize(1);
-    ec.setMaxClusterSize(std::numeric_limits<int>::max());
-    ec.setSearchMethod(tree);
-    ec.setInputCloud(down_ptr);
-    ec.setIndices(prism);
-    ec.extract(clusters);
-  }
-  clock.stage("clustering");
-
-  // 8. Back to full resolution: every workspace point in the height range whose voxel belongs to a cluster.
-  std::vector<SegmentedObject> candidates(clusters.size());
-  std::vector<std::vector<int>> point_voxels(clusters.size());  // the voxel of each of a candidate's points
-  const auto in_height = [&](const pcl::PointXYZRGBA& p) {
-    const float h = p.getVector3fMap().dot(plane.head<3>()) + plane[3];
-    return h >= P.min_object_height && h <= P.max_object_height;
-  };
-  if (P.voxel_size > 0) {
-    const VoxelKey key{1.0f / P.voxel_size};
-    std::unordered_map<uint64_t, std::pair<uint32_t, int>> voxel_by_key;  // -> (cluster, voxel)
-    for (size_t c = 0; c < clusters.size(); ++c)
-      for (const auto v : clusters[c].indices) voxel_by_key.emplace(key(down[v]), std::make_pair(uint32_t(c), int(v)));
-    for (const auto i : *workspace) {
-      if (!in_height(cloud[i])) continue;
-      const auto it = voxel_by_key.find(key(cloud[i]));
-      if (it == voxel_by_key.end()) continue;
-      candidates[it->second.first].indices.push_back(i);
-      point_voxels[it->second.first].push_back(it->second.second);
-    }
-  } else {
-    for (size_t c = 0; c < clusters.size(); ++c)
-      for (const auto v : clusters[c].indices) {
-        candidates[c].indices.push_back((*workspace)[v]);
-        point_voxels[c].push_back(v);
-      }
-  }
-  clock.stage("full_resolution");
-
-  // 8b. Convexity split of every cluster; a voxel goes with the segment that holds most of its points.
-  std::vector<SegmentedObject> segments;
-  for (size_t c = 0; c < candidates.size(); ++c) {
-    std::vector<pcl::Indices> parts;
-    if (P.convexity_split && candidates[c].indices.size() >= P.min_cluster_points &&
-        candidates[c].indices.size() <= P.max_cluster_points)
-      parts = split_by_convexity(cloud, candidates[c].indices, P);
-    if (parts.size() <= 1) {
-      std::vector<int> voxels = point_voxels[c];
-      std::sort(voxels.begin(), voxels.end());
-      voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
-      candidates[c].voxel_indices.assign(voxels.begin(), voxels.end());
-      segments.push_back(std::move(candidates[c]));
-      continue;
-    }
-    std::unordered_map<pcl::index_t, size_t> part_of;
-    for (size_t k = 0; k < parts.size(); ++k)
-      for (const auto i : parts[k]) part_of.emplace(i, k);
-    std::unordered_map<int, std::vector<size_t>> votes;  // voxel -> points per part
-    for (size_t j = 0; j < candidates[c].indices.size(); ++j) {
-      const auto it = part_of.find(candidates[c].indices[j]);
-      if (it == part_of.end()) continue;
-      auto& v = votes[point_voxels[c][j]];
-      v.resize(parts.size(), 0);
-      ++v[it->second];
-    }
-    std::vector<SegmentedObject> split(parts.size());
-    for (size_t k = 0; k < parts.size(); ++k) split[k].indices = std::move(parts[k]);
-    for (const auto& [voxel, counts] : votes)
-      split[static_cast<size_t>(std::max_element(counts.begin(), counts.end()) - counts.begin())]
-          .voxel_indices.push_back(voxel);
-    for (auto& o : split) {
-      std::sort(o.indices.begin(), o.indices.end());
-      std::sort(o.voxel_indices.begin(), o.voxel_indices.end());
-      segments.push_back(std::move(o));
-    }
-  }
-  candidates = std::move(segments);
-  clock.stage("convexity_split");
+  std::vector<SegmentedObject> candidates =
+      P.surface_edges && cloud.isOrganized() && cloud.height > 1
+          ? segment_in_image(cloud, *workspace, down, plane, *hull, P, clock)
+          : cluster_and_split(cloud, *workspace, down_ptr, plane, hull, P, clock);
 
   // 9. Size limits, centroid, box; nearest first.
+  const size_t candidates_found = candidates.size();
   for (auto& o : candidates) {
     if (o.indices.size() < P.min_cluster_points || o.indices.size() > P.max_cluster_points) continue;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -405,8 +524,7 @@ TableSegmentation TableSegmenter::segment(const Cloud& cloud) const {
   if (result.objects.empty()) {
     result.status = SegmentationStatus::no_objects;
     result.message = "table found (" + std::to_string(result.table_indices.size()) + " points), but no object: " +
-                     std::to_string(prism->indices.size()) + " voxels above it in " +
-                     std::to_string(clusters.size()) + " clusters, none with " +
+                     std::to_string(candidates_found) + " candidate segments, none with " +
                      std::to_string(P.min_cluster_points) + " - " + std::to_string(P.max_cluster_points) + " points";
   } else {
     result.status = SegmentationStatus::ok;

@@ -3,9 +3,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "test_paths.hpp"
 #include "gpipm_perception/cloud_io.hpp"
+#include "gpipm_perception/pcl_conversion.hpp"
 #include "gpipm_perception/synthetic_tabletop.hpp"
 
 using namespace gpipm_perception;
@@ -81,4 +85,52 @@ TEST(CloudIo, InconsistentSizesAreRejected) {
   c = make_synthetic_tabletop();
   c.row_step = 10;
   EXPECT_THROW(validate_cloud(c), CloudError);
+}
+
+// Files PCL's reader crashes on or reads as points: each is refused before it, naming the file and the reason.
+TEST(CloudIo, MalformedFilesAreRefusedNamingTheFile) {
+  const std::string header = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "is empty"},
+      {"hello, I am not a point cloud\n", "not a PCD header keyword"},
+      {header + "POINTS 2\n", "no DATA line"},
+      {header + "POINTS 2\nDATA ascii\n1 2 3\nfoo 5 6\n", "not a number"},
+      {header + "POINTS 2\nDATA ascii\n1 2 3\n4 5\n", "has 2 values"},
+      {header + "POINTS 2\nDATA ascii\n1 2 3\n", "the data has 1"},
+      {"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 99999999999\nHEIGHT 1\nPOINTS 99999999999\nDATA binary\n",
+       "need"},
+      {"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4\nHEIGHT 1\nPOINTS 4\nDATA binary_compressed\n",
+       "compressed data"},
+      {header + "POINTS 3\nDATA ascii\n1 2 3\n4 5 6\n7 8 9\n", "WIDTH x HEIGHT"},
+  };
+  for (size_t k = 0; k < cases.size(); ++k) {
+    const auto p = temp_file("bad" + std::to_string(k) + ".pcd", cases[k].first);
+    try {
+      load_pcd(p.string());
+      ADD_FAILURE() << "case " << k << ": no error";
+    } catch (const CloudError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(p.string()), std::string::npos) << "case " << k << ": " << what;
+      EXPECT_NE(what.find(cases[k].second), std::string::npos) << "case " << k << ": " << what;
+    }
+    fs::remove(p);
+  }
+  EXPECT_THROW(load_pcd(fs::temp_directory_path().string()), CloudError);
+  // A well-formed ASCII file still reads.
+  const auto good = temp_file("good.pcd", header + "POINTS 2\nDATA ascii\n1 2 3\nnan nan nan\n");
+  EXPECT_EQ(load_pcd(good.string()).width, 2u);
+  fs::remove(good);
+}
+
+TEST(CloudIo, AFileWithoutXyzIsNamedWhenConverted) {
+  const auto p = temp_file("noxyz.pcd", "VERSION 0.7\nFIELDS a b\nSIZE 4 4\nTYPE F F\nCOUNT 1 1\nWIDTH 1\nHEIGHT 1\n"
+                                        "POINTS 1\nDATA ascii\n1 2\n");
+  try {
+    load_pcd_as_pcl(p.string());
+    FAIL() << "no error";
+  } catch (const CloudError& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no field 'x'"), std::string::npos) << e.what();
+  }
+  fs::remove(p);
 }

@@ -14,6 +14,7 @@
 #include "gpipm_perception/cloud_io.hpp"
 #include "gpipm_perception/oriented_box.hpp"
 #include "gpipm_perception/pcl_conversion.hpp"
+#include "gpipm_perception/segmentation_score.hpp"
 #include "gpipm_perception/synthetic_tabletop.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
 
@@ -61,70 +62,6 @@ void expect_consistent(const Cloud& cloud, const TableSegmentation& r) {
     EXPECT_LE(r.objects[k - 1].centroid.norm(), r.objects[k].centroid.norm()) << "objects not nearest first";
 }
 
-// Labels of an mOSD scene: 0 no depth, 1..9 table, 10*k..10*k+9 object k.
-std::vector<uint32_t> labels_of(const sensor_msgs::msg::PointCloud2& m) {
-  const sensor_msgs::msg::PointField* f = nullptr;
-  for (const auto& x : m.fields)
-    if (x.name == "label") f = &x;
-  if (!f) throw std::runtime_error("scene has no label field");
-  std::vector<uint32_t> labels(static_cast<size_t>(m.width) * m.height);
-  for (size_t i = 0; i < labels.size(); ++i) std::memcpy(&labels[i], m.data.data() + i * m.point_step + f->offset, 4);
-  return labels;
-}
-
-struct SceneScore {
-  std::string name;
-  size_t gt_objects = 0, segments = 0, found = 0, correct_segments = 0, over = 0, under = 0;
-  double mean_iou = 0;
-  bool box_floor_met = true;  // every GT object of >= 500 points matched at IoU >= 0.7
-  std::string detail;
-};
-
-// Best IoU per ground-truth object; found = IoU >= 0.5. A GT object is over-segmented when two or more segments
-// each hold at least 10 % of it and lie mostly (> 50 %) on it; a segment is under-segmenting when it holds at
-// least 10 % of each of two or more GT objects.
-SceneScore score_scene(const std::string& name, const std::vector<uint32_t>& labels, const TableSegmentation& r) {
-  SceneScore s;
-  s.name = name;
-  std::map<uint32_t, size_t> gt_size;
-  for (const auto l : labels)
-    if (l >= 10) ++gt_size[l / 10];
-  s.gt_objects = gt_size.size();
-  s.segments = r.objects.size();
-  std::vector<std::map<uint32_t, size_t>> overlap(r.objects.size());
-  for (size_t k = 0; k < r.objects.size(); ++k)
-    for (const auto i : r.objects[k].indices)
-      if (labels[i] >= 10) ++overlap[k][labels[i] / 10];
-  std::vector<bool> segment_matched(r.objects.size(), false);
-  double iou_sum = 0;
-  for (const auto& [g, n] : gt_size) {
-    double best = 0;
-    size_t pieces = 0;
-    for (size_t k = 0; k < r.objects.size(); ++k) {
-      const auto it = overlap[k].find(g);
-      const size_t inter = it == overlap[k].end() ? 0 : it->second;
-      const double iou = static_cast<double>(inter) / static_cast<double>(n + r.objects[k].indices.size() - inter);
-      if (iou >= 0.5) segment_matched[k] = true;
-      best = std::max(best, iou);
-      pieces += inter >= n / 10 && 2 * inter > r.objects[k].indices.size();
-    }
-    iou_sum += best;
-    s.found += best >= 0.5;
-    s.over += pieces >= 2;
-    if (n >= 500 && best < 0.7) s.box_floor_met = false;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " %u:%zu@%.2f", g, n, best);
-    s.detail += buf;
-  }
-  for (size_t k = 0; k < r.objects.size(); ++k) {
-    s.correct_segments += segment_matched[k];
-    size_t covered = 0;
-    for (const auto& [g, inter] : overlap[k]) covered += inter >= gt_size[g] / 10;
-    s.under += covered >= 2;
-  }
-  s.mean_iou = s.gt_objects ? iou_sum / static_cast<double>(s.gt_objects) : 0;
-  return s;
-}
 }  // namespace
 
 TEST(OrientedBox, RecoversARotatedBoxOnATiltedTable) {
@@ -253,71 +190,138 @@ TEST(TableSegmenter, MilkSceneWithDefaultsAlsoSeesWhatIsBehind) {
   EXPECT_GE(near, 3u);
 }
 
-struct Overall {
-  size_t gt = 0, segments = 0, found = 0, correct = 0, over = 0, under = 0;
-  double mean_iou = 0;
-  double recall() const { return static_cast<double>(found) / static_cast<double>(std::max<size_t>(gt, 1)); }
-  double precision() const { return static_cast<double>(correct) / static_cast<double>(std::max<size_t>(segments, 1)); }
-};
-
-// Segments the mOSD scenes, prints the table, checks the per-object floor on the box scenes, returns the totals.
-Overall score_mosd(const SegmentationParameters& parameters, const char* title) {
+// The measure of segmentation_score.hpp over mOSD scenes (all of them unless `only` names some); prints a line per
+// scene and the totals. With `box_floor`, every object of 500 points or more in the box scenes learn0, test0, test5,
+// learn17 and test16 must be matched at IoU >= 0.7.
+SegmentationScore score_mosd(const SegmentationParameters& parameters, const char* title,
+                             const std::set<std::string>& only = {}, bool box_floor = false) {
   const fs::path dir = data_file("scenes/mosd");
-  // learn 0-16 / test 0-15 are the box scenes; 17-24 / 16-23 stacked boxes; 25-32 / 24-30 occluded;
-  // 33-44 / 31-42 cylinders.
-  const std::set<std::string> box_scenes = {"learn0", "test0", "test5", "learn17", "test16"};
   const TableSegmenter segmenter(parameters);
-  std::vector<SceneScore> scores;
-  for (const char* name :
-       {"learn0", "test0", "test5", "learn17", "test16", "learn25", "test24", "learn33", "test31", "test36"}) {
-    const fs::path p = dir / (std::string(name) + ".pcd");
-    if (!fs::exists(p)) continue;
+  SegmentationScore all;
+  std::printf("\n%s\n%-8s %3s %5s %5s %7s %5s %5s\n", title, "scene", "GT", "segs", "found", "meanIoU", "under", "over");
+  std::vector<fs::path> scenes;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".pcd" && (only.empty() || only.count(e.path().stem().string()))) scenes.push_back(e.path());
+  std::sort(scenes.begin(), scenes.end());
+  for (const auto& p : scenes) {
+    const std::string name = p.stem().string();
     const sensor_msgs::msg::PointCloud2 m = load_pcd(p.string());
     const auto cloud = to_pcl(m);
     const TableSegmentation r = segmenter.segment(*cloud);
     EXPECT_NE(r.status, SegmentationStatus::no_plane) << name << ": " << r.message;
     expect_consistent(*cloud, r);
-    scores.push_back(score_scene(name, labels_of(m), r));
+    std::vector<pcl::Indices> segments;
+    for (const auto& o : r.objects) segments.push_back(o.indices);
+    const SegmentationScore s = score_segmentation(ground_truth_labels(m, name), segments);
+    std::printf("%-8s %3zu %5zu %5zu %7.3f %5zu %5zu\n", name.c_str(), s.objects, s.segments, s.found, s.mean_iou(),
+                s.under_segmented, s.over_segmented);
+    static const std::set<std::string> box_scenes = {"learn0", "test0", "test5", "learn17", "test16"};
+    const bool box_scene = box_scenes.count(name) > 0;
+    if (box_floor && box_scene)
+      for (const auto& match : s.matches)
+        if (match.points >= 500) {
+          EXPECT_GE(match.best_iou, 0.7) << name << ": object " << match.label;
+        }
+    all += s;
   }
-  std::printf("\n%s\n%-8s %3s %5s %5s %7s %9s %4s %5s  best IoU per GT object (label:points@IoU)\n", title, "scene",
-              "GT", "segs", "found", "correct", "mean IoU", "over", "under");
-  Overall all;
-  double iou_sum = 0;
-  for (const auto& s : scores) {
-    std::printf("%-8s %3zu %5zu %5zu %7zu %9.3f %4zu %5zu %s\n", s.name.c_str(), s.gt_objects, s.segments, s.found,
-                s.correct_segments, s.mean_iou, s.over, s.under, s.detail.c_str());
-    all.gt += s.gt_objects, all.segments += s.segments, all.found += s.found;
-    all.correct += s.correct_segments, all.over += s.over, all.under += s.under;
-    iou_sum += s.mean_iou * static_cast<double>(s.gt_objects);
-    if (parameters.convexity_split && box_scenes.count(s.name)) {
-      EXPECT_TRUE(s.box_floor_met) << s.name << ":" << s.detail;
-    }
-  }
-  all.mean_iou = iou_sum / static_cast<double>(std::max<size_t>(all.gt, 1));
-  std::printf("overall: %zu GT objects, %zu segments, recall %.2f (IoU >= 0.5), precision %.2f, mean IoU %.3f, "
-              "%zu over-, %zu under-segmented\n\n",
-              all.gt, all.segments, all.recall(), all.precision(), all.mean_iou, all.over, all.under);
+  std::printf("overall: %zu objects, %zu segments, recall %.3f, precision %.3f, mean IoU %.3f, %zu under-, %zu "
+              "over-segmented\n\n",
+              all.objects, all.segments, all.recall(), all.precision(), all.mean_iou(), all.under_segmented,
+              all.over_segmented);
   return all;
+}
+
+TEST(SegmentationScore, FollowsTheMeasure) {
+  // 100 points: 0-9 no depth, 10-19 table, 20-49 object 20, 50-69 object 30, 70-74 label 40 (too few points to be
+  // an object), 75-99 object 50.
+  std::vector<uint32_t> labels(100, 0);
+  for (int i = 10; i < 20; ++i) labels[i] = 1;
+  for (int i = 20; i < 50; ++i) labels[i] = 20;
+  for (int i = 50; i < 70; ++i) labels[i] = 30;
+  for (int i = 70; i < 75; ++i) labels[i] = 40;
+  for (int i = 75; i < 100; ++i) labels[i] = 50;
+  ScoreRules rules;
+  rules.min_object_points = 10;
+  const auto range = [](int from, int to) {
+    pcl::Indices out;
+    for (int i = from; i < to; ++i) out.push_back(i);
+    return out;
+  };
+  // Object 20 found exactly; one segment over 30 and most of 50 (under-segments both); a table-only segment.
+  const SegmentationScore s = score_segmentation(labels, {range(20, 50), range(50, 95), range(10, 20)}, rules);
+  EXPECT_EQ(s.objects, 3u);
+  EXPECT_EQ(s.segments, 3u);
+  EXPECT_EQ(s.found, 1u);  // only 20: the wide segment has IoU 20/45 with 30 and 20/50 with 50
+  EXPECT_EQ(s.under_segmented, 1u);
+  EXPECT_EQ(s.over_segmented, 0u);
+  EXPECT_NEAR(s.matches[0].best_iou, 1.0, 1e-12);
+  EXPECT_NEAR(s.matches[1].best_iou, 20.0 / 45.0, 1e-12);
+  EXPECT_NEAR(s.matches[2].best_iou, 20.0 / 50.0, 1e-12);
+  // Object 20 in two halves: each has IoU 15/30 = 0.5 (found, once), each covers more than 10 %: over-segmented.
+  const SegmentationScore split = score_segmentation(labels, {range(20, 35), range(35, 50)}, rules);
+  EXPECT_EQ(split.over_segmented, 1u);
+  EXPECT_EQ(split.found, 1u);
+  EXPECT_THROW(score_segmentation(labels, {range(20, 30), range(25, 40)}, rules), std::invalid_argument);
+  EXPECT_THROW(score_segmentation(labels, {range(90, 101)}, rules), std::invalid_argument);
 }
 
 TEST(TableSegmenter, MosdScenesAgainstGroundTruth) {
   if (!fs::exists(data_file("scenes/mosd/test0.pcd")))
     GTEST_SKIP() << "GPIPM_DATA not available (" << data_file("scenes/mosd") << " missing)";
-  const Overall split = score_mosd(SegmentationParameters{}, "mOSD, default parameters (convexity split on):");
-  ASSERT_EQ(split.gt, 26u) << "scene files missing";
-  // Measured 1.00 / 0.90 / 0.948; the floors leave a little room and fail for plain Euclidean clusters.
-  EXPECT_GE(split.recall(), 0.9);
-  EXPECT_GE(split.precision(), 0.85);
-  EXPECT_GE(split.mean_iou, 0.9);
-  EXPECT_EQ(split.under, 0u);
+  // The default: Euclidean clusters split by LCCP. Measured 0.878 / 1.000 / 0.855 on the 51 scenes.
+  const SegmentationScore split = score_mosd(SegmentationParameters{}, "mOSD, clusters split by LCCP (default):", {}, true);
+  ASSERT_EQ(split.objects, 164u) << "scene files missing";
+  EXPECT_GE(split.recall(), 0.85);
+  EXPECT_GE(split.precision(), 0.97);
+  EXPECT_GE(split.mean_iou(), 0.83);
+
+  // The ten simple scenes of before: measured 29 of 31 found, precision 1.00.
+  const std::set<std::string> simple = {"learn0", "test0",  "test5",  "learn17", "test16",
+                                        "learn25", "test24", "learn33", "test31",  "test36"};
+  const SegmentationScore few = score_mosd(SegmentationParameters{}, "mOSD, the ten simple scenes:", simple);
+  EXPECT_GE(few.recall(), 0.93);
+  EXPECT_GE(few.precision(), 0.99);
+
+  // Image-space surface edges: measured 0.933 / 0.944 / 0.899.
+  SegmentationParameters edges;
+  edges.surface_edges = true;
+  const SegmentationScore image = score_mosd(edges, "mOSD, image-space surface edges:");
+  EXPECT_GE(image.recall(), 0.9);
+  EXPECT_GE(image.precision(), 0.9);
+  EXPECT_GE(image.mean_iou(), 0.87);
 
   SegmentationParameters plain;
   plain.convexity_split = false;
-  const Overall euclidean = score_mosd(plain, "mOSD, Euclidean clusters only (convexity_split = false):");
-  // Stacked and touching objects merge: what the split is for.
+  const SegmentationScore euclidean = score_mosd(plain, "mOSD, Euclidean clusters only:");
+  // Touching and stacked objects merge in plain clusters: what the split and the edges are for.
   EXPECT_LT(euclidean.recall(), split.recall());
-  EXPECT_LT(euclidean.mean_iou, split.mean_iou - 0.1);
-  EXPECT_GT(euclidean.under, 0u);
+  EXPECT_GT(euclidean.under_segmented, split.under_segmented);
+  EXPECT_LT(euclidean.recall(), image.recall());
+}
+
+TEST(TableSegmenter, SurfaceEdgesKeepTheMugSceneOnTheMug) {
+  // The image-space path splits the mug into body, inside and handle (parts mOSD labels apart), but every part lies
+  // on the mug the cluster path finds, and together they cover it.
+  const fs::path p = data_file("scenes/pcl/table_scene_mug_stereo_textured.pcd");
+  if (!fs::exists(p)) GTEST_SKIP() << "GPIPM_DATA not available (" << p << " missing)";
+  const auto cloud = to_pcl(load_pcd(p.string()));
+  const TableSegmentation whole = TableSegmenter(SegmentationParameters{}).segment(*cloud);
+  ASSERT_EQ(whole.objects.size(), 1u);
+  SegmentationParameters edges;
+  edges.surface_edges = true;
+  const TableSegmentation parts = TableSegmenter(edges).segment(*cloud);
+  ASSERT_EQ(parts.status, SegmentationStatus::ok) << parts.message;
+  expect_consistent(*cloud, parts);
+  ASSERT_GE(parts.objects.size(), 1u);
+  std::set<pcl::index_t> mug(whole.objects[0].indices.begin(), whole.objects[0].indices.end());
+  size_t total = 0, on_mug = 0;
+  for (const auto& o : parts.objects) {
+    EXPECT_FALSE(o.voxel_indices.empty());
+    for (const auto i : o.indices) on_mug += mug.count(i), ++total;
+  }
+  EXPECT_GT(static_cast<double>(on_mug), 0.95 * static_cast<double>(total));
+  EXPECT_GT(static_cast<double>(on_mug), 0.85 * static_cast<double>(mug.size()));
+  EXPECT_EQ(parts.stage_times[6].name, "above_table");
 }
 
 TEST(TableSegmenter, SyntheticTabletopGivesItsObjects) {

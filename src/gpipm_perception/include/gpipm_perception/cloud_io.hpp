@@ -13,7 +13,11 @@ class CloudError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Throws CloudError naming the file and the reason (missing, unreadable, malformed, inconsistent sizes).
+// Throws CloudError naming the file and the reason (missing, a directory, empty, not PCD, no DATA line, sizes that
+// disagree with each other or with the file, non-numeric ASCII data), before PCL's reader sees the file.
+void check_pcd_file(const std::string& path);
+
+// check_pcd_file, then PCL's reader. Throws CloudError naming the file and the reason.
 sensor_msgs::msg::PointCloud2 load_pcd(const std::string& path);
 
 // Throws CloudError describing the first inconsistency (width*height vs data size, point_step vs fields,

@@ -16,6 +16,9 @@ namespace gpipm_perception {
 // is white. Throws CloudError naming what is wrong (inconsistent sizes, missing or mistyped field, big-endian data).
 pcl::PointCloud<pcl::PointXYZRGBA>::Ptr to_pcl(const sensor_msgs::msg::PointCloud2& cloud);
 
+// load_pcd then to_pcl; a conversion error names the file too.
+pcl::PointCloud<pcl::PointXYZRGBA>::Ptr load_pcd_as_pcl(const std::string& path);
+
 // A dense 16-byte layout: x y z FLOAT32 at 0, 4, 8 and rgba UINT32 at 12. Width, height and is_dense are kept.
 sensor_msgs::msg::PointCloud2 to_message(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                                               const std::string& frame_id);

@@ -128,7 +128,7 @@ int segment_scenes(const Options& o) {
   const TableSegmenter segmenter(sp);
   if (!o.json) fs::create_directories(o.output_dir);
   for (const std::string& scene : o.scenes) {
-    const auto cloud = to_pcl(load_pcd(scene));
+    const auto cloud = load_pcd_as_pcl(scene);
     TableSegmentation s;
     std::map<std::string, std::vector<double>> stages;
     std::vector<std::string> order;
@@ -203,7 +203,7 @@ int learn_codebook(const Options& o) {
   std::vector<Eigen::MatrixXf> parts;
   Eigen::Index rows = 0;
   for (const std::string& scene : o.scenes) {
-    const auto cloud = to_pcl(load_pcd(scene));
+    const auto cloud = load_pcd_as_pcl(scene);
     const TableSegmentation s = segmenter.segment(*cloud);
     for (const SegmentedObject& obj : s.objects) {
       parts.push_back(object_fpfh(pcl::PointCloud<pcl::PointXYZRGBA>(*cloud, obj.indices), dp.voxel_size, features));

@@ -70,6 +70,23 @@ SegmentationParameters declare_segmentation_parameters(gpipm::ParameterStore& s)
   p.max_cluster_points = count(integer(s, "cluster.max_points", static_cast<int64_t>(p.max_cluster_points),
                                        "largest object, in points of the input cloud"),
                                "cluster.max_points");
+  p.surface_edges = s.declare("edges.enabled", gpipm::ParameterValue(p.surface_edges),
+                              "organized clouds: segment in image space where the surface breaks (off: clusters)")
+                        .get<bool>();
+  auto& e = p.edges;
+  e.smoothing_pixels = static_cast<int>(integer(s, "edges.smoothing_pixels", e.smoothing_pixels,
+                                                "half-width of the box points are averaged over, pixels"));
+  e.depth_jump = static_cast<float>(number(s, "edges.depth_jump", e.depth_jump,
+                                           "neighbours further apart than this times their depth are not joined"));
+  e.edge_baseline = static_cast<float>(
+      number(s, "edges.baseline", e.edge_baseline, "span a concave crease or a fold is measured over, metres"));
+  e.concavity_tolerance_degrees = static_cast<float>(
+      number(s, "edges.concavity_tolerance_deg", e.concavity_tolerance_degrees,
+             "a concave crease bending more than this separates, degrees"));
+  e.fold_angle_degrees = static_cast<float>(number(s, "edges.fold_angle_deg", e.fold_angle_degrees,
+                                                   "any turn of the normals beyond this separates, degrees"));
+  e.min_region_pixels = static_cast<int>(integer(s, "edges.min_region_pixels", e.min_region_pixels,
+                                                 "smaller regions join a neighbour instead of standing alone"));
   p.convexity_split = s.declare("convexity.split", gpipm::ParameterValue(p.convexity_split),
                                 "split clusters where the surface turns concave (stacked or touching objects)")
                           .get<bool>();
