@@ -12,6 +12,8 @@
 #include <pcl/segmentation/lccp_segmentation.h>
 #include <pcl/segmentation/supervoxel_clustering.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -50,6 +52,7 @@ struct Run {
 // as ours do. Its time is our stages up to the prism plus its own prism, supervoxels and LCCP.
 Run lccp_anchor(const Cloud& cloud, const SegmentationParameters& table_parameters) {
   SegmentationParameters p = table_parameters;
+  p.surface_edges = false;  // the cluster path's stages, so that the table and prism are those stages
   p.convexity_split = false;
   Run run;
   run.segmentation = TableSegmenter(p).segment(cloud);
@@ -176,6 +179,10 @@ void print_total(const Method& m) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The heap settings gpipm's runtime gives every process (context.cpp): large blocks are kept and reused, not
+  // mapped fresh and faulted in on each scene. Both methods run under them.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
   std::string params, png_dir, methods_list = "gpipm,lccp,thesis";
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
@@ -195,6 +202,7 @@ int main(int argc, char** argv) {
     const SegmentationParameters ours =
         parameters_from_file(params, "/table_segmenter", declare_segmentation_parameters);
     SegmentationParameters thesis = ours;
+    thesis.surface_edges = false;
     thesis.convexity_split = false;
     thesis.cluster_tolerance = 0.01f;
     std::map<std::string, std::function<Run(const Cloud&)>> available = {

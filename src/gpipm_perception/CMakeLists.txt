@@ -82,6 +82,7 @@ if(BUILD_TESTING)
   gpipm_add_gtest(test_table_segmenter test/test_table_segmenter.cpp LIBS gpipm_perception TIMEOUT 300)
   gpipm_add_gtest(test_description test/test_description.cpp LIBS gpipm_perception TIMEOUT 300)
   gpipm_add_gtest(test_segmentation_image test/test_segmentation_image.cpp LIBS gpipm_perception)
+  gpipm_add_gtest(test_surface_edges test/test_surface_edges.cpp LIBS gpipm_perception)
 endif()
 
 # The segmentation and description components and the `gpipm segment` command.

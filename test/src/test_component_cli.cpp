@@ -6,7 +6,11 @@
 #include <gpipm/node.hpp>
 #include <std_msgs/msg/string.hpp>
 
+#include <unistd.h>
+
 #include <atomic>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "process_helpers.hpp"
@@ -136,6 +140,17 @@ TEST_F(ContainerCli, LoadErrorsComeBackWithTheReasonAndTheContainerKeepsServing)
                  "prefix:=[1, 2]"});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "prefix")) << r.output;
+
+  // A PCD file PCL's reader would crash on (text named .pcd): the load fails naming it, the container lives on.
+  namespace fs = std::filesystem;
+  const fs::path not_pcd = fs::temp_directory_path() / ("gpipm_not_a_cloud_" + std::to_string(::getpid()) + ".pcd");
+  std::ofstream(not_pcd) << "these are not the points you are looking for\n";
+  r = gpipm_cmd({"component", "load", "/cli_container", "gpipm_perception", "gpipm_perception::PcdPublisher", "-p",
+                 "file:=" + not_pcd.string()});
+  fs::remove(not_pcd);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, not_pcd.string())) << r.output;
+  EXPECT_TRUE(contains(r.output, "not a PCD header keyword")) << r.output;
 
   r = gpipm_cmd({"component", "unload", "/cli_container", "42"});
   EXPECT_EQ(r.exit_code, 1) << r.output;

@@ -2,6 +2,8 @@
 // ObjectDescriber started by `gpipm launch`, this process receiving the objects and descriptors over DDS.
 // The codebook is learned first with `gpipm segment --learn-codebook`, as a user would.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <signal.h>
 #include <unistd.h>
 
@@ -52,8 +54,9 @@ TEST_F(PerceptionSystem, SegmentCommandWritesPictureAndLabels) {
   const auto r = gpipm_cmd({"segment", mug_.string(), "--params", workspace_file("config/perception.params.yaml"), "-o",
                             dir_.string()});
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The mug, in the parts the image-space segmentation gives it (body, inside, handle), and nothing else.
   EXPECT_TRUE(contains(r.output, "object 1 (label 2)")) << r.output;
-  EXPECT_FALSE(contains(r.output, "object 2 (label 3)")) << r.output;
+  EXPECT_FALSE(contains(r.output, "object 6 (label 7)")) << r.output;
   EXPECT_TRUE(contains(r.output, "stages (ms)")) << r.output;
   EXPECT_GT(fs::file_size(dir_ / "table_scene_mug_stereo_textured_segmentation.png"), 1000u);
   EXPECT_GT(fs::file_size(dir_ / "table_scene_mug_stereo_textured_labels.pcd"), 1000u);
@@ -93,20 +96,29 @@ TEST_F(PerceptionSystem, ComponentsSegmentAndDescribeAPublishedScene) {
   ASSERT_TRUE(ex.spin_until([&] { return !descriptors.empty() && !objects.empty(); }, 60s)) << launch.output();
 
   const msg::SegmentedObjects& seg = objects.front();
-  ASSERT_EQ(seg.objects.size(), 1u) << "the mug scene has one object";
-  const msg::SegmentedObject& mug = seg.objects.front();
+  // The one mug, in at most a body, its inside (two pieces) and its handle: the parts mOSD's ground truth labels apart.
+  ASSERT_GE(seg.objects.size(), 1u);
+  ASSERT_LE(seg.objects.size(), 4u) << "the mug scene has one object, in parts";
+  const auto largest = std::max_element(seg.objects.begin(), seg.objects.end(), [](const auto& a, const auto& b) {
+    return a.indices.size() < b.indices.size();
+  });
+  const msg::SegmentedObject& mug = *largest;
   EXPECT_GT(mug.indices.size(), 1000u);
   EXPECT_EQ(mug.points.width * mug.points.height, mug.indices.size());
-  // A mug: about 8-15 cm across and 8-12 cm tall.
+  // A mug's body: 8-15 cm tall, less than 20 cm across; every part within a mug's reach of it.
   EXPECT_GT(mug.bbox.size.z, 0.06);
   EXPECT_LT(mug.bbox.size.z, 0.15);
   EXPECT_LT(mug.bbox.size.x, 0.2);
+  for (const auto& part : seg.objects)
+    EXPECT_LT(std::hypot(part.centroid.x - mug.centroid.x, part.centroid.y - mug.centroid.y,
+                         part.centroid.z - mug.centroid.z),
+              0.12);
   EXPECT_NEAR(std::hypot(seg.table_plane.a, seg.table_plane.b, seg.table_plane.c), 1.0, 1e-6);
   EXPECT_GE(seg.table_hull.size(), 3u);
 
   const msg::ObjectDescriptors& d = descriptors.front();
-  ASSERT_EQ(d.descriptors.size(), 1u);
-  EXPECT_EQ(d.descriptors[0].object_id, mug.id);
+  ASSERT_EQ(d.descriptors.size(), seg.objects.size());
+  EXPECT_EQ(d.descriptors[0].object_id, seg.objects[0].id);
   ASSERT_EQ(d.descriptors[0].values.size(), 64u);
   double norm = 0;
   for (float v : d.descriptors[0].values) norm += double(v) * v;
@@ -117,7 +129,7 @@ TEST_F(PerceptionSystem, ComponentsSegmentAndDescribeAPublishedScene) {
     stages.push_back(t.stage);
     EXPECT_GE(t.milliseconds, 0.0) << t.stage;
   }
-  for (const char* s : {"convert_input", "plane_ransac", "clustering", "segmenter_total", "fpfh", "encode", "describer_total"})
+  for (const char* s : {"convert_input", "plane_ransac", "surface_edges", "segmenter_total", "fpfh", "encode", "describer_total"})
     EXPECT_NE(std::find(stages.begin(), stages.end(), s), stages.end()) << s << " missing";
 
   EXPECT_EQ(launch.stop(SIGINT, 15s), 0) << launch.output();

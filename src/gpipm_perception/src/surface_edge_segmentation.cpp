@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <numeric>
 #include <stdexcept>
-#include <tuple>
 
 namespace gpipm_perception {
 
@@ -95,6 +95,178 @@ float focal_length_pixels(const Cloud& cloud) {
   return steps[steps.size() / 2];
 }
 
+namespace {
+
+// What the stages share: the cloud as an image, its smoothed points and normals, the camera's focal length.
+struct SurfaceImage {
+  const Cloud& cloud;
+  const std::vector<uint8_t>& candidate;
+  const SurfaceEdgeParameters& P;
+  int w, h;
+  float focal;
+  std::vector<Eigen::Vector3f> smoothed, normals;
+
+  size_t at(int r, int c) const { return static_cast<size_t>(r) * static_cast<size_t>(w) + static_cast<size_t>(c); }
+  bool inside(int r, int c) const { return r >= 0 && c >= 0 && r < h && c < w; }
+  bool continuous(size_t a, size_t b) const {
+    return (cloud[a].getVector3fMap() - cloud[b].getVector3fMap()).norm() <= P.depth_jump * cloud[a].z;
+  }
+  // Pixels spanning half the baseline at this pixel's depth.
+  int reach(size_t i) const {
+    return focal > 0 ? std::clamp(static_cast<int>(std::lround(0.5f * P.edge_baseline * focal / cloud[i].z)), 1, 12) : 2;
+  }
+};
+
+// How concave the surface is at pixel i along (dr, dc): how far its point lies behind the chord between the points
+// `reach` before and after it, over half the chord's length (the sine of half the bend), at two scales for narrow
+// and wide faces; 0 when convex or not measurable.
+float crease_strength(const SurfaceImage& s, size_t i, int r, int c, int dr, int dc) {
+  float strongest = 0;
+  const int base = s.reach(i);
+  for (const int reach : {base, 3 * base}) {
+    const int r0 = r - dr * reach, c0 = c - dc * reach, r1 = r + dr * reach, c1 = c + dc * reach;
+    if (!s.inside(r0, c0) || !s.inside(r1, c1)) continue;
+    const size_t p = s.at(r0, c0), q = s.at(r1, c1);
+    if (!s.candidate[p] || !s.candidate[q]) continue;
+    const Eigen::Vector3f& x = s.smoothed[i];
+    const Eigen::Vector3f& a = s.smoothed[p];
+    const Eigen::Vector3f& b = s.smoothed[q];
+    const float limit = s.P.depth_jump * x.z() * static_cast<float>(reach);
+    if ((a - x).norm() > limit || (b - x).norm() > limit) continue;
+    const float half_span = 0.5f * (b - a).norm();
+    if (!(half_span > 0)) continue;
+    const float behind = x.norm() - (0.5f * (a + b)).norm();
+    if (behind < s.P.min_crease_depth) continue;  // a groove, a seam or a lid's rim, not a joint between objects
+    strongest = std::max(strongest, behind / half_span);
+  }
+  return strongest;
+}
+
+// Whether the normals a baseline apart across the edge from i along (dr, dc) turn by more than the fold angle.
+bool folds(const SurfaceImage& s, size_t i, int r, int c, int dr, int dc, float cos_fold) {
+  const int reach = s.reach(i);
+  const int r0 = r - dr * reach, c0 = c - dc * reach, r1 = r + dr * (reach + 1), c1 = c + dc * (reach + 1);
+  if (!s.inside(r0, c0) || !s.inside(r1, c1)) return false;
+  const size_t p = s.at(r0, c0), q = s.at(r1, c1);
+  if (!s.candidate[p] || !s.candidate[q]) return false;
+  const Eigen::Vector3f& np = s.normals[p];
+  const Eigen::Vector3f& nq = s.normals[q];
+  return !np.isZero() && !nq.isZero() && np.dot(nq) < cos_fold;
+}
+
+constexpr int kDirections[2][2] = {{0, 1}, {1, 0}};  // along the row, along the column
+
+// Per pixel and direction: whether the surface breaks there (crease strength above `sine`, or a fold).
+struct Breaks {
+  std::vector<float> strength[2];
+  std::vector<uint8_t> fold[2];
+};
+
+Breaks measure_breaks(const SurfaceImage& s) {
+  Breaks b;
+  const float cos_fold = std::cos(s.P.fold_angle_degrees * static_cast<float>(M_PI) / 180.0f);
+  for (int d = 0; d < 2; ++d) {
+    b.strength[d].assign(s.cloud.size(), 0.0f);
+    b.fold[d].assign(s.cloud.size(), 0);
+  }
+  // The costliest stage, and every pixel on its own: rows in parallel (OpenMP; the machine's cores).
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < s.h; ++r)
+    for (int c = 0; c < s.w; ++c) {
+      const size_t i = s.at(r, c);
+      if (!s.candidate[i]) continue;
+      for (int d = 0; d < 2; ++d) {
+        b.strength[d][i] = crease_strength(s, i, r, c, kDirections[d][0], kDirections[d][1]);
+        b.fold[d][i] = folds(s, i, r, c, kDirections[d][0], kDirections[d][1], cos_fold);
+      }
+    }
+  return b;
+}
+
+// Visits every pair of 4-neighbouring candidate pixels with continuous depth once: f(a, b, direction).
+template <class F>
+void for_each_joint(const SurfaceImage& s, F&& f) {
+  for (int r = 0; r < s.h; ++r)
+    for (int c = 0; c < s.w; ++c) {
+      const size_t a = s.at(r, c);
+      if (!s.candidate[a]) continue;
+      for (int d = 0; d < 2; ++d) {
+        const int rr = r + kDirections[d][0], cc = c + kDirections[d][1];
+        if (!s.inside(rr, cc)) continue;
+        const size_t b = s.at(rr, cc);
+        if (s.candidate[b] && s.continuous(a, b)) f(a, b, d);
+      }
+    }
+}
+
+// Per direction, the pixels where the surface breaks: a crease stronger than `sine`, or a fold.
+struct BreakMask {
+  std::vector<uint8_t> along[2];
+};
+
+BreakMask break_mask(const SurfaceImage& s, const Breaks& b, float sine) {
+  BreakMask m;
+  for (int d = 0; d < 2; ++d) {
+    m.along[d].assign(s.cloud.size(), 0);
+    for (size_t i = 0; i < s.cloud.size(); ++i) m.along[d][i] = s.candidate[i] && (b.strength[d][i] > sine || b.fold[d][i]);
+  }
+  return m;
+}
+
+// Connected components of the pixels joined where the surface does not break; components of min_seed pixels or
+// more are regions, every other pixel (break bands, specks) goes to the region it reaches first through continuous
+// depth. Returns a region per pixel (-1: none) and the number of regions.
+int32_t grow_regions(const SurfaceImage& s, const BreakMask& broken, int min_seed, std::vector<int32_t>& region) {
+  DisjointSets sets(s.cloud.size());
+  for_each_joint(s, [&](size_t a, size_t q, int d) {
+    if (!broken.along[d][a] && !broken.along[d][q]) sets.join(static_cast<uint32_t>(a), static_cast<uint32_t>(q));
+  });
+  region.assign(s.cloud.size(), -1);
+  std::vector<int32_t> id_of_root(s.cloud.size(), -1);
+  int32_t regions = 0;
+  std::deque<size_t> frontier;
+  for (size_t i = 0; i < s.cloud.size(); ++i) {
+    if (!s.candidate[i]) continue;
+    const uint32_t root = sets.find(static_cast<uint32_t>(i));
+    if (static_cast<int>(sets.size(root)) < min_seed) continue;
+    if (id_of_root[root] < 0) id_of_root[root] = regions++;
+    region[i] = id_of_root[root];
+    frontier.push_back(i);
+  }
+  while (!frontier.empty()) {
+    const size_t a = frontier.front();
+    frontier.pop_front();
+    const int r = static_cast<int>(a / static_cast<size_t>(s.w)), c = static_cast<int>(a % static_cast<size_t>(s.w));
+    for (const auto& [dr, dc] : {std::pair<int, int>{0, 1}, {1, 0}, {0, -1}, {-1, 0}}) {
+      if (!s.inside(r + dr, c + dc)) continue;
+      const size_t q = s.at(r + dr, c + dc);
+      if (!s.candidate[q] || region[q] >= 0 || !s.continuous(a, q)) continue;
+      region[q] = region[a];
+      frontier.push_back(q);
+    }
+  }
+  return regions;
+}
+
+// The stages on one image (the whole cloud, or the box around the candidates cut out of it).
+std::vector<pcl::Indices> segment_image(const Cloud& cloud, const std::vector<uint8_t>& candidate, float focal,
+                                        const SurfaceEdgeParameters& P) {
+  SurfaceImage s{cloud, candidate, P, static_cast<int>(cloud.width), static_cast<int>(cloud.height), focal, {}, {}};
+  s.normals = smoothed_normals(cloud, candidate, P.smoothing_pixels, s.smoothed);
+  const Breaks breaks = measure_breaks(s);
+  const float sine = std::sin(0.5f * P.concavity_tolerance_degrees * static_cast<float>(M_PI) / 180.0f);
+  std::vector<int32_t> region;
+  grow_regions(s, break_mask(s, breaks, sine), P.min_region_pixels, region);
+  std::map<int32_t, pcl::Indices> by_region;
+  for (size_t i = 0; i < cloud.size(); ++i)
+    if (region[i] >= 0) by_region[region[i]].push_back(static_cast<pcl::index_t>(i));
+  std::vector<pcl::Indices> out;
+  for (auto& [id, indices] : by_region) out.push_back(std::move(indices));
+  return out;
+}
+
+}  // namespace
+
 std::vector<pcl::Indices> segment_surface_edges(const Cloud& cloud, const std::vector<uint8_t>& candidate,
                                                 const SurfaceEdgeParameters& P) {
   if (!cloud.isOrganized() || cloud.height < 2)
@@ -102,99 +274,35 @@ std::vector<pcl::Indices> segment_surface_edges(const Cloud& cloud, const std::v
   if (candidate.size() != cloud.size())
     throw std::invalid_argument("candidate mask has " + std::to_string(candidate.size()) + " entries for " +
                                 std::to_string(cloud.size()) + " points");
+  // Objects cover a fraction of the image: the stages run on the box around the candidates (with a margin for the
+  // smoothing), which saves most of the per-pixel memory and its page faults.
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
-  std::vector<Eigen::Vector3f> smoothed;
-  const std::vector<Eigen::Vector3f> normals = smoothed_normals(cloud, candidate, P.smoothing_pixels, smoothed);
-  const float focal = focal_length_pixels(cloud);
-  const float cos_fold = std::cos(P.fold_angle_degrees * static_cast<float>(M_PI) / 180.0f);
-
-  const auto continuous = [&](size_t a, size_t b) {
-    return (cloud[a].getVector3fMap() - cloud[b].getVector3fMap()).norm() <= P.depth_jump * cloud[a].z;
-  };
-  // Creases: a pixel whose point lies behind the chord between the points `reach` pixels before and after it (along
-  // the rows, along the columns) sits in a concave valley; checked at two scales, for narrow and wide faces.
-  const float crease_sine = std::sin(0.5f * P.concavity_tolerance_degrees * static_cast<float>(M_PI) / 180.0f);
-  const auto crease = [&](size_t i, int r, int c, int dr, int dc) {
-    const int base = focal > 0 ? std::clamp(static_cast<int>(std::lround(0.5f * P.edge_baseline * focal / cloud[i].z)), 1, 12) : 2;
-    for (const int reach : {base, 3 * base}) {
-      const int r0 = r - dr * reach, c0 = c - dc * reach, r1 = r + dr * reach, c1 = c + dc * reach;
-      if (r0 < 0 || c0 < 0 || r1 >= h || c1 >= w) continue;
-      const size_t p = static_cast<size_t>(r0) * w + c0, q = static_cast<size_t>(r1) * w + c1;
-      if (!candidate[p] || !candidate[q]) continue;
-      const Eigen::Vector3f& x = smoothed[i];
-      const Eigen::Vector3f& a = smoothed[p];
-      const Eigen::Vector3f& b = smoothed[q];
-      const float half_span = 0.5f * (b - a).norm();
-      if ((a - x).norm() > P.depth_jump * x.z() * reach || (b - x).norm() > P.depth_jump * x.z() * reach) continue;
-      const float behind = x.norm() - (0.5f * (a + b)).norm();
-      if (behind > crease_sine * half_span) return true;
-    }
-    return false;
-  };
-  const auto folds = [&](size_t a, int r, int c, int dr, int dc) {
-    const int reach = focal > 0 ? std::clamp(static_cast<int>(std::lround(0.5f * P.edge_baseline * focal / cloud[a].z)), 1, 12) : 2;
-    const int r0 = r - dr * reach, c0 = c - dc * reach, r1 = r + dr * (reach + 1), c1 = c + dc * (reach + 1);
-    if (r0 < 0 || c0 < 0 || r1 >= h || c1 >= w) return false;
-    const size_t p = static_cast<size_t>(r0) * w + c0, q = static_cast<size_t>(r1) * w + c1;
-    if (!candidate[p] || !candidate[q]) return false;
-    const Eigen::Vector3f& np = normals[p];
-    const Eigen::Vector3f& nq = normals[q];
-    return !np.isZero() && !nq.isZero() && np.dot(nq) < cos_fold;
-  };
-  std::vector<uint8_t> creased(cloud.size(), 0);  // bit 0: along the row, bit 1: along the column
+  int r0 = h, r1 = -1, c0 = w, c1 = -1;
   for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c) {
-      const size_t i = static_cast<size_t>(r) * w + c;
-      if (!candidate[i]) continue;
-      creased[i] = static_cast<uint8_t>((crease(i, r, c, 0, 1) ? 1 : 0) | (crease(i, r, c, 1, 0) ? 2 : 0));
+    for (int c = 0; c < w; ++c)
+      if (candidate[static_cast<size_t>(r) * w + c]) r0 = std::min(r0, r), r1 = std::max(r1, r), c0 = std::min(c0, c), c1 = std::max(c1, c);
+  if (r1 < 0) return {};
+  const int margin = 2 * P.smoothing_pixels + 2;
+  r0 = std::max(0, r0 - margin), c0 = std::max(0, c0 - margin);
+  r1 = std::min(h - 1, r1 + margin), c1 = std::min(w - 1, c1 + margin);
+  const int bw = c1 - c0 + 1, bh = r1 - r0 + 1;
+  Cloud box;
+  box.width = static_cast<uint32_t>(bw);
+  box.height = static_cast<uint32_t>(bh);
+  box.is_dense = false;
+  box.resize(static_cast<size_t>(bw) * static_cast<size_t>(bh));
+  std::vector<uint8_t> box_candidate(box.size());
+  for (int r = 0; r < bh; ++r)
+    for (int c = 0; c < bw; ++c) {
+      const size_t from = static_cast<size_t>(r + r0) * w + static_cast<size_t>(c + c0), to = static_cast<size_t>(r) * bw + c;
+      box[to] = cloud[from];
+      box_candidate[to] = candidate[from];
     }
-
-  DisjointSets sets(cloud.size());
-  for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c) {
-      const size_t a = static_cast<size_t>(r) * w + c;
-      if (!candidate[a]) continue;
-      for (const auto& [dr, dc, bit] : {std::tuple<int, int, uint8_t>{0, 1, 1}, {1, 0, 2}}) {
-        if (r + dr >= h || c + dc >= w) continue;
-        const size_t b = static_cast<size_t>(r + dr) * w + c + dc;
-        if (!candidate[b] || !continuous(a, b) || (creased[a] & bit) || (creased[b] & bit) || folds(a, r, c, dr, dc))
-          continue;
-        sets.join(static_cast<uint32_t>(a), static_cast<uint32_t>(b));
-      }
-    }
-
-  // Regions big enough to stand alone; every other candidate pixel waits to be claimed.
-  std::vector<int32_t> region(cloud.size(), -1);
-  std::vector<int32_t> id_of_root(cloud.size(), -1);
-  int32_t regions = 0;
-  std::deque<size_t> frontier;
-  for (size_t i = 0; i < cloud.size(); ++i) {
-    if (!candidate[i]) continue;
-    const uint32_t root = sets.find(static_cast<uint32_t>(i));
-    if (static_cast<int>(sets.size(root)) < P.min_region_pixels) continue;
-    if (id_of_root[root] < 0) id_of_root[root] = regions++;
-    region[i] = id_of_root[root];
-    frontier.push_back(i);
-  }
-  // Breadth-first growth into the unclaimed pixels through continuous depth: edge bands and small fragments go to
-  // the region nearest in the image.
-  while (!frontier.empty()) {
-    const size_t a = frontier.front();
-    frontier.pop_front();
-    const int r = static_cast<int>(a / w), c = static_cast<int>(a % w);
-    for (const auto& [dr, dc] : {std::pair<int, int>{0, 1}, {1, 0}, {0, -1}, {-1, 0}}) {
-      const int rr = r + dr, cc = c + dc;
-      if (rr < 0 || cc < 0 || rr >= h || cc >= w) continue;
-      const size_t b = static_cast<size_t>(rr) * w + cc;
-      if (!candidate[b] || region[b] >= 0 || !continuous(a, b)) continue;
-      region[b] = region[a];
-      frontier.push_back(b);
-    }
-  }
-  std::vector<pcl::Indices> out(static_cast<size_t>(regions));
-  for (size_t i = 0; i < cloud.size(); ++i)
-    if (region[i] >= 0) out[static_cast<size_t>(region[i])].push_back(static_cast<pcl::index_t>(i));
-  return out;
+  std::vector<pcl::Indices> regions = segment_image(box, box_candidate, focal_length_pixels(cloud), P);
+  for (auto& indices : regions)
+    for (auto& i : indices)
+      i = static_cast<pcl::index_t>((static_cast<size_t>(i) / bw + r0) * w + static_cast<size_t>(i) % bw + c0);
+  return regions;
 }
 
 }  // namespace gpipm_perception

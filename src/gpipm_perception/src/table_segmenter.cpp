@@ -346,6 +346,8 @@ void SegmentationParameters::validate() const {
       reject("edges.concavity_tolerance_deg", str(edges.concavity_tolerance_degrees), "must be in (0, 180)");
     if (!(edges.fold_angle_degrees > 0) || edges.fold_angle_degrees > 180)
       reject("edges.fold_angle_deg", str(edges.fold_angle_degrees), "must be in (0, 180] (180 = never)");
+    if (!(edges.min_crease_depth >= 0) || !std::isfinite(edges.min_crease_depth))
+      reject("edges.min_crease_depth", str(edges.min_crease_depth), "must be >= 0");
     if (edges.min_region_pixels < 1) reject("edges.min_region_pixels", str(edges.min_region_pixels), "must be >= 1");
   }
   if (min_cluster_points < 1) reject("min_cluster_points", str(min_cluster_points), "must be >= 1");
@@ -403,11 +405,22 @@ TableSegmentation TableSegmenter::segment(const Cloud& cloud) const {
     return result;
   }
 
-  // 3. Voxel grid (each output point is the centroid of the input points in one voxel).
+  // 3. Voxel grid (each output point is the centroid of the input points in one voxel). The image path uses it for
+  // the table's RANSAC only, so it takes every second pixel of every second row: a 5 mm voxel spans two pixels or
+  // more up to 1.3 m from a VGA depth camera, and the grid costs a quarter.
+  const bool image_path = P.surface_edges && cloud.isOrganized() && cloud.height > 1;
+  pcl::IndicesPtr grid_input = workspace;
+  if (image_path && P.voxel_size > 0) {
+    grid_input = pcl::make_shared<pcl::Indices>();
+    grid_input->reserve(workspace->size() / 4 + 1);
+    for (const auto i : *workspace)
+      if (((static_cast<uint32_t>(i) / cloud.width) | (static_cast<uint32_t>(i) % cloud.width)) % 2 == 0)
+        grid_input->push_back(i);
+  }
   Cloud& down = *result.downsampled;
   if (P.voxel_size > 0) {
     Eigen::Vector4f lo, hi;
-    pcl::getMinMax3D(cloud, *workspace, lo, hi);
+    pcl::getMinMax3D(cloud, *grid_input, lo, hi);
     const double cells = (std::floor((hi.x() - lo.x()) / P.voxel_size) + 1) *
                          (std::floor((hi.y() - lo.y()) / P.voxel_size) + 1) *
                          (std::floor((hi.z() - lo.z()) / P.voxel_size) + 1);
@@ -417,7 +430,7 @@ TableSegmentation TableSegmenter::segment(const Cloud& cloud) const {
                                   str(Eigen::Vector3f((hi - lo).head<3>())) + " m), more than 2^31 voxels");
     pcl::VoxelGrid<pcl::PointXYZRGBA> grid;
     grid.setInputCloud(input);
-    grid.setIndices(workspace);
+    grid.setIndices(grid_input);
     grid.setLeafSize(P.voxel_size, P.voxel_size, P.voxel_size);
     grid.filter(down);
   } else {
@@ -494,8 +507,7 @@ TableSegmentation TableSegmenter::segment(const Cloud& cloud) const {
   pcl::copyPointCloud(*hull, result.hull);
 
   std::vector<SegmentedObject> candidates =
-      P.surface_edges && cloud.isOrganized() && cloud.height > 1
-          ? segment_in_image(cloud, *workspace, down, plane, *hull, P, clock)
+      image_path ? segment_in_image(cloud, *workspace, down, plane, *hull, P, clock)
           : cluster_and_split(cloud, *workspace, down_ptr, plane, hull, P, clock);
 
   // 9. Size limits, centroid, box; nearest first.

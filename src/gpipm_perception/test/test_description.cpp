@@ -31,8 +31,15 @@ using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 namespace {
 
 
-SegmentationParameters milk_parameters() {
+// The description tests want whole objects (a mug with its handle): the cluster path, which keeps them.
+SegmentationParameters whole_objects() {
   SegmentationParameters p;
+  p.surface_edges = false;
+  return p;
+}
+
+SegmentationParameters milk_parameters() {
+  SegmentationParameters p = whole_objects();
   p.workspace_max.z() = 1.2f;
   p.cluster_tolerance = 0.025f;
   return p;
@@ -50,7 +57,7 @@ const std::map<std::string, Scene>& scenes() {
     std::map<std::string, Scene> out;
     const FpfhFeatures fpfh(FpfhParameters{});
     const std::tuple<const char*, const char*, SegmentationParameters> files[] = {
-        {"mug", "table_scene_mug_stereo_textured.pcd", SegmentationParameters{}},
+        {"mug", "table_scene_mug_stereo_textured.pcd", whole_objects()},
         {"milk", "milk_cartoon_all_small_clorox.pcd", milk_parameters()}};
     for (const auto& [name, file, parameters] : files) {
       const fs::path p = fs::path(data_dir()) / "scenes/pcl" / file;

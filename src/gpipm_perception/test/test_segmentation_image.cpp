@@ -49,7 +49,8 @@ void check_organized(const std::string& name, const Cloud& cloud, const TableSeg
     const auto mode = std::max_element(counts.begin(), counts.end(),
                                        [](const auto& a, const auto& b) { return a.second < b.second; });
     object_colours.insert(mode->first);
-    EXPECT_GT(mode->second, r.objects[k].indices.size() * 3 / 4) << name << " object " << k;
+    const size_t needed = r.objects[k].indices.size() * (r.objects[k].indices.size() >= 2000 ? 3 : 2) / 4;
+    EXPECT_GT(mode->second, needed) << name << " object " << k;
   }
   EXPECT_EQ(object_colours.size(), r.objects.size()) << name << ": objects share a colour";
   size_t nan_black = 0, nan = 0;

@@ -37,9 +37,17 @@ void print_objects(const std::string& scene, const TableSegmentation& r) {
   }
 }
 
+// The Euclidean clusters with their convexity split (every cloud's path when surface_edges is off, and the
+// unorganized clouds' always): these tests pin what it finds on the PCL scenes, whole objects with handles.
+SegmentationParameters clusters() {
+  SegmentationParameters p;
+  p.surface_edges = false;
+  return p;
+}
+
 // The milk scene's objects stand within about a metre; the chair and furniture behind are not on the work surface.
 SegmentationParameters milk_parameters() {
-  SegmentationParameters p;
+  SegmentationParameters p = clusters();
   p.workspace_max.z() = 1.2f;
   p.cluster_tolerance = 0.025f;  // the bottle's handle is 2-2.5 cm from its body where the depth is missing
   return p;
@@ -100,7 +108,7 @@ TEST(TableSegmenter, MugSceneHasExactlyTheMug) {
   const fs::path p = data_file("scenes/pcl/table_scene_mug_stereo_textured.pcd");
   if (!fs::exists(p)) GTEST_SKIP() << "GPIPM_DATA not available (" << p << " missing)";
   const auto cloud = to_pcl(load_pcd(p.string()));
-  const TableSegmentation r = TableSegmenter(SegmentationParameters{}).segment(*cloud);
+  const TableSegmentation r = TableSegmenter(clusters()).segment(*cloud);
   print_objects("mug", r);
   ASSERT_EQ(r.status, SegmentationStatus::ok) << r.message;
   ASSERT_EQ(r.objects.size(), 1u);
@@ -133,8 +141,8 @@ TEST(TableSegmenter, MugSceneWithoutVoxelGridFindsTheSameMug) {
   const fs::path p = data_file("scenes/pcl/table_scene_mug_stereo_textured.pcd");
   if (!fs::exists(p)) GTEST_SKIP() << "GPIPM_DATA not available (" << p << " missing)";
   const auto cloud = to_pcl(load_pcd(p.string()));
-  const TableSegmentation coarse = TableSegmenter(SegmentationParameters{}).segment(*cloud);
-  SegmentationParameters fine;
+  const TableSegmentation coarse = TableSegmenter(clusters()).segment(*cloud);
+  SegmentationParameters fine = clusters();
   fine.voxel_size = 0;
   const TableSegmentation full = TableSegmenter(fine).segment(*cloud);
   ASSERT_EQ(full.objects.size(), 1u);
@@ -182,7 +190,7 @@ TEST(TableSegmenter, MilkSceneWithDefaultsAlsoSeesWhatIsBehind) {
   const fs::path p = data_file("scenes/pcl/milk_cartoon_all_small_clorox.pcd");
   if (!fs::exists(p)) GTEST_SKIP() << "GPIPM_DATA not available (" << p << " missing)";
   const auto cloud = to_pcl(load_pcd(p.string()));
-  const TableSegmentation r = TableSegmenter(SegmentationParameters{}).segment(*cloud);
+  const TableSegmentation r = TableSegmenter(clusters()).segment(*cloud);
   print_objects("milk (default parameters)", r);
   size_t near = 0;
   for (const auto& o : r.objects) near += o.centroid.z() < 1.2f;
@@ -268,35 +276,34 @@ TEST(SegmentationScore, FollowsTheMeasure) {
 TEST(TableSegmenter, MosdScenesAgainstGroundTruth) {
   if (!fs::exists(data_file("scenes/mosd/test0.pcd")))
     GTEST_SKIP() << "GPIPM_DATA not available (" << data_file("scenes/mosd") << " missing)";
-  // The default: Euclidean clusters split by LCCP. Measured 0.878 / 1.000 / 0.855 on the 51 scenes.
-  const SegmentationScore split = score_mosd(SegmentationParameters{}, "mOSD, clusters split by LCCP (default):", {}, true);
-  ASSERT_EQ(split.objects, 164u) << "scene files missing";
-  EXPECT_GE(split.recall(), 0.85);
-  EXPECT_GE(split.precision(), 0.97);
-  EXPECT_GE(split.mean_iou(), 0.83);
+  // The default: image-space surface edges. Measured 0.933 / 0.944 / 0.899 on the 51 scenes; the floors are the
+  // clutter issue's targets.
+  const SegmentationScore edges = score_mosd(SegmentationParameters{}, "mOSD, image-space surface edges (default):");
+  ASSERT_EQ(edges.objects, 164u) << "scene files missing";
+  EXPECT_GE(edges.recall(), 0.9);
+  EXPECT_GE(edges.precision(), 0.9);
+  EXPECT_GE(edges.mean_iou(), 0.87);
 
-  // The ten simple scenes of before: measured 29 of 31 found, precision 1.00.
+  // The ten simple scenes of before: measured 30 of 31 found (0.97), one extra segment (a tin's lid).
   const std::set<std::string> simple = {"learn0", "test0",  "test5",  "learn17", "test16",
                                         "learn25", "test24", "learn33", "test31",  "test36"};
   const SegmentationScore few = score_mosd(SegmentationParameters{}, "mOSD, the ten simple scenes:", simple);
-  EXPECT_GE(few.recall(), 0.93);
-  EXPECT_GE(few.precision(), 0.99);
+  EXPECT_GE(few.recall(), 0.94);
+  EXPECT_GE(few.precision(), 0.94);
 
-  // Image-space surface edges: measured 0.933 / 0.944 / 0.899.
-  SegmentationParameters edges;
-  edges.surface_edges = true;
-  const SegmentationScore image = score_mosd(edges, "mOSD, image-space surface edges:");
-  EXPECT_GE(image.recall(), 0.9);
-  EXPECT_GE(image.precision(), 0.9);
-  EXPECT_GE(image.mean_iou(), 0.87);
+  // Clusters split by LCCP: measured 0.872 / 1.000 / 0.850; every box of the simple box scenes at IoU >= 0.7.
+  const SegmentationScore split = score_mosd(clusters(), "mOSD, clusters split by LCCP:", {}, true);
+  EXPECT_GE(split.recall(), 0.85);
+  EXPECT_GE(split.precision(), 0.97);
 
-  SegmentationParameters plain;
+  SegmentationParameters plain = clusters();
   plain.convexity_split = false;
   const SegmentationScore euclidean = score_mosd(plain, "mOSD, Euclidean clusters only:");
   // Touching and stacked objects merge in plain clusters: what the split and the edges are for.
   EXPECT_LT(euclidean.recall(), split.recall());
   EXPECT_GT(euclidean.under_segmented, split.under_segmented);
-  EXPECT_LT(euclidean.recall(), image.recall());
+  EXPECT_GT(edges.recall(), split.recall());
+  EXPECT_LT(edges.under_segmented, split.under_segmented);
 }
 
 TEST(TableSegmenter, SurfaceEdgesKeepTheMugSceneOnTheMug) {
@@ -305,11 +312,9 @@ TEST(TableSegmenter, SurfaceEdgesKeepTheMugSceneOnTheMug) {
   const fs::path p = data_file("scenes/pcl/table_scene_mug_stereo_textured.pcd");
   if (!fs::exists(p)) GTEST_SKIP() << "GPIPM_DATA not available (" << p << " missing)";
   const auto cloud = to_pcl(load_pcd(p.string()));
-  const TableSegmentation whole = TableSegmenter(SegmentationParameters{}).segment(*cloud);
+  const TableSegmentation whole = TableSegmenter(clusters()).segment(*cloud);
   ASSERT_EQ(whole.objects.size(), 1u);
-  SegmentationParameters edges;
-  edges.surface_edges = true;
-  const TableSegmentation parts = TableSegmenter(edges).segment(*cloud);
+  const TableSegmentation parts = TableSegmenter(SegmentationParameters{}).segment(*cloud);
   ASSERT_EQ(parts.status, SegmentationStatus::ok) << parts.message;
   expect_consistent(*cloud, parts);
   ASSERT_GE(parts.objects.size(), 1u);

@@ -33,12 +33,11 @@ struct SegmentationParameters {
   std::size_t min_cluster_points = 300;
   std::size_t max_cluster_points = 500000;
 
-  // Organized clouds (a depth camera's, one point per pixel) can be segmented in image space where the surface
-  // breaks (surface_edge_segmentation.hpp). It is faster than clustering and splitting and finds the parts mOSD
-  // labels apart (a cup's inside, a pot's handles), but on stacked flat boxes it merges more, and a robot wants a
-  // mug with its handle: so it is off by default. Off, or for an unorganized cloud, the Euclidean clusters and their
-  // convexity split below are used.
-  bool surface_edges = false;
+  // Organized clouds (a depth camera's, one point per pixel) are segmented in image space where the surface breaks
+  // (surface_edge_segmentation.hpp): faster than clustering and splitting, it separates touching objects, and it
+  // splits off the parts the mOSD ground truth labels apart (a cup's inside, a pot's handle). Off, or for an
+  // unorganized cloud, the Euclidean clusters and their convexity split below are used.
+  bool surface_edges = true;
   SurfaceEdgeParameters edges;
 
   // Split every Euclidean cluster where its surface turns concave (supervoxels, then PCL's LCCP: locally convex

@@ -3,8 +3,9 @@
 // the table are joined to their 4-neighbours unless the surface breaks between them, and every connected region is
 // one object. The surface breaks where
 //   - the depth jumps (one object in front of another, or of the table behind it);
-//   - it turns concave by more than a tolerance (a box standing on or beside another, a handle on a body): the
-//     criterion LCCP applies to supervoxels, here to smoothed per-pixel normals a fixed distance apart;
+//   - it creases concavely by more than a tolerance (a box standing on or beside another, a handle on a body): the
+//     pixel's point lies behind the chord between the points a fixed distance (in metres) before and after it,
+//     the test LCCP makes between supervoxels, here along every row and column at two scales;
 //   - it folds back on itself (a cup's or a bowl's rim, between the outside and the inside).
 // Pixels on a break belong to no region at first; they then join the region they touch through continuous depth.
 // Why image space: a 640x480 scene needs no search structure, each stage is one pass over the pixels.
@@ -23,6 +24,7 @@ struct SurfaceEdgeParameters {
   float depth_jump = 0.02f;            // neighbours further apart than this times their depth are not joined
   float edge_baseline = 0.008f;        // metres a crease is measured over (and three times this, for wide ones)
   float concavity_tolerance_degrees = 20.0f;  // a concave crease bending more than this separates
+  float min_crease_depth = 0.0f;       // metres a crease must be deep (behind its chord) to separate
   float fold_angle_degrees = 120.0f;   // normals turning more than this across the baseline separate (a rim)
   int min_region_pixels = 300;         // a smaller region is not an object of its own; its pixels join a neighbour
 };

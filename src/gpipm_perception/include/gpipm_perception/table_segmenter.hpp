@@ -42,6 +42,7 @@ struct TableSegmentation {
   pcl::PointCloud<pcl::PointXYZ> hull;  // convex polygon of the table, on the plane
   std::vector<SegmentedObject> objects;  // nearest to the sensor first
   // The workspace points after the voxel grid (a copy of them when it is off): the search surface for description.
+  // On the image path the grid is of every second pixel of every second row (it serves the table's RANSAC).
   pcl::PointCloud<pcl::PointXYZRGBA>::Ptr downsampled;
   std::vector<StageTime> stage_times;
 

@@ -83,6 +83,8 @@ SegmentationParameters declare_segmentation_parameters(gpipm::ParameterStore& s)
   e.concavity_tolerance_degrees = static_cast<float>(
       number(s, "edges.concavity_tolerance_deg", e.concavity_tolerance_degrees,
              "a concave crease bending more than this separates, degrees"));
+  e.min_crease_depth = static_cast<float>(number(s, "edges.min_crease_depth", e.min_crease_depth,
+                                                 "a crease shallower than this (metres behind its chord) is ignored"));
   e.fold_angle_degrees = static_cast<float>(number(s, "edges.fold_angle_deg", e.fold_angle_degrees,
                                                    "any turn of the normals beyond this separates, degrees"));
   e.min_region_pixels = static_cast<int>(integer(s, "edges.min_region_pixels", e.min_region_pixels,
