@@ -97,6 +97,11 @@ struct VoxelKey {
 Cloud::ConstPtr borrow(const Cloud& cloud) { return Cloud::ConstPtr(&cloud, [](const Cloud*) {}); }
 
 
+// Every second pixel of every second row: what the image path's voxel grid is made of.
+bool on_sampling_grid(pcl::index_t i, uint32_t width) {
+  return ((static_cast<uint32_t>(i) / width) | (static_cast<uint32_t>(i) % width)) % 2 == 0;
+}
+
 // The voxel of TableSegmentation::downsampled each point falls in, for the points of a segment.
 class VoxelLookup {
  public:
@@ -105,12 +110,13 @@ class VoxelLookup {
     index_.reserve(down.size());
     for (size_t v = 0; v < down.size(); ++v) index_.emplace(key_(down[v]), static_cast<int>(v));
   }
-  // Voxels of the points (sorted, unique); with the voxel grid off the points are the downsampled cloud's own
-  // through `workspace_position`.
+  // Voxels of the points (sorted, unique). The grid was made of every second pixel of every second row, so those
+  // pixels find every voxel the points have.
   pcl::Indices voxels_of(const Cloud& cloud, const pcl::Indices& points) const {
     pcl::Indices out;
     out.reserve(points.size() / 4 + 1);
     for (const auto i : points) {
+      if (!on_sampling_grid(i, cloud.width)) continue;
       const auto it = index_.find(key_(cloud[i]));
       if (it != index_.end()) out.push_back(it->second);
     }
@@ -178,7 +184,13 @@ std::vector<SegmentedObject> segment_in_image(const Cloud& cloud, const pcl::Ind
     if (r.size() < P.min_cluster_points || r.size() > P.max_cluster_points) continue;
     SegmentedObject o;
     o.indices = std::move(r);
-    o.voxel_indices = P.voxel_size > 0 ? voxels.voxels_of(cloud, o.indices) : o.indices;
+    if (P.voxel_size > 0) {
+      o.voxel_indices = voxels.voxels_of(cloud, o.indices);
+    } else {  // the downsampled cloud is the workspace points, in order
+      for (const auto i : o.indices)
+        o.voxel_indices.push_back(
+            static_cast<pcl::index_t>(std::lower_bound(workspace.begin(), workspace.end(), i) - workspace.begin()));
+    }
     out.push_back(std::move(o));
   }
   clock.stage("voxel_lookup");
@@ -414,7 +426,7 @@ TableSegmentation TableSegmenter::segment(const Cloud& cloud) const {
     grid_input = pcl::make_shared<pcl::Indices>();
     grid_input->reserve(workspace->size() / 4 + 1);
     for (const auto i : *workspace)
-      if (((static_cast<uint32_t>(i) / cloud.width) | (static_cast<uint32_t>(i) % cloud.width)) % 2 == 0)
+      if (on_sampling_grid(i, cloud.width))
         grid_input->push_back(i);
   }
   Cloud& down = *result.downsampled;
@@ -512,15 +524,23 @@ TableSegmentation TableSegmenter::segment(const Cloud& cloud) const {
 
   // 9. Size limits, centroid, box; nearest first.
   const size_t candidates_found = candidates.size();
-  for (auto& o : candidates) {
-    if (o.indices.size() < P.min_cluster_points || o.indices.size() > P.max_cluster_points) continue;
+  candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                  [&](const SegmentedObject& o) {
+                                    return o.indices.size() < P.min_cluster_points ||
+                                           o.indices.size() > P.max_cluster_points;
+                                  }),
+                   candidates.end());
+  // Each object's box on its own: objects in parallel (OpenMP).
+#pragma omp parallel for schedule(dynamic)
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    SegmentedObject& o = candidates[k];
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (const auto i : o.indices) sum += cloud[i].getVector3fMap().cast<double>();
     o.centroid = (sum / static_cast<double>(o.indices.size())).cast<float>();
     o.box = fit_oriented_box(cloud, o.indices, plane);
     o.height_above_table = o.box.centre.dot(plane.head<3>()) + plane[3] + o.box.extents.z() / 2;
-    result.objects.push_back(std::move(o));
   }
+  result.objects = std::move(candidates);
   std::sort(result.objects.begin(), result.objects.end(), [](const SegmentedObject& a, const SegmentedObject& b) {
     return a.centroid.squaredNorm() < b.centroid.squaredNorm();
   });

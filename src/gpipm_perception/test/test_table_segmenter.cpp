@@ -327,6 +327,16 @@ TEST(TableSegmenter, SurfaceEdgesKeepTheMugSceneOnTheMug) {
   EXPECT_GT(static_cast<double>(on_mug), 0.95 * static_cast<double>(total));
   EXPECT_GT(static_cast<double>(on_mug), 0.85 * static_cast<double>(mug.size()));
   EXPECT_EQ(parts.stage_times[6].name, "above_table");
+  // Without the voxel grid the voxel indices are positions in the workspace copy: the same points.
+  SegmentationParameters full;
+  full.voxel_size = 0;
+  const TableSegmentation fine = TableSegmenter(full).segment(*cloud);
+  expect_consistent(*cloud, fine);
+  for (const auto& o : fine.objects) {
+    ASSERT_EQ(o.voxel_indices.size(), o.indices.size());
+    for (size_t k = 0; k < o.indices.size(); k += 97)
+      EXPECT_EQ((*fine.downsampled)[o.voxel_indices[k]].getVector3fMap(), (*cloud)[o.indices[k]].getVector3fMap());
+  }
 }
 
 TEST(TableSegmenter, SyntheticTabletopGivesItsObjects) {
