@@ -15,10 +15,14 @@ using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 
 namespace {
 
-// Union-find over pixels, by size, with path halving.
+// Union-find over pixels, by size, with path halving, in storage the caller keeps (see Scratch).
 class DisjointSets {
  public:
-  explicit DisjointSets(size_t n) : parent_(n), size_(n, 1) { std::iota(parent_.begin(), parent_.end(), 0); }
+  DisjointSets(std::vector<uint32_t>& parent, std::vector<uint32_t>& size, size_t n) : parent_(parent), size_(size) {
+    parent_.resize(n);
+    std::iota(parent_.begin(), parent_.end(), 0);
+    size_.assign(n, 1);
+  }
   uint32_t find(uint32_t a) {
     while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
     return a;
@@ -33,39 +37,74 @@ class DisjointSets {
   uint32_t size(uint32_t a) { return size_[find(a)]; }
 
  private:
-  std::vector<uint32_t> parent_, size_;
+  std::vector<uint32_t>& parent_;
+  std::vector<uint32_t>& size_;
 };
 
+// Per direction and pixel: how concave the surface is (crease strength) and whether it folds.
+struct Breaks {
+  std::vector<float> strength[2];
+  std::vector<uint8_t> fold[2];
+};
+
+// Per direction, the pixels where the surface breaks: a crease stronger than the tolerance, or a fold.
+struct BreakMask {
+  std::vector<uint8_t> along[2];
+};
+
+// Every per-pixel buffer of one segmentation, kept per thread from one call to the next: a VGA image needs some
+// 25 MB of them, and glibc would map and fault them in afresh each time (measured: 47 ms instead of 6 ms per
+// simulated scene in a process without gpipm's runtime heap settings).
+struct Scratch {
+  Cloud box;
+  std::vector<uint8_t> candidate;
+  cv::Mat x, y, z, m;
+  std::vector<Eigen::Vector3f> smoothed, normals;
+  Breaks breaks;
+  BreakMask mask;
+  std::vector<uint32_t> parent, set_size;
+  std::vector<int32_t> region, id_of_root;
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
 // Per-pixel unit normals (towards the camera) of the candidate surface, from central differences of the points
-// averaged over a box; zero where the neighbourhood is missing.
-std::vector<Eigen::Vector3f> smoothed_normals(const Cloud& cloud, const std::vector<uint8_t>& candidate, int half,
-                                              std::vector<Eigen::Vector3f>& smoothed) {
+// averaged over a box; zero where the neighbourhood is missing. Fills scratch.smoothed and scratch.normals.
+void smoothed_normals(const Cloud& cloud, const std::vector<uint8_t>& candidate, int half, Scratch& k) {
   const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
-  cv::Mat x(h, w, CV_32F, cv::Scalar(0)), y(h, w, CV_32F, cv::Scalar(0)), z(h, w, CV_32F, cv::Scalar(0)),
-      m(h, w, CV_32F, cv::Scalar(0));
+  for (cv::Mat* image : {&k.x, &k.y, &k.z, &k.m}) {
+    image->create(h, w, CV_32F);
+    image->setTo(0);
+  }
   for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c) {
       const size_t i = static_cast<size_t>(r) * w + c;
       if (!candidate[i]) continue;
-      x.at<float>(r, c) = cloud[i].x, y.at<float>(r, c) = cloud[i].y, z.at<float>(r, c) = cloud[i].z;
-      m.at<float>(r, c) = 1;
+      k.x.at<float>(r, c) = cloud[i].x, k.y.at<float>(r, c) = cloud[i].y, k.z.at<float>(r, c) = cloud[i].z;
+      k.m.at<float>(r, c) = 1;
     }
   const cv::Size box(2 * half + 1, 2 * half + 1);
-  for (cv::Mat* image : {&x, &y, &z, &m}) cv::boxFilter(*image, *image, -1, box, cv::Point(-1, -1), false);
+  for (cv::Mat* image : {&k.x, &k.y, &k.z, &k.m}) cv::boxFilter(*image, *image, -1, box, cv::Point(-1, -1), false);
+  std::vector<Eigen::Vector3f>& smoothed = k.smoothed;
   smoothed.assign(cloud.size(), Eigen::Vector3f::Zero());
   for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c) {
       const size_t i = static_cast<size_t>(r) * w + c;
-      const float n = m.at<float>(r, c);
-      if (candidate[i] && n > 0) smoothed[i] = Eigen::Vector3f(x.at<float>(r, c), y.at<float>(r, c), z.at<float>(r, c)) / n;
+      const float n = k.m.at<float>(r, c);
+      if (candidate[i] && n > 0)
+        smoothed[i] = Eigen::Vector3f(k.x.at<float>(r, c), k.y.at<float>(r, c), k.z.at<float>(r, c)) / n;
     }
-  std::vector<Eigen::Vector3f> normals(cloud.size(), Eigen::Vector3f::Zero());
-  const int k = std::max(1, half);
-  for (int r = k; r < h - k; ++r)
-    for (int c = k; c < w - k; ++c) {
+  std::vector<Eigen::Vector3f>& normals = k.normals;
+  normals.assign(cloud.size(), Eigen::Vector3f::Zero());
+  const int d = std::max(1, half);
+  for (int r = d; r < h - d; ++r)
+    for (int c = d; c < w - d; ++c) {
       const size_t i = static_cast<size_t>(r) * w + c;
       if (!candidate[i]) continue;
-      const size_t left = i - k, right = i + k, up = i - static_cast<size_t>(k) * w, down = i + static_cast<size_t>(k) * w;
+      const size_t left = i - d, right = i + d, up = i - static_cast<size_t>(d) * w, down = i + static_cast<size_t>(d) * w;
       if (!candidate[left] || !candidate[right] || !candidate[up] || !candidate[down]) continue;
       Eigen::Vector3f n = (smoothed[right] - smoothed[left]).cross(smoothed[down] - smoothed[up]);
       const float norm = n.norm();
@@ -74,7 +113,6 @@ std::vector<Eigen::Vector3f> smoothed_normals(const Cloud& cloud, const std::vec
       if (n.dot(smoothed[i]) > 0) n = -n;
       normals[i] = n;
     }
-  return normals;
 }
 
 }  // namespace
@@ -104,7 +142,8 @@ struct SurfaceImage {
   const SurfaceEdgeParameters& P;
   int w, h;
   float focal;
-  std::vector<Eigen::Vector3f> smoothed, normals;
+  const std::vector<Eigen::Vector3f>& smoothed;
+  const std::vector<Eigen::Vector3f>& normals;
 
   size_t at(int r, int c) const { return static_cast<size_t>(r) * static_cast<size_t>(w) + static_cast<size_t>(c); }
   bool inside(int r, int c) const { return r >= 0 && c >= 0 && r < h && c < w; }
@@ -156,14 +195,7 @@ bool folds(const SurfaceImage& s, size_t i, int r, int c, int dr, int dc, float 
 
 constexpr int kDirections[2][2] = {{0, 1}, {1, 0}};  // along the row, along the column
 
-// Per pixel and direction: whether the surface breaks there (crease strength above `sine`, or a fold).
-struct Breaks {
-  std::vector<float> strength[2];
-  std::vector<uint8_t> fold[2];
-};
-
-Breaks measure_breaks(const SurfaceImage& s) {
-  Breaks b;
+void measure_breaks(const SurfaceImage& s, Breaks& b) {
   const float cos_fold = std::cos(s.P.fold_angle_degrees * static_cast<float>(M_PI) / 180.0f);
   for (int d = 0; d < 2; ++d) {
     b.strength[d].assign(s.cloud.size(), 0.0f);
@@ -180,7 +212,6 @@ Breaks measure_breaks(const SurfaceImage& s) {
         b.fold[d][i] = folds(s, i, r, c, kDirections[d][0], kDirections[d][1], cos_fold);
       }
     }
-  return b;
 }
 
 // Visits every pair of 4-neighbouring candidate pixels with continuous depth once: f(a, b, direction).
@@ -199,30 +230,25 @@ void for_each_joint(const SurfaceImage& s, F&& f) {
     }
 }
 
-// Per direction, the pixels where the surface breaks: a crease stronger than `sine`, or a fold.
-struct BreakMask {
-  std::vector<uint8_t> along[2];
-};
-
-BreakMask break_mask(const SurfaceImage& s, const Breaks& b, float sine) {
-  BreakMask m;
+void break_mask(const SurfaceImage& s, const Breaks& b, float sine, BreakMask& m) {
   for (int d = 0; d < 2; ++d) {
     m.along[d].assign(s.cloud.size(), 0);
     for (size_t i = 0; i < s.cloud.size(); ++i) m.along[d][i] = s.candidate[i] && (b.strength[d][i] > sine || b.fold[d][i]);
   }
-  return m;
 }
 
 // Connected components of the pixels joined where the surface does not break; components of min_seed pixels or
 // more are regions, every other pixel (break bands, specks) goes to the region it reaches first through continuous
 // depth. Returns a region per pixel (-1: none) and the number of regions.
-int32_t grow_regions(const SurfaceImage& s, const BreakMask& broken, int min_seed, std::vector<int32_t>& region) {
-  DisjointSets sets(s.cloud.size());
+int32_t grow_regions(const SurfaceImage& s, const BreakMask& broken, int min_seed, Scratch& k) {
+  DisjointSets sets(k.parent, k.set_size, s.cloud.size());
+  std::vector<int32_t>& region = k.region;
   for_each_joint(s, [&](size_t a, size_t q, int d) {
     if (!broken.along[d][a] && !broken.along[d][q]) sets.join(static_cast<uint32_t>(a), static_cast<uint32_t>(q));
   });
   region.assign(s.cloud.size(), -1);
-  std::vector<int32_t> id_of_root(s.cloud.size(), -1);
+  std::vector<int32_t>& id_of_root = k.id_of_root;
+  id_of_root.assign(s.cloud.size(), -1);
   int32_t regions = 0;
   std::deque<size_t> frontier;
   for (size_t i = 0; i < s.cloud.size(); ++i) {
@@ -248,18 +274,19 @@ int32_t grow_regions(const SurfaceImage& s, const BreakMask& broken, int min_see
   return regions;
 }
 
-// The stages on one image (the whole cloud, or the box around the candidates cut out of it).
+// The stages on one image (the box around the candidates cut out of the cloud).
 std::vector<pcl::Indices> segment_image(const Cloud& cloud, const std::vector<uint8_t>& candidate, float focal,
-                                        const SurfaceEdgeParameters& P) {
-  SurfaceImage s{cloud, candidate, P, static_cast<int>(cloud.width), static_cast<int>(cloud.height), focal, {}, {}};
-  s.normals = smoothed_normals(cloud, candidate, P.smoothing_pixels, s.smoothed);
-  const Breaks breaks = measure_breaks(s);
+                                        const SurfaceEdgeParameters& P, Scratch& k) {
+  smoothed_normals(cloud, candidate, P.smoothing_pixels, k);
+  const SurfaceImage s{cloud, candidate, P, static_cast<int>(cloud.width), static_cast<int>(cloud.height), focal,
+                       k.smoothed, k.normals};
+  measure_breaks(s, k.breaks);
   const float sine = std::sin(0.5f * P.concavity_tolerance_degrees * static_cast<float>(M_PI) / 180.0f);
-  std::vector<int32_t> region;
-  grow_regions(s, break_mask(s, breaks, sine), P.min_region_pixels, region);
+  break_mask(s, k.breaks, sine, k.mask);
+  grow_regions(s, k.mask, P.min_region_pixels, k);
   std::map<int32_t, pcl::Indices> by_region;
   for (size_t i = 0; i < cloud.size(); ++i)
-    if (region[i] >= 0) by_region[region[i]].push_back(static_cast<pcl::index_t>(i));
+    if (k.region[i] >= 0) by_region[k.region[i]].push_back(static_cast<pcl::index_t>(i));
   std::vector<pcl::Indices> out;
   for (auto& [id, indices] : by_region) out.push_back(std::move(indices));
   return out;
@@ -286,19 +313,21 @@ std::vector<pcl::Indices> segment_surface_edges(const Cloud& cloud, const std::v
   r0 = std::max(0, r0 - margin), c0 = std::max(0, c0 - margin);
   r1 = std::min(h - 1, r1 + margin), c1 = std::min(w - 1, c1 + margin);
   const int bw = c1 - c0 + 1, bh = r1 - r0 + 1;
-  Cloud box;
+  Scratch& k = scratch();
+  Cloud& box = k.box;
+  box.resize(static_cast<size_t>(bw) * static_cast<size_t>(bh));
   box.width = static_cast<uint32_t>(bw);
   box.height = static_cast<uint32_t>(bh);
   box.is_dense = false;
-  box.resize(static_cast<size_t>(bw) * static_cast<size_t>(bh));
-  std::vector<uint8_t> box_candidate(box.size());
+  std::vector<uint8_t>& box_candidate = k.candidate;
+  box_candidate.resize(box.size());
   for (int r = 0; r < bh; ++r)
     for (int c = 0; c < bw; ++c) {
       const size_t from = static_cast<size_t>(r + r0) * w + static_cast<size_t>(c + c0), to = static_cast<size_t>(r) * bw + c;
       box[to] = cloud[from];
       box_candidate[to] = candidate[from];
     }
-  std::vector<pcl::Indices> regions = segment_image(box, box_candidate, focal_length_pixels(cloud), P);
+  std::vector<pcl::Indices> regions = segment_image(box, box_candidate, focal_length_pixels(cloud), P, k);
   for (auto& indices : regions)
     for (auto& i : indices)
       i = static_cast<pcl::index_t>((static_cast<size_t>(i) / bw + r0) * w + static_cast<size_t>(i) % bw + c0);
