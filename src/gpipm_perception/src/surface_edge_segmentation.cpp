@@ -159,9 +159,8 @@ struct SurfaceImage {
 // How concave the surface is at pixel i along (dr, dc): how far its point lies behind the chord between the points
 // `reach` before and after it, over half the chord's length (the sine of half the bend), at two scales for narrow
 // and wide faces; 0 when convex or not measurable.
-float crease_strength(const SurfaceImage& s, size_t i, int r, int c, int dr, int dc) {
+float crease_strength(const SurfaceImage& s, size_t i, int r, int c, int dr, int dc, int base) {
   float strongest = 0;
-  const int base = s.reach(i);
   for (const int reach : {base, 3 * base}) {
     const int r0 = r - dr * reach, c0 = c - dc * reach, r1 = r + dr * reach, c1 = c + dc * reach;
     if (!s.inside(r0, c0) || !s.inside(r1, c1)) continue;
@@ -182,8 +181,7 @@ float crease_strength(const SurfaceImage& s, size_t i, int r, int c, int dr, int
 }
 
 // Whether the normals a baseline apart across the edge from i along (dr, dc) turn by more than the fold angle.
-bool folds(const SurfaceImage& s, size_t i, int r, int c, int dr, int dc, float cos_fold) {
-  const int reach = s.reach(i);
+bool folds(const SurfaceImage& s, int r, int c, int dr, int dc, int reach, float cos_fold) {
   const int r0 = r - dr * reach, c0 = c - dc * reach, r1 = r + dr * (reach + 1), c1 = c + dc * (reach + 1);
   if (!s.inside(r0, c0) || !s.inside(r1, c1)) return false;
   const size_t p = s.at(r0, c0), q = s.at(r1, c1);
@@ -207,9 +205,10 @@ void measure_breaks(const SurfaceImage& s, Breaks& b) {
     for (int c = 0; c < s.w; ++c) {
       const size_t i = s.at(r, c);
       if (!s.candidate[i]) continue;
+      const int reach = s.reach(i);
       for (int d = 0; d < 2; ++d) {
-        b.strength[d][i] = crease_strength(s, i, r, c, kDirections[d][0], kDirections[d][1]);
-        b.fold[d][i] = folds(s, i, r, c, kDirections[d][0], kDirections[d][1], cos_fold);
+        b.strength[d][i] = crease_strength(s, i, r, c, kDirections[d][0], kDirections[d][1], reach);
+        b.fold[d][i] = folds(s, r, c, kDirections[d][0], kDirections[d][1], reach, cos_fold);
       }
     }
 }
@@ -239,8 +238,8 @@ void break_mask(const SurfaceImage& s, const Breaks& b, float sine, BreakMask& m
 
 // Connected components of the pixels joined where the surface does not break; components of min_seed pixels or
 // more are regions, every other pixel (break bands, specks) goes to the region it reaches first through continuous
-// depth. Returns a region per pixel (-1: none) and the number of regions.
-int32_t grow_regions(const SurfaceImage& s, const BreakMask& broken, int min_seed, Scratch& k) {
+// depth. Leaves a region per pixel (-1: none) in k.region.
+void grow_regions(const SurfaceImage& s, const BreakMask& broken, int min_seed, Scratch& k) {
   DisjointSets sets(k.parent, k.set_size, s.cloud.size());
   std::vector<int32_t>& region = k.region;
   for_each_joint(s, [&](size_t a, size_t q, int d) {
@@ -271,7 +270,6 @@ int32_t grow_regions(const SurfaceImage& s, const BreakMask& broken, int min_see
       frontier.push_back(q);
     }
   }
-  return regions;
 }
 
 // The stages on one image (the box around the candidates cut out of the cloud).

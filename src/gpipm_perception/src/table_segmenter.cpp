@@ -199,12 +199,11 @@ std::vector<SegmentedObject> segment_in_image(const Cloud& cloud, const pcl::Ind
 
 // Any cloud: Euclidean clusters of the downsampled points in the prism over the hull, back at full resolution,
 // each split where it turns concave (supervoxels + LCCP) when convexity_split is on.
-std::vector<SegmentedObject> cluster_and_split(const Cloud& cloud, const pcl::Indices& workspace_indices,
+std::vector<SegmentedObject> cluster_and_split(const Cloud& cloud, const pcl::Indices& workspace,
                                                const Cloud::ConstPtr& down_ptr, const Eigen::Vector4f& plane,
                                                const Cloud::Ptr& hull, const SegmentationParameters& P,
                                                StageClock& clock) {
   const Cloud& down = *down_ptr;
-  const pcl::Indices* workspace = &workspace_indices;
   // 6. Points above the table inside the prism over the hull.
   auto prism = pcl::make_shared<pcl::PointIndices>();
   {
@@ -245,7 +244,7 @@ std::vector<SegmentedObject> cluster_and_split(const Cloud& cloud, const pcl::In
     std::unordered_map<uint64_t, std::pair<uint32_t, int>> voxel_by_key;  // -> (cluster, voxel)
     for (size_t c = 0; c < clusters.size(); ++c)
       for (const auto v : clusters[c].indices) voxel_by_key.emplace(key(down[v]), std::make_pair(uint32_t(c), int(v)));
-    for (const auto i : *workspace) {
+    for (const auto i : workspace) {
       if (!in_height(cloud[i])) continue;
       const auto it = voxel_by_key.find(key(cloud[i]));
       if (it == voxel_by_key.end()) continue;
@@ -255,7 +254,7 @@ std::vector<SegmentedObject> cluster_and_split(const Cloud& cloud, const pcl::In
   } else {
     for (size_t c = 0; c < clusters.size(); ++c)
       for (const auto v : clusters[c].indices) {
-        candidates[c].indices.push_back((*workspace)[v]);
+        candidates[c].indices.push_back(workspace[v]);
         point_voxels[c].push_back(v);
       }
   }
