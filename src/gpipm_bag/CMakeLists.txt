@@ -21,6 +21,7 @@ add_library(gpipm_bag SHARED
   src/mcap_recover.cpp
   src/mcap_writer.cpp
   src/posix_file.cpp
+  src/recover_losses.cpp
   src/rosbag2_conventions.cpp
   src/split_bag_writer.cpp
   src/topic_selection.cpp
@@ -118,7 +119,7 @@ if(BUILD_TESTING)
   endif()
   if(fuzz_cxx)
     set(fuzz_sources src/compression.cpp src/crc32.cpp src/data_section_scanner.cpp src/mcap_reader.cpp
-      src/mcap_records.cpp src/mcap_recover.cpp src/mcap_writer.cpp src/posix_file.cpp test/fuzz_mcap_reader.cpp)
+      src/mcap_records.cpp src/mcap_recover.cpp src/mcap_writer.cpp src/posix_file.cpp src/recover_losses.cpp test/fuzz_mcap_reader.cpp)
     list(TRANSFORM fuzz_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
     set(fuzz_exe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_mcap_reader)
     add_custom_command(OUTPUT ${fuzz_exe}
@@ -149,6 +150,12 @@ if(BUILD_TESTING)
   target_link_libraries(bag_test_subscriber PRIVATE gpipm_runtime::gpipm_runtime gpipm_interfaces::gpipm_interfaces)
   # Installed beside gpipm-bag, where the system tests (test/src/test_bag_system.cpp) find them.
   install(TARGETS bag_test_publisher bag_test_subscriber DESTINATION lib/gpipm_bag)
+  # Ctrl-C during a recording: a real recorder process and a real publisher.
+  add_executable(test_bag_record_stop test/test_bag_record_stop.cpp)
+  target_link_libraries(test_bag_record_stop PRIVATE gpipm_bag GTest::gtest_main)
+  target_compile_definitions(test_bag_record_stop PRIVATE GPIPM_BAG_COMMAND="$<TARGET_FILE:gpipm-bag>"
+                             BAG_TEST_PUBLISHER="$<TARGET_FILE:bag_test_publisher>")
+  gtest_discover_tests(test_bag_record_stop DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 endif()
 
 # `gpipm bag export`: decoding with the stored schema (after the fuzz target, which must not get these sources).

@@ -1,31 +1,76 @@
 #include "data_section_scanner.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <exception>
 
-#include "gpipm_bag/crc32.hpp"
 #include "gpipm_bag/mcap_error.hpp"
+#include "little_endian.hpp"
 
 namespace gpipm::bag::detail {
 namespace {
 
-std::uint64_t load_u64(const std::uint8_t* p) {
-  std::uint64_t value = 0;
-  for (int i = 7; i >= 0; --i) value = (value << 8) | p[i];
-  return value;
+// The record parsers name the offset, not the file: errors get the path in front.
+template <typename Parse>
+auto with_path(const std::string& path, Parse&& parse) {
+  try {
+    return parse();
+  } catch (const McapError& error) {
+    throw McapError(path + ": " + error.what());
+  }
 }
 
+bool is(std::uint8_t opcode, Opcode expected) { return opcode == static_cast<std::uint8_t>(expected); }
+
+// A Chunk's fields besides the compression name and the records: three u64 times and sizes, the u32
+// CRC, the name's u32 length and the u64 records length; the name starts after the first five.
+constexpr std::uint64_t kChunkFixedSize = 8 + 8 + 8 + 4 + 4 + 8;
+constexpr std::uint64_t kChunkNameOffset = 8 + 8 + 8 + 4 + 4;
+
 }  // namespace
+
+struct DataSectionScanner::Walk {
+  std::uint64_t offset = 0;
+  std::uint64_t end = 0;
+  ScanMode mode = ScanMode::full;
+  OnDamage on_damage = OnDamage::raise;
+  bool expect_header = true;   // the first record must be the Header
+  bool check_data_crc = true;  // only a walk from the magic has seen every byte the CRC covers
+  Crc32 data_crc;
+  ScanOutcome outcome;
+};
+
+// One record read and checked, ready for the visitor. Which fields are set depends on the opcode.
+struct DataSectionScanner::Parsed {
+  std::uint8_t opcode = 0;
+  std::uint64_t offset = 0;
+  std::uint64_t size = 0;  // prefix included
+  bool full = true;
+  RecordView view;  // full walks: the content (in content_)
+  Header header;
+  Schema schema;
+  Channel channel;
+  Metadata metadata;
+  Attachment attachment;
+  MessageHeader message;     // full walks
+  ChunkHeader chunk_header;  // locating walks (full walks decode into chunk_)
+  std::uint64_t log_time = 0;  // locating walks: an unchunked message's
+};
 
 DataSectionScanner::DataSectionScanner(const ReadOnlyFile& file, std::uint64_t max_chunk_size, bool verify_crcs)
     : file_(file), max_chunk_size_(max_chunk_size), verify_crcs_(verify_crcs) {}
 
+DataSectionScanner::~DataSectionScanner() = default;
+
+void DataSectionScanner::fail_at(std::uint64_t offset, const std::string& what) const {
+  throw McapError(file_.path() + ": offset " + std::to_string(offset) + ": " + what);
+}
+
 void DataSectionScanner::read_prefix(std::uint64_t offset, std::uint64_t end, std::uint8_t& opcode,
                                      std::uint64_t& length) {
   if (offset > end || end - offset < kRecordPrefixSize) {
-    throw McapError(file_.path() + ": offset " + std::to_string(offset) + ": a record prefix needs " +
-                    std::to_string(kRecordPrefixSize) + " bytes but the data section ends at " + std::to_string(end) +
-                    " (truncated file?)");
+    fail_at(offset, "a record prefix needs " + std::to_string(kRecordPrefixSize) + " bytes but the data section ends at " +
+                        std::to_string(end) + " (truncated file?)");
   }
   std::uint8_t prefix[kRecordPrefixSize];
   file_.read_at(offset, prefix, sizeof prefix, "record prefix");
@@ -33,10 +78,9 @@ void DataSectionScanner::read_prefix(std::uint64_t offset, std::uint64_t end, st
   length = load_u64(prefix + 1);
   const std::uint64_t available = end - offset - kRecordPrefixSize;
   if (length > available) {
-    throw McapError(file_.path() + ": offset " + std::to_string(offset) + ": " + opcode_name(opcode) +
-                    " record claims a content length of " + std::to_string(length) + " bytes but only " +
-                    std::to_string(available) + " remain before offset " + std::to_string(end) +
-                    " (truncated or corrupt file)");
+    fail_at(offset, opcode_name(opcode) + " record claims a content length of " + std::to_string(length) +
+                        " bytes but only " + std::to_string(available) + " remain before offset " +
+                        std::to_string(end) + " (truncated or corrupt file)");
   }
 }
 
@@ -47,7 +91,7 @@ void DataSectionScanner::read_content(std::uint64_t offset, std::uint64_t length
 
 void DataSectionScanner::decode_chunk_content(const RecordView& record, DecodedChunk& out) {
   const std::string where = file_.path() + ": " + record.location() + ": Chunk";
-  out.header = parse_chunk_header(record);
+  out.header = with_path(file_.path(), [&] { return parse_chunk_header(record); });
   const ChunkHeader& header = out.header;
   const Compression compression = compression_from_name(header.compression, where);
   if (header.uncompressed_size > max_chunk_size_) {
@@ -66,7 +110,12 @@ void DataSectionScanner::decode_chunk_content(const RecordView& record, DecodedC
                       ", its uncompressed records have " + std::to_string(actual));
     }
   }
-  // Frame every inner record (and parse the definitions) now, so that visiting cannot fail.
+  frame_chunk_records(record, out);
+}
+
+// Frames every inner record (and parses the definitions and message headers) now, so that visiting
+// cannot fail.
+void DataSectionScanner::frame_chunk_records(const RecordView& record, DecodedChunk& out) {
   out.entries.clear();
   std::uint64_t position = 0;
   const std::uint64_t size = out.records.size();
@@ -88,13 +137,12 @@ void DataSectionScanner::decode_chunk_content(const RecordView& record, DecodedC
                       std::to_string(available) + " remain in the chunk");
     }
     inner.content = out.records.data() + position + kRecordPrefixSize;
-    try {
-      if (inner.opcode == static_cast<std::uint8_t>(Opcode::schema)) parse_schema(inner);
-      if (inner.opcode == static_cast<std::uint8_t>(Opcode::channel)) parse_channel(inner);
-      if (inner.opcode == static_cast<std::uint8_t>(Opcode::message)) parse_message_header(inner);
-    } catch (const McapError& error) {
-      throw McapError(file_.path() + ": " + error.what());
-    }
+    with_path(file_.path(), [&] {
+      if (is(inner.opcode, Opcode::schema)) parse_schema(inner);
+      if (is(inner.opcode, Opcode::channel)) parse_channel(inner);
+      if (is(inner.opcode, Opcode::message)) parse_message_header(inner);
+      return 0;
+    });
     out.entries.push_back(inner);
     position += kRecordPrefixSize + inner.length;
   }
@@ -127,247 +175,241 @@ void DataSectionScanner::read_chunk(std::uint64_t offset, std::uint64_t end, Dec
   std::uint8_t opcode = 0;
   std::uint64_t length = 0;
   read_prefix(offset, end, opcode, length);
-  if (opcode != static_cast<std::uint8_t>(Opcode::chunk)) {
-    throw McapError(file_.path() + ": offset " + std::to_string(offset) + ": expected a Chunk record, found " +
-                    opcode_name(opcode));
-  }
+  if (!is(opcode, Opcode::chunk)) fail_at(offset, "expected a Chunk record, found " + opcode_name(opcode));
   read_content(offset + kRecordPrefixSize, length, content_, "chunk");
   RecordView record{opcode, content_.data(), length, offset, false, 0};
   decode_chunk_content(record, out);
 }
 
-ScanOutcome DataSectionScanner::scan(std::uint64_t end, ScanMode mode, bool tolerant, ScanVisitor& visitor) {
-  ScanOutcome outcome;
-  // Runs one parsing step; a tolerant walk turns its failure into the outcome instead of throwing.
-  const auto guarded = [&](auto&& step) {
-    if (!tolerant) {
-      step();
-      return true;
-    }
-    try {
-      step();
-      return true;
-    } catch (const std::exception& error) {
-      outcome.failure = error.what();
+std::optional<std::uint64_t> DataSectionScanner::find_chunk(std::uint64_t from, std::uint64_t end) {
+  // Cheap tests first (opcode, a length that fits, a known compression whose records fill the
+  // record), then the full decode and CRC check for the few candidates left.
+  const auto plausible = [&](std::uint64_t at) {
+    std::uint8_t fixed[kRecordPrefixSize + kChunkFixedSize + 4];
+    if (at > end || end - at < kRecordPrefixSize + kChunkFixedSize) return false;
+    file_.read_at(at, fixed, kRecordPrefixSize + kChunkNameOffset, "chunk candidate");
+    const std::uint64_t length = load_u64(fixed + 1);
+    const std::uint32_t name_length = load_u32(fixed + kRecordPrefixSize + kChunkNameOffset - 4);
+    if (length > end - at - kRecordPrefixSize || length < kChunkFixedSize + name_length || name_length > 4) {
       return false;
     }
+    std::uint8_t* rest = fixed + kRecordPrefixSize + kChunkNameOffset;
+    file_.read_at(at + kRecordPrefixSize + kChunkNameOffset, rest, name_length + 8, "chunk candidate");
+    const std::string name(reinterpret_cast<const char*>(rest), name_length);
+    const bool known = name.empty() || name == "zstd" || name == "lz4";
+    return known && load_u64(rest + name_length) == length - kChunkFixedSize - name_length;
   };
-  const bool full = mode == ScanMode::full;
-  Crc32 data_crc;
-  std::uint8_t magic[8];
-  if (!guarded([&] {
-        file_.read_at(0, magic, sizeof magic, "leading magic");
-        if (std::memcmp(magic, kMcapMagic.data(), sizeof magic) != 0) {
-          throw McapError(file_.path() + ": offset 0: not an MCAP file (wrong magic)");
-        }
-      })) {
-    return outcome;
-  }
-  data_crc.update(magic, sizeof magic);
-  outcome.end_offset = sizeof magic;
-
-  DecodedChunk chunk;
-  std::uint64_t offset = sizeof magic;
-  bool first = true;
-  while (true) {
-    if (offset >= end) {
-      const std::string message = file_.path() + ": offset " + std::to_string(offset) +
-                                  ": the data section ends without a Data End record (truncated file?)";
-      if (!tolerant) throw McapError(message);
-      outcome.failure = message;
-      return outcome;
-    }
-    std::uint8_t opcode = 0;
-    std::uint64_t length = 0;
-    if (!guarded([&] { read_prefix(offset, end, opcode, length); })) return outcome;
-    const std::uint64_t record_size = kRecordPrefixSize + length;
-    const std::uint64_t content_offset = offset + kRecordPrefixSize;
-    RecordView view{opcode, nullptr, length, offset, false, 0};
-    const auto fail_here = [&](const std::string& what) {
-      throw McapError(file_.path() + ": offset " + std::to_string(offset) + ": " + what);
-    };
-    const auto read_whole = [&](const char* what) {
-      read_content(content_offset, length, content_, what);
-      view.content = content_.data();
-      if (full) {
-        std::uint8_t prefix[kRecordPrefixSize];
-        prefix[0] = opcode;
-        for (int i = 0; i < 8; ++i) prefix[1 + i] = static_cast<std::uint8_t>(length >> (8 * i));
-        data_crc.update(prefix, sizeof prefix);
-        data_crc.update(content_.data(), content_.size());
-      }
-    };
-    const auto rethrow_with_path = [&](auto&& parse) {
+  constexpr std::uint64_t kWindow = 1 << 16;
+  ByteBuffer window;
+  DecodedChunk candidate;
+  for (std::uint64_t base = from; base < end; base += kWindow) {
+    window.resize(static_cast<std::size_t>(std::min(kWindow, end - base)));
+    file_.read_at(base, window.data(), window.size(), "data section");
+    for (std::size_t i = 0; i < window.size(); ++i) {
+      if (!is(window[i], Opcode::chunk) || !plausible(base + i)) continue;
       try {
-        return parse();
-      } catch (const McapError& error) {
-        throw McapError(file_.path() + ": " + error.what());
-      }
-    };
-    if (first && opcode != static_cast<std::uint8_t>(Opcode::header)) {
-      if (!guarded([&] { fail_here("expected a Header record (opcode 0x01), found " + opcode_name(opcode)); })) {
-        return outcome;
+        read_chunk(base + i, end, candidate);
+        return base + i;
+      } catch (const std::exception&) {
+        // not a chunk after all
       }
     }
-    first = false;
-
-    switch (static_cast<Opcode>(opcode)) {
-      case Opcode::header: {
-        Header header;
-        if (!guarded([&] {
-              read_whole("header");
-              header = rethrow_with_path([&] { return parse_header(view); });
-            })) {
-          return outcome;
-        }
-        visitor.header(header);
-        break;
-      }
-      case Opcode::schema: {
-        Schema schema;
-        if (!guarded([&] {
-              read_whole("schema");
-              schema = rethrow_with_path([&] { return parse_schema(view); });
-            })) {
-          return outcome;
-        }
-        visitor.schema(schema);
-        break;
-      }
-      case Opcode::channel: {
-        Channel channel;
-        if (!guarded([&] {
-              read_whole("channel");
-              channel = rethrow_with_path([&] { return parse_channel(view); });
-            })) {
-          return outcome;
-        }
-        visitor.channel(channel);
-        break;
-      }
-      case Opcode::metadata: {
-        Metadata metadata;
-        if (!guarded([&] {
-              read_whole("metadata");
-              metadata = rethrow_with_path([&] { return parse_metadata(view); });
-            })) {
-          return outcome;
-        }
-        visitor.metadata(metadata, offset, record_size);
-        break;
-      }
-      case Opcode::attachment: {
-        Attachment attachment;
-        if (!guarded([&] {
-              read_whole("attachment");
-              attachment = rethrow_with_path([&] { return parse_attachment(view); });
-            })) {
-          return outcome;
-        }
-        visitor.attachment(attachment, offset, record_size);
-        break;
-      }
-      case Opcode::message: {
-        if (full) {
-          MessageHeader header;
-          if (!guarded([&] {
-                read_whole("message");
-                header = rethrow_with_path([&] { return parse_message_header(view); });
-              })) {
-            return outcome;
-          }
-          if (!visitor.message(header, view.content + kMessageFixedSize, length - kMessageFixedSize, view)) {
-            outcome.stopped_by_visitor = true;
-            outcome.end_offset = offset + record_size;
-            return outcome;
-          }
-        } else {
-          std::uint64_t log_time = 0;
-          if (!guarded([&] {
-                if (length < kMessageFixedSize) fail_here("Message record shorter than its 22 fixed bytes");
-                std::uint8_t fixed[kMessageFixedSize];
-                file_.read_at(content_offset, fixed, sizeof fixed, "message");
-                log_time = load_u64(fixed + 6);
-              })) {
-            return outcome;
-          }
-          visitor.unchunked_message(offset, log_time);
-        }
-        break;
-      }
-      case Opcode::chunk: {
-        if (full) {
-          if (!guarded([&] {
-                read_whole("chunk");
-                decode_chunk_content(view, chunk);
-              })) {
-            return outcome;
-          }
-          for (const RecordView& inner : chunk.entries) {
-            switch (static_cast<Opcode>(inner.opcode)) {
-              case Opcode::schema: visitor.schema(parse_schema(inner)); break;
-              case Opcode::channel: visitor.channel(parse_channel(inner)); break;
-              case Opcode::message:
-                if (!visitor.message(parse_message_header(inner), inner.content + kMessageFixedSize,
-                                     inner.length - kMessageFixedSize, inner)) {
-                  outcome.stopped_by_visitor = true;
-                  outcome.end_offset = offset + record_size;
-                  return outcome;
-                }
-                break;
-              default: break;  // other records have no meaning inside a chunk
-            }
-          }
-          visitor.chunk(chunk.header, offset, record_size);
-        } else {
-          ChunkHeader header;
-          if (!guarded([&] {
-                if (length < 16) fail_here("Chunk record too short for its message times");
-                std::uint8_t times[16];
-                file_.read_at(content_offset, times, sizeof times, "chunk");
-                header.message_start_time = load_u64(times);
-                header.message_end_time = load_u64(times + 8);
-              })) {
-            return outcome;
-          }
-          visitor.chunk(header, offset, record_size);
-        }
-        break;
-      }
-      case Opcode::data_end: {
-        const std::uint32_t computed = data_crc.value();
-        if (!guarded([&] {
-              read_whole("data end");
-              const DataEnd data_end = rethrow_with_path([&] { return parse_data_end(view); });
-              if (full && verify_crcs_ && data_end.data_section_crc != 0 && data_end.data_section_crc != computed) {
-                fail_here("data section CRC mismatch: Data End stores " + std::to_string(data_end.data_section_crc) +
-                          ", the data section has " + std::to_string(computed));
-              }
-            })) {
-          return outcome;
-        }
-        outcome.reached_data_end = true;
-        outcome.end_offset = offset + record_size;
-        return outcome;
-      }
-      case Opcode::footer: {
-        if (!guarded([&] { fail_here("Footer record inside the data section (no Data End record before it)"); })) {
-          return outcome;
-        }
-        break;
-      }
-      default: {
-        // Message indexes, summary records out of place and extension records: skipped, but
-        // still part of the data section CRC.
-        if (full) {
-          if (!guarded([&] { read_whole("record"); })) return outcome;
-        }
-        break;
-      }
-    }
-    offset += record_size;
-    outcome.end_offset = offset;
   }
+  return std::nullopt;
+}
+
+void DataSectionScanner::read_whole(Walk& walk, RecordView& view, const char* what) {
+  read_content(view.offset + kRecordPrefixSize, view.length, content_, what);
+  view.content = content_.data();
+  if (walk.mode != ScanMode::full) return;
+  std::uint8_t prefix[kRecordPrefixSize];
+  prefix[0] = view.opcode;
+  for (int i = 0; i < 8; ++i) prefix[1 + i] = static_cast<std::uint8_t>(view.length >> (8 * i));
+  walk.data_crc.update(prefix, sizeof prefix);
+  walk.data_crc.update(content_.data(), content_.size());
+}
+
+void DataSectionScanner::check_magic(Walk& walk) {
+  std::uint8_t magic[8];
+  file_.read_at(0, magic, sizeof magic, "leading magic");
+  if (std::memcmp(magic, kMcapMagic.data(), sizeof magic) != 0) fail_at(0, "not an MCAP file (wrong magic)");
+  walk.data_crc.update(magic, sizeof magic);
+}
+
+void DataSectionScanner::check_data_end(const Walk& walk, const RecordView& view, std::uint32_t computed) {
+  const DataEnd data_end = with_path(file_.path(), [&] { return parse_data_end(view); });
+  if (walk.mode == ScanMode::full && walk.check_data_crc && verify_crcs_ && data_end.data_section_crc != 0 &&
+      data_end.data_section_crc != computed) {
+    fail_at(view.offset, "data section CRC mismatch: Data End stores " + std::to_string(data_end.data_section_crc) +
+                             ", the data section has " + std::to_string(computed));
+  }
+}
+
+DataSectionScanner::Parsed DataSectionScanner::parse_record(Walk& walk, std::uint8_t opcode, std::uint64_t length) {
+  Parsed p;
+  p.opcode = opcode;
+  p.offset = walk.offset;
+  p.size = kRecordPrefixSize + length;
+  p.full = walk.mode == ScanMode::full;
+  p.view = RecordView{opcode, nullptr, length, walk.offset, false, 0};
+  RecordView& view = p.view;
+  const std::string& path = file_.path();
+  if (walk.expect_header) {
+    walk.expect_header = false;
+    if (!is(opcode, Opcode::header)) fail_at(p.offset, "expected a Header record (opcode 0x01), found " + opcode_name(opcode));
+  }
+  switch (static_cast<Opcode>(opcode)) {
+    case Opcode::header:
+      read_whole(walk, view, "header");
+      p.header = with_path(path, [&] { return parse_header(view); });
+      break;
+    case Opcode::schema:
+      read_whole(walk, view, "schema");
+      p.schema = with_path(path, [&] { return parse_schema(view); });
+      break;
+    case Opcode::channel:
+      read_whole(walk, view, "channel");
+      p.channel = with_path(path, [&] { return parse_channel(view); });
+      break;
+    case Opcode::metadata:
+      read_whole(walk, view, "metadata");
+      p.metadata = with_path(path, [&] { return parse_metadata(view); });
+      break;
+    case Opcode::attachment:
+      read_whole(walk, view, "attachment");
+      p.attachment = with_path(path, [&] { return parse_attachment(view); });
+      break;
+    case Opcode::message:
+      if (p.full) {
+        read_whole(walk, view, "message");
+        p.message = with_path(path, [&] { return parse_message_header(view); });
+      } else {
+        if (length < kMessageFixedSize) fail_at(p.offset, "Message record shorter than its 22 fixed bytes");
+        std::uint8_t fixed[kMessageFixedSize];
+        file_.read_at(p.offset + kRecordPrefixSize, fixed, sizeof fixed, "message");
+        p.log_time = load_u64(fixed + 6);
+      }
+      break;
+    case Opcode::chunk:
+      if (p.full) {
+        read_whole(walk, view, "chunk");
+        decode_chunk_content(view, chunk_);
+      } else {
+        if (length < 16) fail_at(p.offset, "Chunk record too short for its message times");
+        std::uint8_t times[16];
+        file_.read_at(p.offset + kRecordPrefixSize, times, sizeof times, "chunk");
+        p.chunk_header.message_start_time = load_u64(times);
+        p.chunk_header.message_end_time = load_u64(times + 8);
+      }
+      break;
+    case Opcode::data_end: {
+      const std::uint32_t computed = walk.data_crc.value();
+      read_whole(walk, view, "data end");
+      check_data_end(walk, view, computed);
+      break;
+    }
+    case Opcode::footer: fail_at(p.offset, "Footer record inside the data section (no Data End record before it)");
+    default:
+      // Message indexes, summary records out of place and extension records: skipped, but still
+      // part of the data section CRC.
+      if (p.full) read_whole(walk, view, "record");
+      break;
+  }
+  return p;
+}
+
+DataSectionScanner::Step DataSectionScanner::deliver(const Parsed& p, ScanVisitor& visitor) {
+  switch (static_cast<Opcode>(p.opcode)) {
+    case Opcode::header: visitor.header(p.header); break;
+    case Opcode::schema: visitor.schema(p.schema); break;
+    case Opcode::channel: visitor.channel(p.channel); break;
+    case Opcode::metadata: visitor.metadata(p.metadata, p.offset, p.size); break;
+    case Opcode::attachment: visitor.attachment(p.attachment, p.offset, p.size); break;
+    case Opcode::message:
+      if (!p.full) {
+        visitor.unchunked_message(p.offset, p.log_time);
+      } else if (!visitor.message(p.message, p.view.content + kMessageFixedSize, p.view.length - kMessageFixedSize,
+                                  p.view)) {
+        return Step::stop_by_visitor;
+      }
+      break;
+    case Opcode::chunk:
+      if (!p.full) {
+        visitor.chunk(p.chunk_header, p.offset, p.size);
+        break;
+      }
+      for (const RecordView& inner : chunk_.entries) {
+        switch (static_cast<Opcode>(inner.opcode)) {
+          case Opcode::schema: visitor.schema(parse_schema(inner)); break;
+          case Opcode::channel: visitor.channel(parse_channel(inner)); break;
+          case Opcode::message:
+            if (!visitor.message(parse_message_header(inner), inner.content + kMessageFixedSize,
+                                 inner.length - kMessageFixedSize, inner)) {
+              return Step::stop_by_visitor;
+            }
+            break;
+          default: break;  // other records have no meaning inside a chunk
+        }
+      }
+      visitor.chunk(chunk_.header, p.offset, p.size);
+      break;
+    case Opcode::data_end: return Step::data_end;
+    default: break;
+  }
+  return Step::next;
+}
+
+ScanOutcome DataSectionScanner::walk(Walk& walk, ScanVisitor& visitor) {
+  while (true) {
+    Parsed parsed;
+    try {
+      if (walk.offset >= walk.end) {
+        fail_at(walk.offset, "the data section ends without a Data End record (truncated file?)");
+      }
+      std::uint8_t opcode = 0;
+      std::uint64_t length = 0;
+      read_prefix(walk.offset, walk.end, opcode, length);
+      parsed = parse_record(walk, opcode, length);
+    } catch (const std::exception& error) {
+      if (walk.on_damage == OnDamage::raise) throw;
+      walk.outcome.failure = error.what();
+      return walk.outcome;
+    }
+    const Step step = deliver(parsed, visitor);
+    walk.offset += parsed.size;
+    walk.outcome.end_offset = walk.offset;
+    walk.outcome.stopped_by_visitor = step == Step::stop_by_visitor;
+    walk.outcome.reached_data_end = step == Step::data_end;
+    if (step != Step::next) return walk.outcome;
+  }
+}
+
+ScanOutcome DataSectionScanner::scan(std::uint64_t end, ScanMode mode, OnDamage on_damage, ScanVisitor& visitor) {
+  Walk walk;
+  walk.offset = kMcapMagic.size();
+  walk.end = end;
+  walk.mode = mode;
+  walk.on_damage = on_damage;
+  try {
+    check_magic(walk);
+  } catch (const std::exception& error) {
+    if (on_damage == OnDamage::raise) throw;
+    walk.outcome.failure = error.what();
+    return walk.outcome;
+  }
+  walk.outcome.end_offset = walk.offset;
+  return this->walk(walk, visitor);
+}
+
+ScanOutcome DataSectionScanner::resume(std::uint64_t offset, std::uint64_t end, ScanVisitor& visitor) {
+  Walk walk;
+  walk.offset = offset;
+  walk.end = end;
+  walk.on_damage = OnDamage::stop;
+  walk.expect_header = false;
+  walk.check_data_crc = false;
+  walk.outcome.end_offset = offset;
+  return this->walk(walk, visitor);
 }
 
 }  // namespace gpipm::bag::detail

@@ -8,10 +8,13 @@
 #include "data_section_scanner.hpp"
 #include "gpipm_bag/crc32.hpp"
 #include "gpipm_bag/mcap_error.hpp"
+#include "little_endian.hpp"
 #include "posix_file.hpp"
 
 namespace gpipm::bag {
 namespace {
+
+using detail::load_u64;
 
 std::string hex_bytes(const std::uint8_t* bytes, std::size_t size) {
   static const char* digits = "0123456789abcdef";
@@ -22,12 +25,6 @@ std::string hex_bytes(const std::uint8_t* bytes, std::size_t size) {
     text += digits[bytes[i] & 0xF];
   }
   return text;
-}
-
-std::uint64_t load_u64(const std::uint8_t* p) {
-  std::uint64_t value = 0;
-  for (int i = 7; i >= 0; --i) value = (value << 8) | p[i];
-  return value;
 }
 
 // Collects what a summary would hold from a full walk of the data section.
@@ -164,6 +161,7 @@ void McapReader::read_footer_and_summary() {
   }
 
   if (footer_.summary_start == 0) {
+    if (!options_.scan_data_section) fail(footer_offset, "the file has no summary section (Footer summary_start 0)");
     data_end_limit_ = footer_offset;
     scan_data_section();
     return;
@@ -249,14 +247,15 @@ void McapReader::read_summary(std::uint64_t footer_offset) {
   }
   has_summary_ = true;
   data_end_limit_ = summary_start;
-  if (!has_statistics) {
+  has_statistics_ = has_statistics || options_.scan_data_section;
+  if (!has_statistics && options_.scan_data_section) {
     // Count from the data itself; the summary's definitions and indexes stay as they are.
     std::vector<ChunkIndex> chunks;
     std::vector<MetadataIndex> metadata;
     std::vector<AttachmentIndex> attachments;
     SummaryBuilder builder(schemas_, channels_, statistics_, chunks, metadata, attachments, false);
     detail::DataSectionScanner scanner(*file_, options_.max_chunk_size, options_.verify_crcs);
-    scanner.scan(data_end_limit_, detail::ScanMode::full, false, builder);
+    scanner.scan(data_end_limit_, detail::ScanMode::full, detail::OnDamage::raise, builder);
     statistics_.schema_count = static_cast<std::uint16_t>(schemas_.size());
     statistics_.channel_count = static_cast<std::uint32_t>(channels_.size());
   }
@@ -266,7 +265,7 @@ void McapReader::scan_data_section() {
   SummaryBuilder builder(schemas_, channels_, statistics_, chunk_indexes_, metadata_indexes_, attachment_indexes_,
                          true);
   detail::DataSectionScanner scanner(*file_, options_.max_chunk_size, options_.verify_crcs);
-  scanner.scan(data_end_limit_, detail::ScanMode::full, false, builder);
+  scanner.scan(data_end_limit_, detail::ScanMode::full, detail::OnDamage::raise, builder);
   statistics_.schema_count = static_cast<std::uint16_t>(schemas_.size());
   statistics_.channel_count = static_cast<std::uint32_t>(channels_.size());
 }
@@ -316,7 +315,7 @@ std::uint64_t McapReader::read_messages(const std::function<bool(const MessageVi
   };
   Forwarder forwarder(*this, visit);
   detail::DataSectionScanner scanner(*file_, options_.max_chunk_size, options_.verify_crcs);
-  scanner.scan(data_end_limit_, detail::ScanMode::full, false, forwarder);
+  scanner.scan(data_end_limit_, detail::ScanMode::full, detail::OnDamage::raise, forwarder);
   return forwarder.count;
 }
 
@@ -339,7 +338,7 @@ std::uint64_t McapReader::read_in_log_time_order(const std::function<bool(const 
   };
   detail::DataSectionScanner scanner(*file_, options_.max_chunk_size, options_.verify_crcs);
   Locator locator;
-  scanner.scan(data_end_limit_, detail::ScanMode::locate, false, locator);
+  scanner.scan(data_end_limit_, detail::ScanMode::locate, detail::OnDamage::raise, locator);
   std::vector<Source>& sources = locator.sources;
   std::stable_sort(sources.begin(), sources.end(),
                    [](const Source& a, const Source& b) { return a.start_time < b.start_time; });

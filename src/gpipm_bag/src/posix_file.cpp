@@ -30,6 +30,10 @@ ReadOnlyFile::ReadOnlyFile(const std::string& path) : path_(path) {
     ::close(fd_);
     throw McapError(message);
   }
+  if (S_ISDIR(info.st_mode)) {
+    ::close(fd_);
+    throw McapError(path + ": is a directory, not a file");
+  }
   size_ = static_cast<std::uint64_t>(info.st_size);
 }
 

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -190,6 +191,38 @@ TEST_F(BadInput, UnknownCompression) {
   ASSERT_EQ(std::string(bytes.begin() + name, bytes.begin() + name + 4), "zstd");
   bytes[name + 1] = 'z';
   expect_error(bytes, {"offset " + std::to_string(chunk.chunk_start_offset), "unknown compression 'zztd'"});
+}
+
+// The chunk's own fields (not those of its records) fail with the file named, in file and log-time order.
+TEST_F(BadInput, ChunkFieldErrorsNameTheFile) {
+  for (const std::uint64_t field : {std::uint64_t{8 + 8 + 8 + 4}, std::uint64_t{8 + 8 + 8 + 4 + 4 + 4}}) {
+    const ChunkIndex& chunk = zstd_chunks_.at(1);
+    Bytes bytes = zstd_;
+    for (int i = 0; i < 4; ++i) bytes[chunk.chunk_start_offset + 9 + field + i] = 0xFF;  // name or records length
+    write_bytes(bad_, bytes);
+    for (ReadOrder order : {ReadOrder::file, ReadOrder::log_time}) {
+      try {
+        McapReader reader(bad_);
+        reader.read_messages([](const MessageView&) { return true; }, order);
+        ADD_FAILURE() << "no error";
+      } catch (const McapError& error) {
+        EXPECT_NE(std::string(error.what()).find(bad_ + ": offset " + std::to_string(chunk.chunk_start_offset)),
+                  std::string::npos) << error.what();
+      }
+    }
+  }
+}
+
+TEST_F(BadInput, DirectoryIsNamedAsSuch) {
+  const std::string dir = "/tmp/gpipm_bag_bad_dir_" + std::to_string(::getpid());
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  try {
+    McapReader reader(dir);
+    ADD_FAILURE() << "no error";
+  } catch (const McapError& error) {
+    EXPECT_NE(std::string(error.what()).find(dir + ": is a directory"), std::string::npos) << error.what();
+  }
+  ::rmdir(dir.c_str());
 }
 
 TEST_F(BadInput, BadSummaryAndDataSectionCrcs) {

@@ -8,10 +8,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "gpipm_bag/mcap_reader.hpp"
+#include "gpipm_bag/mcap_recover.hpp"
 #include "gpipm_bag/mcap_writer.hpp"
 #include "shell_command.hpp"
 
@@ -67,13 +70,27 @@ std::map<std::string, Expected> write_file(const std::string& path, Compression 
   return expected;
 }
 
-TEST(McapInterop, McapCoreReadsEveryCompressionModeWithCrcsValidated) {
-  if (run_shell("command -v node && command -v npm").exit_code != 0) GTEST_SKIP() << "node or npm not installed";
+// The directory holding the @mcap/core reader (installed once), or "" when node or npm is missing.
+std::string mcap_core_dir(std::string& why) {
+  if (run_shell("command -v node && command -v npm").exit_code != 0) {
+    why = "node or npm not installed";
+    return "";
+  }
   const fs::path dir = GPIPM_BAG_INTEROP_DIR;
   if (!fs::exists(dir / "node_modules/@mcap/core")) {
     const auto install = run_shell("cd '" + dir.string() + "' && npm ci --no-audit --no-fund");
-    if (install.exit_code != 0) GTEST_SKIP() << "npm ci failed (no registry?):\n" << install.output;
+    if (install.exit_code != 0) {
+      why = "npm ci failed (no registry?):\n" + install.output;
+      return "";
+    }
   }
+  return dir.string();
+}
+
+TEST(McapInterop, McapCoreReadsEveryCompressionModeWithCrcsValidated) {
+  std::string why;
+  const fs::path dir = mcap_core_dir(why);
+  if (dir.empty()) GTEST_SKIP() << why;
   for (const auto& [compression, name] : {std::pair{Compression::none, "none"}, {Compression::zstd, "zstd"},
                                           {Compression::lz4, "lz4"}}) {
     SCOPED_TRACE(name);
@@ -94,6 +111,37 @@ TEST(McapInterop, McapCoreReadsEveryCompressionModeWithCrcsValidated) {
     }
     EXPECT_NE(o.find("\"Footer\":1"), std::string::npos) << o;
   }
+}
+
+// A file recovered past a damaged chunk is a valid MCAP file for the independent reader too.
+TEST(McapInterop, McapCoreReadsARecoveredFile) {
+  std::string why;
+  const fs::path dir = mcap_core_dir(why);
+  if (dir.empty()) GTEST_SKIP() << why;
+  const std::string path = "/tmp/gpipm_mcap_interop_" + std::to_string(getpid()) + "_damaged.mcap";
+  const std::string fixed = path + ".recovered.mcap";
+  write_file(path, Compression::zstd);
+  std::vector<ChunkIndex> chunks;
+  {
+    const McapReader reader(path);
+    chunks = reader.chunk_indexes();
+  }
+  ASSERT_GE(chunks.size(), 3u);
+  {
+    std::fstream file(path, std::ios::binary | std::ios::in | std::ios::out);
+    file.seekp(static_cast<std::streamoff>(chunks[1].chunk_start_offset + chunks[1].chunk_length / 2));
+    file.write(std::string(64, '\x77').data(), 64);
+  }
+  const RecoverReport report = recover(path, fixed);
+  ASSERT_EQ(report.lost_chunks.size(), 1u);
+  ASSERT_TRUE(report.lost_messages.has_value());
+  const auto r = run_shell("node '" + (dir / "read_with_mcap_core.cjs").string() + "' '" + fixed + "'");
+  std::remove(path.c_str());
+  std::remove(fixed.c_str());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"statistics_messages\":" + std::to_string(110 - *report.lost_messages)), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("\"Footer\":1"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -180,4 +180,155 @@ TEST(Recover, NotAnMcapFile) {
   std::remove(path.c_str());
 }
 
+// A file of 300 messages in many small chunks, its chunk index and the messages of each chunk.
+struct Session {
+  Bytes bytes;
+  std::vector<ChunkIndex> chunks;
+  std::vector<std::uint64_t> messages_per_chunk;
+  Footer footer;
+};
+
+Session write_chunked_session(const std::string& path, Compression compression) {
+  McapWriterOptions options;
+  options.compression = compression;
+  options.chunk_size = 8 * 1024;
+  {
+    McapWriter writer(path, options);
+    write_session(writer, 300, false);
+  }
+  Session session;
+  session.bytes = read_bytes(path);
+  const McapReader reader(path);
+  session.chunks = reader.chunk_indexes();
+  session.footer = reader.footer();
+  for (const ChunkIndex& chunk : session.chunks) {
+    session.messages_per_chunk.push_back((chunk.message_index_length - chunk.message_index_offsets.size() * 15) / 16);
+  }
+  return session;
+}
+
+// The recovered file holds, in order and byte for byte, every message of the original except those of the
+// chunks in `lost` (whose sequence ranges the chunk index times give: log time = 1000 + sequence).
+void expect_all_but(const std::string& path, const Session& session, const std::vector<std::size_t>& lost) {
+  std::vector<std::uint32_t> expected;
+  for (std::uint32_t i = 0; i < 300; ++i) {
+    bool in_lost = false;
+    for (std::size_t c : lost) {
+      in_lost = in_lost || (1000u + i >= session.chunks[c].message_start_time && 1000u + i <= session.chunks[c].message_end_time);
+    }
+    if (!in_lost) expected.push_back(i);
+  }
+  McapReader reader(path);
+  EXPECT_EQ(reader.statistics().message_count, expected.size());
+  std::size_t next = 0;
+  reader.read_messages([&](const MessageView& message) {
+    if (next >= expected.size()) return false;
+    EXPECT_EQ(message.sequence, expected[next]);
+    EXPECT_TRUE(Bytes(message.data, message.data + message.size) == message_payload(expected[next]));
+    ++next;
+    return true;
+  });
+  EXPECT_EQ(next, expected.size());
+}
+
+class RecoverDamage : public ::testing::TestWithParam<Compression> {
+ protected:
+  void SetUp() override { session_ = write_chunked_session(original_, GetParam()); }
+  void TearDown() override {
+    for (const std::string& path : {original_, damaged_, recovered_}) std::remove(path.c_str());
+  }
+  RecoverReport recover_with(const Bytes& bytes, std::size_t size) {
+    write_bytes(damaged_, bytes, size);
+    return recover(damaged_, recovered_);
+  }
+  std::uint64_t total_except(std::size_t c) const { return 300 - session_.messages_per_chunk[c]; }
+
+  std::string original_ = temp_path("damage_original");
+  std::string damaged_ = temp_path("damage_input");
+  std::string recovered_ = temp_path("damage_recovered");
+  Session session_;
+};
+
+TEST_P(RecoverDamage, OverwrittenMiddleChunkLosesOnlyThatChunk) {
+  const std::size_t c = session_.chunks.size() / 2;
+  const ChunkIndex& chunk = session_.chunks[c];
+  // Bytes inside the chunk's records, then (second case) its length field too.
+  for (const std::uint64_t at : {chunk.chunk_start_offset + chunk.chunk_length / 2, chunk.chunk_start_offset + 1}) {
+    SCOPED_TRACE("overwritten at " + std::to_string(at));
+    Bytes bytes = session_.bytes;
+    for (std::uint64_t i = 0; i < 64; ++i) bytes[at + i] = 0xA5;
+    const RecoverReport report = recover_with(bytes, bytes.size());
+    EXPECT_EQ(report.messages, total_except(c));
+    EXPECT_EQ(report.chunks, session_.chunks.size() - 1);
+    EXPECT_FALSE(report.input_complete);
+    EXPECT_TRUE(report.used_summary);
+    EXPECT_NE(report.stop_reason.find(damaged_), std::string::npos) << report.stop_reason;
+    ASSERT_EQ(report.damaged.size(), 1u);
+    EXPECT_EQ(report.damaged[0].offset, chunk.chunk_start_offset);
+    ASSERT_EQ(report.lost_chunks.size(), 1u);
+    const LostChunk& lost = report.lost_chunks[0];
+    EXPECT_EQ(lost.offset, chunk.chunk_start_offset);
+    EXPECT_EQ(lost.message_start_time, chunk.message_start_time);
+    EXPECT_EQ(lost.message_end_time, chunk.message_end_time);
+    EXPECT_TRUE(lost.messages_known);
+    EXPECT_EQ(lost.messages, session_.messages_per_chunk[c]);
+    EXPECT_EQ(lost.messages_by_topic.at("/even") + lost.messages_by_topic.at("/odd"), lost.messages);
+    ASSERT_TRUE(report.lost_messages.has_value());
+    EXPECT_EQ(*report.lost_messages, session_.messages_per_chunk[c]);
+    EXPECT_FALSE(report.nothing_kept());
+    expect_all_but(recovered_, session_, {c});
+    const McapReader check(recovered_);
+    EXPECT_EQ(check.read_metadata().size(), 1u);
+  }
+}
+
+TEST_P(RecoverDamage, BadCrcOnTheFirstChunkKeepsTheOthers) {
+  Bytes bytes = session_.bytes;
+  bytes[session_.chunks[0].chunk_start_offset + 9 + 24] ^= 0x01;  // the uncompressed CRC's low byte
+  const RecoverReport report = recover_with(bytes, bytes.size());
+  EXPECT_EQ(report.messages, total_except(0));
+  EXPECT_EQ(report.chunks, session_.chunks.size() - 1);
+  ASSERT_EQ(report.lost_chunks.size(), 1u);
+  EXPECT_EQ(report.lost_chunks[0].offset, session_.chunks[0].chunk_start_offset);
+  expect_all_but(recovered_, session_, {0});
+}
+
+// No footer, so no chunk index: past the damage, the next valid chunk is found by scanning.
+TEST_P(RecoverDamage, WithoutSummaryTheNextValidChunkIsFoundByScanning) {
+  const std::size_t c = 2;
+  Bytes bytes = session_.bytes;
+  const ChunkIndex& chunk = session_.chunks[c];
+  for (std::uint64_t i = 0; i < 32; ++i) bytes[chunk.chunk_start_offset + chunk.chunk_length / 3 + i] ^= 0x3C;
+  const ChunkIndex& last = session_.chunks.back();
+  const std::size_t cut = static_cast<std::size_t>(last.chunk_start_offset + last.chunk_length);  // footer gone
+  const RecoverReport report = recover_with(bytes, cut);
+  EXPECT_FALSE(report.used_summary);
+  EXPECT_FALSE(report.summary_problem.empty());
+  EXPECT_EQ(report.messages, total_except(c));
+  EXPECT_EQ(report.chunks, session_.chunks.size() - 1);
+  ASSERT_GE(report.damaged.size(), 1u);
+  EXPECT_EQ(report.damaged[0].offset, chunk.chunk_start_offset);
+  EXPECT_TRUE(report.lost_chunks.empty());
+  EXPECT_FALSE(report.lost_messages.has_value());
+  expect_all_but(recovered_, session_, {c});
+}
+
+TEST_P(RecoverDamage, EveryChunkDamagedKeepsNothing) {
+  Bytes bytes = session_.bytes;
+  for (const ChunkIndex& chunk : session_.chunks) bytes[chunk.chunk_start_offset + 9 + 24] ^= 0x01;
+  const RecoverReport report = recover_with(bytes, bytes.size());
+  EXPECT_EQ(report.messages, 0u);
+  EXPECT_EQ(report.lost_chunks.size(), session_.chunks.size());
+  EXPECT_EQ(*report.lost_messages, 300u);
+  EXPECT_EQ(report.metadata, 1u);  // the metadata record is intact
+}
+
+INSTANTIATE_TEST_SUITE_P(Compressions, RecoverDamage,
+                         ::testing::Values(Compression::none, Compression::zstd, Compression::lz4),
+                         [](const ::testing::TestParamInfo<Compression>& info) {
+                           return std::string(compression_name(info.param)).empty()
+                                      ? std::string("none")
+                                      : std::string(compression_name(info.param));
+                         });
+
 }  // namespace

@@ -21,6 +21,10 @@ struct McapReaderOptions {
   bool verify_crcs = true;
   // Chunks claiming more uncompressed bytes are rejected before anything is allocated.
   std::uint64_t max_chunk_size = std::uint64_t{1} << 30;
+  // False: only the footer, the header and the summary section are read, never the data section
+  // (recover uses the summary to find the chunks past damage). A file without a summary then throws,
+  // and statistics() stays empty when the summary holds none (has_statistics()).
+  bool scan_data_section = true;
 };
 
 // One message as the reader hands it out; `data` stays valid only during the callback.
@@ -57,6 +61,8 @@ class McapReader {
   const Footer& footer() const { return footer_; }
   // True when schemas, channels, statistics and indexes came from the file's summary section.
   bool has_summary() const { return has_summary_; }
+  // False only when the summary holds no Statistics record and scan_data_section was false.
+  bool has_statistics() const { return has_statistics_; }
 
   const std::map<std::uint16_t, Schema>& schemas() const { return schemas_; }
   const std::map<std::uint16_t, Channel>& channels() const { return channels_; }
@@ -90,6 +96,7 @@ class McapReader {
   Header header_;
   Footer footer_;
   bool has_summary_ = false;
+  bool has_statistics_ = true;
   // End of the data section: where the summary starts, or the footer when there is no summary.
   std::uint64_t data_end_limit_ = 0;
   std::map<std::uint16_t, Schema> schemas_;
