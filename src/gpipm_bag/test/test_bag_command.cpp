@@ -1,6 +1,7 @@
 // `gpipm-bag info|recover` on files this test writes: the table and JSON a user reads, a killed writer's file
 // repaired, and bad input reported with the file named.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -78,6 +79,98 @@ TEST(BagCommand, RecoverRepairsATruncatedFile) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   std::remove(path.c_str());
   std::remove(fixed.c_str());
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void write_all(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// Bytes overwritten in a middle chunk: the chunks after it (located through the chunk index) are kept, and
+// the loss is reported.
+TEST(BagCommand, RecoverKeepsTheChunksAfterADamagedOne) {
+  const std::string path = temp_path("damaged.mcap"), fixed = temp_path("damaged_fixed.mcap");
+  write_session(path, Compression::zstd);
+  std::vector<ChunkIndex> chunks;
+  {
+    const McapReader reader(path);
+    chunks = reader.chunk_indexes();
+  }
+  ASSERT_GE(chunks.size(), 5u);
+  const ChunkIndex& middle = chunks[chunks.size() / 2];
+  std::string bytes = read_all(path);
+  for (std::size_t i = 0; i < 256; ++i) bytes[middle.chunk_start_offset + middle.chunk_length / 2 + i] = '\x5a';
+  write_all(path, bytes);
+  const auto r = run("recover " + path + " -o " + fixed);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("lost chunk at offset " + std::to_string(middle.chunk_start_offset)), std::string::npos)
+      << r.output;
+  const McapReader reader(fixed);
+  std::uint64_t lost = 0;  // the middle chunk's messages, from its message index sizes
+  lost = (middle.message_index_length - middle.message_index_offsets.size() * 15) / 16;
+  EXPECT_EQ(reader.statistics().message_count, 111u - lost);
+  EXPECT_NE(r.output.find("lost " + std::to_string(lost) + " messages in all"), std::string::npos) << r.output;
+  std::remove(path.c_str());
+  std::remove(fixed.c_str());
+}
+
+// One chunk with a bad CRC and nothing else: nothing can be kept, so no file and exit code 1.
+TEST(BagCommand, RecoverFailsWhenNothingCanBeKept) {
+  const std::string path = temp_path("one_chunk.mcap"), fixed = temp_path("one_chunk_fixed.mcap");
+  {
+    McapWriter writer(path, McapWriterOptions{});
+    const uint16_t s = writer.add_schema("std_msgs/msg/String", "ros2msg", std::string("string data\n"));
+    const uint16_t c = writer.add_channel(s, "/chatter", "cdr");
+    for (uint32_t i = 0; i < 5; ++i) writer.write_message(c, i, 1000 + i, 1000 + i, std::vector<uint8_t>(40, 7));
+  }
+  ChunkIndex chunk;
+  {
+    const McapReader reader(path);
+    ASSERT_EQ(reader.chunk_indexes().size(), 1u);
+    chunk = reader.chunk_indexes()[0];
+  }
+  std::string bytes = read_all(path);
+  bytes[chunk.chunk_start_offset + 9 + 24] ^= 1;  // the chunk's CRC
+  write_all(path, bytes);
+  const auto r = run("recover " + path + " -o " + fixed);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find(path), std::string::npos) << r.output;
+  EXPECT_NE(::access(fixed.c_str(), F_OK), 0) << "an empty output was left behind";
+  std::remove(path.c_str());
+  std::remove(fixed.c_str());
+}
+
+TEST(BagCommand, DirectoryGivenForAFile) {
+  const std::string dir = temp_path("dir");
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  for (const std::string& args : {"info " + dir + "/", "recover " + dir + " -o " + temp_path("never.mcap"),
+                                  "play " + dir + " --no-progress"}) {
+    const auto r = run(args);
+    EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(dir), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("is a directory"), std::string::npos) << r.output;
+  }
+  ::rmdir(dir.c_str());
+}
+
+// A topic the bag does not hold, or a start past its end: an error naming what the bag holds, exit code 1.
+TEST(BagCommand, PlayWithNothingSelected) {
+  const std::string path = temp_path("play.mcap");
+  write_session(path, Compression::zstd);
+  auto r = run("play " + path + " --topic /nope --no-progress");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("/nope"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/chatter"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/big"), std::string::npos) << r.output;
+  r = run("play " + path + " --start 5 --no-progress");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("--start"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1.000 s"), std::string::npos) << r.output;  // the recording's length
+  std::remove(path.c_str());
 }
 
 TEST(BagCommand, UsageErrors) {

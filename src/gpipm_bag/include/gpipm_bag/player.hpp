@@ -30,7 +30,8 @@ struct PlayerOptions {
 class Player {
  public:
   // Opens and checks the file (throws McapError) and creates the writers (throws DdsError or
-  // std::invalid_argument for a channel whose encoding is not CDR).
+  // std::invalid_argument for a channel whose encoding is not CDR). Throws std::invalid_argument, naming
+  // the bag's topics or time range, when the selection or the start offset leaves nothing to play.
   Player(dds_entity_t participant, const std::string& path, PlayerOptions options);
   ~Player();
   Player(const Player&) = delete;

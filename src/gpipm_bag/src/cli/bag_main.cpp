@@ -29,8 +29,8 @@ const char* kUsage =
     "       gpipm bag info FILE [--json]\n"
     "       gpipm bag recover FILE -o OUT [--compression zstd|lz4|none]\n"
     "  info:    topics, types, message counts and rates, duration, size, compression, metadata, attachments.\n"
-    "  recover: a file without footer (a recorder killed with SIGKILL) rewritten as a valid file holding every\n"
-    "           message of its complete chunks.\n";
+    "  recover: a damaged file or one without footer (a recorder killed with SIGKILL) rewritten as a valid file\n"
+    "           holding every intact chunk and message; says what was lost, exits 1 when nothing could be kept.\n";
 
 using gpipm::bag::cli::UsageError;
 
@@ -133,14 +133,56 @@ int info(const std::string& path, bool json) {
   return 0;
 }
 
+// "/a: 3, /b: 4" (log order of topics is lost; the map's order is alphabetical).
+std::string topic_counts(const std::map<std::string, uint64_t>& counts) {
+  std::string text;
+  for (const auto& [topic, n] : counts) text += (text.empty() ? "" : ", ") + topic + ": " + std::to_string(n);
+  return text;
+}
+
+// What recover could not keep: the damaged stretches, the chunks the chunk index lists that were lost
+// (with their log time range and message counts) and the statistics' count of lost messages.
+void print_losses(const RecoverReport& r) {
+  std::printf("  first problem (reading stopped there): %s\n", r.stop_reason.c_str());
+  for (const DamagedRange& d : r.damaged)
+    std::printf("  skipped bytes %llu..%llu\n", static_cast<unsigned long long>(d.offset),
+                static_cast<unsigned long long>(d.offset + d.length));
+  if (!r.used_summary)
+    std::printf("  no usable summary (%s): chunks past damage were found by scanning; what the skipped bytes held "
+                "is unknown\n", r.summary_problem.c_str());
+  for (const LostChunk& c : r.lost_chunks) {
+    std::printf("  lost chunk at offset %llu, log time %.3f .. %.3f s: ", static_cast<unsigned long long>(c.offset),
+                c.message_start_time * 1e-9, c.message_end_time * 1e-9);
+    if (!c.messages_known) std::printf("message count unknown\n");
+    else if (c.messages_by_topic.empty()) std::printf("%llu messages\n", static_cast<unsigned long long>(c.messages));
+    else
+      std::printf("%llu messages (%s)\n", static_cast<unsigned long long>(c.messages),
+                  topic_counts(c.messages_by_topic).c_str());
+  }
+  if (r.lost_messages)
+    std::printf("  lost %llu messages in all%s%s%s\n", static_cast<unsigned long long>(*r.lost_messages),
+                r.lost_messages_by_topic.empty() ? "" : " (", topic_counts(r.lost_messages_by_topic).c_str(),
+                r.lost_messages_by_topic.empty() ? "" : ")");
+  if (r.orphan_messages)
+    std::printf("  dropped %llu messages whose channel definition was lost\n",
+                static_cast<unsigned long long>(r.orphan_messages));
+}
+
 int recover_file(const std::string& in, const std::string& out, const std::string& compression) {
   RecoverOptions options;
   options.compression = compression_from_option(compression);
   const RecoverReport r = recover(in, out, options);
-  std::printf("%s: %llu of %llu bytes valid%s%s\nwrote %s: %llu messages in %llu chunks, %llu channels, %llu schemas\n",
-              in.c_str(), static_cast<unsigned long long>(r.valid_bytes), static_cast<unsigned long long>(r.input_size),
-              r.input_complete ? " (the file was complete)" : "; stopped: ", r.input_complete ? "" : r.stop_reason.c_str(),
-              out.c_str(), static_cast<unsigned long long>(r.messages), static_cast<unsigned long long>(r.chunks),
+  std::printf("%s: %llu of %llu bytes valid%s\n", in.c_str(), static_cast<unsigned long long>(r.valid_bytes),
+              static_cast<unsigned long long>(r.input_size), r.input_complete ? " (the file was complete)" : "");
+  if (!r.input_complete) print_losses(r);
+  if (r.nothing_kept()) {
+    std::remove(out.c_str());
+    std::fprintf(stderr, "gpipm bag recover: %s: nothing could be recovered (no intact message, metadata or "
+                 "attachment); %s not written\n", in.c_str(), out.c_str());
+    return 1;
+  }
+  std::printf("wrote %s: %llu messages in %llu chunks, %llu channels, %llu schemas\n", out.c_str(),
+              static_cast<unsigned long long>(r.messages), static_cast<unsigned long long>(r.chunks),
               static_cast<unsigned long long>(r.channels), static_cast<unsigned long long>(r.schemas));
   return 0;
 }

@@ -1,4 +1,5 @@
 // gpipm bag play FILE [options]: see kPlayUsage.
+#include <atomic>
 #include <cstdio>
 #include <iostream>
 
@@ -56,7 +57,20 @@ int run_play_command(const std::vector<std::string>& argv) {
   auto context = Context::default_context();
   SignalPipe::instance();
   Player player(context->participant(), files[0], options);
-  return run_until_signal("gpipm bag play", [&] { player.run(); }, [&] { player.request_stop(); });
+  std::uint64_t published = 0;
+  std::atomic<bool> stopped{false};
+  const int rc = run_until_signal(
+      "gpipm bag play", [&] { published = player.run(); },
+      [&] {
+        stopped.store(true);
+        player.request_stop();
+      });
+  if (rc == 0 && published == 0 && !stopped.load()) {
+    std::fprintf(stderr, "gpipm bag play: %s: no message was published (the selected topics hold none from --start on)\n",
+                 files[0].c_str());
+    return 1;
+  }
+  return rc;
 }
 
 }  // namespace gpipm::bag::cli

@@ -126,6 +126,7 @@ class Player::Impl {
     const Statistics& s = reader_.statistics();
     first_time_ = s.message_start_time;
     last_time_ = s.message_end_time;
+    check_something_selected(path);
   }
 
   void request_stop() { stop_.store(true); }
@@ -143,6 +144,28 @@ class Player::Impl {
   }
 
  private:
+  // Playing nothing is a mistake the user should hear about: a topic name that is not in the bag, or a
+  // start past its end.
+  void check_something_selected(const std::string& path) const {
+    if (writer_of_channel_.empty()) {
+      std::string asked, present;
+      for (const std::string& t : options_.selection.topics()) asked += (asked.empty() ? "" : ", ") + t;
+      for (const auto& [id, channel] : reader_.channels()) present += (present.empty() ? "" : ", ") + channel.topic;
+      throw std::invalid_argument(path + ": the topic selection" + (asked.empty() ? "" : " (" + asked + ")") +
+                                  " matches none of the recording's topics: " +
+                                  (present.empty() ? "(none)" : present));
+    }
+    const Statistics& s = reader_.statistics();
+    const double duration_s = s.message_count == 0 ? 0.0 : (last_time_ - first_time_) / 1e9;
+    if (s.message_count == 0 || options_.start_offset_s > duration_s) {
+      char text[256];
+      std::snprintf(text, sizeof text, ": --start %.3f s is past the end of the recording, which holds %" PRIu64
+                    " messages over %.3f s (log time %.3f .. %.3f s)", options_.start_offset_s, s.message_count,
+                    duration_s, first_time_ / 1e9, last_time_ / 1e9);
+      throw std::invalid_argument(path + text);
+    }
+  }
+
   void wait_for_subscribers() {
     const auto deadline = WallClock::now() + options_.wait_for_subscribers;
     while (!stop_.load() && WallClock::now() < deadline) {
