@@ -30,7 +30,8 @@ struct RecorderOptions {
   // Services' request and reply topics are left out unless asked for.
   bool include_services = false;
   std::chrono::milliseconds discovery_period{100};
-  // After a stop request: keep taking until no sample arrived for `drain_quiet`, at most `drain_limit`.
+  // After a stop request: take what DDS already received, then keep taking what writers sent before the
+  // stop until none arrived for `drain_quiet`, at most `drain_limit`. Samples sent later are not recorded.
   std::chrono::milliseconds drain_quiet{500};
   std::chrono::milliseconds drain_limit{10000};
   std::size_t max_queue_bytes = std::size_t{1} << 30;

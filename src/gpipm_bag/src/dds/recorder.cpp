@@ -141,6 +141,8 @@ class Recorder::Impl {
   ~Impl() { request_stop(); }
 
   void request_stop() {
+    std::uint64_t unset = 0;
+    stop_time_ns_.compare_exchange_strong(unset, now_ns());
     stop_.store(true);
     if (wake_) (void)dds_set_guardcondition(wake_.get(), true);
   }
@@ -236,29 +238,46 @@ class Recorder::Impl {
       }
     }
     if (!write_error_.empty()) return;
-    // Drain: what writers sent before the stop may still be on its way (retransmissions included).
+    // Drain: what DDS received before the stop, then what writers sent before it that is still on its
+    // way (retransmissions). Samples sent after the stop are not recorded: a topic publishing faster than
+    // the quiet period would otherwise keep the recording going until drain_limit.
     (void)dds_set_guardcondition(wake_.get(), false);
+    take_everything_received();
+    const std::uint64_t sent_before = stop_time_ns_.load();
     const auto stop_time = Clock::now();
     auto last_sample = stop_time;
     while (Clock::now() - last_sample < options_.drain_quiet && Clock::now() - stop_time < options_.drain_limit) {
-      if (wait_and_take(std::chrono::milliseconds(50)) > 0) last_sample = Clock::now();
+      if (wait_and_take(std::chrono::milliseconds(50), sent_before) > 0) last_sample = Clock::now();
     }
     if (options_.progress_period.count() > 0) print_progress(started, true);
   }
 
-  std::size_t wait_and_take(std::chrono::milliseconds timeout) {
+  // The topics are never removed, so their addresses outlive the lock; taking happens outside it (the
+  // writer thread takes the lock when a split file closes, and taking may wait for that thread).
+  void take_everything_received() {
+    std::vector<RecordedTopic*> topics;
+    {
+      std::lock_guard<std::mutex> lock(topics_mutex_);
+      for (auto& [name, t] : topics_)
+        if (t->reader) topics.push_back(t.get());
+    }
+    for (RecordedTopic* t : topics) take_all(*t, kAnyTime);
+  }
+
+  // Takes what the triggered readers hold, keeping samples with a source time up to `sent_before`.
+  std::size_t wait_and_take(std::chrono::milliseconds timeout, std::uint64_t sent_before = kAnyTime) {
     dds_attach_t triggered[64];
     const dds_return_t n = dds_waitset_wait(waitset_.get(), triggered, 64, DDS_MSECS(timeout.count()));
     if (n < 0) throw DdsError(n, "waiting for samples to record");
     std::size_t taken = 0;
     for (dds_return_t i = 0; i < n && i < 64; ++i) {
       if (triggered[i] == 0) continue;  // the guard condition: a stop request
-      taken += take_all(*reinterpret_cast<RecordedTopic*>(triggered[i]));
+      taken += take_all(*reinterpret_cast<RecordedTopic*>(triggered[i]), sent_before);
     }
     return taken;
   }
 
-  std::size_t take_all(RecordedTopic& t) {
+  std::size_t take_all(RecordedTopic& t, std::uint64_t sent_before) {
     constexpr int kBatch = 32;
     std::size_t total = 0;
     for (;;) {
@@ -270,6 +289,7 @@ class Recorder::Impl {
       const std::uint64_t log_time = now_ns();
       for (dds_return_t i = 0; i < n; ++i) {
         if (!infos[i].valid_data) continue;  // a dispose or unregister: no payload to store
+        if (static_cast<std::uint64_t>(infos[i].source_timestamp) > sent_before) continue;  // sent after the stop
         detail::QueuedItem item;
         item.topic_index = t.bag_index;
         item.sequence = t.sequence++;
@@ -462,6 +482,8 @@ class Recorder::Impl {
   std::vector<std::pair<std::string, std::vector<std::uint8_t>>> attachments_;
   DdsEntity publications_, waitset_, wake_;
   std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> stop_time_ns_{0};  // dds_time() of the first stop request
+  static constexpr std::uint64_t kAnyTime = ~std::uint64_t{0};
 
   mutable std::mutex topics_mutex_;
   std::map<std::string, std::unique_ptr<RecordedTopic>> topics_;  // by DDS topic name
