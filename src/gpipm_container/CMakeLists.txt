@@ -15,6 +15,7 @@ add_library(gpipm_container SHARED
   src/component_manager.cpp
   src/host_placement.cpp
   src/launch_description.cpp
+  src/launch_plan_check.cpp
   src/launcher.cpp
   src/substitution.cpp
 )
@@ -31,6 +32,11 @@ foreach(variant IN ITEMS "component_container;0" "component_container_mt;1" "com
   target_link_libraries(${exe} PRIVATE gpipm_container)
   install(TARGETS ${exe} DESTINATION lib/gpipm_container)
 endforeach()
+
+# Writes a component's declaration file (component_parameters/<Class>.yaml) from what its constructor declares.
+add_executable(describe_component src/describe_component.cpp)
+target_link_libraries(describe_component PRIVATE gpipm_container)
+install(TARGETS describe_component DESTINATION lib/gpipm_container)
 
 install(TARGETS gpipm_container EXPORT gpipm_containerTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)

@@ -40,6 +40,8 @@ add_library(gpipm_runtime SHARED
   src/service.cpp
   src/signal_pipe.cpp
   src/subscription.cpp
+  src/suggestion.cpp
+  src/component_parameters.cpp
   src/thread_pool.cpp
   src/timer.cpp
   src/transform_buffer.cpp

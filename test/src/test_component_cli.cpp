@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <gpipm/component_loader.hpp>
+#include <gpipm/component_parameters.hpp>
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
 #include <std_msgs/msg/string.hpp>
@@ -11,6 +13,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "process_helpers.hpp"
@@ -40,6 +43,85 @@ class ContainerCli : public ::testing::Test {
   std::unique_ptr<Background> container_;
 };
 }  // namespace
+
+// A container that is not running is reported at once, with the ones that are.
+TEST_F(ContainerCli, LoadingIntoAContainerThatDoesNotExistFailsAtOnceNamingTheRunningOnes) {
+  const auto r = gpipm_cmd({"component", "load", "/nosuch_container", "gpipm_system_tests", "gpipm_system_tests::Echo"});
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_LT(r.seconds, 5.0) << r.output;
+  EXPECT_TRUE(contains(r.output, "no container '/nosuch_container' is running")) << r.output;
+  EXPECT_TRUE(contains(r.output, "/cli_container")) << r.output;
+}
+
+// Every component gpipm ships declares its parameters in the index; docs/parameters.md is generated from those
+// files.
+TEST(ComponentIndex, EveryShippedComponentHasItsParameterDeclarations) {
+  const std::vector<std::string> packages = {"gpipm_bag", "gpipm_calibration", "gpipm_learning", "gpipm_perception",
+                                             "gpipm_sim", "gpipm_sorting"};
+  int shipped = 0;
+  for (const ComponentInfo& c : find_all_components()) {
+    if (std::find(packages.begin(), packages.end(), c.package) == packages.end()) continue;
+    ++shipped;
+    const auto declared = find_component_parameters(c);
+    ASSERT_TRUE(declared.has_value()) << c.class_name << " installs no component_parameters/ file";
+    EXPECT_FALSE(declared->parameters.empty()) << c.class_name;
+    EXPECT_FALSE(declared->node_name.empty()) << c.class_name;
+  }
+  EXPECT_GE(shipped, 11);
+  std::vector<std::string> args = {"component", "types", "--markdown"};
+  args.insert(args.end(), packages.begin(), packages.end());
+  const auto r = gpipm_cmd(args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(workspace_file("docs/parameters.md"));
+  std::stringstream docs;
+  docs << in.rdbuf();
+  EXPECT_EQ(docs.str(), r.output) << "docs/parameters.md is not what `gpipm component types --markdown "
+                                     "gpipm_bag ... gpipm_sorting` prints; write it anew";
+}
+
+// Components that start with their defaults are constructed here and compared with their files, so a parameter
+// added to the code but not to its file fails here rather than in a user's launch (a container refuses such a
+// component too).
+TEST(ComponentIndex, DeclarationFilesMatchWhatTheComponentsDeclare) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "gpipm_declarations_test").string();
+  std::filesystem::create_directories(dir);
+  for (const std::string name : {"gpipm_sorting::SceneModel", "gpipm_sorting::SortingCoordinator",
+                                 "gpipm_sim::RgbdSensor", "gpipm_sim::SimOperator", "gpipm_perception::PcdPublisher",
+                                 "gpipm_perception::CloudMonitor", "gpipm_perception::TableSegmenter",
+                                 "gpipm_bag::BagRecorder"}) {
+    const ComponentInfo info = find_component(name.substr(0, name.find("::")), name);
+    const auto declared = find_component_parameters(info);
+    ASSERT_TRUE(declared.has_value()) << name;
+    NodeOptions options;
+    options.start_parameter_services = false;
+    options.publish_logs = false;
+    if (name == "gpipm_bag::BagRecorder") options.parameter("output", dir + "/declarations.mcap");
+    ComponentLoader loader;
+    auto node = loader.create(info, options);
+    const auto drift = compare_declarations(*declared, node->parameters().list());
+    EXPECT_TRUE(drift.empty()) << ::testing::PrintToString(drift);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// A typo under an entry that names its node ("/**/echo") is refused, not run with the default.
+TEST_F(ContainerCli, ATypoUnderAWildcardEntryThatNamesItsNodeIsRefused) {
+  const auto r = gpipm_cmd({"component", "load", "/cli_container", "gpipm_system_tests", "gpipm_system_tests::Echo",
+                            "-n", "echo", "--params-file", data_file("typo_wildcard.params.yaml")});
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "typo_wildcard.params.yaml:3")) << r.output;
+  EXPECT_TRUE(contains(r.output, "did you mean 'prefix'?")) << r.output;
+}
+
+// A declared component's parameters are checked against its declaration file before it is constructed.
+TEST_F(ContainerCli, AComponentsDeclarationsAreCheckedBeforeItStarts) {
+  const auto r = gpipm_cmd({"component", "load", "/cli_container", "gpipm_perception", "gpipm_perception::PcdPublisher",
+                            "-p", "rate:=5000.0", "-p", "seeed:=2"});
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "above the maximum 1000")) << r.output;
+  EXPECT_TRUE(contains(r.output, "did you mean 'seed'?")) << r.output;
+  EXPECT_FALSE(contains(container_->output(), "publishing")) << container_->output();
+}
 
 TEST_F(ContainerCli, LoadListUseAndUnloadAComponent) {
   auto r = gpipm_cmd({"component", "load", "/cli_container", "gpipm_system_tests", "gpipm_system_tests::Echo", "-n",

@@ -191,6 +191,43 @@ TEST(Launch, PrintShowsThePlanWithoutStartingAnything) {
   EXPECT_FALSE(contains(r.output, "started container")) << r.output;
 }
 
+// What would fail only once processes run is refused by --print, every problem at once, each with its line.
+TEST(Launch, PrintRefusesAPlanThatCouldNotStartNamingEveryProblem) {
+  const auto r = run_command({gpipm_exe(), "launch", "--print", data_file("bad_plan.launch.yaml"), "--prefix",
+                              "nosuch=valgrind", "--prefix", "bad_container=no_such_tool_gpipm"},
+                             20s);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(contains(r.output, "container /bad_container")) << "a plan was printed:\n" << r.output;
+  for (const std::string expected :
+       {"bad_plan.launch.yaml:8: component 'gpipm_perception::NoSuchClass' not found",  // unknown class
+        "bad_plan.launch.yaml:9: component 'nosuch_package::X'",                       // unknown package
+        "remap 'cloud' -> 'a b'",                                                      // a remap to a bad name
+        "parameter 'rate' of node /pub (gpipm_perception::PcdPublisher) is a string, declared as double",
+        "parameter 'rat' of node /pub", "did you mean 'rate'?",             // undeclared, inline
+        "bad_plan.params.yaml:3: parameter 'seeed'", "did you mean 'seed'?",  // undeclared, under /**/pub
+        "bad_plan.params.yaml:6: parameter 'framee_id' under '/**' is declared by none", "did you mean 'frame_id'?",
+        "bad_plan.params.yaml:7: entry '/**/pubb' matches none", "did you mean 'pub'?",
+        "--prefix nosuch=...", "'no_such_tool_gpipm' is not an executable on PATH"}) {
+    EXPECT_TRUE(contains(r.output, expected)) << "missing: " << expected << "\n" << r.output;
+  }
+}
+
+// The shipped launch files pass the same check (a shared parameter file's entry for a node a launch does not
+// have is a warning, not an error).
+TEST(Launch, ShippedLaunchFilesPassThePlanCheck) {
+  const std::vector<std::vector<std::string>> launches = {
+      {"bringup/cloud_demo.launch.yaml"},
+      {"bringup/sim_perception.launch.yaml"},
+      {"bringup/sorting_sim.launch.yaml", "model:=/tmp/m.gpm", "codebook:=/tmp/c.txt"},
+      {"bringup/sorting_replay.launch.yaml", "model:=/tmp/m.gpm", "codebook:=/tmp/c.txt"}};
+  for (auto args : launches) {
+    args[0] = workspace_file(args[0]);
+    args.insert(args.begin(), {gpipm_exe(), "launch", "--print"});
+    const auto r = run_command(args, 20s);
+    EXPECT_EQ(r.exit_code, 0) << args[3] << "\n" << r.output;
+  }
+}
+
 TEST(Launch, PlainNodeThatFinishesEndsTheLaunchCleanly) {
   const auto r = run_command({gpipm_exe(), "launch", data_file("plain_node.launch.yaml")}, 40s);
   EXPECT_FALSE(r.timed_out) << r.output;

@@ -1,4 +1,5 @@
 #include <gpipm/component_loader.hpp>
+#include <gpipm/component_parameters.hpp>
 #include <gpipm/graph.hpp>
 #include <gpipm/names.hpp>
 #include <gpipm/parameter_msg.hpp>
@@ -9,7 +10,10 @@
 #include <composition_interfaces/srv/unload_node.hpp>
 #include <gpipm_container/load_node_extras.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "cli.hpp"
 
@@ -19,12 +23,41 @@ namespace ci = composition_interfaces::srv;
 
 namespace {
 
+constexpr const char* kListSuffix = "/_container/list_nodes";
+
+// The containers discovery has seen so far (their node names).
+std::vector<std::string> running_containers(std::chrono::milliseconds settle) {
+  GraphView graph;
+  graph.endpoints_after(settle);
+  std::vector<std::string> containers;
+  for (auto& s : graph.services_with_suffix(kListSuffix))
+    containers.push_back(s.substr(0, s.size() - std::string(kListSuffix).size()));
+  return containers;
+}
+
+// Calls a container's service. A container that discovery has not seen within a second is reported at once with
+// the containers that are running, rather than after the whole timeout.
 template <class Srv>
 typename Srv::Response call_container(const std::string& container, const std::string& service,
                                       typename Srv::Request req, std::chrono::milliseconds timeout) {
-  return call_service<typename Srv::Request, typename Srv::Response>(
-      absolute_name(container) + "/_container/" + service, std::move(req), timeout,
-      "container '" + absolute_name(container) + "' (see `gpipm component list`)");
+  using namespace std::chrono_literals;
+  const std::string name = absolute_name(container);
+  Client<typename Srv::Request, typename Srv::Response> client(Context::default_context(),
+                                                              name + "/_container/" + service);
+  const auto first_look = std::min(timeout, std::chrono::milliseconds(1000));
+  if (!client.wait_for_service(first_look)) {
+    const std::vector<std::string> running = running_containers(100ms);
+    if (std::find(running.begin(), running.end(), name) == running.end()) {
+      std::string names;
+      for (const auto& c : running) names += (names.empty() ? "" : ", ") + c;
+      throw std::runtime_error("no container '" + name + "' is running (running: " +
+                               (names.empty() ? std::string("none") : names) + "; see `gpipm component list`)");
+    }
+    if (!client.wait_for_service(timeout - first_look))
+      throw std::runtime_error("container '" + name + "' does not answer (waited " + std::to_string(timeout.count()) +
+                               " ms)");
+  }
+  return client.call(std::move(req), timeout);
 }
 
 }  // namespace
@@ -36,10 +69,7 @@ int component_list(Args& args) {
   if (!words.empty()) {
     containers.push_back(absolute_name(words[0]));
   } else {
-    GraphView graph;
-    graph.endpoints_after(std::min(timeout, std::chrono::milliseconds(1500)));
-    for (auto& s : graph.services_with_suffix("/_container/list_nodes"))
-      containers.push_back(s.substr(0, s.size() - std::string("/_container/list_nodes").size()));
+    containers = running_containers(std::min(timeout, std::chrono::milliseconds(1500)));
   }
   for (const auto& c : containers) {
     const auto rep = call_container<ci::ListNodes>(c, "list_nodes", {}, timeout);
@@ -51,10 +81,73 @@ int component_list(Args& args) {
   return 0;
 }
 
+namespace {
+
+std::string shown_default(const DeclaredParameter& p) {
+  if (!p.default_value.is_set()) return "(required)";
+  const std::string text = p.default_value.to_string();
+  return text == "''" ? "\"\"" : text;
+}
+
+std::string table_cell(const std::string& text) {
+  std::string cell;
+  for (char c : text) cell += c == '|' ? std::string("\\|") : std::string(1, c);
+  return cell;
+}
+
+std::string range_text(const DeclaredParameter& p) {
+  if (!p.min && !p.max) return "";
+  std::ostringstream out;
+  out << (p.min ? std::to_string(*p.min) : std::string("-inf")) << " .. "
+      << (p.max ? std::to_string(*p.max) : std::string("inf"));
+  return out.str();
+}
+
+void print_declarations(const ComponentInfo& c, bool markdown) {
+  const std::optional<ComponentParameters> declared = find_component_parameters(c);
+  if (markdown) {
+    std::cout << "\n## " << c.class_name << "\n\n";
+    if (!declared) {
+      std::cout << "Declares its parameters only when constructed (no declaration file).\n";
+      return;
+    }
+    std::cout << "Node name `" << declared->node_name << "`.\n\n| parameter | type | default | range | description |\n"
+              << "|---|---|---|---|---|\n";
+    for (const DeclaredParameter& p : declared->parameters)
+      std::cout << "| `" << p.name << "` | " << to_string(p.type) << (p.read_only ? ", read-only" : "") << " | `"
+                << shown_default(p) << "` | " << range_text(p) << " | " << table_cell(p.description) << " |\n";
+    return;
+  }
+  if (!declared) {
+    std::cout << "    (no declaration file: parameters are known only once it runs)\n";
+    return;
+  }
+  for (const DeclaredParameter& p : declared->parameters) {
+    std::cout << "    " << p.name << "  " << to_string(p.type) << (p.read_only ? ", read-only" : "") << " = "
+              << shown_default(p);
+    if (const std::string range = range_text(p); !range.empty()) std::cout << "  [" << range << "]";
+    std::cout << "  " << p.description << "\n";
+  }
+}
+
+}  // namespace
+
 int component_types(Args& args) {
+  const bool markdown = args.flag("--markdown");
+  const bool verbose = args.flag("-v") || args.flag("--verbose") || markdown;
   auto words = args.positionals();
-  for (const auto& c : find_all_components())
-    if (words.empty() || c.package == words[0]) std::cout << c.package << "  " << c.class_name << "\n";
+  if (markdown)
+    std::cout << "# Component parameters\n\nWritten by `gpipm component types --markdown` from the declaration files "
+                 "the components install (`component_parameters/<Class>.yaml`); do not edit by hand.\n";
+  std::vector<ComponentInfo> components = find_all_components();
+  std::sort(components.begin(), components.end(), [](const ComponentInfo& a, const ComponentInfo& b) {
+    return a.class_name < b.class_name;
+  });
+  for (const auto& c : components) {
+    if (!words.empty() && std::find(words.begin(), words.end(), c.package) == words.end()) continue;
+    if (!markdown) std::cout << c.package << "  " << c.class_name << "\n";
+    if (verbose) print_declarations(c, markdown);
+  }
   return 0;
 }
 

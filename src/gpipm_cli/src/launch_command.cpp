@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include <gpipm_container/launch_description.hpp>
+#include <gpipm_container/launch_plan_check.hpp>
 #include <gpipm_container/launcher.hpp>
 
 #include "cli.hpp"
@@ -31,6 +32,9 @@ int launch_command(Args& args) {
   const std::string file = words.front();
   words.erase(words.begin());
   const auto plan = launch::load_launch_file(file, launch::parse_launch_arguments(words));
+  // Everything that can be known without starting a process, for --print as for a real start.
+  for (const std::string& warning : launch::require_valid_launch_plan(plan, options.prefixes))
+    std::cerr << "gpipm launch: warning: " << warning << "\n";
   if (print_only) {
     std::cout << plan.to_string();
     return 0;

@@ -42,8 +42,14 @@ TopicReader open_topic(const std::string& name, std::chrono::milliseconds timeou
     if (!pubs.empty()) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  if (pubs.empty()) throw std::runtime_error("no publisher on topic '" + name + "' (waited " +
-                                             std::to_string(timeout.count()) + " ms); see `gpipm topic list`");
+  if (pubs.empty()) {
+    // Stopped by Ctrl-C or by the timeout: say which, and how long it really waited.
+    const auto waited = std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::chrono::steady_clock::now() - (end - timeout));
+    throw std::runtime_error("no publisher on topic '" + name + "' (" +
+                             (ctx->ok() ? "waited " : "interrupted after ") + std::to_string(waited.count()) +
+                             " ms); see `gpipm topic list`");
+  }
   type_name = pubs.front().type_name;
   TopicReader r;
   r.type = gpipm_interfaces::find_type(type_name);

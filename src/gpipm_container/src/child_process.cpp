@@ -150,15 +150,30 @@ bool ChildProcess::exited_cleanly() const {
 
 std::string find_executable(const std::string& package, const std::string& exec) {
   namespace fs = std::filesystem;
-  std::string looked;
   std::error_code ec;
-  for (const auto& prefix : component_search_prefixes()) {
+  const std::vector<std::string> prefixes = component_search_prefixes();
+  std::vector<fs::path> package_dirs;  // the package's lib/<pkg> folders, where it is installed at all
+  for (const auto& prefix : prefixes) {
     for (const fs::path& p : {fs::path(prefix) / "lib" / package / exec, fs::path(prefix) / "bin" / exec}) {
       if (fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0) return p.string();
-      looked += "\n  " + p.string();
     }
+    if (fs::is_directory(fs::path(prefix) / "lib" / package, ec) ||
+        fs::is_directory(fs::path(prefix) / "share" / package, ec))
+      package_dirs.push_back(fs::path(prefix) / "lib" / package);
   }
-  throw std::runtime_error("executable '" + exec + "' of package '" + package + "' not found; looked in:" + looked);
+  if (package_dirs.empty()) {
+    throw std::runtime_error("package '" + package + "' is not installed in any of the " +
+                             std::to_string(prefixes.size()) +
+                             " install prefixes (GPIPM_PREFIX_PATH, CMAKE_PREFIX_PATH, COLCON_PREFIX_PATH); is its "
+                             "workspace built and its install/setup.bash sourced?");
+  }
+  std::string offered;
+  for (const fs::path& dir : package_dirs)
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.is_regular_file(ec) && ::access(entry.path().c_str(), X_OK) == 0)
+        offered += (offered.empty() ? "" : ", ") + entry.path().filename().string();
+  throw std::runtime_error("package '" + package + "' has no executable '" + exec + "' in " + package_dirs[0].string() +
+                           " (it has: " + (offered.empty() ? std::string("none") : offered) + ")");
 }
 
 }  // namespace gpipm::launch

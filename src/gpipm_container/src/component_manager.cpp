@@ -1,5 +1,7 @@
 #include "gpipm_container/component_manager.hpp"
 
+#include <gpipm/component_parameters.hpp>
+#include <gpipm/names.hpp>
 #include <gpipm/parameter_msg.hpp>
 
 #include "gpipm_container/load_node_extras.hpp"
@@ -32,6 +34,30 @@ std::vector<std::string> string_array(const ParameterValue& v, const std::string
   if (v.type() != ParameterType::StringArray && !(v.type() == ParameterType::NotSet))
     throw std::invalid_argument("extra argument '" + name + "' must be a string array, not " + v.to_string());
   return v.type() == ParameterType::NotSet ? std::vector<std::string>{} : v.get<std::vector<std::string>>();
+}
+
+std::string joined_lines(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
+  return text;
+}
+
+// Every problem with the parameters a load request gives (names, types, ranges), found from the component's
+// declaration file before its constructor runs, so that a typo is reported all at once and nothing has started.
+void check_requested_parameters(const ComponentParameters& declared, const ci::LoadNode::Request& rq,
+                                const NodeOptions& options) {
+  const std::string name = rq.node_name.empty() ? declared.node_name : rq.node_name;
+  if (name.empty()) return;
+  const std::string ns = rq.node_namespace.empty() ? "/" : rq.node_namespace;
+  const std::string fqn = fully_qualified_node_name(ns.front() == '/' ? ns : "/" + ns, name);
+  std::vector<ParameterOverride> overrides;
+  for (const std::string& file : options.parameter_files) {
+    auto from_file = load_parameter_file(file, fqn);
+    overrides.insert(overrides.end(), from_file.begin(), from_file.end());
+  }
+  overrides.insert(overrides.end(), options.parameter_overrides.begin(), options.parameter_overrides.end());
+  const std::vector<std::string> problems = check_overrides(declared, fqn, overrides);
+  if (!problems.empty()) throw std::invalid_argument(joined_lines(problems));
 }
 
 }  // namespace
@@ -79,7 +105,16 @@ ci::LoadNode::Response ComponentManager::load(const ci::LoadNode::Request& rq) {
 
     Loaded c;
     c.plugin = rq.plugin_name;
+    const std::optional<ComponentParameters> declared = find_component_parameters(info);
+    if (declared) check_requested_parameters(*declared, rq, options);
     c.node = loader_.create(info, options);
+    if (declared) {
+      // The file is the parameters' documentation and what launch --print checks: it must say what the code does.
+      const std::vector<std::string> drift = compare_declarations(*declared, c.node->parameters().list());
+      if (!drift.empty())
+        throw ComponentError(joined_lines(drift) + "\n(write the file anew with lib/gpipm_container/describe_component " +
+                             rq.plugin_name + ")");
+    }
     // Parameters nobody declared are almost always typos: refuse the component rather than ignore them.
     c.node->parameters().check_no_unused_overrides();
     rp.full_node_name = c.node->get_fully_qualified_name();

@@ -4,6 +4,9 @@
 # Generates the library's C entry point listing its factories, and installs the index file
 # share/${PROJECT_NAME}/components/<target> that the container searches ("pkg::Class lib/libX.so" per line).
 # The class must be registered in its .cpp with GPIPM_REGISTER_COMPONENT(pkg, Class).
+# It also installs the library (to lib/), and, for each class that has one, the file
+# component_parameters/<Class>.yaml of the calling package's source folder: the parameters the class declares
+# (see gpipm/component_parameters.hpp; `lib/gpipm_container/describe_component` writes it).
 function(gpipm_register_component target)
   foreach(cls IN LISTS ARGN)
     if(NOT cls MATCHES "^([A-Za-z_][A-Za-z0-9_]*)::([A-Za-z_][A-Za-z0-9_]*)$")
@@ -51,6 +54,15 @@ extern \"C\" __attribute__((visibility(\"default\"))) const gpipm_component_tabl
   target_sources(${target} PRIVATE "${src}")
   file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/gpipm_components/${target}" CONTENT "${index}")
   install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_components/${target}" DESTINATION share/${PROJECT_NAME}/components)
+  # A component the index lists must be loadable from the install, whatever else the package installs.
+  install(TARGETS ${target} LIBRARY DESTINATION lib)
+  foreach(cls IN LISTS classes)
+    string(REGEX REPLACE "^.*::" "" short "${cls}")
+    set(declarations "${CMAKE_CURRENT_SOURCE_DIR}/component_parameters/${short}.yaml")
+    if(EXISTS "${declarations}")
+      install(FILES "${declarations}" DESTINATION share/${PROJECT_NAME}/component_parameters)
+    endif()
+  endforeach()
 endfunction()
 
 # gpipm_add_gtest(<name> <sources...> [LIBS <libs...>] [TIMEOUT s])

@@ -85,9 +85,10 @@ ComponentInfo find_component(const std::string& package, const std::string& clas
   if (!offered.empty()) {
     why += " (it provides: " + offered + ")";
   } else {
-    std::string prefixes;
-    for (const auto& p : component_search_prefixes()) prefixes += (prefixes.empty() ? "" : ":") + p;
-    why += " (no component index for that package under any of: " + prefixes + ")";
+    why += " (no install prefix has a component index for that package; searched the " +
+           std::to_string(component_search_prefixes().size()) +
+           " prefixes of GPIPM_PREFIX_PATH, CMAKE_PREFIX_PATH and COLCON_PREFIX_PATH: is its workspace built and "
+           "its install/setup.bash sourced?)";
   }
   throw ComponentError(why);
 }

@@ -130,8 +130,9 @@ struct ParsedParameter {
 
 struct ParsedEntry {
   std::string pattern;
+  int line = 0;
   std::vector<std::string> tokens;
-  bool wildcard = false;
+  bool wildcard = false;  // the last token is '*' or '**': addressed to nodes of every kind
   std::pair<int, int> rank;
   std::vector<ParsedParameter> parameters;
 };
@@ -164,7 +165,8 @@ class FileParser {
         fail(key, e.what());
       }
       entry.rank = specificity(entry.tokens);
-      entry.wildcard = entry.rank.first == 0;
+      entry.line = key.Mark().is_null() ? 1 : key.Mark().line + 1;
+      entry.wildcard = !entry.tokens.empty() && (entry.tokens.back() == "*" || entry.tokens.back() == "**");
       parse_node_entry(key, value, entry);
       entries.push_back(std::move(entry));
     }
@@ -357,5 +359,16 @@ std::vector<ParameterOverride> load_parameter_file(const std::string& path,
 }
 
 void validate_parameter_file(const std::string& path) { (void)FileParser(path).parse(); }
+
+std::vector<ParameterFileEntry> read_parameter_file(const std::string& path) {
+  std::vector<ParameterFileEntry> entries;
+  for (const ParsedEntry& parsed : FileParser(path).parse()) {
+    ParameterFileEntry entry{parsed.pattern, parsed.line, !parsed.wildcard, {}};
+    for (const ParsedParameter& p : parsed.parameters)
+      entry.parameters.push_back({p.name, p.value, path + ":" + std::to_string(p.line), parsed.wildcard});
+    entries.push_back(std::move(entry));
+  }
+  return entries;
+}
 
 }  // namespace gpipm

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "gpipm/parameter_file.hpp"
+#include "gpipm/parameter_store.hpp"
 
 namespace gpipm {
 namespace {
@@ -210,6 +211,47 @@ TEST(LoadParameterFile, MissingFile) {
 
 TEST(LoadParameterFile, InvalidNodeNameThrows) {
   EXPECT_THROW(load_parameter_file(kData + "/sim.params.yaml", "/a/*"), ParameterError);
+}
+
+}  // namespace
+}  // namespace gpipm
+
+namespace gpipm {
+namespace {
+
+// "/**/segmenter" names its node: a key that node does not declare is a typo, not a setting for other nodes.
+TEST(LoadParameterFile, AnEntryEndingInANameIsAddressedToThatNode) {
+  TempFile file(
+      "/**/table_segmenter:\n  ros__parameters:\n    min_pionts: 50\n"
+      "/**:\n  ros__parameters:\n    use_sim_time: true\n");
+  const auto o = by_name(load_parameter_file(file.path(), "/perception/table_segmenter"));
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_FALSE(o.at("min_pionts").wildcard);
+  EXPECT_TRUE(o.at("use_sim_time").wildcard);
+
+  ParameterStore store("/perception/table_segmenter", load_parameter_file(file.path(), "/perception/table_segmenter"));
+  store.declare("min_points", 300, "");
+  try {
+    store.check_no_unused_overrides();
+    FAIL() << "a misspelt key under /**/table_segmenter was accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find(file.path() + ":3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'min_points'?"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReadParameterFile, ListsEveryEntryWithItsLineAndWhetherItNamesItsNode) {
+  TempFile file("/**:\n  ros__parameters:\n    a: 1\n/ns/*/cam:\n  ros__parameters:\n    b: x\n    c: [1, 2]\n");
+  const auto entries = read_parameter_file(file.path());
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_EQ(entries[0].pattern, "/**");
+  EXPECT_EQ(entries[0].line, 1);
+  EXPECT_FALSE(entries[0].names_its_node);
+  EXPECT_EQ(entries[1].line, 4);
+  EXPECT_TRUE(entries[1].names_its_node);
+  ASSERT_EQ(entries[1].parameters.size(), 2u);
+  EXPECT_EQ(entries[1].parameters[1].name, "c");
+  EXPECT_EQ(entries[1].parameters[1].source, file.path() + ":7");
 }
 
 }  // namespace

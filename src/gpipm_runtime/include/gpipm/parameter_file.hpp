@@ -28,8 +28,18 @@ struct ParameterOverride {
   std::string name;
   ParameterValue value;
   std::string source;     // "path:line", "launch file path:line" or "command line"
-  bool wildcard = false;  // came from a wildcard node pattern ("/**", "/ns/*"), i.e. was
-                          // addressed to many nodes, so a node not declaring it is no error
+  bool wildcard = false;  // came from a pattern that ends in a wildcard ("/**", "/ns/*"), i.e. was
+                          // addressed to nodes of every kind, so one node not declaring it is no error
+                          // by itself (a launch checks that some node it matches declares it).
+                          // "/**/segmenter" names its node: it is not a wildcard in this sense.
+};
+
+// One node entry of a parameter file as written: its pattern and its parameters in file order.
+struct ParameterFileEntry {
+  std::string pattern;
+  int line = 0;
+  bool names_its_node = false;  // the last token is a literal ("/**/segmenter"), not '*' or '**'
+  std::vector<ParameterOverride> parameters;
 };
 
 // what() begins with "path:line:column: " and names the offending key.
@@ -61,6 +71,9 @@ std::vector<ParameterOverride> load_parameter_file(const std::string& path,
 // Checks the whole file (every entry, whatever node it addresses) with the same rules as
 // load_parameter_file; throws ParameterFileError on the first problem.
 void validate_parameter_file(const std::string& path);
+
+// Every entry of the file, checked as by validate_parameter_file.
+std::vector<ParameterFileEntry> read_parameter_file(const std::string& path);
 
 // True when the node name pattern (as written in a parameter file) matches `node_fqn`.
 // Throws ParameterError for an invalid pattern.

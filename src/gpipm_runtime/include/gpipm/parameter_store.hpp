@@ -68,9 +68,14 @@ class ParameterStore {
 
   // Throws ParameterError listing every unused override that was addressed to this node
   // specifically ("unknown parameter 'rat' for node /sensor (config/sim.params.yaml:4); declared:
-  // rate, scene; did you mean 'rate'?"). Overrides from wildcard patterns ("/**") are addressed to
-  // many nodes and are not reported.
+  // rate, scene; did you mean 'rate'?"). Overrides from patterns that end in a wildcard ("/**",
+  // "/ns/*") are addressed to nodes of every kind and are not reported; "/**/sensor" names its node
+  // and is.
   void check_no_unused_overrides() const;
+
+  // The value converted to `declared`, or nullopt when its type is not acceptable (the rules of
+  // declare()).
+  static std::optional<ParameterValue> coerce(const ParameterValue& value, ParameterType declared);
 
  private:
   struct Entry {
@@ -81,8 +86,6 @@ class ParameterStore {
     std::string source;
   };
 
-  // The value converted to `declared`, or nullopt when its type is not acceptable.
-  static std::optional<ParameterValue> coerce(const ParameterValue& value, ParameterType declared);
   std::string declared_names_locked() const;
   // "<separator>did you mean 'rate'?" for declared names close to `name`, or "".
   std::string suggestion_locked(const std::string& name, const char* separator) const;

@@ -1,0 +1,3 @@
+/**/echo:
+  ros__parameters:
+    prefx: "X-"
