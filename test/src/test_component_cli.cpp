@@ -262,3 +262,46 @@ TEST(Cli, HelpForEveryCommand) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(contains(r.output, "unknown command 'frobnicate'")) << r.output;
 }
+
+// The README's component recipe, built as a package outside this workspace and installed to its own prefix, is
+// listed and loads into a container: what a user following the README gets.
+TEST(ComponentRecipe, TheReadmesExampleBuildsAsAnOutsidePackageAndLoads) {
+  namespace fs = std::filesystem;
+  std::ifstream readme_file(workspace_file("README.md"));
+  std::stringstream readme_text;
+  readme_text << readme_file.rdbuf();
+  const std::string readme = readme_text.str();
+  const auto block = [&](const std::string& fence, std::size_t from) {
+    const std::size_t begin = readme.find("```" + fence + "\n", from);
+    if (begin == std::string::npos) return std::string();
+    const std::size_t body = begin + fence.size() + 4;
+    return readme.substr(body, readme.find("```", body) - body);
+  };
+  const std::size_t section = readme.find("### A component");
+  ASSERT_NE(section, std::string::npos);
+  const std::string source = block("cpp", section), cmake = block("cmake", section);
+  ASSERT_FALSE(source.empty());
+  ASSERT_FALSE(cmake.empty());
+
+  const fs::path dir = fs::temp_directory_path() / ("gpipm_recipe_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "src");
+  std::ofstream(dir / "src" / "greeter.cpp") << source;
+  std::ofstream(dir / "src" / "CMakeLists.txt") << cmake;
+  const std::string build = (dir / "build").string(), prefix = (dir / "install").string();
+  auto r = run_command({"cmake", "-S", (dir / "src").string(), "-B", build, "-DCMAKE_INSTALL_PREFIX=" + prefix}, 120s);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command({"cmake", "--build", build, "--target", "install", "-j", "2"}, 300s);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  ::setenv("GPIPM_PREFIX_PATH", prefix.c_str(), 1);  // what sourcing its install/setup.bash would give
+  r = gpipm_cmd({"component", "types", "my_pkg"});
+  EXPECT_TRUE(contains(r.output, "my_pkg::Greeter")) << r.output;
+  auto container = start_container("recipe_container");
+  ASSERT_TRUE(container);
+  r = gpipm_cmd({"component", "load", "/recipe_container", "my_pkg", "my_pkg::Greeter"});
+  EXPECT_EQ(r.exit_code, 0) << r.output << container->output();
+  EXPECT_TRUE(contains(r.output, "'/greeter'")) << r.output;
+  EXPECT_EQ(container->stop(SIGINT, 10s), 0) << container->output();
+  ::unsetenv("GPIPM_PREFIX_PATH");
+  fs::remove_all(dir);
+}
