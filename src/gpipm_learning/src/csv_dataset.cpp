@@ -148,12 +148,20 @@ Dataset read_counted_layout(const std::string& path, const std::vector<Line>& li
   return data;
 }
 
+// Which column held the labels, in words, for messages ("the last column ('w255')").
+std::string describe_label_column(const std::vector<std::string>& names, std::size_t column, std::size_t width) {
+  const std::string which = column + 1 == width ? "the last column" : "column " + std::to_string(column + 1);
+  return names.empty() ? which : which + " ('" + names[column] + "')";
+}
+
 // Header or header-less layout: labels are values of one column, class names their distinct values.
 Dataset read_column_layout(const std::string& path, const std::vector<Line>& lines, bool has_header,
                            const CsvDatasetOptions& options) {
   const std::size_t width = lines.front().fields.size();
-  if (width < 2) throw FileFormatError(path + ":1: need at least one feature column and a label column");
-  std::size_t label_col = width - 1;
+  const bool no_labels = is_unlabelled(options);
+  if (width < (no_labels ? 1u : 2u))
+    throw FileFormatError(path + ":1: need at least one feature column and a label column");
+  std::size_t label_col = no_labels ? width : width - 1;  // width: none
   std::size_t group_col = width;  // none
   std::vector<std::string> names;
   if (has_header) {
@@ -163,7 +171,8 @@ Dataset read_column_layout(const std::string& path, const std::vector<Line>& lin
         if (lower(names[c]) == lower(wanted)) return c;
       return width;
     };
-    if (!options.label_column.empty()) {
+    if (no_labels) {
+    } else if (!options.label_column.empty()) {
       label_col = find(options.label_column);
       if (label_col == width) throw FileFormatError(path + ":1: no label column named '" + options.label_column + "'");
     } else {
@@ -192,6 +201,7 @@ Dataset read_column_layout(const std::string& path, const std::vector<Line>& lin
   data.source = path;
   if (has_header)
     for (std::size_t c : feature_cols) data.feature_names.push_back(names[c]);
+  if (!no_labels) data.label_column = describe_label_column(names, label_col, width);
   data.features.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(feature_cols.size()));
   std::vector<std::string> raw_labels(n);
   bool numeric_labels = true;
@@ -200,13 +210,15 @@ Dataset read_column_layout(const std::string& path, const std::vector<Line>& lin
     check_width(path, line, width);
     for (std::size_t k = 0; k < feature_cols.size(); ++k)
       data.features(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = feature_value(path, line, feature_cols[k]);
+    if (group_col < width) data.groups.push_back(line.fields[group_col]);
+    if (no_labels) continue;
     raw_labels[i] = line.fields[label_col];
     if (raw_labels[i].empty()) throw FileFormatError(at(path, line, label_col) + ": empty label");
     double v = 0.0;
     if (!parse_number(raw_labels[i], v) || !std::isfinite(v)) numeric_labels = false;
-    if (group_col < width) data.groups.push_back(line.fields[group_col]);
   }
   if (n == 0) throw FileFormatError(path + ": no data lines");
+  if (no_labels) return data;
 
   std::map<std::string, int> index_of;
   if (numeric_labels) {
@@ -235,6 +247,8 @@ Dataset read_column_layout(const std::string& path, const std::vector<Line>& lin
 
 }  // namespace
 
+bool is_unlabelled(const CsvDatasetOptions& options) { return lower(options.label_column) == "none"; }
+
 Dataset read_csv_dataset(const std::string& path, const CsvDatasetOptions& options) {
   const std::vector<Line> lines = split_lines(read_whole_file(path));
   if (lines.empty()) throw FileFormatError(path + ": the file is empty");
@@ -250,10 +264,17 @@ Dataset read_csv_dataset(const std::string& path, const CsvDatasetOptions& optio
   if (counted && (!all_numeric || (lines.size() >= 2 && lines[1].fields.size() == static_cast<std::size_t>(d) + 1 &&
                                    lines[1].fields.size() != head.fields.size()))) {
     data = read_counted_layout(path, lines, n, d);
+    data.label_column = "the label index column (" + std::to_string(d + 1) + ")";
+    if (is_unlabelled(options)) {
+      data.labels.clear();
+      data.class_names.clear();
+      data.label_column.clear();
+    }
   } else {
     data = read_column_layout(path, lines, !all_numeric, options);
   }
-  data.validate();
+  // Unlabelled data has only features to check (each was checked finite as it was read).
+  if (!is_unlabelled(options)) data.validate();
   return data;
 }
 

@@ -56,6 +56,7 @@ Dataset Dataset::subset(const std::vector<std::size_t>& rows) const {
   out.class_names = class_names;
   out.feature_names = feature_names;
   out.source = source;
+  out.label_column = label_column;
   out.features.resize(static_cast<Eigen::Index>(rows.size()), features.cols());
   out.labels.reserve(rows.size());
   for (std::size_t k = 0; k < rows.size(); ++k) {

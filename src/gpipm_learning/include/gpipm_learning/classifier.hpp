@@ -33,6 +33,9 @@ class Classifier {
 
   // The model's classes: column c of predict_proba() is class_names()[c]. Empty before fit().
   virtual const std::vector<std::string>& class_names() const = 0;
+
+  // Number of features the model expects; 0 before fit(). (Last, so that the earlier slots keep their places.)
+  virtual int dimension() const = 0;
 };
 
 // Labels of `data` translated to the indices of `model_classes` by class name (for evaluating a trained model

@@ -8,12 +8,16 @@ namespace gpipm_learning {
 
 struct CsvDatasetOptions {
   // Name of the label column in files with a column header; empty picks "Type", "label", "class" or
-  // "target" (case-insensitive) if present, else the last column.
+  // "target" (case-insensitive) if present, else the last column. "none" reads unlabelled data (every column but
+  // the group is a feature; the Dataset has no labels and no classes, and only its features are validated).
   std::string label_column;
   // Name of an optional column with object-instance ids in files with a column header; empty picks
   // "group" or "instance" if present.
   std::string group_column;
 };
+
+// Whether `options` asks for unlabelled data (label_column "none", in any case).
+bool is_unlabelled(const CsvDatasetOptions& options);
 
 // Reads a classification data set from a CSV file (a name ending in ".gz" is decompressed with zlib).
 // Three layouts are recognised from the first line:

@@ -18,6 +18,7 @@ struct Dataset {
   std::vector<std::string> feature_names;  // empty or d entries
   std::vector<std::string> groups;         // empty or n entries
   std::string source;                      // where the data came from (file name), for messages
+  std::string label_column;                // which column held the labels, for messages; empty: no labels
 
   std::size_t size() const { return labels.size(); }
   int dimension() const { return static_cast<int>(features.cols()); }

@@ -21,6 +21,7 @@ class GpClassifierModel : public Classifier {
   Eigen::MatrixXd predict_proba(const Eigen::MatrixXd& features) const override;
   bool fitted() const override { return model_.has_value(); }
   std::string fit_summary() const override;
+  int dimension() const override { return model_ ? model_->dimension() : 0; }
   const std::vector<std::string>& class_names() const override;
 
   // The trained classifier; throws LearningError before fit().

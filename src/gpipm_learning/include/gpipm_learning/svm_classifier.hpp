@@ -78,7 +78,7 @@ class SvmClassifier : public Classifier {
 
   const SvmFitReport& report() const { return report_; }
   // Number of features the model expects; 0 before fit().
-  int dimension() const;
+  int dimension() const override;
   // The trained model as plain data (for model files); throws LearningError before a successful fit().
   SvmModelParts parts() const;
 

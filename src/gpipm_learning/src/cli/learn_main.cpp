@@ -1,13 +1,16 @@
 // gpipm-learn (run as `gpipm learn ...`): train, predict and evaluate classifiers on CSV files of descriptors.
 //   gpipm learn train DATA.csv -o MODEL [--classifier gp|svm] [--label-column NAME] [--theta LOG_A2,LOG_B]
 //                     [--restarts N] [--quiet]
-//   gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--samples N] [--seed S]
+//   gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--label-column NAME|none] [--samples N] [--seed S]
 // MODEL is either kind of model file (GP or SVM).
 //   gpipm learn evaluate DATA.csv [--classifier gp|svm] [--folds K | --grouped] [--plots DIR]
 //   gpipm learn evaluate MODEL DATA.csv [--plots DIR]
+#include <gpipm/command_line.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -36,8 +39,8 @@ using namespace gpipm_learning;
 const char* kUsage =
     "usage: gpipm learn train DATA.csv -o MODEL [--classifier gp|svm] [--label-column NAME]\n"
     "                        [--theta LOG_A2,LOG_B] [--restarts N] [--quiet]\n"
-    "       gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--probabilities mean|monte_carlo]\n"
-    "                        [--samples N] [--seed S]\n"
+    "       gpipm learn predict MODEL DATA.csv [-o PREDICTIONS.csv] [--label-column NAME|none]\n"
+    "                        [--probabilities mean|monte_carlo] [--samples N] [--seed S]\n"
     "       gpipm learn evaluate DATA.csv [--classifier gp|svm] [--folds K | --grouped] [--seed S] [--plots DIR]\n"
     "                        [--probabilities mean|monte_carlo]\n"
     "       gpipm learn evaluate MODEL DATA.csv [--probabilities mean|monte_carlo] [--plots DIR]\n"
@@ -46,12 +49,15 @@ const char* kUsage =
     "           kernel hyper-parameters are found by maximising the marginal likelihood unless --theta gives them;\n"
     "           the SVM's C and gamma by a grid search over stratified inner folds.\n"
     "  predict: class probabilities, label and confidence per row, as CSV; prints the accuracy when DATA.csv has\n"
-    "           labels. MODEL is a GP or an SVM model file. For a GP, the softmax of the latent mean (default,\n"
-    "           well calibrated) or the Monte Carlo average over the latent posterior (--samples, --seed).\n"
+    "           labels (--label-column none: DATA.csv has none, every column is a feature). MODEL is a GP or an SVM\n"
+    "           model file. For a GP, the softmax of the latent mean (default, well calibrated) or the Monte Carlo average over the latent posterior (--samples, --seed).\n"
     "  evaluate: with one file, stratified K-fold cross-validation (default 5; --grouped leaves one object\n"
     "           instance out per fold, from the file's group column) of the GP or the SVM baseline; with a model\n"
     "           (GP or SVM) and a labelled file, that model on held-out data. Prints accuracy, NLPP, ECE, per-class\n"
-    "           rates, the confusion matrix and the reliability bins; --plots DIR writes both as PNG.\n";
+    "           rates, the confusion matrix and the reliability bins; --plots DIR writes both as PNG.\n"
+    "  defaults: --classifier gp, --label-column: a column named type, label, class or target, else the last;\n"
+    "           --restarts 3, --probabilities mean, --samples 1000, --seed 20160, --folds 5. Output folders (-o,\n"
+    "           --plots) are created when missing, before any work.\n";
 
 class UsageError : public std::runtime_error {
  public:
@@ -161,14 +167,34 @@ int train_svm(const Options& o, const Dataset& data) {
   return 0;
 }
 
+CsvDatasetOptions csv_options(const Options& o, const std::string& verb) {
+  CsvDatasetOptions csv;
+  csv.label_column = o.label_column;
+  if (verb != "predict" && is_unlabelled(csv))
+    throw UsageError(verb + " needs labelled data; --label-column none is for predict only");
+  return csv;
+}
+
+// The data's features against the model's, naming both files. One short usually means that a file without
+// labels had its last column read as the label.
+void check_features(const Classifier& model, const std::string& model_path, const Dataset& data) {
+  if (data.dimension() == model.dimension()) return;
+  std::string message = data.source + " has " + std::to_string(data.dimension()) + " features, but the model " +
+                        model_path + " was trained on " + std::to_string(model.dimension());
+  if (!data.label_column.empty() && data.dimension() + 1 == model.dimension())
+    message += " (" + data.label_column + " of " + data.source +
+               " was taken as the label; if the file has no labels, pass --label-column none)";
+  throw DataError(message);
+}
+
 int train(const Options& o) {
   if (o.positional.size() != 1) throw UsageError("train expects one DATA.csv");
   if (o.output.empty()) throw UsageError("train needs -o MODEL");
   if (o.classifier != "gp" && o.classifier != "svm") {
     throw UsageError("--classifier expects gp or svm, got '" + o.classifier + "'");
   }
-  CsvDatasetOptions csv;
-  csv.label_column = o.label_column;
+  const CsvDatasetOptions csv = csv_options(o, "train");
+  gpipm::command_line::prepare_output_file("-o", o.output);
   const Dataset data = read_csv_dataset(o.positional[0], csv);
   std::fprintf(stderr, "training on %zu examples, %d features, %d classes from %s\n", data.size(), data.dimension(),
                data.num_classes(), o.positional[0].c_str());
@@ -186,11 +212,11 @@ std::shared_ptr<Classifier> load_any_model(const std::string& path, const Option
 
 int predict(const Options& o) {
   if (o.positional.size() != 2) throw UsageError("predict expects MODEL DATA.csv");
+  if (!o.output.empty()) gpipm::command_line::prepare_output_file("-o", o.output);
   const std::shared_ptr<Classifier> model = load_any_model(o.positional[0], o);
   const std::vector<std::string>& classes = model->class_names();
-  CsvDatasetOptions csv;
-  csv.label_column = o.label_column;
-  const Dataset data = read_csv_dataset(o.positional[1], csv);
+  const Dataset data = read_csv_dataset(o.positional[1], csv_options(o, "predict"));
+  check_features(*model, o.positional[0], data);
   const Eigen::MatrixXd probabilities = model->predict_proba(data.features);
   std::ofstream file;
   if (!o.output.empty()) {
@@ -201,8 +227,8 @@ int predict(const Options& o) {
   out << "row,label,confidence";
   for (const auto& c : classes) out << ",p_" << c;
   out << "\n";
-  std::vector<int> labels(data.size());
-  for (size_t i = 0; i < data.size(); ++i) {
+  std::vector<int> labels(static_cast<size_t>(data.features.rows()));  // unlabelled data has rows but no labels
+  for (size_t i = 0; i < labels.size(); ++i) {
     const long r = static_cast<long>(i);
     Eigen::Index best = 0;
     const double confidence = probabilities.row(r).maxCoeff(&best);  // first of equal maxima, as GpClassifier
@@ -226,19 +252,21 @@ void report(const ClassificationMetrics& metrics, const std::string& text, const
             const std::string& data_path, const std::string& tag, const Options& o) {
   std::cout << text << std::flush;
   if (o.plots.empty()) return;
-  std::string stem = data_path.substr(data_path.find_last_of('/') + 1);
+  std::string stem = std::filesystem::path(data_path).filename().string();
   stem = stem.substr(0, stem.find('.'));
-  for (const auto& path : write_evaluation_plots(metrics, title, o.plots + "/" + stem + "_" + tag))
+  const std::filesystem::path prefix = std::filesystem::path(o.plots) / (stem + "_" + tag);
+  for (const auto& path : write_evaluation_plots(metrics, title, prefix.string()))
     std::fprintf(stderr, "wrote %s\n", path.c_str());
 }
 
 int evaluate(const Options& o) {
-  CsvDatasetOptions csv;
-  csv.label_column = o.label_column;
+  const CsvDatasetOptions csv = csv_options(o, "evaluate");
+  if (!o.plots.empty()) gpipm::command_line::prepare_output_dir("--plots", o.plots);
   if (o.positional.size() == 2) {  // a trained model on held-out data
     const std::shared_ptr<Classifier> model = load_any_model(o.positional[0], o);
     const Dataset data = read_csv_dataset(o.positional[1], csv);
     if (data.labels.empty()) throw UsageError(o.positional[1] + " has no labels to evaluate against");
+    check_features(*model, o.positional[0], data);
     const ClassificationMetrics m = evaluate_probabilities(
         model->predict_proba(data.features), labels_in_model_order(data, model->class_names()), model->class_names());
     report(m, model->name() + " model " + o.positional[0] + " on " + o.positional[1] + "\n" + format_metrics(m),
@@ -285,7 +313,7 @@ int main(int argc, char** argv) {
   const std::string verb = argv[1];
   try {
     for (int i = 2; i < argc; ++i)
-      if (std::string(argv[i]) == "--help") {
+      if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
         std::cout << kUsage;
         return 0;
       }
