@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 
 #include <gpipm/command_line.hpp>
 #include <cstdio>
@@ -41,17 +42,23 @@ using namespace gpipm::sim;
 namespace gp = gpipm_perception;
 using Clock = std::chrono::steady_clock;
 
-const char* kUsage =
-    "usage: gpipm sim render [--seed S] [--objects N] [--categories a,b,..] [--world FILE] [-o OUT]\n"
-    "       gpipm sim dataset -o DESCRIPTORS.csv [--categories a,b,..] [--instances N] [--elevations 35,55]\n"
+const char* kRenderUsage =
+    "usage: gpipm sim render [--seed S] [--objects N] [--categories a,b,..] [--world FILE] [-o OUT] [--no-noise]\n"
+    "  render:  a generated (or --world) scene seen by the default camera: OUT.png (colour | depth | ids), OUT.yaml.\n"
+    "           Defaults: --seed 1, --objects 8, every built-in category, -o sim_world, depth noise on.\n";
+const char* kDatasetUsage =
+    "usage: gpipm sim dataset -o DESCRIPTORS.csv [--categories a,b,..] [--instances N] [--elevations 35,55]\n"
     "                         [--azimuths K] [--seed S] [--params FILE] [--codebook FILE | --save-codebook FILE]\n"
     "                         [--words N] [--poses P] [--no-noise] [--png-dir DIR]\n"
-    "  render:  a generated (or --world) scene seen by the default camera: OUT.png (colour | depth | ids), OUT.yaml.\n"
-    "  dataset: every instance of each category alone on the table in P stable poses (default 2: its base, then the\n"
-    "           likeliest other), K azimuths at each elevation (a turntable\n"
-    "           capture), segmented and described by gpipm_perception (--params: the perception params file);\n"
-    "           one CSV row per view (code, label, group = instance). Without --codebook a codebook is learnt\n"
-    "           from these views' FPFH features (k-means, --words, default 256) and saved to --save-codebook.\n";
+    "  dataset: every instance of each category alone on the table in P stable poses (its base, then the\n"
+    "           likeliest others), K azimuths at each elevation (a turntable capture), segmented and described by\n"
+    "           gpipm_perception (--params: the perception params file); one CSV row per view (code, label,\n"
+    "           group = instance). Without --codebook a codebook is learnt from these views' FPFH features\n"
+    "           (k-means with --words words) and saved to --save-codebook. --png-dir: the first view of each pose.\n"
+    "           Defaults: every built-in category, --instances 4, --poses 2, --elevations 35,55 (degrees),\n"
+    "           --azimuths 8, --seed 1, --words 256, the built-in perception parameters, depth noise on.\n"
+    "  Output folders (of -o, --save-codebook, --png-dir) are created when missing, before any work.\n";
+const std::string kUsage = std::string(kRenderUsage) + kDatasetUsage;
 
 using gpipm::command_line::number;
 using gpipm::command_line::split_list;
@@ -112,6 +119,7 @@ Options parse(const std::vector<std::string>& args) {
 
 int render(const Options& o) {
   const std::string out = o.output.empty() ? "sim_world" : o.output;
+  gpipm::command_line::prepare_output_file("-o", out + ".png");
   CategoryMix mix;
   for (const auto& c : o.categories) mix[c] = 1.0;
   World world = o.world_file.empty() ? generate_world(o.seed, o.objects, mix) : load_world(o.world_file);
@@ -158,12 +166,16 @@ struct View {
 
 int dataset(const Options& o) {
   if (o.output.empty()) throw UsageError("dataset needs -o DESCRIPTORS.csv");
+  gpipm::command_line::prepare_output_file("-o", o.output);
+  if (!o.save_codebook.empty()) gpipm::command_line::prepare_output_file("--save-codebook", o.save_codebook);
+  if (!o.png_dir.empty()) gpipm::command_line::prepare_output_dir("--png-dir", o.png_dir);
   const auto sp = gp::parameters_from_file(o.params, "/table_segmenter", gp::declare_segmentation_parameters);
   const auto dp = gp::parameters_from_file(o.params, "/object_describer", gp::declare_description_parameters);
   const gp::TableSegmenter segmenter(sp);
   const gp::FpfhFeatures features(dp.fpfh);
   const std::vector<std::string> categories = o.categories.empty() ? model_categories() : o.categories;
-  const std::size_t total = categories.size() * o.instances * o.poses * o.elevations.size() * o.azimuths;
+  const std::size_t per_pose = o.elevations.size() * static_cast<std::size_t>(o.azimuths);
+  std::size_t total = categories.size() * o.instances * o.poses * per_pose;  // less where an instance has fewer poses
   std::vector<View> views;
   std::size_t done = 0, missed = 0;
   const auto start = Clock::now();
@@ -174,6 +186,7 @@ int dataset(const Options& o) {
       const uint64_t seed = o.seed * 1000003 + c * 1009 + static_cast<uint64_t>(i);
       const std::string group = categories[c] + "_" + std::to_string(i);
       const std::vector<World> posed = instance_alone(categories[c], seed, o.poses);
+      total -= (static_cast<std::size_t>(o.poses) - posed.size()) * per_pose;
       for (std::size_t pose = 0; pose < posed.size(); ++pose) {
       const World& world = posed[pose];
       RgbdCamera camera;
@@ -199,8 +212,9 @@ int dataset(const Options& o) {
             const pcl::PointCloud<pcl::PointXYZRGBA> points(cloud, s.objects[best].indices);
             views.push_back({categories[c], group, gp::object_fpfh(points, dp.voxel_size, features)});
             if (!o.png_dir.empty() && k == 0)
-              write_frame_png(frame, o.png_dir + "/" + group + "_p" + std::to_string(pose) + "_e" +
-                                         std::to_string(static_cast<int>(elevation)) + ".png");
+              write_frame_png(frame, (std::filesystem::path(o.png_dir) /
+                                      (group + "_p" + std::to_string(pose) + "_e" +
+                                       std::to_string(static_cast<int>(elevation)) + ".png")).string());
           }
           ++done;
           if (Clock::now() - last_report > std::chrono::seconds(1) || done == total) {
@@ -260,7 +274,11 @@ int dataset(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return gpipm::command_line::run_tool(argc, argv, "sim", kUsage, [](const std::vector<std::string>& args) {
+  return gpipm::command_line::run_tool(argc, argv, "sim", kUsage.c_str(), [](const std::vector<std::string>& args) {
+    if (gpipm::command_line::wants_help(args)) {
+      std::cout << (args[0] == "render" ? kRenderUsage : args[0] == "dataset" ? kDatasetUsage : kUsage.c_str());
+      return 0;
+    }
     const Options o = parse(args);
     if (o.verb == "render") return render(o);
     if (o.verb == "dataset") return dataset(o);
