@@ -23,6 +23,9 @@ endif()
 add_library(gpipm_calibration SHARED
   src/calibration_target.cpp
   src/target_views.cpp
+  src/corner_refinement.cpp
+  src/view_rejection.cpp
+  src/nearest_name.cpp
   src/camera_info.cpp
   src/camera_info_yaml.cpp
   src/intrinsic_calibration.cpp
@@ -40,6 +43,8 @@ add_library(gpipm_calibration SHARED
   src/handeye_problem.cpp
   src/solver_options.cpp
   src/handeye_refinement.cpp
+  src/handeye_view_rejection.cpp
+  src/handeye_pose_direction.cpp
   src/handeye_calibration.cpp
   src/handeye_synthetic.cpp
   src/handeye_observations.cpp
@@ -108,7 +113,7 @@ if(BUILD_TESTING)
   # Default data folder: the workspace's ../shared/data; GPIPM_DATA overrides it at run time.
   get_filename_component(GPIPM_CALIBRATION_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
   foreach(name test_camera_info_yaml test_intrinsic test_stereo test_handeye test_handeye_synthetic test_cli
-      test_pan_tilt_head)
+      test_pan_tilt_head test_error_plot)
     add_executable(${name} test/${name}.cpp)
     target_compile_definitions(${name} PRIVATE GPIPM_CALIBRATION_DEFAULT_DATA="${GPIPM_CALIBRATION_DEFAULT_DATA}"
       GPIPM_CALIBRATE_EXE="$<TARGET_FILE:gpipm-calibrate>")

@@ -6,7 +6,10 @@
 #include <opencv2/aruco/charuco.hpp>
 #endif
 
+#include <algorithm>
+
 #include "gpipm_calibration/calibration_error.hpp"
+#include "gpipm_calibration/corner_refinement.hpp"
 
 namespace gpipm::calibration {
 
@@ -95,8 +98,7 @@ std::optional<std::vector<cv::Point2f>> detect_target(const cv::Mat& image, cons
     case TargetType::chessboard: {
       const int flags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE;
       if (!cv::findChessboardCorners(grey, target.pattern_size(), points, flags)) return std::nullopt;
-      cv::cornerSubPix(grey, points, cv::Size(11, 11), cv::Size(-1, -1),
-                       cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
+      refine_grid_corners(grey, points, target.pattern_size());
       return points;
     }
     case TargetType::circles_symmetric:
@@ -114,6 +116,22 @@ std::optional<std::vector<cv::Point2f>> detect_target(const cv::Mat& image, cons
 #endif
   }
   return std::nullopt;
+}
+
+std::optional<std::vector<cv::Point2f>> detect_target_in_file(const cv::Mat& image, const CalibrationTarget& target,
+                                                              const std::string& path) {
+  // Three pixels per square is below anything a detector resolves; 20 px keeps OpenCV's threshold blocks valid.
+  const int lo = std::min(target.cols, target.rows) + 1, hi = std::max(target.cols, target.rows) + 1;
+  const int small = std::min(image.cols, image.rows), large = std::max(image.cols, image.rows);
+  if (small < std::max(20, 3 * lo) || large < 3 * hi)
+    throw CalibrationError(path + ": image is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                           " px, too small to show a " + std::to_string(target.cols) + "x" +
+                           std::to_string(target.rows) + " " + to_string(target.type));
+  try {
+    return detect_target(image, target);
+  } catch (const cv::Exception& e) {
+    throw CalibrationError(path + ": target detection failed (OpenCV: " + e.err + " in " + e.func + ")");
+  }
 }
 
 }  // namespace gpipm::calibration

@@ -2,28 +2,45 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "gpipm_calibration/calibration_error.hpp"
+#include "gpipm_calibration/handeye_pose_direction.hpp"
 #include "gpipm_calibration/pose_conversions.hpp"
 
 namespace gpipm::calibration {
 
-HandEyeResult calibrate_handeye(const HandEyeObservations& obs, const MotionFilter& filter,
-                                const RefinementOptions& options) {
+HandEyeResult calibrate_handeye(const HandEyeObservations& input, const MotionFilter& filter,
+                                const RefinementOptions& options, const ViewRejection& rejection) {
   HandEyeResult result;
-  result.setup = obs.setup;
+  result.setup = input.setup;
+  ViewScreening screening = reject_handeye_views(input, rejection);
+  result.rejected = std::move(screening.rejected);
+  result.observations = std::move(screening.kept);
+  const HandEyeObservations& obs = result.observations;
   result.motions = select_motions(obs, filter);
-  for (auto method : {LinearMethod::tsai, LinearMethod::park, LinearMethod::daniilidis})
-    result.linear.push_back(solve_handeye_linear(obs, result.motions, method));
-  const HandEyeEstimate* best = &result.linear.front();
-  for (const auto& e : result.linear)
-    if (e.rms_px < best->rms_px) best = &e;
-  result.start_method = best->method;
-  result.refined = refine_handeye(obs, *best, options);
+  const HandEyeEstimate start = best_linear_estimate(obs, result.motions, &result.linear);
+  check_robot_pose_direction(obs, filter, start.rms_px);
+  result.start_method = start.method;
+  result.refined = refine_handeye(obs, start, options);
+  // Never report a refinement that fits the corners worse than where it started.
+  result.refinement_worse = result.refined.estimate.rms_px > start.rms_px;
+  result.chosen = result.refinement_worse ? start : result.refined.estimate;
   return result;
+}
+
+std::string choice_summary(const HandEyeResult& r) {
+  char text[200];
+  if (r.refinement_worse)
+    std::snprintf(text, sizeof text, "%s (%.3f px): the Ceres refinement (%.3f px) is worse than its start, not used",
+                  r.chosen.method.c_str(), r.chosen.rms_px, r.refined.estimate.rms_px);
+  else
+    std::snprintf(text, sizeof text, "ceres (%.3f px; its start %s %.3f px)", r.chosen.rms_px,
+                  r.start_method.c_str(), r.refined.initial_rms_px);
+  return text;
 }
 
 std::pair<std::string, std::string> x_frames(HandEyeSetup setup) {
@@ -56,13 +73,15 @@ std::string handeye_result_to_yaml(const HandEyeResult& result) {
   const auto [wp, wc] = w_frames(result.setup);
   const auto& r = result.refined;
   out << "setup: " << to_string(result.setup) << "\n"
-      << "method: ceres  # started from " << result.start_method << "\n"
+      << "method: " << result.chosen.method << "  # " << choice_summary(result) << "\n"
+      << "refinement_worse_than_start: " << (result.refinement_worse ? "true" : "false") << "\n"
       << "parent_frame: " << xp << "\nchild_frame: " << xc << "\n";
-  write_pose(out, "", r.estimate.X);
-  out << "reprojection_rms_px: " << r.estimate.rms_px << "\ninitial_rms_px: " << r.initial_rms_px
+  write_pose(out, "", result.chosen.X);
+  out << "reprojection_rms_px: " << result.chosen.rms_px << "\nrefined_rms_px: " << r.estimate.rms_px
+      << "\ninitial_rms_px: " << r.initial_rms_px
       << "\ncorrected_rms_px: " << r.corrected_rms_px << "  # with the estimated robot pose corrections\n"
       << "max_robot_correction: {mm: " << r.max_correction_mm << ", deg: " << r.max_correction_deg << "}\n";
-  out << "covariance:  # 6x6 row-major, [theta-u rad (3), translation m (3)], scaled by sigma^2\n"
+  out << "covariance:  # of the Ceres refinement, 6x6 row-major, [theta-u rad (3), translation m (3)], scaled by sigma^2\n"
       << "  available: " << (r.has_covariance ? "true" : "false") << "\n  sigma_px: " << r.sigma_px << "\n  data: [";
   for (int i = 0; i < 36; ++i) out << (i ? ", " : "") << r.covariance_x(i / 6, i % 6);
   out << "]\n";
@@ -70,8 +89,11 @@ std::string handeye_result_to_yaml(const HandEyeResult& result) {
   out << "  std_rotation_deg: [" << sr.x() << ", " << sr.y() << ", " << sr.z() << "]\n"
       << "  std_translation_mm: [" << st.x() << ", " << st.y() << ", " << st.z() << "]\n";
   out << "target:\n  parent_frame: " << wp << "\n  child_frame: " << wc << "\n";
-  write_pose(out, "  ", r.estimate.W);
-  out << "motions: {used: " << result.motions.used.size() << ", dropped: " << result.motions.dropped.size()
+  write_pose(out, "  ", result.chosen.W);
+  out << "rejected_views:";
+  if (result.rejected.empty()) out << " []";
+  for (const auto& v : result.rejected) out << "\n  - {name: \"" << v.name << "\", rms_px: " << v.rms_px << "}";
+  out << "\nmotions: {used: " << result.motions.used.size() << ", dropped: " << result.motions.dropped.size()
       << ", axis_spread_deg: " << result.motions.axis_spread_deg << "}\n";
   out << "linear:\n";
   for (const auto& e : result.linear) {

@@ -7,6 +7,7 @@
 #include "gpipm_calibration/calibration_error.hpp"
 #include "gpipm_calibration/camera_info_yaml.hpp"
 #include "gpipm_calibration/pose_conversions.hpp"
+#include "yaml_keys.hpp"
 
 namespace gpipm::calibration {
 
@@ -56,11 +57,14 @@ HandEyeDataset read_handeye_yaml(const std::string& path) {
   };
   try {
     HandEyeDataset data;
+    data.source = path;
+    reject_unknown_keys(root, {"setup", "camera_info", "target", "views"}, path);
     data.setup = parse_handeye_setup(require(root, "setup", path).as<std::string>());
     data.camera = read_camera_info_yaml(resolve(require(root, "camera_info", path).as<std::string>()));
     const YAML::Node target = require(root, "target", path);
     const std::string type = require(target, "type", path + ": target").as<std::string>();
     if (type == "apriltag") {
+      reject_unknown_keys(target, {"type", "family", "size", "id"}, path + ": target");
       AprilTagTarget tag;
       if (target["family"]) tag.family = target["family"].as<std::string>();
       tag.size = require(target, "size", path + ": target").as<double>();
@@ -68,6 +72,8 @@ HandEyeDataset read_handeye_yaml(const std::string& path) {
       if (!(tag.size > 0)) throw CalibrationError(path + ": target size must be > 0");
       data.target.apriltag = tag;
     } else {
+      reject_unknown_keys(target, {"type", "cols", "rows", "square_size", "marker_size", "dictionary"},
+                          path + ": target");
       CalibrationTarget board;
       board.type = parse_target_type(type);
       board.cols = require(target, "cols", path + ": target").as<int>();
@@ -83,6 +89,7 @@ HandEyeDataset read_handeye_yaml(const std::string& path) {
     for (size_t i = 0; i < views.size(); ++i) {
       const std::string where = path + ": views[" + std::to_string(i) + "]";
       const YAML::Node v = views[i];
+      reject_unknown_keys(v, {"image", "translation", "rotation_vector", "quaternion"}, where);
       HandEyePoseView view;
       view.image_path = resolve(require(v, "image", where).as<std::string>());
       view.name = require(v, "image", where).as<std::string>();

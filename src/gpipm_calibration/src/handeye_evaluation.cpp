@@ -1,6 +1,7 @@
 #include "gpipm_calibration/handeye_evaluation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "gpipm_calibration/handeye_motions.hpp"
 #include "gpipm_calibration/pose_conversions.hpp"
@@ -28,13 +29,18 @@ TargetSpread target_pose_spread(const HandEyeObservations& obs, const Eigen::Iso
   TargetSpread s;
   if (poses.empty()) return s;
   const Eigen::Isometry3d mean = average_poses(poses);
+  const double n = static_cast<double>(poses.size());
   for (const auto& p : poses) {
     const double t = translation_difference(p, mean) * 1000.0, r = rotation_difference_deg(p, mean);
-    s.mean_translation_mm += t / static_cast<double>(poses.size());
-    s.mean_rotation_deg += r / static_cast<double>(poses.size());
+    s.mean_translation_mm += t / n;
+    s.mean_rotation_deg += r / n;
+    s.rms_translation_mm += t * t / n;
+    s.rms_rotation_deg += r * r / n;
     s.max_translation_mm = std::max(s.max_translation_mm, t);
     s.max_rotation_deg = std::max(s.max_rotation_deg, r);
   }
+  s.rms_translation_mm = std::sqrt(s.rms_translation_mm);
+  s.rms_rotation_deg = std::sqrt(s.rms_rotation_deg);
   return s;
 }
 

@@ -25,6 +25,7 @@ Eigen::Isometry3d estimate_target_pose(const CameraInfo& camera, const std::vect
 HandEyeObservations detect_handeye_observations(const HandEyeDataset& dataset) {
   if (!dataset.target.board && !dataset.target.apriltag) throw CalibrationError("hand-eye dataset has no target");
   HandEyeObservations out;
+  out.source = dataset.source;
   out.setup = dataset.setup;
   out.camera = dataset.camera;
   const std::vector<cv::Point3f> object =
@@ -39,7 +40,7 @@ HandEyeObservations detect_handeye_observations(const HandEyeDataset& dataset) {
                              std::to_string(image.rows) + ", the camera was calibrated for " +
                              std::to_string(dataset.camera.image_width) + "x" +
                              std::to_string(dataset.camera.image_height));
-    const auto points = dataset.target.board ? detect_target(image, *dataset.target.board)
+    const auto points = dataset.target.board ? detect_target_in_file(image, *dataset.target.board, view.image_path)
                                              : detect_apriltag(image, *dataset.target.apriltag);
     if (!points) {
       out.without_target.push_back(view.name);

@@ -30,12 +30,6 @@ double view_rms_pnp(const std::vector<cv::Point3f>& object_points, const std::ve
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 struct Round {
   CameraInfo camera;
   double rms;
@@ -100,17 +94,9 @@ IntrinsicResult calibrate_intrinsic(const TargetViews& input, const CalibrationT
     std::vector<double> errors;
     for (size_t j = 0; j < used.size(); ++j)
       errors.push_back(view_rms(board, used[j].image_points, round.camera, round.rvecs[j], round.tvecs[j]));
-    const double med = median(errors);
-    std::vector<double> deviations;
-    for (double e : errors) deviations.push_back(std::abs(e - med));
-    const double limit = med + options.mad_factor * 1.4826 * median(deviations);
-    // Drop only the worst offender per round: one bad view inflates every other view's error until it is gone.
-    size_t worst = used.size();
-    for (size_t j = 0; j < used.size(); ++j) {
-      const bool statistical = errors[j] > limit && errors[j] > options.accept_rms;
-      const bool absolute = options.max_view_rms > 0 && errors[j] > options.max_view_rms;
-      if ((statistical || absolute) && (worst == used.size() || errors[j] > errors[worst])) worst = j;
-    }
+    const std::optional<size_t> outlier = worst_outlier(errors, options.rejection);
+    if (!outlier) break;
+    const size_t worst = *outlier;
     std::vector<size_t> keep;
     for (size_t j = 0; j < used.size(); ++j) {
       if (j == worst)
@@ -118,7 +104,6 @@ IntrinsicResult calibrate_intrinsic(const TargetViews& input, const CalibrationT
       else
         keep.push_back(active[j]);
     }
-    if (keep.size() == active.size()) break;
     if (static_cast<int>(keep.size()) < std::max(3, options.min_views)) {
       // Too few would remain: keep the current calibration rather than fit a handful of views.
       rejected_round[active[worst]] = 0;

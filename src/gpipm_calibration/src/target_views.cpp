@@ -16,13 +16,14 @@ TargetViews detect_target_views(const std::vector<std::string>& image_paths, con
     if (!std::filesystem::exists(path)) throw CalibrationError(path + ": image file does not exist");
     const cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
     if (image.empty()) throw CalibrationError(path + ": cannot decode image");
+    auto points = detect_target_in_file(image, target, path);  // before the size check: a 1x1 file is the culprit
     if (result.image_size.area() == 0) {
       result.image_size = image.size();
     } else if (image.size() != result.image_size) {
       throw CalibrationError(path + ": image size " + size_text(image.size()) + " differs from the first image's " +
                              size_text(result.image_size));
     }
-    if (auto points = detect_target(image, target))
+    if (points)
       result.views.push_back({path, std::move(*points)});
     else
       result.without_target.push_back(path);

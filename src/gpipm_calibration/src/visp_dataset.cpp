@@ -87,6 +87,7 @@ CameraInfo read_visp_camera_xml(const std::string& path) {
 HandEyeDataset read_visp_dataset(const std::string& folder) {
   if (!fs::is_directory(folder)) throw CalibrationError(folder + ": not a folder");
   HandEyeDataset data;
+  data.source = folder;
   const fs::path dir(folder);
   data.camera = read_visp_camera_xml((dir / "franka_camera.xml").string());
   if (fs::exists(dir / "chessboard-data.txt")) {

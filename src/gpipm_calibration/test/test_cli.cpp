@@ -6,6 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "handeye_yaml_dataset.hpp"
 #include "test_data.hpp"
 
 namespace {
@@ -15,8 +18,9 @@ struct CommandRun {
   std::string out;
 };
 
-CommandRun run(const std::string& args) {
-  const std::string cmd = std::string(GPIPM_CALIBRATE_EXE) + " " + args + " 2>/dev/null";
+// The exit code and stdout; with_stderr: the errors too (stderr is where they go).
+CommandRun run(const std::string& args, bool with_stderr = false) {
+  const std::string cmd = std::string(GPIPM_CALIBRATE_EXE) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   char buffer[4096];
@@ -69,4 +73,35 @@ TEST(Cli, IntrinsicStereoHandeyeEvaluate) {
   EXPECT_EQ(e.code, 0) << e.out;
   EXPECT_NE(e.out.find("Overall"), std::string::npos) << e.out;
   std::filesystem::remove(he);
+}
+
+TEST(Cli, TinyImageNamesTheFileNotAnOpenCvAssertion) {
+  const auto path = test::temp_path("one_pixel.png").string();
+  cv::imwrite(path, cv::Mat(1, 1, CV_8U, cv::Scalar(0)));
+  const CommandRun r = run("intrinsic " + path, true);
+  std::filesystem::remove(path);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find(path), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("Assertion failed"), std::string::npos) << r.out;
+}
+
+TEST(Cli, HandeyeRejectsInvertedPosesAndReportsItsChoice) {
+  GPIPM_REQUIRE_DATA(test::eye_in_hand_dir());
+  const HandEyeDataset visp = read_visp_dataset(test::eye_in_hand_dir().string());
+  const auto dir = test::temp_path("cli_inverted");
+  const auto inverted = test::write_yaml_dataset(visp, dir, {true, ""});
+  const auto out = (dir / "handeye.yaml").string();
+  const CommandRun bad = run("handeye --dataset " + inverted.string() + " -o " + out, true);
+  EXPECT_EQ(bad.code, 1) << bad.out;
+  EXPECT_NE(bad.out.find(inverted.string()), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("inverted"), std::string::npos) << bad.out;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "no result is written from inverted poses";
+  // As given, the same recording calibrates; the output says which estimate was kept and gives the spread's RMS.
+  const auto good = test::write_yaml_dataset(visp, dir);
+  const CommandRun ok = run("handeye --dataset " + good.string() + " -o " + out, true);
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("chosen: "), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("spread over the views: RMS"), std::string::npos) << ok.out;
+  EXPECT_TRUE(std::filesystem::exists(out));
+  std::filesystem::remove_all(dir);
 }

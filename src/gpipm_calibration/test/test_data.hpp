@@ -5,8 +5,11 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "gpipm_calibration/calibration_error.hpp"
 
 namespace gpipm::calibration::test {
 
@@ -28,6 +31,16 @@ inline std::vector<std::string> stereo_images(const std::string& side) {
     paths.push_back((stereo_dir() / name).string());
   }
   return paths;
+}
+
+// The message of the CalibrationError f throws, or "" when it throws none.
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const CalibrationError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 inline std::filesystem::path temp_path(const std::string& name) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "gpipm_calibration/apriltag_detector.hpp"
@@ -7,7 +8,9 @@
 #include "gpipm_calibration/handeye_calibration.hpp"
 #include "gpipm_calibration/handeye_evaluation.hpp"
 #include "gpipm_calibration/camera_info_yaml.hpp"
+#include "gpipm_calibration/nearest_name.hpp"
 #include "gpipm_calibration/pose_conversions.hpp"
+#include "handeye_yaml_dataset.hpp"
 #include "test_data.hpp"
 
 using namespace gpipm::calibration;
@@ -109,19 +112,7 @@ TEST(HandEyeDatasetYaml, OwnLayoutAndItsErrors) {
   GPIPM_REQUIRE_DATA(test::eye_in_hand_dir());
   const HandEyeDataset visp = read_visp_dataset(test::eye_in_hand_dir().string());
   const auto dir = test::temp_path("handeye_dataset");
-  std::filesystem::create_directories(dir);
-  write_camera_info_yaml((dir / "camera.yaml").string(), visp.camera);
-  {
-    std::ofstream out(dir / "dataset.yaml");
-    out << "setup: eye_in_hand\ncamera_info: camera.yaml\n"
-        << "target: {type: chessboard, cols: 9, rows: 6, square_size: 0.0236}\nviews:\n";
-    out.precision(17);
-    for (const auto& v : visp.views) {
-      const Eigen::Vector3d t = v.base_T_ee.translation(), r = theta_u_of(v.base_T_ee.linear());
-      out << "  - image: " << v.image_path << "\n    translation: [" << t.x() << ", " << t.y() << ", " << t.z()
-          << "]\n    rotation_vector: [" << r.x() << ", " << r.y() << ", " << r.z() << "]\n";
-    }
-  }
+  test::write_yaml_dataset(visp, dir);
   const HandEyeDataset own = read_handeye_yaml((dir / "dataset.yaml").string());
   ASSERT_EQ(own.views.size(), visp.views.size());
   for (size_t i = 0; i < own.views.size(); ++i)
@@ -152,4 +143,109 @@ TEST(HandEyeDatasetYaml, OwnLayoutAndItsErrors) {
   { std::ofstream(dir / "short.yaml") << "rows: 6\ncols: 1\ndata:\n  - [0.1]\n"; }
   EXPECT_THROW(read_visp_pose((dir / "short.yaml").string()), CalibrationError);
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+HandEyeObservations eye_in_hand_observations() {
+  return detect_handeye_observations(read_visp_dataset(test::eye_in_hand_dir().string()));
+}
+
+}  // namespace
+
+TEST(HandEyeChecks, BadViewIsRejectedByTheIntrinsicRuleAndListed) {
+  GPIPM_REQUIRE_DATA(test::eye_in_hand_dir());
+  HandEyeObservations obs = eye_in_hand_observations();
+  // Two rows of corners swapped in one view (a mis-ordered detection); its PnP pose follows the bad corners.
+  auto& bad = obs.views[3];
+  for (size_t c = 0; c < 9; ++c) std::swap(bad.image_points[c], bad.image_points[9 + c]);
+  bad.camera_T_target = estimate_target_pose(obs.camera, bad.object_points, bad.image_points);
+  const HandEyeResult r = calibrate_handeye(obs);
+  ASSERT_EQ(r.rejected.size(), 1u);
+  EXPECT_EQ(r.rejected[0].name, bad.name);
+  EXPECT_GT(r.rejected[0].rms_px, 2.0);
+  EXPECT_EQ(r.observations.views.size(), obs.views.size() - 1);
+  // The 3D errors are those of a clean recording (about 5 mm here), not the bad view's.
+  const ErrorTable table = evaluate_handeye(r.observations, r.chosen.X, r.chosen.W);
+  EXPECT_LT(table.overall.max, 10.0);
+  EXPECT_NE(handeye_result_to_yaml(r).find(bad.name), std::string::npos) << "the YAML lists the rejected view";
+  // The clean recording keeps every view.
+  EXPECT_TRUE(calibrate_handeye(eye_in_hand_observations()).rejected.empty());
+}
+
+TEST(HandEyeChecks, InvertedRobotPosesAreAnErrorNamingTheDataset) {
+  GPIPM_REQUIRE_DATA(test::eye_in_hand_dir());
+  HandEyeObservations obs = eye_in_hand_observations();
+  for (auto& v : obs.views) v.base_T_ee = v.base_T_ee.inverse();
+  const std::string message = test::error_of([&] { calibrate_handeye(obs); });
+  EXPECT_NE(message.find(test::eye_in_hand_dir().string()), std::string::npos) << message;
+  EXPECT_NE(message.find("ee_T_base"), std::string::npos) << message;
+}
+
+TEST(HandEyeChecks, TheChosenResultIsNeverWorseThanTheStart) {
+  GPIPM_REQUIRE_DATA(test::eye_in_hand_dir());
+  for (const auto& dir : {test::eye_in_hand_dir(), test::eye_to_hand_dir()}) {
+    if (dir == test::eye_to_hand_dir() && !apriltag_available()) continue;
+    const HandEyeResult r = calibrate_handeye(detect_handeye_observations(read_visp_dataset(dir.string())));
+    double start = 1e300;
+    for (const auto& e : r.linear) start = std::min(start, e.rms_px);
+    std::printf("%s: refined %.3f px, start %.3f px, chosen %s\n", dir.filename().c_str(), r.refined.estimate.rms_px,
+                start, choice_summary(r).c_str());
+    EXPECT_LE(r.chosen.rms_px, start + 1e-9) << dir;
+    EXPECT_LE(r.chosen.rms_px, r.refined.estimate.rms_px + 1e-9) << dir;
+    EXPECT_EQ(r.refinement_worse, r.refined.estimate.rms_px > start) << dir;
+    // The file says which estimate it holds, and holds that one.
+    const std::string yaml = handeye_result_to_yaml(r);
+    EXPECT_NE(yaml.find("method: " + r.chosen.method), std::string::npos) << yaml;
+    const auto path = test::temp_path("chosen.yaml");
+    write_handeye_yaml(path.string(), r);
+    EXPECT_LT(translation_difference(read_handeye_result_yaml(path.string()).X, r.chosen.X), 1e-9);
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(HandEyeChecks, SpreadReportsTheRmsNextToTheMean) {
+  GPIPM_REQUIRE_DATA(test::eye_in_hand_dir());
+  const HandEyeObservations obs = eye_in_hand_observations();
+  const HandEyeResult r = calibrate_handeye(obs);
+  const TargetSpread s = target_pose_spread(obs, r.chosen.X);
+  std::vector<Eigen::Isometry3d> poses;
+  for (const auto& v : obs.views) poses.push_back(chain_pose(obs.setup, v.base_T_ee) * r.chosen.X * v.camera_T_target);
+  const Eigen::Isometry3d mean = average_poses(poses);
+  double sq = 0;
+  for (const auto& p : poses) sq += std::pow(translation_difference(p, mean) * 1000.0, 2);
+  EXPECT_NEAR(s.rms_translation_mm, std::sqrt(sq / static_cast<double>(poses.size())), 1e-9);
+  EXPECT_GE(s.rms_translation_mm, s.mean_translation_mm);
+  EXPECT_LE(s.rms_translation_mm, s.max_translation_mm);
+  EXPECT_GE(s.rms_rotation_deg, s.mean_rotation_deg);
+  EXPECT_LE(s.rms_rotation_deg, s.max_rotation_deg);
+}
+
+TEST(HandEyeChecks, UnknownDatasetKeyIsAnErrorWithASuggestion) {
+  GPIPM_REQUIRE_DATA(test::eye_in_hand_dir());
+  const auto dir = test::temp_path("unknown_key");
+  const auto path = test::write_yaml_dataset(read_visp_dataset(test::eye_in_hand_dir().string()), dir,
+                                             {false, "rotation_vectr: [0, 0, 0]"});
+  const std::string message = test::error_of([&] { read_handeye_yaml(path.string()); });
+  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("views[0]"), std::string::npos) << message;
+  EXPECT_NE(message.find("'rotation_vectr'"), std::string::npos) << message;
+  EXPECT_NE(message.find("did you mean 'rotation_vector'"), std::string::npos) << message;
+  // A misspelt top-level key, and one in the target.
+  std::ofstream(dir / "top.yaml") << "setup: eye_in_hand\ncamera_infos: camera.yaml\n";
+  EXPECT_NE(test::error_of([&] { read_handeye_yaml((dir / "top.yaml").string()); })
+                .find("did you mean 'camera_info'"),
+            std::string::npos);
+  std::ofstream(dir / "target.yaml") << "setup: eye_in_hand\ncamera_info: camera.yaml\n"
+                                     << "target: {type: chessboard, cols: 9, rows: 6, squaresize: 0.02}\nviews: []\n";
+  const std::string target = test::error_of([&] { read_handeye_yaml((dir / "target.yaml").string()); });
+  EXPECT_NE(target.find("target: unknown key 'squaresize'"), std::string::npos) << target;
+  EXPECT_NE(target.find("did you mean 'square_size'"), std::string::npos) << target;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HandEyeChecks, NearestName) {
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(nearest_name("rotaton_vector", {"image", "translation", "rotation_vector"}), "rotation_vector");
+  EXPECT_EQ(nearest_name("zzz", {"image", "translation"}), "");
 }

@@ -7,24 +7,17 @@
 #include <functional>
 
 #include "gpipm_calibration/calibration_error.hpp"
+#include "gpipm_calibration/corner_refinement.hpp"
 #include "gpipm_calibration/intrinsic_calibration.hpp"
 #include "synthetic_board.hpp"
 #include "test_data.hpp"
 
 using namespace gpipm::calibration;
+using test::error_of;
 
 namespace {
 
 CalibrationTarget opencv_sample_board() { return {TargetType::chessboard, 9, 6, 1.0}; }
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const CalibrationError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 
@@ -86,7 +79,7 @@ TEST(Intrinsic, CorruptedViewIsRejected) {
   const IntrinsicResult result = calibrate_intrinsic(views, target);
   EXPECT_GT(result.views[4].rejected_round, 0) << "rms of the corrupted view " << result.views[4].rms;
   EXPECT_GT(result.views[4].rms, 2.0);
-  // Exactly the views of the clean run remain (left02.jpg, ~1.2 px, is dropped in both), and nothing else.
+  // Exactly the views of the clean run remain, and nothing else.
   EXPECT_EQ(result.used.size(), clean.used.size() - 1);
   for (size_t i = 0; i < result.views.size(); ++i)
     if (i != 4) {
@@ -172,5 +165,58 @@ TEST(Intrinsic, CircleGridsAreDetected) {
       }
     }
     EXPECT_LT(max_err, 1.0) << to_string(type);
+  }
+}
+
+TEST(CornerRefinement, WindowFollowsTheSquareSize) {
+  // Squares of 10-14 px: OpenCV's customary 11 px half-window (23x23) takes in the neighbouring corners and pulled
+  // corners of these renderings 6-10 px off; the derived window keeps every corner within a fraction of a pixel.
+  const CalibrationTarget target{TargetType::chessboard, 9, 6, 0.012};
+  const cv::Matx33d k(600, 0, 322, 0, 605, 238, 0, 0, 1);
+  const cv::Mat d = (cv::Mat_<double>(1, 5) << -0.12, 0.05, 0.0005, -0.0007, 0.0);
+  for (int i = 0; i < 3; ++i) {
+    const cv::Vec3d rvec(0.5 * std::sin(i * 0.9), 0.5 * std::cos(i * 1.3), 0.1 * i - 0.3);
+    cv::Matx33d r;
+    cv::Rodrigues(rvec, r);
+    const cv::Vec3d tvec = cv::Vec3d(0.03 * (i % 3 - 1), 0.02 * (i % 2), 0.6) - r * cv::Vec3d(0.048, 0.03, 0);
+    cv::Mat image = test::render_chessboard(target, k, d, rvec, tvec, {640, 480});
+    cv::GaussianBlur(image, image, {0, 0}, 0.7);  // a real lens's blur
+    std::vector<cv::Point2f> truth;
+    cv::projectPoints(target.object_points(), rvec, tvec, k, d, truth);
+    const auto found = detect_target(image, target);
+    ASSERT_TRUE(found.has_value()) << "view " << i;
+    double worst = 0;
+    for (size_t j = 0; j < truth.size(); ++j) worst = std::max(worst, static_cast<double>(cv::norm((*found)[j] - truth[j])));
+    EXPECT_LT(worst, 0.3) << "view " << i << ": a corner is " << worst << " px off";
+    EXPECT_LT(subpixel_half_window(*found, target.pattern_size()), 5) << "view " << i;
+  }
+  // Large squares keep the customary window.
+  std::vector<cv::Point2f> wide;
+  for (int row = 0; row < 6; ++row)
+    for (int c = 0; c < 9; ++c) wide.emplace_back(40.0f * static_cast<float>(c), 40.0f * static_cast<float>(row));
+  EXPECT_EQ(subpixel_half_window(wide, {9, 6}), 11);
+}
+
+TEST(CornerRefinement, EveryViewOfTheOpenCvSampleIsSharp) {
+  // left02.jpg's small far squares: with the fixed window one corner jumped and the view was rejected at 1.24 px.
+  GPIPM_REQUIRE_DATA(test::stereo_dir());
+  const auto target = opencv_sample_board();
+  const IntrinsicResult result = calibrate_intrinsic(detect_target_views(test::stereo_images("left"), target), target);
+  for (const auto& v : result.views) {
+    EXPECT_EQ(v.rejected_round, 0) << v.name << " rejected at " << v.rms << " px";
+    EXPECT_LT(v.rms, 0.5) << v.name;
+  }
+  EXPECT_LT(result.rms, 0.2);
+}
+
+TEST(Intrinsic, TinyImageIsAnErrorNamingTheFile) {
+  const auto target = opencv_sample_board();
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(8, 8), cv::Size(30, 4)}) {
+    const auto path = test::temp_path("tiny.png").string();
+    cv::imwrite(path, cv::Mat(size, CV_8U, cv::Scalar(128)));
+    const std::string message = error_of([&] { detect_target_views({path}, target); });
+    std::filesystem::remove(path);
+    EXPECT_NE(message.find(path), std::string::npos) << size << ": " << message;
+    EXPECT_NE(message.find("too small"), std::string::npos) << size << ": " << message;
   }
 }

@@ -124,6 +124,7 @@ int intrinsic(const std::vector<std::string>& words) {
                 v.rejected_round ? ("rejected in round " + std::to_string(v.rejected_round)).c_str() : "used");
     table.rows.push_back(error_row(v.name, {v.rms}));
   }
+  table.overall = error_row("Overall (used)", {r.rms});
   const auto& k = r.camera.camera_matrix;
   std::printf("RMS %.4f px over %zu views; fx %.3f fy %.3f cx %.3f cy %.3f; %s\n", r.rms, r.used.size(), k(0, 0),
               k(1, 1), k(0, 2), k(1, 2), to_string(r.camera.distortion_model).c_str());
@@ -194,8 +195,9 @@ HandEyeObservations load_observations(const Args& a) {
 void print_evaluation(const HandEyeObservations& obs, const Eigen::Isometry3d& X, const Eigen::Isometry3d& W,
                       const Args& a) {
   const TargetSpread spread = target_pose_spread(obs, X);
-  std::printf("target pose spread over the views: mean %.3f mm / %.4f deg, max %.3f mm / %.4f deg\n",
-              spread.mean_translation_mm, spread.mean_rotation_deg, spread.max_translation_mm, spread.max_rotation_deg);
+  std::printf("target pose spread over the views: RMS %.3f mm / %.4f deg, mean %.3f mm / %.4f deg, max %.3f mm / "
+              "%.4f deg\n", spread.rms_translation_mm, spread.rms_rotation_deg, spread.mean_translation_mm,
+              spread.mean_rotation_deg, spread.max_translation_mm, spread.max_rotation_deg);
   const ErrorTable table = evaluate_handeye(obs, X, W);
   std::printf("%s", format_error_table(table, "target corners through the chain vs the calibrated target pose").c_str());
   if (a.has("--png")) write_error_plot_png(table, a.get("--png"), "hand-eye 3D error per view");
@@ -213,23 +215,28 @@ int handeye(const std::vector<std::string>& words) {
   options.loss_scale_px = a.number("--loss-scale", options.loss_scale_px);
   const HandEyeObservations obs = load_observations(a);
   const HandEyeResult r = calibrate_handeye(obs, filter, options);
+  for (const auto& v : r.rejected)
+    std::printf("rejected view %s: reprojection RMS %.3f px (the intrinsic calibration's outlier rule)\n",
+                v.name.c_str(), v.rms_px);
   std::cerr << r.motions.used.size() << " motions used, " << r.motions.dropped.size() << " dropped\n";
   for (const auto& d : r.motions.dropped) std::cerr << "  dropped " << d << "\n";
   const auto [parent, child] = x_frames(r.setup);
   std::printf("%s_T_%s:\n%-11s %9s %9s %9s %9s %9s %9s %9s %9s\n", parent.c_str(), child.c_str(), "method", "tx m",
-              "ty m", "tz m", "rx", "ry", "rz", "rms px", "d deg/mm");
+              "ty m", "tz m", "rx", "ry", "rz", "rms px", "d deg/mm to chosen");
   std::vector<HandEyeEstimate> all = r.linear;
   all.push_back(r.refined.estimate);
   for (const auto& e : all) {
     const Eigen::Vector3d t = e.X.translation(), rv = theta_u_of(e.X.linear());
     std::printf("%-11s %9.5f %9.5f %9.5f %9.5f %9.5f %9.5f %9.4f %.3f/%.2f\n", e.method.c_str(), t.x(), t.y(), t.z(),
-                rv.x(), rv.y(), rv.z(), e.rms_px, rotation_difference_deg(e.X, r.refined.estimate.X),
-                translation_difference(e.X, r.refined.estimate.X) * 1000);
+                rv.x(), rv.y(), rv.z(), e.rms_px, rotation_difference_deg(e.X, r.chosen.X),
+                translation_difference(e.X, r.chosen.X) * 1000);
   }
+  if (r.refinement_worse) std::cerr << "warning: the Ceres refinement fits the corners worse than its start\n";
+  std::printf("chosen: %s\n", choice_summary(r).c_str());
   const Eigen::Vector3d st = translation_std_mm(r.refined.covariance_x), sr = rotation_std_deg(r.refined.covariance_x);
   std::printf("refined std: translation [%.3f %.3f %.3f] mm, rotation [%.4f %.4f %.4f] deg (sigma %.3f px)\n", st.x(),
               st.y(), st.z(), sr.x(), sr.y(), sr.z(), r.refined.sigma_px);
-  print_evaluation(obs, r.refined.estimate.X, r.refined.estimate.W, a);
+  print_evaluation(r.observations, r.chosen.X, r.chosen.W, a);
   if (a.has("-o")) write_handeye_yaml(a.get("-o"), r), std::cerr << "wrote " << a.get("-o") << "\n";
   return 0;
 }

@@ -31,6 +31,11 @@ std::string to_string(TargetType type);
 // the whole target is not visible. For ChArUco the detection must see every inner corner.
 std::optional<std::vector<cv::Point2f>> detect_target(const cv::Mat& image, const CalibrationTarget& target);
 
+// detect_target on an image read from `path`: throws CalibrationError naming the file when the image is too small
+// to show the target at all (e.g. 1x1) or OpenCV rejects it, instead of OpenCV's bare assertion text.
+std::optional<std::vector<cv::Point2f>> detect_target_in_file(const cv::Mat& image, const CalibrationTarget& target,
+                                                              const std::string& path);
+
 // True when this build can detect ChArUco boards (OpenCV's contrib aruco module was found).
 bool charuco_available();
 

@@ -39,6 +39,7 @@ struct HandEyePoseView {
 };
 
 struct HandEyeDataset {
+  std::string source;  // the dataset file or folder it was read from, for error messages
   HandEyeSetup setup = HandEyeSetup::eye_in_hand;
   CameraInfo camera;
   HandEyeTarget target;

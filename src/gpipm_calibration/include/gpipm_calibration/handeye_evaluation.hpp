@@ -11,10 +11,11 @@ namespace gpipm::calibration {
 ErrorTable evaluate_handeye(const HandEyeObservations& observations, const Eigen::Isometry3d& X,
                             const Eigen::Isometry3d& W);
 
-// Spread of the per-view target poses G_i X C_i around their mean: the consistency of the calibration.
+// Spread of the per-view target poses G_i X C_i around their mean: the consistency of the calibration. The RMS is
+// the figure other tools print; the mean distance is lower for the same poses.
 struct TargetSpread {
-  double mean_translation_mm = 0, max_translation_mm = 0;
-  double mean_rotation_deg = 0, max_rotation_deg = 0;
+  double mean_translation_mm = 0, rms_translation_mm = 0, max_translation_mm = 0;
+  double mean_rotation_deg = 0, rms_rotation_deg = 0, max_rotation_deg = 0;
 };
 TargetSpread target_pose_spread(const HandEyeObservations& observations, const Eigen::Isometry3d& X);
 

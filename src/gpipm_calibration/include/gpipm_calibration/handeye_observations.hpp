@@ -20,6 +20,7 @@ struct HandEyeObservation {
 };
 
 struct HandEyeObservations {
+  std::string source;  // the dataset file or folder (HandEyeDataset::source)
   HandEyeSetup setup = HandEyeSetup::eye_in_hand;
   CameraInfo camera;
   std::vector<HandEyeObservation> views;

@@ -9,6 +9,7 @@
 #include "gpipm_calibration/calibration_target.hpp"
 #include "gpipm_calibration/camera_info.hpp"
 #include "gpipm_calibration/target_views.hpp"
+#include "gpipm_calibration/view_rejection.hpp"
 
 namespace gpipm::calibration {
 
@@ -17,9 +18,7 @@ struct IntrinsicOptions {
   std::string camera_name = "camera";
   int max_rounds = 10;         // calibrate, drop the worst bad view, recalibrate ... at most this many times
   int min_views = 3;           // fewer views than this (before or after rejection) is an error / stops rejecting
-  double mad_factor = 3.0;     // outlier: view RMS > median + mad_factor * 1.4826 * MAD ...
-  double accept_rms = 0.5;     // ... and above this (px); views this good are never rejected statistically
-  double max_view_rms = 2.0;   // any view above this (px) is rejected; <= 0 disables
+  ViewRejection rejection;     // which views are outliers (the hand-eye calibration uses the same rule)
 };
 
 struct ViewError {
