@@ -9,6 +9,18 @@
 
 namespace gpipm::sorting {
 
+namespace {
+
+// The bar of one cycle: what was done, and a refused action apart from a cycle where nothing was chosen.
+cv::Scalar action_colour(const CycleRecord& c) {
+  if (c.decision.kind == Decision::Kind::none) return {190, 190, 190};
+  if (!c.executed) return {150, 60, 150};
+  if (c.decision.kind == Decision::Kind::isolate) return {220, 140, 40};
+  return c.correct ? cv::Scalar(60, 170, 60) : cv::Scalar(40, 40, 220);
+}
+
+}  // namespace
+
 void write_session_png(const SessionResult& s, const std::string& path, double threshold) {
   const int cycles = std::max<int>(1, static_cast<int>(s.cycles.size()));
   const int left = 70, right = 20, top = 50, plot_h = 260, bar_h = 26, bottom = 60;
@@ -30,11 +42,8 @@ void write_session_png(const SessionResult& s, const std::string& path, double t
     const CycleRecord& c = s.cycles[static_cast<std::size_t>(i)];
     const int x = left + step * i + step / 2;
     for (double conf : c.confidences) cv::circle(img, {x, y_of(conf)}, 3, {90, 90, 90}, cv::FILLED, cv::LINE_AA);
-    cv::Scalar colour(190, 190, 190);  // refused or nothing done
-    if (c.executed && c.decision.kind == Decision::Kind::sort) colour = c.correct ? cv::Scalar(60, 170, 60) : cv::Scalar(40, 40, 220);
-    if (c.executed && c.decision.kind == Decision::Kind::isolate) colour = cv::Scalar(220, 140, 40);
     cv::rectangle(img, {left + step * i + 1, top + plot_h + 4}, {left + step * (i + 1) - 1, top + plot_h + bar_h},
-                  colour, cv::FILLED);
+                  action_colour(c), cv::FILLED);
     if (i % std::max(1, cycles / 15) == 0)
       cv::putText(img, std::to_string(c.cycle), {x - 6, top + plot_h + bar_h + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
                   {0, 0, 0});
@@ -44,7 +53,7 @@ void write_session_png(const SessionResult& s, const std::string& path, double t
                 s.policy.c_str(), s.world.c_str(), s.correct, s.objects, s.wrong, s.left, s.investigations);
   cv::putText(img, title, {left, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
   cv::putText(img, "cycle  (dots: confidence of each object on the table; bar: green right bin, red wrong bin, "
-                   "blue isolate, grey none)",
+                   "blue isolate, purple refused, grey none)",
               {left, height - 16}, cv::FONT_HERSHEY_SIMPLEX, 0.35, {0, 0, 0}, 1, cv::LINE_AA);
   gpipm::viz::write_png(img, path);  // throws naming the path and why
 }

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -379,4 +380,20 @@ TEST(TtyOperator, BadOptionsAreUsageErrors) {
     ASSERT_TRUE(code.has_value()) << args[0];
     EXPECT_EQ(*code, 2) << args[0];
   }
+}
+
+TEST(TtyOperator, EndsWhenTheCoordinatorHasGone) {
+  auto coordinator = std::make_unique<Coordinator>("/tty_gone");
+  coordinator->start();
+  OperatorProcess op({"--action", "/tty_gone/action", "--result", "/tty_gone/result"});
+  ASSERT_TRUE(op.wait_for_output("waiting for actions", 20s)) << op.output();
+  ASSERT_TRUE(coordinator->operator_listens());
+  coordinator->send(action(1, msg::SortingAction::SORT, "mug"));
+  ASSERT_TRUE(op.wait_for_output("done?", 10s)) << op.output();
+  coordinator.reset();  // the session is over: its action publisher goes; stdin stays open
+  const auto code = op.wait_for_exit(20s);
+  ASSERT_TRUE(code.has_value()) << "still running 20 s after the coordinator went:\n" << op.output();
+  EXPECT_EQ(*code, 0) << op.output();
+  EXPECT_NE(op.output().find("the session has ended"), std::string::npos) << op.output();
+  EXPECT_NE(op.output().find("1 unanswered"), std::string::npos) << op.output();
 }

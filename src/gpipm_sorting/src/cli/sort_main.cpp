@@ -13,7 +13,9 @@
 
 #include <gpipm/command_line.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -44,29 +46,73 @@ namespace gp = gpipm_perception;
 namespace gl = gpipm_learning;
 using Clock = std::chrono::steady_clock;
 
-const char* kUsage =
-    "usage: gpipm sort evaluate --dataset DESCRIPTORS.csv --codebook FILE [--worlds N] [--min-objects A]\n"
-    "                           [--max-objects B] [--policies gp_ipm,svm,greedy,random] [--threshold T]\n"
-    "                           [--max-investigations K] [--max-cycles C] [--seed S] [--params FILE] [--no-noise]\n"
-    "                           [--disturb RATE] [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]\n"
-    "  N generated worlds (default 50) of A..B objects (4..10) of the dataset's categories, each sorted by every\n"
-    "  policy on the same world, camera and noise; the classifiers (GP for gp_ipm, greedy and random; SVM for svm)\n"
-    "  are trained on DESCRIPTORS.csv (`gpipm sim dataset`) whose codes were made with the codebook FILE.\n"
-    "  --disturb RATE: per cycle, the chance that an object is moved without telling the robot (counts what the\n"
-    "  scene model reports). --png-dir: evaluation.png and the first five worlds' sessions.\n"
-    "       gpipm sort report SESSION.mcap [--png FILE] [--threshold T] [--report-topic T] [--world-topic T]\n"
+// Each verb's usage, with the defaults taken from the options themselves so that the text cannot drift.
+std::string evaluate_usage() {
+  const SessionOptions d;
+  char defaults[400];
+  std::snprintf(defaults, sizeof defaults,
+                "  Defaults: --worlds 50, --min-objects 4, --max-objects 10, --policies gp_ipm,svm,greedy,random,\n"
+                "  --threshold %.2f, --max-investigations %d, --max-cycles %d, --seed %llu, the built-in perception\n"
+                "  parameters, depth noise on, --disturb %.1f. Output folders (-o, --png-dir) are created when missing.\n",
+                d.policy.confidence_threshold, d.policy.max_investigations, d.max_cycles,
+                static_cast<unsigned long long>(d.seed), d.disturb_rate);
+  return "usage: gpipm sort evaluate --dataset DESCRIPTORS.csv --codebook FILE [--worlds N] [--min-objects A]\n"
+         "                           [--max-objects B] [--policies gp_ipm,svm,greedy,random] [--threshold T]\n"
+         "                           [--max-investigations K] [--max-cycles C] [--seed S] [--params FILE] [--no-noise]\n"
+         "                           [--disturb RATE] [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]\n"
+         "  N generated worlds of A..B objects of the dataset's categories, each sorted by every policy on the same\n"
+         "  world, camera and noise; the classifiers (GP for gp_ipm, greedy and random; SVM for svm) are trained on\n"
+         "  DESCRIPTORS.csv (`gpipm sim dataset`) whose codes were made with the codebook FILE.\n"
+         "  --disturb RATE: per cycle, the chance that an object is moved without telling the robot (counts what the\n"
+         "  scene model reports). --png-dir: evaluation.png and the first five worlds' sessions.\n" +
+         std::string(defaults);
+}
+const char* kReportUsage =
+    "usage: gpipm sort report SESSION.mcap [--png FILE] [--threshold T] [--report-topic T] [--world-topic T]\n"
     "                         [--hypotheses-topic T]\n"
     "  what a recorded session did: objects, cycles, actions, right bins (from the recorded /sim/world), time per\n"
     "  cycle; --png draws it (confidence of every object per cycle, the action taken).\n"
-    "       gpipm sort compare ORIGINAL.mcap REPLAY.mcap [--original-topic T] [--replay-topic T]\n"
+    "  Defaults: --threshold 0.8, --report-topic /sorting/report, --world-topic /sim/world,\n"
+    "  --hypotheses-topic /perception/hypotheses.\n";
+const char* kCompareUsage =
+    "usage: gpipm sort compare ORIGINAL.mcap REPLAY.mcap [--original-topic T] [--replay-topic T]\n"
     "  whether a replay (bringup/sorting_replay.launch.yaml) took the original's decisions, view by view.\n"
-    "       gpipm sort --operator tty [--action T] [--result T] [--forward T --forward-result T] [--domain N]\n"
+    "  Defaults: --original-topic /sim/action, --replay-topic /replay/action.\n";
+const char* kOperatorUsage =
+    "usage: gpipm sort --operator tty [--action T] [--result T] [--forward T --forward-result T] [--domain N]\n"
     "  a person at the terminal executes the coordinator's actions (or, with --forward, approves them for an\n"
-    "  arm); --operator tty --help for the answers it takes.\n";
+    "  arm); --operator tty --help for the answers it takes and the defaults.\n";
+const std::string kUsage = evaluate_usage() + kReportUsage + kCompareUsage + kOperatorUsage;
 
 using gpipm::command_line::number;
 using gpipm::command_line::split_list;
 using gpipm::command_line::UsageError;
+
+// The GP and, when a policy needs it, the SVM, trained on `data` with a line before and after each: the SVM's
+// grid search alone takes many seconds on a full data set, and silence looks like a hang.
+void train_models(const gl::Dataset& data, gl::GpClassifierModel& gp_model, gl::SvmClassifier* svm_model) {
+  const auto timed = [](const char* what, const std::function<std::string()>& fit) {
+    std::fprintf(stderr, "[evaluate] training the %s...\n", what);
+    const auto start = Clock::now();
+    const std::string summary = fit();
+    std::fprintf(stderr, "[evaluate] %s trained in %.1f s: %s\n", what,
+                 std::chrono::duration<double>(Clock::now() - start).count(), summary.c_str());
+  };
+  timed("GP", [&] {
+    gp_model.fit(data);
+    return gp_model.fit_summary();
+  });
+  if (svm_model == nullptr) return;
+  timed("SVM (grid search over C and gamma)", [&] {
+    const bool tty = isatty(2);
+    svm_model->fit(data, [&](const gl::SvmGridScore&, std::size_t done, std::size_t total) {
+      if (tty || done == total || done % 10 == 0)
+        std::fprintf(stderr, "%s[evaluate]   SVM grid point %zu / %zu%s", tty ? "\r" : "", done, total,
+                     tty && done < total ? "" : "\n");
+    });
+    return svm_model->fit_summary();
+  });
+}
 
 int evaluate(const std::vector<std::string>& args) {
   std::string dataset_path, codebook_path, params, png_dir, output;
@@ -104,6 +150,8 @@ int evaluate(const std::vector<std::string>& args) {
   if (worlds < 1 || min_objects < 1 || max_objects < min_objects || max_objects > 30)
     throw UsageError("need --worlds >= 1 and 1 <= --min-objects <= --max-objects <= 30");
   for (const auto& p : policies) make_policy(p);  // unknown names fail here, before any training
+  if (!output.empty()) gpipm::command_line::prepare_output_file("-o", output);
+  if (!png_dir.empty()) gpipm::command_line::prepare_output_dir("--png-dir", png_dir);
 
   const gl::Dataset data = gl::read_csv_dataset(dataset_path);
   for (const auto& c : data.class_names) {
@@ -111,15 +159,12 @@ int evaluate(const std::vector<std::string>& args) {
     if (std::find(known.begin(), known.end(), c) == known.end())
       throw std::runtime_error(dataset_path + ": class '" + c + "' is not a category the simulator can place");
   }
-  std::fprintf(stderr, "[evaluate] training the GP and the SVM on %zu views of %d classes from %s\n", data.size(),
-               data.num_classes(), dataset_path.c_str());
+  std::fprintf(stderr, "[evaluate] %zu views of %d classes from %s\n", data.size(), data.num_classes(),
+               dataset_path.c_str());
   auto gp_model = std::make_shared<gl::GpClassifierModel>();
-  gp_model->fit(data);
   auto svm_model = std::make_shared<gl::SvmClassifier>();
   const bool need_svm = std::find(policies.begin(), policies.end(), "svm") != policies.end();
-  if (need_svm) svm_model->fit(data);
-  std::fprintf(stderr, "[evaluate] GP: %s\n", gp_model->fit_summary().c_str());
-  if (need_svm) std::fprintf(stderr, "[evaluate] SVM: %s\n", svm_model->fit_summary().c_str());
+  train_models(data, *gp_model, need_svm ? svm_model.get() : nullptr);
   const auto sp = gp::parameters_from_file(params, "/table_segmenter", gp::declare_segmentation_parameters);
   const auto dp = gp::parameters_from_file(params, "/object_describer", gp::declare_description_parameters);
   const gp::Codebook codebook = gp::Codebook::load(codebook_path);
@@ -200,7 +245,7 @@ int evaluate(const std::vector<std::string>& args) {
         sessions_csv << r.world << "," << r.objects << "," << name << "," << r.correct << "," << r.wrong << ","
                      << r.left << "," << r.cycles.size() << "," << r.investigations << "," << r.accuracy() << "\n";
       if (!png_dir.empty() && w < 5)
-        write_session_png(r, png_dir + "/session_" + std::to_string(w) + "_" + name + ".png",
+        write_session_png(r, (std::filesystem::path(png_dir) / ("session_" + std::to_string(w) + "_" + name + ".png")).string(),
                           options.policy.confidence_threshold);
     }
     const double secs = std::chrono::duration<double>(Clock::now() - start).count();
@@ -246,8 +291,9 @@ int evaluate(const std::vector<std::string>& args) {
     char title[200];
     std::snprintf(title, sizeof title, "%d worlds of %d-%d objects, %d categories, threshold %.2f", worlds,
                   min_objects, max_objects, data.num_classes(), options.policy.confidence_threshold);
-    write_evaluation_png(scores, title, png_dir + "/evaluation.png");
-    std::printf("\npictures: %s/evaluation.png and the first sessions' session_*.png\n", png_dir.c_str());
+    const std::string evaluation_png = (std::filesystem::path(png_dir) / "evaluation.png").string();
+    write_evaluation_png(scores, title, evaluation_png);
+    std::printf("\npictures: %s and the first sessions' session_*.png\n", evaluation_png.c_str());
   }
   std::printf("\nper cycle (median ms, %s sessions):", policies.size() == 1 ? policies[0].c_str() : "gp_ipm");
   for (const auto& [stage, v] : stage_ms) std::printf(" %s %.1f", stage.c_str(), median(v));
@@ -258,7 +304,15 @@ int evaluate(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return gpipm::command_line::run_tool(argc, argv, "sort", kUsage, [](const std::vector<std::string>& args) {
+  return gpipm::command_line::run_tool(argc, argv, "sort", kUsage.c_str(), [](const std::vector<std::string>& args) {
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (args[0] != "--operator" && gpipm::command_line::wants_help(rest)) {
+      if (args[0] == "evaluate") std::cout << evaluate_usage();
+      else if (args[0] == "report") std::cout << kReportUsage;
+      else if (args[0] == "compare") std::cout << kCompareUsage;
+      else throw UsageError("unknown verb '" + args[0] + "'");
+      return 0;
+    }
     if (args[0] == "--operator") {
       if (args.size() < 2 || args[1] != "tty")
         throw UsageError("--operator expects 'tty', got '" + (args.size() < 2 ? std::string() : args[1]) + "'");

@@ -46,12 +46,18 @@ const char* kUsage =
     "  answer y or Enter when done, n REASON if you cannot, s to skip, q to quit. The answer is published as the\n"
     "  ActionResult on --result (default /sim/result). With --forward, an action you accept is sent on to an arm\n"
     "  on that topic and the arm's result on --forward-result is relayed to --result. --domain: the DDS domain\n"
-    "  (default GPIPM_DOMAIN_ID, else ROS_DOMAIN_ID, else 0). EOF on stdin, q or Ctrl-C end it.\n";
+    "  (default GPIPM_DOMAIN_ID, else ROS_DOMAIN_ID, else 0). EOF on stdin, q or Ctrl-C end it; so does the end of\n"
+    "  the session: the coordinator's publisher of --action gone for 5 s after it was there.\n";
 
 // How long a quitting operator still relays results of actions the arm is executing.
 constexpr auto kArmDrain = 5s;
 // How long to wait for a reader to match before a result or a forwarded action is written.
 constexpr auto kMatchWait = 2s;
+// How long the coordinator's action publisher must be gone before the session counts as ended (a restarted
+// coordinator comes back sooner). Checked every kPeerCheck: DDS's match count is read, not listened to, so that
+// nothing reaches into the operator from DDS's threads while it is destroyed.
+constexpr auto kSessionGone = 5s;
+constexpr auto kPeerCheck = 250ms;
 
 struct TtyOptions {
   std::string action_topic = "/sim/action";
@@ -211,8 +217,12 @@ class TtyOperator {
     while (!stop) {
       take_inbox();
       ask_next();
+      if (session_ended()) {
+        say("\noperator: nothing publishes on " + action_sub_->topic_name() + " any more: the session has ended\n");
+        break;
+      }
       pollfd fds[3] = {{wake_.read_fd(), POLLIN, 0}, {signals.read_fd(), POLLIN, 0}, {input.fd(), POLLIN, 0}};
-      if (::poll(fds, 3, -1) < 0) {
+      if (::poll(fds, 3, static_cast<int>(kPeerCheck.count())) < 0) {
         if (errno == EINTR) continue;
         throw std::runtime_error(std::string("tty operator: poll failed: ") + std::strerror(errno));
       }
@@ -245,6 +255,18 @@ class TtyOperator {
     State state = State::queued;
     msg::ActionResult result;  // once answered
   };
+
+  // True once the coordinator, seen publishing actions, has been gone for kSessionGone.
+  bool session_ended() {
+    if (action_sub_->remote_publisher_count() > 0) {
+      coordinator_seen_ = true;
+      gone_since_.reset();
+      return false;
+    }
+    if (!coordinator_seen_) return false;
+    if (!gone_since_) gone_since_ = std::chrono::steady_clock::now();
+    return std::chrono::steady_clock::now() - *gone_since_ >= kSessionGone;
+  }
 
   void take_inbox() {
     std::deque<std::shared_ptr<const msg::SortingAction>> actions;
@@ -437,6 +459,8 @@ class TtyOperator {
   std::map<std::uint64_t, Record> records_;
   std::deque<std::uint64_t> queue_;  // ids waiting to be asked; the front is being asked when asking_
   bool asking_ = false;
+  bool coordinator_seen_ = false;
+  std::optional<std::chrono::steady_clock::time_point> gone_since_;
   const bool stdin_is_terminal_ = ::isatty(STDIN_FILENO) == 1;
   std::size_t received_ = 0, done_ = 0, refused_ = 0;
   std::size_t forwarded_ = 0, arm_succeeded_ = 0, arm_failed_ = 0;

@@ -1,0 +1,82 @@
+// `gpipm sort` as a newcomer runs it, as a real process: every verb has --help, output folders are made (or
+// refused) before any training, and the SVM's training says that it trains and how long it took.
+#include <gpipm/testing/command_run.hpp>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "gpipm_perception/codebook.hpp"
+#include "gpipm_perception/fpfh_features.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using gpipm::testing::CommandRun;
+
+CommandRun sort(const std::string& args) { return gpipm::testing::run_command_line(std::string(GPIPM_SORT_EXECUTABLE) + " " + args); }
+
+bool has(const std::string& text, const std::string& part) { return gpipm::testing::contains(text, part); }
+
+class SortCommand : public ::testing::Test {
+ protected:
+  std::string path(const std::string& name) const { return dir_.path(name); }
+
+  // A codebook of 8 words and 40 codes of two simulator categories: enough to train on, nothing to learn from.
+  void write_small_data() {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    Eigen::MatrixXf centres(8, gpipm_perception::kFpfhBins);
+    for (Eigen::Index i = 0; i < centres.size(); ++i) centres(i) = u(rng);
+    gpipm_perception::Codebook(centres).save(path("codebook.txt"));
+    std::ofstream csv(path("views.csv"));
+    for (int w = 0; w < 8; ++w) csv << "w" << w << ",";
+    csv << "label,group\n";
+    for (int i = 0; i < 40; ++i) {
+      for (int w = 0; w < 8; ++w) csv << u(rng) + (i % 2) * (w % 2) << ",";
+      csv << (i % 2 ? "can" : "box") << "," << (i % 2 ? "can_" : "box_") << i % 4 << "\n";
+    }
+  }
+
+  gpipm::testing::TempFolder dir_{"gpipm_sort_command"};
+};
+
+TEST_F(SortCommand, EveryVerbHasHelp) {
+  for (const std::string verb : {"evaluate", "report", "compare"})
+    for (const std::string flag : {"--help", "-h"}) {
+      const CommandRun r = sort(verb + " " + flag);
+      EXPECT_EQ(r.code, 0) << verb << " " << flag << ": " << r.output;
+      EXPECT_TRUE(has(r.output, "usage: gpipm sort " + verb)) << r.output;
+      EXPECT_TRUE(has(r.output, "Defaults:")) << r.output;
+    }
+  EXPECT_EQ(sort("--operator tty --help").code, 0);
+}
+
+TEST_F(SortCommand, OutputFoldersAreRefusedBeforeTheTraining) {
+  write_small_data();
+  for (const std::string option : {"--png-dir", "-o"}) {
+    const CommandRun r = sort("evaluate --dataset " + path("views.csv") + " --codebook " + path("codebook.txt") + " " +
+                       option + " " + path("a_file/x"));
+    EXPECT_EQ(r.code, 1) << option << ": " << r.output;
+    EXPECT_TRUE(has(r.output, path("a_file/x"))) << option << ": " << r.output;
+    EXPECT_FALSE(has(r.output, "training")) << option << " refused only after the training:\n" << r.output;
+  }
+}
+
+TEST_F(SortCommand, EvaluateMakesItsFoldersAndSaysHowLongTheSvmTrained) {
+  write_small_data();
+  const CommandRun r = sort("evaluate --dataset " + path("views.csv") + " --codebook " + path("codebook.txt") +
+                     " --worlds 1 --min-objects 1 --max-objects 1 --max-cycles 1 --policies svm --png-dir " +
+                     path("pictures/new/") + " -o " + path("tables/sessions.csv"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("pictures/new/evaluation.png"))) << r.output;
+  EXPECT_TRUE(fs::exists(path("tables/sessions.csv"))) << r.output;
+  EXPECT_TRUE(has(r.output, "training the SVM")) << r.output;
+  EXPECT_TRUE(has(r.output, "SVM (grid search over C and gamma) trained in")) << r.output;
+  EXPECT_FALSE(has(r.output, "//")) << "paths joined with a doubled slash:\n" << r.output;
+}
+
+}  // namespace
