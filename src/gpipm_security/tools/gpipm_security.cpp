@@ -15,7 +15,9 @@ constexpr const char* kUsage =
     "  create makes KEYSTORE's CA and signed governance when it has none (an existing CA is kept), then one\n"
     "  enclave per ENCLAVE: a key, a certificate from the CA, and permissions signed by the CA. An enclave named\n"
     "  again is replaced. Without --publish/--subscribe an enclave may use every topic and service; with either,\n"
-    "  exactly the topics listed (names or patterns with * ? [...], e.g. /perception/*).\n"
+    "  exactly the topics listed (names or patterns with * ? [...], e.g. /perception/*). Defaults: --days 3650\n"
+    "  (how long the CA and the certificates are valid), every topic.\n"
+    "  list prints the enclaves of KEYSTORE, one a line.\n"
     "  The launcher runs each container and node as the enclave of its name and itself as 'launcher':\n"
     "    gpipm launch FILE ... with GPIPM_SECURITY_KEYSTORE=KEYSTORE (or the launch file's set_env).\n"
     "  One process by hand: GPIPM_SECURITY_KEYSTORE=KEYSTORE GPIPM_SECURITY_ENCLAVE=NAME gpipm topic echo ...\n";
@@ -84,6 +86,11 @@ int main(int argc, char** argv) {
   }
   try {
     const std::vector<std::string> rest(words.begin() + 1, words.end());
+    for (const auto& w : rest)
+      if (w == "--help" || w == "-h") {  // every command's help is the one usage: it is short
+        std::cout << kUsage;
+        return 0;
+      }
     if (words[0] == "create") return create(rest);
     if (words[0] == "list") return list(rest);
     std::cerr << "gpipm security: unknown command '" << words[0] << "'\n" << kUsage;
