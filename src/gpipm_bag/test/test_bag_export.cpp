@@ -144,6 +144,12 @@ print("ok")
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("topic '/missing' is not in"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("/rows"), std::string::npos) << r.err;
+  EXPECT_NE(read_file(jsonl).find("plain"), std::string::npos) << "a failed export spoilt the earlier complete file";
+  const fs::path never = dir.path() / "missing.csv";
+  r = run_export({bag, "--topic", "/missing", "--format", "csv", "-o", never.string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_FALSE(fs::exists(never)) << "a failed export left " << never << " behind";
+  EXPECT_FALSE(fs::exists(never.string() + ".partial"));
 }
 
 TEST(BagExport, BadPayloadAndBadSchemaAreReportedWithTheMessage) {
@@ -169,6 +175,7 @@ TEST(BagExport, BadPayloadAndBadSchemaAreReportedWithTheMessage) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("/rows message 1 (log_time 20)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("list: sequence length 1000"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "the export failed at message 1 but left a cut-off file";
   r = run_export({bag, "--topic", "/broken", "--format", "csv", "-o", out});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("line 1:35"), std::string::npos) << r.err;

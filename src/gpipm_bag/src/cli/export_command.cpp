@@ -137,11 +137,20 @@ int run_export_command(const std::vector<std::string>& args) {
       } else {
         std::error_code ec;
         std::filesystem::create_directories(std::filesystem::absolute(path).parent_path(), ec);
-        std::ofstream out(path, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error("cannot create " + path);
-        summary = export_topic(reader, options, out);
-        out.close();
-        if (!out) throw std::runtime_error("cannot write " + path);
+        // Written under a temporary name and renamed once complete: a failed export leaves no file (an empty
+        // or cut-off one would look like a result), and an earlier complete one stays as it was.
+        const std::string partial = path + ".partial";
+        try {
+          std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+          if (!out) throw std::runtime_error("cannot create " + path);
+          summary = export_topic(reader, options, out);
+          out.close();
+          if (!out) throw std::runtime_error("cannot write " + path);
+          std::filesystem::rename(partial, path);
+        } catch (...) {
+          std::filesystem::remove(partial, ec);
+          throw;
+        }
       }
       if (printed) std::fprintf(stderr, "\n");
       printed = false;
