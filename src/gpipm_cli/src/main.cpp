@@ -31,7 +31,9 @@ const std::vector<Command>& commands() {
        "  Without CONTAINER, every container found on the network.",
        component_list},
       {"component types", "components installed (the index)",
-       "usage: gpipm component types [PACKAGE]", component_types},
+       "usage: gpipm component types [-v] [--markdown] [PACKAGE ...]\n"
+       "  -v: each component's parameters (name, type, default, range, description) from its declaration file\n"
+       "  --markdown: the same as tables (docs/parameters.md is this output)", component_types},
       {"component load", "load a component into a running container",
        "usage: gpipm component load CONTAINER PACKAGE PLUGIN [-n NAME] [--namespace NS] [-r FROM:=TO ...]\n"
        "                            [-p NAME:=VALUE ...] [--params-file FILE ...] [--timeout SECONDS]",
@@ -56,6 +58,21 @@ const std::vector<Command>& commands() {
        param_set},
   };
   return table;
+}
+
+// What the verbs of the workspace's other packages do, for the overview; a verb installed by a package not listed
+// here is shown by its executable's path.
+const std::map<std::string, std::string>& delegated_summaries() {
+  static const std::map<std::string, std::string> summaries = {
+      {"bag", "record, play, inspect, export and recover MCAP recordings"},
+      {"calibrate", "camera intrinsics, stereo and hand-eye calibration"},
+      {"learn", "train, predict and evaluate classifiers on descriptor CSV files"},
+      {"security", "make and list DDS Security keystores (CA, governance, enclaves)"},
+      {"segment", "segment point clouds into the table and objects; learn a codebook"},
+      {"sim", "render simulated worlds; make descriptor data sets from simulated views"},
+      {"sort", "evaluate sorting policies; report and compare recorded sessions; be the operator"},
+  };
+  return summaries;
 }
 
 // verb -> executable, for every gpipm-<verb> installed by some package (earlier prefixes win).
@@ -86,8 +103,11 @@ int main(int argc, char** argv) {
   auto print_overview = [] {
     std::cout << "usage: gpipm COMMAND [ARGS]  (gpipm COMMAND --help for details)\n\ncommands:\n";
     for (const auto& c : commands()) std::cout << "  " << c.name << std::string(20 - std::min<size_t>(19, c.name.size()), ' ') << c.summary << "\n";
-    for (const auto& [verb, path] : external_verbs())
-      std::cout << "  " << verb << std::string(20 - std::min<size_t>(19, verb.size()), ' ') << "(" << path << ")\n";
+    for (const auto& [verb, path] : external_verbs()) {
+      const auto known = delegated_summaries().find(verb);
+      std::cout << "  " << verb << std::string(20 - std::min<size_t>(19, verb.size()), ' ')
+                << (known != delegated_summaries().end() ? known->second : "(" + path + ")") << "\n";
+    }
   };
   if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
     print_overview();
