@@ -61,7 +61,7 @@ if(BUILD_TESTING)
     target_compile_definitions(${name} PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
   endfunction()
   foreach(t IN ITEMS test_launch_system test_component_cli test_discovery_scale test_learning_system
-                 test_perception_system)
+                 test_perception_system test_help_system)
     gpipm_system_test(${t} TIMEOUT 300)
   endforeach()
   # The simulation's components driven over DDS.
