@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -65,4 +66,21 @@ TEST(Help, EveryVerbAndSubcommandHasHelp) {
     const CommandResult usage = run_command({gpipm_exe(), command, "--help"}, 30s);
     for (const std::string& sub : subcommands(command, usage.output)) expect_help({command, sub});
   }
+}
+
+// A directory given where a command expects a file is called a directory, whichever command reads it.
+TEST(BadInput, ADirectoryGivenForAFileIsNamedAsSuch) {
+  const std::string dir = ::testing::TempDir() + "gpipm_dir_for_file";
+  std::filesystem::create_directories(dir);
+  const std::vector<std::vector<std::string>> commands = {
+      {"learn", "predict", dir, dir}, {"segment", dir}, {"launch", dir}, {"bag", "info", dir},
+      {"calibrate", "intrinsic", dir, "-o", dir + "/x.yaml"}, {"sort", "report", dir}};
+  for (auto args : commands) {
+    args.insert(args.begin(), gpipm_exe());
+    const auto r = run_command(args, 30s);
+    EXPECT_NE(r.exit_code, 0) << args[1] << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, dir) && contains(r.output, "is a directory"))
+        << args[1] << " " << args[2] << ": " << r.output;
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -33,6 +33,8 @@ HandEyeObservations detect_handeye_observations(const HandEyeDataset& dataset) {
   for (const auto& view : dataset.views) {
     if (!std::filesystem::exists(view.image_path))
       throw CalibrationError(view.image_path + ": image of view " + view.name + " does not exist");
+    if (std::filesystem::is_directory(view.image_path))
+      throw CalibrationError(view.image_path + ": image of view " + view.name + " is a directory, not an image");
     const cv::Mat image = cv::imread(view.image_path, cv::IMREAD_GRAYSCALE);
     if (image.empty()) throw CalibrationError(view.image_path + ": cannot decode image");
     if (image.size() != dataset.camera.image_size())

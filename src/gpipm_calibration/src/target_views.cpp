@@ -14,6 +14,7 @@ TargetViews detect_target_views(const std::vector<std::string>& image_paths, con
   TargetViews result;
   for (const auto& path : image_paths) {
     if (!std::filesystem::exists(path)) throw CalibrationError(path + ": image file does not exist");
+    if (std::filesystem::is_directory(path)) throw CalibrationError(path + ": is a directory, not an image");
     const cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
     if (image.empty()) throw CalibrationError(path + ": cannot decode image");
     auto points = detect_target_in_file(image, target, path);  // before the size check: a 1x1 file is the culprit

@@ -714,6 +714,8 @@ void Loader::load(const std::string& display, const std::string& absolute,
   scope.path = display;
   scope.absolute = absolute;
 
+  std::error_code ec;
+  if (std::filesystem::is_directory(display, ec)) throw LaunchError(display, 1, 1, "is a directory, not a launch file");
   std::ifstream in(display, std::ios::binary);
   if (!in) {
     const int error = errno;

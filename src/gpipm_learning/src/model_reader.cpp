@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 namespace gpipm_learning::detail {
@@ -24,6 +25,7 @@ std::string format_double(double v) {
 }
 
 ModelReader::ModelReader(const std::string& path) : path_(path), in_(path) {
+  if (std::filesystem::is_directory(path)) throw FileFormatError(path + ": is a directory, not a model file");
   if (!in_) throw FileFormatError(path + ": cannot open model file");
 }
 
