@@ -48,7 +48,7 @@ class DeclarationFileReader {
     ComponentParameters out;
     out.file = path_;
     for (auto it = root.begin(); it != root.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
+      const std::string key = key_of(it->first);
       if (key == "class") {
         out.class_name = scalar(it->second, key);
       } else if (key == "node_name") {
@@ -56,7 +56,7 @@ class DeclarationFileReader {
       } else if (key == "parameters") {
         if (!it->second.IsMap() && !it->second.IsNull()) fail(line(it->second), "'parameters' must be a map");
         for (auto p = it->second.begin(); p != it->second.end(); ++p)
-          out.parameters.push_back(parameter(p->first.as<std::string>(), p->second));
+          out.parameters.push_back(parameter(key_of(p->first), p->second));
       } else {
         fail(line(it->first), "unknown key '" + key + "' (expected class, node_name, parameters)");
       }
@@ -71,7 +71,7 @@ class DeclarationFileReader {
     p.line = line(node);
     if (!node.IsMap()) fail(p.line, "parameter '" + name + "' must be a map {type, default, description}");
     for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
+      const std::string key = key_of(it->first);
       const YAML::Node value = it->second;
       try {
         if (key == "type") {
@@ -112,6 +112,11 @@ class DeclarationFileReader {
     if (node.IsNull()) return "";
     if (!node.IsScalar()) fail(line(node), "'" + key + "' must be a string");
     return node.Scalar();
+  }
+  // YAML allows maps and lists as keys ("? a: b"); as<std::string> would throw yaml-cpp's conversion error.
+  std::string key_of(const YAML::Node& key) {
+    if (!key.IsScalar()) fail(line(key), "a key must be a plain name, not a map or a list");
+    return key.Scalar();
   }
   static int line(const YAML::Node& node) { return node.Mark().is_null() ? 0 : node.Mark().line + 1; }
   [[noreturn]] void fail(int line, const std::string& message) {

@@ -125,3 +125,18 @@ TEST(ComponentParameters, MalformedFilesAreRefusedNamingFileAndLine) {
     EXPECT_NE(message.find(expected), std::string::npos) << message;
   }
 }
+
+// Found by bench/fuzz (component_parameters): a map or list used as a key ("? a: b") escaped as yaml-cpp's
+// conversion error instead of a ComponentError naming the file and line.
+TEST(ComponentParameters, KeysThatAreNotNamesAreRefusedNamingFileAndLine) {
+  for (const char* text : {"? {class: a}\n: x\n", "class: a::B\nparameters:\n  ? [x, y]\n  : {type: double}\n",
+                           "class: a::B\nparameters:\n  x:\n    ? description: d\n    type: double\n"}) {
+    DeclarationFile file(text);
+    try {
+      load_component_parameters(file.path());
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ComponentError& e) {
+      EXPECT_NE(std::string(e.what()).find(file.path() + ":"), std::string::npos) << e.what();
+    }
+  }
+}
