@@ -1,0 +1,3 @@
+/sensor:
+  ros__parameters:
+    rate: [1, fast]
