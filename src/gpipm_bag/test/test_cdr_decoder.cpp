@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -481,3 +482,24 @@ TEST(CdrDecoderOfGpipmMessages, FiveMegabyteCloudDecodesAsOneByteSpan) {
 }
 
 #endif  // GPIPM_BAG_HAVE_INTERFACES
+
+// Recorded reals read as integers saturate instead of a cast that is undefined for NaN and huge values (found by
+// bench/fuzz cdr_decoder under UBSan).
+TEST(CdrDecoder, RealsReadAsIntegersSaturate) {
+  const double values[] = {std::nan(""), 1e300, -1e300, -2.5, 7.9};
+  DecodedValue block;
+  block.kind = DecodedValue::Kind::numbers;
+  block.element = PrimitiveKind::float64;
+  block.data = reinterpret_cast<const std::uint8_t*>(values);
+  block.count = 5;
+  EXPECT_EQ(block.number_as_int64(0), 0);
+  EXPECT_EQ(block.number_as_int64(1), std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(block.number_as_int64(2), std::numeric_limits<std::int64_t>::lowest());
+  EXPECT_EQ(block.number_as_int64(3), -2);
+  EXPECT_EQ(block.number_as_uint64(2), 0u);
+  EXPECT_EQ(block.number_as_uint64(4), 7u);
+  DecodedValue real;
+  real.kind = DecodedValue::Kind::real;
+  real.real = std::nan("");
+  EXPECT_EQ(real.as_int64(), 0);
+}

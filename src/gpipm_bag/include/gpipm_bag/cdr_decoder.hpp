@@ -68,7 +68,7 @@ struct DecodedValue {
 
   // The member with that name (structure), or nullptr.
   const DecodedValue* field(std::string_view name) const;
-  // Element i of a numbers / bytes block in host byte order.
+  // Element i of a numbers / bytes block in host byte order. A real read as an integer saturates (NaN: 0).
   double number_as_double(std::size_t i) const;
   std::int64_t number_as_int64(std::size_t i) const;
   std::uint64_t number_as_uint64(std::size_t i) const;

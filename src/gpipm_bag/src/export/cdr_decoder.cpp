@@ -1,5 +1,6 @@
 #include "gpipm_bag/cdr_decoder.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -483,6 +484,20 @@ double DecodedValue::number_as_double(std::size_t i) const {
   }
 }
 
+namespace {
+
+// A real as an integer type: NaN is 0, values beyond the type's range are its end (a plain cast is undefined
+// there, and recorded floats may be anything).
+template <class Int>
+Int saturated(double x) {
+  if (std::isnan(x)) return 0;
+  if (x <= static_cast<double>(std::numeric_limits<Int>::lowest())) return std::numeric_limits<Int>::lowest();
+  if (x >= static_cast<double>(std::numeric_limits<Int>::max())) return std::numeric_limits<Int>::max();
+  return static_cast<Int>(x);
+}
+
+}  // namespace
+
 std::int64_t DecodedValue::number_as_int64(std::size_t i) const {
   const std::uint8_t* p = data + i * primitive_size(element);
   switch (element) {
@@ -491,7 +506,7 @@ std::int64_t DecodedValue::number_as_int64(std::size_t i) const {
     case PrimitiveKind::int32: return load<std::int32_t>(p, swap_bytes);
     case PrimitiveKind::int64: return load<std::int64_t>(p, swap_bytes);
     case PrimitiveKind::float32:
-    case PrimitiveKind::float64: return static_cast<std::int64_t>(number_as_double(i));
+    case PrimitiveKind::float64: return saturated<std::int64_t>(number_as_double(i));
     default: return static_cast<std::int64_t>(number_as_uint64(i));
   }
 }
@@ -507,7 +522,7 @@ std::uint64_t DecodedValue::number_as_uint64(std::size_t i) const {
     case PrimitiveKind::uint32: return load<std::uint32_t>(p, swap_bytes);
     case PrimitiveKind::uint64: return load<std::uint64_t>(p, swap_bytes);
     case PrimitiveKind::float32:
-    case PrimitiveKind::float64: return static_cast<std::uint64_t>(number_as_double(i));
+    case PrimitiveKind::float64: return saturated<std::uint64_t>(number_as_double(i));
     default: return static_cast<std::uint64_t>(number_as_int64(i));
   }
 }
@@ -529,7 +544,7 @@ std::int64_t DecodedValue::as_int64() const {
     case Kind::signed_integer:
     case Kind::enumerator: return signed_integer;
     case Kind::unsigned_integer: return static_cast<std::int64_t>(unsigned_integer);
-    case Kind::real: return static_cast<std::int64_t>(real);
+    case Kind::real: return saturated<std::int64_t>(real);
     default: return 0;
   }
 }

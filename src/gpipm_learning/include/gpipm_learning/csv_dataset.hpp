@@ -27,7 +27,8 @@ bool is_unlabelled(const CsvDatasetOptions& options);
 //    the others are features; labels may be numbers or words, class names are the distinct label values
 //    (numbers in ascending numeric order, words in order of first appearance);
 //  - no header (every field numeric): the last column is the label, as in the previous layout.
-// Throws FileFormatError naming the file, line and column on any unreadable, missing or non-finite value.
+// Throws FileFormatError naming the file, line and column on any unreadable, missing or non-finite value, and
+// DataError naming the file when it holds no examples (a header alone).
 Dataset read_csv_dataset(const std::string& path, const CsvDatasetOptions& options = {});
 
 }  // namespace gpipm_learning
