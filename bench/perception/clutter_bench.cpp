@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
   }
   try {
     const SegmentationParameters ours =
-        parameters_from_file(params, "/table_segmenter", declare_segmentation_parameters);
+        parameters_from_file(params, "/table_segmenter", declare_table_segmenter_parameters);
     SegmentationParameters thesis = ours;
     thesis.surface_edges = false;
     thesis.convexity_split = false;

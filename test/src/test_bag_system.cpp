@@ -271,10 +271,11 @@ TEST(BagSystem, PlayGivesTypedSubscribersTheRecordedBytes) {
   ::rmdir(pcd_dir.c_str());
   std::remove(rows.c_str());
 
-  // From an offset: the first second of a ~1 s recording is skipped, so few or none are left.
+  // A start past the end of a ~1 s recording selects nothing: said, with the recording's time range, and an error.
   const CommandResult late = run_command({gpipm_exe(), "bag", "play", out, "--start", "100"}, 30s);
-  EXPECT_EQ(late.exit_code, 0) << late.output;
-  EXPECT_TRUE(contains(late.output, " 0 messages published")) << late.output;
+  EXPECT_NE(late.exit_code, 0) << late.output;
+  EXPECT_TRUE(contains(late.output, "past the end of the recording")) << late.output;
+  EXPECT_TRUE(contains(late.output, out)) << late.output;
   std::remove(out.c_str());
   std::remove(received.c_str());
   std::remove(clock_received.c_str());

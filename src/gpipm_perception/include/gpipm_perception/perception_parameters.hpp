@@ -18,6 +18,10 @@ namespace gpipm_perception {
 SegmentationParameters declare_segmentation_parameters(gpipm::ParameterStore& store);
 // The frame the workspace box is given in ("" = the cloud's own frame).
 std::string declare_workspace_frame(gpipm::ParameterStore& store);
+// Everything the TableSegmenter component declares (the algorithm's parameters and its workspace frame), for a
+// tool that reads the component's section of a params file: a key the component has is accepted, though the
+// tool does not use the frame; any other key is an error.
+SegmentationParameters declare_table_segmenter_parameters(gpipm::ParameterStore& store);
 
 struct DescriptionParameters {
   FpfhParameters fpfh;

@@ -116,7 +116,7 @@ void write_labels(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const TableSe
 }
 
 int segment_scenes(const Options& o) {
-  const SegmentationParameters sp = parameters_of(o, "/table_segmenter", declare_segmentation_parameters);
+  const SegmentationParameters sp = parameters_of(o, "/table_segmenter", declare_table_segmenter_parameters);
   std::optional<DescriptionParameters> dp;
   std::optional<Codebook> codebook;
   std::optional<FpfhFeatures> features;
@@ -196,7 +196,7 @@ int segment_scenes(const Options& o) {
 }
 
 int learn_codebook(const Options& o) {
-  const SegmentationParameters sp = parameters_of(o, "/table_segmenter", declare_segmentation_parameters);
+  const SegmentationParameters sp = parameters_of(o, "/table_segmenter", declare_table_segmenter_parameters);
   const DescriptionParameters dp = parameters_of(o, "/object_describer", declare_description_parameters);
   const TableSegmenter segmenter(sp);
   const FpfhFeatures features(dp.fpfh);

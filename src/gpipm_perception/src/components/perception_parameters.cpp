@@ -112,6 +112,12 @@ std::string declare_workspace_frame(gpipm::ParameterStore& s) {
               "frame of the workspace box, looked up on /tf for each cloud; empty: the cloud's own frame");
 }
 
+SegmentationParameters declare_table_segmenter_parameters(gpipm::ParameterStore& s) {
+  SegmentationParameters p = declare_segmentation_parameters(s);
+  (void)declare_workspace_frame(s);
+  return p;
+}
+
 Pooling parse_pooling(const std::string& name) {
   if (name == "max") return Pooling::max;
   if (name == "sum") return Pooling::sum;

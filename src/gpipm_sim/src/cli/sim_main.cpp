@@ -169,7 +169,7 @@ int dataset(const Options& o) {
   gpipm::command_line::prepare_output_file("-o", o.output);
   if (!o.save_codebook.empty()) gpipm::command_line::prepare_output_file("--save-codebook", o.save_codebook);
   if (!o.png_dir.empty()) gpipm::command_line::prepare_output_dir("--png-dir", o.png_dir);
-  const auto sp = gp::parameters_from_file(o.params, "/table_segmenter", gp::declare_segmentation_parameters);
+  const auto sp = gp::parameters_from_file(o.params, "/table_segmenter", gp::declare_table_segmenter_parameters);
   const auto dp = gp::parameters_from_file(o.params, "/object_describer", gp::declare_description_parameters);
   const gp::TableSegmenter segmenter(sp);
   const gp::FpfhFeatures features(dp.fpfh);

@@ -165,7 +165,7 @@ int evaluate(const std::vector<std::string>& args) {
   auto svm_model = std::make_shared<gl::SvmClassifier>();
   const bool need_svm = std::find(policies.begin(), policies.end(), "svm") != policies.end();
   train_models(data, *gp_model, need_svm ? svm_model.get() : nullptr);
-  const auto sp = gp::parameters_from_file(params, "/table_segmenter", gp::declare_segmentation_parameters);
+  const auto sp = gp::parameters_from_file(params, "/table_segmenter", gp::declare_table_segmenter_parameters);
   const auto dp = gp::parameters_from_file(params, "/object_describer", gp::declare_description_parameters);
   const gp::Codebook codebook = gp::Codebook::load(codebook_path);
   const Recogniser with_gp(sp, dp, codebook, gp_model);
