@@ -44,12 +44,5 @@ endif()
 
 # `gpipm security` as a process: every command has --help.
 if(BUILD_TESTING)
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
-  add_executable(test_security_command test/test_security_command.cpp)
-  target_link_libraries(test_security_command PRIVATE GTest::gtest_main)
-  target_include_directories(test_security_command PRIVATE $<TARGET_PROPERTY:gpipm_runtime::gpipm_runtime,INTERFACE_INCLUDE_DIRECTORIES>)  # gpipm/testing/command_run.hpp
-  target_compile_definitions(test_security_command PRIVATE GPIPM_SECURITY_EXE="$<TARGET_FILE:gpipm-security>")
-  add_dependencies(test_security_command gpipm-security)
-  gtest_discover_tests(test_security_command DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+  gpipm_add_command_test(test_security_command gpipm-security GPIPM_SECURITY_EXE TIMEOUT 60)
 endif()

@@ -99,10 +99,5 @@ endif()
 
 # `gpipm sim` as a process: --help per verb, output folders made before the work, a true view count.
 if(BUILD_TESTING)
-  add_executable(test_sim_command test/test_sim_command.cpp)
-  target_link_libraries(test_sim_command PRIVATE GTest::gtest_main)
-  target_include_directories(test_sim_command PRIVATE $<TARGET_PROPERTY:gpipm_runtime::gpipm_runtime,INTERFACE_INCLUDE_DIRECTORIES>)  # gpipm/testing/command_run.hpp
-  target_compile_definitions(test_sim_command PRIVATE GPIPM_SIM_EXE="$<TARGET_FILE:gpipm-sim>")
-  add_dependencies(test_sim_command gpipm-sim)
-  gtest_discover_tests(test_sim_command DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gpipm_add_command_test(test_sim_command gpipm-sim GPIPM_SIM_EXE)
 endif()

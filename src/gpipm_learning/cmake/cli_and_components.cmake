@@ -23,10 +23,5 @@ if(BUILD_TESTING)
     GPIPM_LEARNING_COMPONENTS_LIBRARY="$<TARGET_FILE:gpipm_learning_components>")
   add_dependencies(test_object_classifier gpipm_learning_components)
   # `gpipm learn` as a process: unlabelled data, messages naming both files, output folders made before the work.
-  add_executable(test_learn_command test/test_learn_command.cpp)
-  target_link_libraries(test_learn_command PRIVATE GTest::gtest_main)
-  target_include_directories(test_learn_command PRIVATE $<TARGET_PROPERTY:gpipm_runtime::gpipm_runtime,INTERFACE_INCLUDE_DIRECTORIES>)  # gpipm/testing/command_run.hpp
-  target_compile_definitions(test_learn_command PRIVATE GPIPM_LEARN_EXE="$<TARGET_FILE:gpipm-learn>")
-  add_dependencies(test_learn_command gpipm-learn)
-  gtest_discover_tests(test_learn_command DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gpipm_add_command_test(test_learn_command gpipm-learn GPIPM_LEARN_EXE)
 endif()

@@ -65,6 +65,25 @@ extern \"C\" __attribute__((visibility(\"default\"))) const gpipm_component_tabl
   endforeach()
 endfunction()
 
+# gpipm_add_command_test(<name> <command target> <DEFINE> [LIBS <libs...>] [TIMEOUT s])
+# test/<name>.cpp as a GoogleTest executable that runs the package's command as a process: <DEFINE> is the
+# command's path; gpipm/testing/command_run.hpp (header only) runs it and collects its output.
+function(gpipm_add_command_test name command define)
+  cmake_parse_arguments(T "" "TIMEOUT" "LIBS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(${name} test/${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE
+    $<TARGET_PROPERTY:gpipm_runtime::gpipm_runtime,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_definitions(${name} PRIVATE ${define}="$<TARGET_FILE:${command}>")
+  add_dependencies(${name} ${command})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${T_TIMEOUT})
+endfunction()
+
 # gpipm_add_gtest(<name> <sources...> [LIBS <libs...>] [TIMEOUT s])
 # A GoogleTest executable run as one ctest test in its own DDS domain, so parallel tests never see each other.
 # Domain ids come from a per-package base (GPIPM_TEST_DOMAIN_BASE, default 100) plus a counter.
