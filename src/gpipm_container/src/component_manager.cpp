@@ -60,63 +60,76 @@ void check_requested_parameters(const ComponentParameters& declared, const ci::L
   if (!problems.empty()) throw std::invalid_argument(joined_lines(problems));
 }
 
+// The node options a load request asks for: its remaps, name, parameters (with the sources gpipm's launcher
+// sends) and log level. Throws std::invalid_argument for an extra argument this container does not support.
+NodeOptions node_options_for(const ci::LoadNode::Request& rq, std::shared_ptr<Context> context) {
+  std::vector<std::string> parameter_sources, parameter_files;
+  // What ROS 2 launch and `ros2 component load` may pass (rclcpp's container knows these), and gpipm's own.
+  for (const auto& extra : rq.extra_arguments) {
+    const ParameterValue v = from_msg(extra.value);
+    if (extra.name == kParameterSourcesArgument) {
+      parameter_sources = string_array(v, extra.name);
+    } else if (extra.name == kParameterFilesArgument) {
+      parameter_files = string_array(v, extra.name);
+    } else if (extra.name == "use_intra_process_comms" || extra.name == "forward_global_arguments" ||
+               extra.name == "enable_rosout") {
+      if (v.type() != ParameterType::Bool)
+        throw std::invalid_argument("extra argument '" + extra.name + "' must be a boolean, not " + v.to_string());
+      // Intra-process delivery is always on inside a container; a process has no global arguments to forward.
+      if (extra.name == "use_intra_process_comms" && !v.get<bool>())
+        throw std::invalid_argument("use_intra_process_comms: false is not supported; intra-process delivery is "
+                                    "always on inside a container");
+    } else {
+      throw std::invalid_argument("unknown extra argument '" + extra.name + "' = " + v.to_string() +
+                                  " (supported: use_intra_process_comms, forward_global_arguments, enable_rosout)");
+    }
+  }
+  if (parameter_sources.size() != rq.parameters.size() && !parameter_sources.empty())
+    throw std::invalid_argument("request has " + std::to_string(rq.parameters.size()) + " parameters but " +
+                                std::to_string(parameter_sources.size()) + " parameter sources");
+  NodeOptions options;
+  options.context = std::move(context);
+  options.remap_rules = rq.remap_rules;
+  if (!rq.node_name.empty()) options.remap_rules.push_back("__node:=" + rq.node_name);
+  if (!rq.node_namespace.empty()) options.remap_rules.push_back("__ns:=" + rq.node_namespace);
+  options.parameter_files = parameter_files;
+  for (size_t i = 0; i < rq.parameters.size(); ++i) {
+    const std::string source = parameter_sources.empty() ? "load request" : parameter_sources[i];
+    options.parameter_overrides.push_back({rq.parameters[i].name, from_msg(rq.parameters[i].value), source});
+  }
+  if (rq.log_level != 0) options.log_level = static_cast<LogLevel>(rq.log_level);
+  return options;
+}
+
+// Constructs the component, checked against its declaration file before (the request's parameters) and after
+// (what its code declared), and refused when a parameter it was given is one it does not declare.
+std::unique_ptr<Node> create_checked(ComponentLoader& loader, const ComponentInfo& info, const NodeOptions& options,
+                                     const ci::LoadNode::Request& rq) {
+  const std::optional<ComponentParameters> declared = find_component_parameters(info);
+  if (declared) check_requested_parameters(*declared, rq, options);
+  std::unique_ptr<Node> node = loader.create(info, options);
+  if (declared) {
+    // The file is the parameters' documentation and what launch --print checks: it must say what the code does.
+    const std::vector<std::string> drift = compare_declarations(*declared, node->parameters().list());
+    if (!drift.empty())
+      throw ComponentError(joined_lines(drift) + "\n(write the file anew with lib/gpipm_container/describe_component " +
+                           rq.plugin_name + ")");
+  }
+  // Parameters nobody declared are almost always typos: refuse the component rather than ignore them.
+  node->parameters().check_no_unused_overrides();
+  return node;
+}
+
 }  // namespace
 
 ci::LoadNode::Response ComponentManager::load(const ci::LoadNode::Request& rq) {
   ci::LoadNode::Response rp;
   const std::string what = "loading " + rq.plugin_name + " from package " + rq.package_name;
   try {
-    std::vector<std::string> parameter_sources, parameter_files;
-    // What ROS 2 launch and `ros2 component load` may pass (rclcpp's container knows these), and gpipm's own.
-    for (const auto& extra : rq.extra_arguments) {
-      const ParameterValue v = from_msg(extra.value);
-      if (extra.name == kParameterSourcesArgument) {
-        parameter_sources = string_array(v, extra.name);
-      } else if (extra.name == kParameterFilesArgument) {
-        parameter_files = string_array(v, extra.name);
-      } else if (extra.name == "use_intra_process_comms" || extra.name == "forward_global_arguments" ||
-                 extra.name == "enable_rosout") {
-        if (v.type() != ParameterType::Bool)
-          throw std::invalid_argument("extra argument '" + extra.name + "' must be a boolean, not " + v.to_string());
-        // Intra-process delivery is always on inside a container; a process has no global arguments to forward.
-        if (extra.name == "use_intra_process_comms" && !v.get<bool>())
-          throw std::invalid_argument("use_intra_process_comms: false is not supported; intra-process delivery is "
-                                      "always on inside a container");
-      } else {
-        throw std::invalid_argument("unknown extra argument '" + extra.name + "' = " + v.to_string() +
-                                    " (supported: use_intra_process_comms, forward_global_arguments, enable_rosout)");
-      }
-    }
-    if (parameter_sources.size() != rq.parameters.size() && !parameter_sources.empty())
-      throw std::invalid_argument("request has " + std::to_string(rq.parameters.size()) + " parameters but " +
-                                  std::to_string(parameter_sources.size()) + " parameter sources");
-    const ComponentInfo info = find_component(rq.package_name, rq.plugin_name);
-    NodeOptions options;
-    options.context = context();
-    options.remap_rules = rq.remap_rules;
-    if (!rq.node_name.empty()) options.remap_rules.push_back("__node:=" + rq.node_name);
-    if (!rq.node_namespace.empty()) options.remap_rules.push_back("__ns:=" + rq.node_namespace);
-    options.parameter_files = parameter_files;
-    for (size_t i = 0; i < rq.parameters.size(); ++i) {
-      const std::string source = parameter_sources.empty() ? "load request" : parameter_sources[i];
-      options.parameter_overrides.push_back({rq.parameters[i].name, from_msg(rq.parameters[i].value), source});
-    }
-    if (rq.log_level != 0) options.log_level = static_cast<LogLevel>(rq.log_level);
-
+    const NodeOptions options = node_options_for(rq, context());
     Loaded c;
     c.plugin = rq.plugin_name;
-    const std::optional<ComponentParameters> declared = find_component_parameters(info);
-    if (declared) check_requested_parameters(*declared, rq, options);
-    c.node = loader_.create(info, options);
-    if (declared) {
-      // The file is the parameters' documentation and what launch --print checks: it must say what the code does.
-      const std::vector<std::string> drift = compare_declarations(*declared, c.node->parameters().list());
-      if (!drift.empty())
-        throw ComponentError(joined_lines(drift) + "\n(write the file anew with lib/gpipm_container/describe_component " +
-                             rq.plugin_name + ")");
-    }
-    // Parameters nobody declared are almost always typos: refuse the component rather than ignore them.
-    c.node->parameters().check_no_unused_overrides();
+    c.node = create_checked(loader_, find_component(rq.package_name, rq.plugin_name), options, rq);
     rp.full_node_name = c.node->get_fully_qualified_name();
     {
       // Checked and registered under one lock: two concurrent loads of one name cannot both succeed.
