@@ -130,6 +130,8 @@ Dataset read_counted_layout(const std::string& path, const std::vector<Line>& li
     throw FileFormatError(path + ": the header announces " + std::to_string(n) + " examples but " +
                           std::to_string(lines.size() - 1) + " data lines follow (truncated or corrupt file?)");
   }
+  // Every row's width before the matrix is sized: the header's d is only a claim (a corrupt one asked for 10^17).
+  for (std::size_t i = 1; i < lines.size(); ++i) check_width(path, lines[i], static_cast<std::size_t>(d) + 1);
   data.features.resize(n, d);
   data.labels.resize(static_cast<std::size_t>(n));
   const long num_classes = static_cast<long>(data.class_names.size());

@@ -85,6 +85,8 @@ TEST(CsvDataset, ErrorsNameFileLineAndColumn) {
   expect_format_error("2,2,a,b\n1,2,0\n1,3\n", ":3: expected 3 fields, found 2");
   expect_format_error("x,y,label\n1,nan,a\n", ":2: column 2: value 'nan' is not finite");
   expect_format_error("", ": the file is empty");
+  // A header claiming 10^16 features is refused by the rows' width, before any matrix is sized (bench/fuzz).
+  expect_format_error("2,22222222222222150,u,0\n2.30\n5.4,3.9\n", ":2: expected 22222222222222151 fields, found 1");
   try {
     read_csv_dataset("/nonexistent/file.csv");
     ADD_FAILURE();
