@@ -13,10 +13,24 @@
 
 namespace gpipm::calibration {
 
-std::vector<cv::Point3f> CalibrationTarget::object_points() const {
+namespace {
+
+// No printed board has a thousand corners a side; a larger grid is a typo (and would ask for gigabytes).
+constexpr int kMaxCornersPerSide = 1000;
+
+void check_grid(int cols, int rows) {
   if (cols < 2 || rows < 2)
     throw CalibrationError("calibration target: grid " + std::to_string(cols) + "x" + std::to_string(rows) +
                            " is too small (need at least 2x2)");
+  if (cols > kMaxCornersPerSide || rows > kMaxCornersPerSide)
+    throw CalibrationError("calibration target: grid " + std::to_string(cols) + "x" + std::to_string(rows) +
+                           " is too large (at most " + std::to_string(kMaxCornersPerSide) + " a side)");
+}
+
+}  // namespace
+
+std::vector<cv::Point3f> CalibrationTarget::object_points() const {
+  check_grid(cols, rows);
   if (!(square_size > 0))
     throw CalibrationError("calibration target: square size " + std::to_string(square_size) + " must be > 0");
   std::vector<cv::Point3f> points;
@@ -69,6 +83,7 @@ cv::Mat to_grey(const cv::Mat& image) {
 
 #ifdef GPIPM_CALIBRATION_HAVE_ARUCO
 std::optional<std::vector<cv::Point2f>> detect_charuco(const cv::Mat& grey, const CalibrationTarget& t) {
+  check_grid(t.cols, t.rows);
   auto dictionary = cv::aruco::getPredefinedDictionary(t.aruco_dictionary);
   auto board = cv::aruco::CharucoBoard::create(t.cols + 1, t.rows + 1, static_cast<float>(t.square_size),
                                                static_cast<float>(t.marker_size), dictionary);

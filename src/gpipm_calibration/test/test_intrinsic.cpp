@@ -220,3 +220,18 @@ TEST(Intrinsic, TinyImageIsAnErrorNamingTheFile) {
     EXPECT_NE(message.find("too small"), std::string::npos) << size << ": " << message;
   }
 }
+
+// A grid no board has (a typo, or a corrupt dataset YAML) is refused before its corners are allocated
+// (8 x 22 million asked for 2 GB; found by bench/fuzz handeye_yaml).
+TEST(CalibrationTargetGrid, AnAbsurdGridIsRefusedNotAllocated) {
+  gpipm::calibration::CalibrationTarget target;
+  target.cols = 8;
+  target.rows = 22222226;
+  target.square_size = 0.0236;
+  try {
+    (void)target.object_points();
+    FAIL() << "a 8x22222226 grid was accepted";
+  } catch (const gpipm::calibration::CalibrationError& e) {
+    EXPECT_NE(std::string(e.what()).find("too large"), std::string::npos) << e.what();
+  }
+}
