@@ -168,3 +168,30 @@ TEST(MessageSchema, UnknownRootListsTheDefinedStructs) {
     EXPECT_NE(std::string(e.what()).find("m::A, m::B"), std::string::npos) << e.what();
   }
 }
+
+// A foreign schema nested absurdly deep (parentheses in a constant, sequences, modules) is an error, not a stack
+// overflow (found by bench/fuzz cdr_decoder).
+TEST(MessageSchema, DeepNestingIsAnErrorNotAStackOverflow) {
+  const std::string deep(100000, '(');
+  const std::vector<std::string> schemas = {
+      "module m { const long N = " + deep + "1; struct S { long x; }; };",
+      "module m { const long N = " + std::string(100000, '-') + "1; struct S { long x; }; };",
+      [] {
+        std::string t = "module m { struct S { ";
+        for (int i = 0; i < 50000; ++i) t += "sequence<";
+        return t + "long";
+      }(),
+      [] {
+        std::string t;
+        for (int i = 0; i < 50000; ++i) t += "module m { ";
+        return t;
+      }(),
+  };
+  for (const std::string& text : schemas) {
+    const SchemaError e = parse_error(text);
+    EXPECT_NE(std::string(e.what()).find("nested more than 200 levels deep"), std::string::npos) << e.what();
+  }
+  // Real nesting still parses.
+  EXPECT_NO_THROW(MessageSchema::from_omgidl(
+      "module a { module b { const long N = ((2 + 3) * -(-4)); struct S { sequence<sequence<long>, N> x; }; }; };"));
+}

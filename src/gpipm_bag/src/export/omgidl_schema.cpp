@@ -383,6 +383,7 @@ class OmgIdlParser {
   }
 
   void module() {
+    const Nesting nesting(*this, peek());
     next();
     const Token& name = identifier("after 'module'");
     declare(name, qualify(name.text), SymbolKind::module);
@@ -585,6 +586,7 @@ class OmgIdlParser {
         return node(std::move(n));
       }
       if (w == "sequence") {
+        const Nesting nesting(*this, peek());
         next();
         expect("<", "after 'sequence'");
         TypeNode n;
@@ -676,10 +678,14 @@ class OmgIdlParser {
   }
 
   ConstValue unary() {
+    const Nesting nesting(*this, peek());
     if (peek().kind == Token::Kind::punct && (peek().text == "-" || peek().text == "+" || peek().text == "~")) {
       const std::string op = next().text;
       ConstValue v = unary();
-      if (v.is_integer) v.value = op == "-" ? -v.value : op == "~" ? ~v.value : v.value;
+      // Negation in unsigned arithmetic: -INT64_MIN wraps instead of being undefined.
+      if (v.is_integer)
+        v.value = op == "-" ? static_cast<std::int64_t>(0 - static_cast<std::uint64_t>(v.value))
+                            : op == "~" ? ~v.value : v.value;
       return v;
     }
     const Token& t = peek();
@@ -712,6 +718,23 @@ class OmgIdlParser {
     if (kind != SymbolKind::constant) fail_at(name_token, "'" + resolved + "' is not a constant");
     return constants_.at(resolved);
   }
+
+  // Nesting of modules, sequences and constant sub-expressions: a recursive descent over a foreign schema must
+  // stop with an error, not overflow the stack (200 levels is far beyond any real IDL).
+  class Nesting {
+   public:
+    Nesting(OmgIdlParser& parser, const Token& at) : parser_(parser) {
+      if (++parser_.nesting_ > kMaxNesting) fail_at(at, "nested more than " + std::to_string(kMaxNesting) + " levels deep");
+    }
+    ~Nesting() { --parser_.nesting_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+
+   private:
+    OmgIdlParser& parser_;
+  };
+  static constexpr int kMaxNesting = 200;
+  int nesting_ = 0;
 
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
