@@ -18,3 +18,10 @@ add_executable(gpipm
 )
 target_link_libraries(gpipm PRIVATE gpipm_container::gpipm_container)
 install(TARGETS gpipm DESTINATION bin)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(gpipm_runtime REQUIRED)  # gpipm_add_command_test
+  # The dispatcher's subcommand rule, against a fake install prefix.
+  gpipm_add_command_test(test_subcommands gpipm GPIPM_EXE TIMEOUT 60)
+endif()

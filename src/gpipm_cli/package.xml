@@ -7,5 +7,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
   <depend>gpipm_container</depend>
+  <test_depend>gpipm_runtime</test_depend>
+  <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

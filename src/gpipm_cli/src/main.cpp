@@ -1,5 +1,6 @@
 // gpipm: the command line of the workspace (launch, component, topic, param), shaped like `ros2`. Other packages
-// add verbs as executables named gpipm-<verb> in lib/<package>/ (as git does): `gpipm learn ...` runs gpipm-learn.
+// add verbs as executables named gpipm-<verb> in lib/<package>/ (as git does): `gpipm learn ...` runs gpipm-learn,
+// and `gpipm learn dataset ...` runs gpipm-learn-dataset when a package installs one.
 #include <unistd.h>
 
 #include <gpipm/component_loader.hpp>
@@ -95,6 +96,13 @@ std::map<std::string, std::string> external_verbs() {
   return verbs;
 }
 
+// gpipm-V-S beside an installed gpipm-V: a subcommand of V (`gpipm V S`), not a verb of its own.
+bool is_subcommand(const std::string& verb, const std::map<std::string, std::string>& verbs) {
+  for (size_t dash = verb.find('-'); dash != std::string::npos; dash = verb.find('-', dash + 1))
+    if (verbs.count(verb.substr(0, dash))) return true;
+  return false;
+}
+
 }  // namespace gpipm::cli
 
 int main(int argc, char** argv) {
@@ -103,7 +111,9 @@ int main(int argc, char** argv) {
   auto print_overview = [] {
     std::cout << "usage: gpipm COMMAND [ARGS]  (gpipm COMMAND --help for details)\n\ncommands:\n";
     for (const auto& c : commands()) std::cout << "  " << c.name << std::string(20 - std::min<size_t>(19, c.name.size()), ' ') << c.summary << "\n";
-    for (const auto& [verb, path] : external_verbs()) {
+    const auto verbs = external_verbs();
+    for (const auto& [verb, path] : verbs) {
+      if (is_subcommand(verb, verbs)) continue;  // `gpipm learn --help` shows `learn dataset`
       const auto known = delegated_summaries().find(verb);
       std::cout << "  " << verb << std::string(20 - std::min<size_t>(19, verb.size()), ' ')
                 << (known != delegated_summaries().end() ? known->second : "(" + path + ")") << "\n";
@@ -132,9 +142,15 @@ int main(int argc, char** argv) {
   }
   if (cmd == nullptr) {
     auto verbs = external_verbs();
-    if (auto it = verbs.find(words[0]); it != verbs.end()) {
+    // As git: `gpipm V S ...` runs gpipm-V-S when some package installs it, else gpipm-V with S as its argument.
+    size_t verb_words = 1;
+    auto it = verbs.end();
+    if (words.size() > 1) it = verbs.find(words[0] + "-" + words[1]);
+    if (it != verbs.end()) verb_words = 2;
+    else it = verbs.find(words[0]);
+    if (it != verbs.end()) {
       std::vector<char*> args{it->second.data()};
-      for (size_t i = 1; i < words.size(); ++i) args.push_back(words[i].data());
+      for (size_t i = verb_words; i < words.size(); ++i) args.push_back(words[i].data());
       args.push_back(nullptr);
       ::execv(it->second.c_str(), args.data());
       std::cerr << "gpipm: cannot run " << it->second << ": " << std::strerror(errno) << "\n";
