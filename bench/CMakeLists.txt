@@ -24,6 +24,10 @@ target_link_libraries(learning_fit_bench PRIVATE gpipm_learning::gpipm_learning)
 install(TARGETS learning_fit_bench DESTINATION lib/${PROJECT_NAME})
 install(PROGRAMS learning/fit_run.sh DESTINATION lib/${PROJECT_NAME} RENAME learning_fit_run.sh)
 install(PROGRAMS learning/digits256.py learning/fit_sklearn.py DESTINATION lib/${PROJECT_NAME})
+# The operator's update of the GP (warm-started mode search, theta kept) against a fixed-theta refit.
+add_executable(learning_update_bench learning/update_bench.cpp)
+target_link_libraries(learning_update_bench PRIVATE gpipm_learning::gpipm_learning)
+install(TARGETS learning_update_bench DESTINATION lib/${PROJECT_NAME})
 
 # The MCAP writer's throughput against a plain write (gpipm_bag).
 find_package(gpipm_bag REQUIRED)

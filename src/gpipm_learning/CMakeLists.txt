@@ -25,6 +25,7 @@ add_library(gpipm_learning SHARED
   src/class_parallel.cpp
   src/class_probabilities.cpp
   src/classifier.cpp
+  src/classifier_update.cpp
   src/csv_dataset.cpp
   src/dataset.cpp
   src/dense_linear_algebra.cpp
@@ -107,6 +108,7 @@ if(BUILD_TESTING)
     test_optimisation
     test_sklearn_binary
     test_mode_search
+    test_classifier_update
   )
   foreach(name IN LISTS GPIPM_LEARNING_TESTS)
     add_executable(${name} test/${name}.cpp test/test_support.cpp)

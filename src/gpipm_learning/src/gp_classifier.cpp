@@ -67,16 +67,49 @@ GpClassifier GpClassifier::fit(const Dataset& train, const FitOptions& options,
   return model;
 }
 
+namespace {
+LaplaceMode mode_without_factors(Eigen::MatrixXd f) {
+  LaplaceMode mode;
+  mode.f = std::move(f);
+  return mode;
+}
+}  // namespace
+
 GpClassifier::GpClassifier(Standardizer standardizer, Eigen::MatrixXd standardized_inputs, std::vector<int> labels,
                            std::vector<std::string> class_names, RbfHyperparameters theta, double jitter,
                            Eigen::MatrixXd latent_mode)
+    : GpClassifier(std::move(standardizer), std::move(standardized_inputs), std::move(labels), std::move(class_names),
+                   theta, jitter, mode_without_factors(std::move(latent_mode))) {}
+
+GpClassifier::GpClassifier(Standardizer standardizer, Eigen::MatrixXd standardized_inputs, std::vector<int> labels,
+                           std::vector<std::string> class_names, RbfHyperparameters theta, double jitter,
+                           LaplaceMode mode)
     : standardizer_(std::move(standardizer)),
       inputs_(std::move(standardized_inputs)),
       labels_(std::move(labels)),
       class_names_(std::move(class_names)),
       theta_(theta),
       jitter_(jitter),
-      mode_f_(std::move(latent_mode)) {
+      mode_f_(std::move(mode.f)) {
+  check_parts();
+  targets_ = one_hot(labels_, num_classes());
+  report_.theta = theta_;
+  if (mode.factors.E.empty()) {  // a model file's mode: the factors are recomputed
+    Eigen::MatrixXd k = rbf_kernel(squared_distances(inputs_), theta_);
+    k.diagonal().array() += jitter_;
+    factors_ = factorize_laplace(k, mode_f_);
+    return;
+  }
+  if (mode.factors.pi.rows() != mode_f_.rows() || mode.factors.pi.cols() != mode_f_.cols() ||
+      static_cast<Eigen::Index>(mode.factors.E.size()) != mode_f_.cols()) {
+    throw DataError("GpClassifier: the mode's factors do not match its latent values");
+  }
+  factors_ = std::move(mode.factors);
+  report_.log_marginal_likelihood = mode.log_marginal_likelihood();
+  report_.newton_iterations = mode.iterations;
+}
+
+void GpClassifier::check_parts() const {
   const Eigen::Index n = inputs_.rows();
   if (n == 0 || class_names_.size() < 2 || static_cast<Eigen::Index>(labels_.size()) != n || mode_f_.rows() != n ||
       mode_f_.cols() != static_cast<Eigen::Index>(class_names_.size()) || standardizer_.dimension() != inputs_.cols()) {
@@ -87,11 +120,6 @@ GpClassifier::GpClassifier(Standardizer standardizer, Eigen::MatrixXd standardiz
   if (!inputs_.allFinite() || !mode_f_.allFinite() || !std::isfinite(jitter_) || jitter_ < 0.0) {
     throw DataError("GpClassifier: non-finite inputs, latent mode or jitter");
   }
-  targets_ = one_hot(labels_, num_classes());
-  Eigen::MatrixXd k = rbf_kernel(squared_distances(inputs_), theta_);
-  k.diagonal().array() += jitter_;
-  factors_ = factorize_laplace(k, mode_f_);
-  report_.theta = theta_;
 }
 
 void GpClassifier::check_features(const Eigen::MatrixXd& features) const {

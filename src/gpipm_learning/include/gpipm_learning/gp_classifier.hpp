@@ -53,6 +53,11 @@ class GpClassifier {
   GpClassifier(Standardizer standardizer, Eigen::MatrixXd standardized_inputs, std::vector<int> labels,
                std::vector<std::string> class_names, RbfHyperparameters theta, double jitter,
                Eigen::MatrixXd latent_mode);
+  // The same from a mode search's result on these inputs (its f and the factors at f), which saves the
+  // refactorisation; the report records the search's Newton iterations and log marginal likelihood. A mode
+  // without factors (empty E) is factorised here, as above.
+  GpClassifier(Standardizer standardizer, Eigen::MatrixXd standardized_inputs, std::vector<int> labels,
+               std::vector<std::string> class_names, RbfHyperparameters theta, double jitter, LaplaceMode mode);
 
   // Predictions for raw (unstandardised) features, m x d. Throws DataError on a dimension mismatch or
   // non-finite features.
@@ -77,6 +82,7 @@ class GpClassifier {
  private:
   GpClassifier() = default;
   void check_features(const Eigen::MatrixXd& features) const;
+  void check_parts() const;  // sizes and finiteness of what the constructors were given
 
   Standardizer standardizer_;
   Eigen::MatrixXd inputs_;  // standardised training inputs, n x d
