@@ -55,7 +55,10 @@ target_sources(gpipm_learning PRIVATE
   src/classification_metrics.cpp
   src/classifier_file.cpp
   src/cross_validation.cpp
+  src/domain_evaluation.cpp
+  src/domain_evaluation_report.cpp
   src/evaluation_report.cpp
+  src/grouped_folds.cpp
   src/gp_classifier_model.cpp
   src/libsvm_handles.cpp
   src/svm_classifier.cpp
@@ -119,8 +122,8 @@ if(BUILD_TESTING)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
   # Evaluation tests; test_plots also needs the plotting library.
-  foreach(name IN ITEMS test_metrics test_cross_validation test_svm test_svm_model_file test_evaluation_bad_input
-                        test_plots)
+  foreach(name IN ITEMS test_metrics test_cross_validation test_domain_evaluation test_svm test_svm_model_file
+                        test_evaluation_bad_input test_plots)
     add_executable(${name} test/${name}.cpp test/test_support.cpp)
     target_link_libraries(${name} PRIVATE gpipm_learning gpipm_learning_plots opencv_imgcodecs GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}")

@@ -98,6 +98,32 @@ TEST_F(LearnCommand, OutputFoldersAreMadeOrRefusedBeforeTheWork) {
   EXPECT_FALSE(has(no_plots.output, " on 24 examples")) << "refused only after the cross-validation:\n" << no_plots.output;
 }
 
+// evaluate --domain: the table per setting and a plot each; errors that name the file or both files.
+TEST_F(LearnCommand, EvaluatesPerDomain) {
+  {  // train.csv with a group column: scenes s0..s3
+    std::ifstream in(path("train.csv"));
+    std::ofstream out(path("grouped.csv"));
+    int row = -1;
+    for (std::string line; std::getline(in, line); ++row) out << line << (row < 0 ? ",group" : ",s" + std::to_string(row % 4)) << "\n";
+  }
+  const std::string both = " --domain sim=" + path("train.csv") + " --domain real=" + path("grouped.csv");
+  const CommandRun r = learn("evaluate" + both + " --theta 0,0 --quiet --plots " + path("domains"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const std::string setting : {"sim->real", "real->real", "mixed->real"}) EXPECT_TRUE(has(r.output, setting)) << r.output;
+  EXPECT_TRUE(fs::exists(path("domains/sim_to_real_confusion.png")));
+  EXPECT_TRUE(fs::exists(path("domains/mixed_to_real_confusion.png")));
+
+  const CommandRun no_groups = learn("evaluate --domain sim=" + path("grouped.csv") + " --domain real=" + path("train.csv"));
+  EXPECT_EQ(no_groups.code, 1) << no_groups.output;
+  EXPECT_TRUE(has(no_groups.output, path("train.csv")) && has(no_groups.output, "group")) << no_groups.output;
+  const CommandRun wide = learn("evaluate --domain sim=" + path("wide.csv") + " --domain real=" + path("grouped.csv"));
+  EXPECT_EQ(wide.code, 1) << wide.output;
+  EXPECT_TRUE(has(wide.output, path("wide.csv")) && has(wide.output, path("grouped.csv"))) << wide.output;
+  EXPECT_EQ(learn("evaluate" + both + " --target nowhere").code, 2);
+  EXPECT_EQ(learn("evaluate --domain " + path("grouped.csv")).code, 2);  // no NAME=
+  EXPECT_EQ(learn("evaluate " + path("grouped.csv") + both).code, 2);    // DATA.csv and --domain
+}
+
 TEST_F(LearnCommand, EveryVerbHasHelp) {
   for (const std::string verb : {"train", "predict", "evaluate"})
     for (const std::string flag : {"--help", "-h"}) {

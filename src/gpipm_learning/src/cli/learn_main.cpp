@@ -5,6 +5,7 @@
 // MODEL is either kind of model file (GP or SVM).
 //   gpipm learn evaluate DATA.csv [--classifier gp|svm] [--folds K | --grouped] [--plots DIR]
 //   gpipm learn evaluate MODEL DATA.csv [--plots DIR]
+//   gpipm learn evaluate --domain NAME=DATA.csv ... [--target NAME] [--classifier gp|svm] [--folds K] [--plots DIR]
 #include <gpipm/command_line.hpp>
 
 #include <cmath>
@@ -23,10 +24,12 @@
 #include "gpipm_learning/classifier_file.hpp"
 #include "gpipm_learning/cross_validation.hpp"
 #include "gpipm_learning/csv_dataset.hpp"
+#include "gpipm_learning/domain_evaluation.hpp"
 #include "gpipm_learning/errors.hpp"
 #include "gpipm_learning/evaluation_report.hpp"
 #include "gpipm_learning/gp_classifier.hpp"
 #include "gpipm_learning/gp_classifier_model.hpp"
+#include "gpipm_learning/grouped_folds.hpp"
 #include "gpipm_learning/model_file.hpp"
 #include "gpipm_learning/plots.hpp"
 #include "gpipm_learning/svm_classifier.hpp"
@@ -44,6 +47,8 @@ const char* kUsage =
     "       gpipm learn evaluate DATA.csv [--classifier gp|svm] [--folds K | --grouped] [--seed S] [--plots DIR]\n"
     "                        [--probabilities mean|monte_carlo]\n"
     "       gpipm learn evaluate MODEL DATA.csv [--probabilities mean|monte_carlo] [--plots DIR]\n"
+    "       gpipm learn evaluate --domain NAME=DATA.csv --domain NAME=DATA.csv ... [--target NAME]\n"
+    "                        [--classifier gp|svm] [--folds K] [--plots DIR]\n"
     "  train:   fits the multi-class GP classifier (Laplace approximation, RBF kernel; the default) or the SVM\n"
     "           baseline (--classifier svm: libsvm RBF C-SVC with Platt-scaled probabilities) and saves it. The GP's\n"
     "           kernel hyper-parameters are found by maximising the marginal likelihood unless --theta gives them;\n"
@@ -55,9 +60,18 @@ const char* kUsage =
     "           instance out per fold, from the file's group column) of the GP or the SVM baseline; with a model\n"
     "           (GP or SVM) and a labelled file, that model on held-out data. Prints accuracy, NLPP, ECE, per-class\n"
     "           rates, the confusion matrix and the reliability bins; --plots DIR writes both as PNG.\n"
+    "           With --domain (e.g. sim=SIM.csv real=REAL.csv), accuracy on the target domain (--target, default\n"
+    "           real, else the last domain) of: each other domain -> target (trained on all of it), target ->\n"
+    "           target (folds of whole groups of the target: leave-one-group-out, or K folds with --folds) and\n"
+    "           mixed -> target (every other domain plus the target's training folds), each with a 95 % interval,\n"
+    "           per-class recall and the confusion matrix. Classes are the union; the files must have the same\n"
+    "           features. --plots DIR: <setting>_confusion.png and _reliability.png per setting.\n"
     "  defaults: --classifier gp, --label-column: a column named type, label, class or target, else the last;\n"
     "           --restarts 3, --probabilities mean, --samples 1000, --seed 20160, --folds 5. Output folders (-o,\n"
-    "           --plots) are created when missing, before any work.\n";
+    "           --plots) are created when missing, before any work.\n"
+    "  dataset: `gpipm learn dataset INPUT... -o DESCRIPTORS.csv --codebook FILE --label CAT|--labels FILE.yaml|\n"
+    "           --interactive`: the descriptor CSV from real PCD files and MCAP recordings, segmented and described\n"
+    "           as the perception components do (gpipm_perception's gpipm-learn-dataset; --help there).\n";
 
 class UsageError : public std::runtime_error {
  public:
@@ -65,7 +79,9 @@ class UsageError : public std::runtime_error {
 };
 
 struct Options {
-  std::vector<std::string> positional;
+  std::vector<std::string> positional, domains;
+  std::string target;
+  bool folds_given = false;
   std::string output, label_column, theta, classifier = "gp", plots, probabilities = "mean";
   int restarts = -1, samples = 1000, folds = 5;
   bool grouped = false;
@@ -95,7 +111,9 @@ Options parse(int argc, char** argv, int first) {
     else if (a == "--seed") o.seed = static_cast<unsigned long long>(number(value()));
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--classifier") o.classifier = value();
-    else if (a == "--folds") o.folds = static_cast<int>(number(value()));
+    else if (a == "--folds") o.folds = static_cast<int>(number(value())), o.folds_given = true;
+    else if (a == "--domain") o.domains.push_back(value());
+    else if (a == "--target") o.target = value();
     else if (a == "--grouped") o.grouped = true;
     else if (a == "--plots") o.plots = value();
     else if (a == "--probabilities") o.probabilities = value();
@@ -259,9 +277,71 @@ void report(const ClassificationMetrics& metrics, const std::string& text, const
     std::fprintf(stderr, "wrote %s\n", path.c_str());
 }
 
+// The classifier that evaluate trains per fold (--classifier, and for the GP --theta, --restarts, --probabilities).
+std::unique_ptr<Classifier> make_classifier(const Options& o) {
+  if (o.classifier == "svm") return std::make_unique<SvmClassifier>();
+  if (o.classifier != "gp") throw UsageError("--classifier expects gp or svm, got '" + o.classifier + "'");
+  FitOptions fit;
+  if (!o.theta.empty()) {
+    fit.optimise = false;
+    fit.theta = parse_theta(o.theta);
+  }
+  if (o.restarts >= 0) fit.search.restarts = o.restarts;
+  return std::make_unique<GpClassifierModel>(fit, probability_options(o));
+}
+
+// --domain NAME=FILE, read with the label options.
+Domain read_domain(const std::string& spec, const CsvDatasetOptions& csv) {
+  const std::size_t eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+    throw UsageError("--domain expects NAME=DATA.csv, got '" + spec + "'");
+  return {spec.substr(0, eq), read_csv_dataset(spec.substr(eq + 1), csv)};
+}
+
+// The target named by --target, else the domain "real", else the last one.
+const Domain& target_domain(const std::vector<Domain>& domains, const std::string& wanted) {
+  std::string names;
+  for (const Domain& d : domains) {
+    if (d.name == (wanted.empty() ? "real" : wanted)) return d;
+    names += (names.empty() ? "" : ", ") + d.name;
+  }
+  if (wanted.empty()) return domains.back();
+  throw UsageError("--target '" + wanted + "' names no --domain (given: " + names + ")");
+}
+
+int evaluate_by_domain(const Options& o, const CsvDatasetOptions& csv) {
+  if (!o.positional.empty())
+    throw UsageError("evaluate --domain takes no DATA.csv or MODEL; give every file as --domain NAME=DATA.csv");
+  if (o.grouped) throw UsageError("evaluate --domain always groups the target's folds; --grouped is for one file");
+  std::vector<Domain> read;
+  for (const std::string& spec : o.domains) read.push_back(read_domain(spec, csv));
+  const std::vector<Domain> domains = align_domains(std::move(read));
+  const Domain& target = target_domain(domains, o.target);
+  const FoldPlan plan = o.folds_given ? grouped_k_fold_plan(target.data, o.folds) : grouped_fold_plan(target.data);
+  const std::unique_ptr<Classifier> classifier = make_classifier(o);
+  std::fprintf(stderr, "%s, target %s (%s, %zu examples): %s; %zu classes over %zu domains\n",
+               classifier->name().c_str(), target.name.c_str(), target.data.source.c_str(), target.data.size(),
+               plan.description.c_str(), target.data.class_names.size(), domains.size());
+  const DomainEvaluation e = evaluate_domains(*classifier, domains, target.name, plan,
+                                              [&](const std::string& setting, std::size_t f, std::size_t n, double s) {
+    if (!o.quiet) std::fprintf(stderr, "  %s: fit %zu/%zu, %.2f s\n", setting.c_str(), f + 1, n, s);
+  });
+  std::cout << format_domain_evaluation(e) << std::flush;
+  if (o.plots.empty()) return 0;
+  for (const DomainSetting& s : e.settings) {
+    std::string tag = s.name;
+    tag.replace(tag.find("->"), 2, "_to_");
+    const std::string prefix = (std::filesystem::path(o.plots) / tag).string();
+    for (const auto& path : write_evaluation_plots(s.metrics, e.classifier + ", " + s.name, prefix))
+      std::fprintf(stderr, "wrote %s\n", path.c_str());
+  }
+  return 0;
+}
+
 int evaluate(const Options& o) {
   const CsvDatasetOptions csv = csv_options(o, "evaluate");
   if (!o.plots.empty()) gpipm::command_line::prepare_output_dir("--plots", o.plots);
+  if (!o.domains.empty()) return evaluate_by_domain(o, csv);
   if (o.positional.size() == 2) {  // a trained model on held-out data
     const std::shared_ptr<Classifier> model = load_any_model(o.positional[0], o);
     const Dataset data = read_csv_dataset(o.positional[1], csv);
@@ -273,23 +353,10 @@ int evaluate(const Options& o) {
            model->name() + ", held out", o.positional[1], "model", o);
     return 0;
   }
+  if (!o.target.empty()) throw UsageError("--target applies to evaluate --domain only");
   if (o.positional.size() != 1) throw UsageError("evaluate expects DATA.csv, or MODEL DATA.csv");
   const Dataset data = read_csv_dataset(o.positional[0], csv);
-  std::unique_ptr<Classifier> classifier;
-  if (o.classifier == "gp") {
-    FitOptions fit;
-    if (!o.theta.empty()) {
-      fit.optimise = false;
-      fit.theta = parse_theta(o.theta);
-    }
-    if (o.restarts >= 0) fit.search.restarts = o.restarts;
-    ProbabilityOptions p = probability_options(o);
-    classifier = std::make_unique<GpClassifierModel>(fit, p);
-  } else if (o.classifier == "svm") {
-    classifier = std::make_unique<SvmClassifier>();
-  } else {
-    throw UsageError("--classifier expects gp or svm, got '" + o.classifier + "'");
-  }
+  const std::unique_ptr<Classifier> classifier = make_classifier(o);
   const FoldPlan plan = o.grouped ? grouped_fold_plan(data) : stratified_fold_plan(data, o.folds, o.seed);
   std::fprintf(stderr, "%s on %zu examples, %d features, %d classes from %s: %s\n", classifier->name().c_str(),
                data.size(), data.dimension(), data.num_classes(), o.positional[0].c_str(), plan.description.c_str());
