@@ -49,6 +49,11 @@ find_package(gpipm_sim REQUIRED)
 add_executable(render_bench sim/render_bench.cpp)
 target_link_libraries(render_bench PRIVATE gpipm_sim::gpipm_sim)
 install(TARGETS render_bench DESTINATION lib/${PROJECT_NAME})
+# The simulator's categories against real mOSD segments and YCB meshes (issue 25): resting dimensions per category.
+add_executable(category_review sim/category_review.cpp)
+target_link_libraries(category_review PRIVATE gpipm_sim::gpipm_sim gpipm_perception::gpipm_perception
+  gpipm_perception::gpipm_perception_parameters)
+install(TARGETS category_review DESTINATION lib/${PROJECT_NAME})
 
 # The sorting demo for a long time (bench/soak/run.sh drives it): memory, threads, descriptors, losses, cycle time.
 find_package(gpipm_container REQUIRED)
