@@ -11,6 +11,7 @@
 #if GPIPM_BAG_HAVE_INTERFACES
 #include "gpipm_interfaces/cdr_writer.hpp"
 
+#include "gpipm_bag/recorded_message.hpp"
 #include "gpipm_interfaces/message_traits.hpp"
 #include "sensor_msgs/msg/point_field.hpp"
 #endif
@@ -63,14 +64,7 @@ class CdrBuilder {
 // The serialized sample (encapsulation header first) as gpipm writes it: plain CDR, little endian.
 template <class T>
 std::vector<std::uint8_t> cdr_of(const T& msg) {
-  using Traits = gpipm::MessageTraits<T>;
-  gpipm_interfaces::CdrSizer sizer;
-  Traits::cdr_size(msg, sizer);
-  std::vector<std::uint8_t> out(4 + sizer.size());
-  out[1] = 0x01;
-  gpipm_interfaces::CdrWriter writer(out.data() + 4, sizer.size());
-  Traits::to_cdr(msg, writer);
-  return out;
+  return gpipm::bag::encode_recorded(msg);
 }
 #endif
 
