@@ -18,3 +18,21 @@ gpipm_register_component(gpipm_perception_components
 add_executable(gpipm-segment src/cli/segment_main.cpp)
 target_link_libraries(gpipm-segment PRIVATE gpipm_perception_parameters)
 install(TARGETS gpipm-segment DESTINATION lib/gpipm_perception)
+
+# `gpipm learn dataset` (lib/gpipm_perception/gpipm-learn-dataset, run by the gpipm dispatcher as a subcommand of
+# gpipm_learning's `gpipm learn`, which stays free of PCL): descriptor CSVs from PCD files and MCAP recordings.
+find_package(gpipm_bag REQUIRED)
+add_executable(gpipm-learn-dataset src/cli/learn_dataset_main.cpp
+  src/cli/learn_dataset/capture_source.cpp
+  src/cli/learn_dataset/dataset_options.cpp
+  src/cli/learn_dataset/interactive_labels.cpp
+  src/cli/learn_dataset/label_file.cpp
+  src/cli/learn_dataset/object_labels.cpp)
+target_link_libraries(gpipm-learn-dataset PRIVATE gpipm_perception_parameters gpipm_bag::gpipm_bag)
+install(TARGETS gpipm-learn-dataset DESTINATION lib/gpipm_perception)
+if(BUILD_TESTING)
+  get_filename_component(GPIPM_PERCEPTION_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
+  gpipm_add_command_test(test_learn_dataset gpipm-learn-dataset GPIPM_LEARN_DATASET_EXE
+    LIBS gpipm_perception_parameters gpipm_bag::gpipm_bag TIMEOUT 300)
+  target_compile_definitions(test_learn_dataset PRIVATE GPIPM_PERCEPTION_DEFAULT_DATA="${GPIPM_PERCEPTION_DEFAULT_DATA}")
+endif()
