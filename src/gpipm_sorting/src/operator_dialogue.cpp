@@ -30,6 +30,20 @@ std::string metres(double v) {
   return text;
 }
 
+const char* const kRefused = "refused by the operator";
+
+// CAT of "it is a CAT", "it's an CAT" (case-insensitive words, CAT as typed); empty otherwise.
+std::string named_category(const std::string& text) {
+  const std::string t = lower(text);
+  for (const char* head : {"it is a ", "it is an ", "it's a ", "it's an ", "its a ", "its an "}) {
+    const std::string h = head;
+    if (t.rfind(h, 0) == 0) return trimmed(text.substr(h.size()));
+  }
+  return "";
+}
+
+Answer correction(const std::string& category) { return {Answer::Kind::refused, "it is a " + category, category}; }
+
 }  // namespace
 
 bool is_known(ActionKind kind) {
@@ -66,8 +80,12 @@ Answer parse_answer(const std::string& line) {
   const std::string rest = word.size() < text.size() ? trimmed(text.substr(word.size())) : "";
   if (word.empty() || ((word == "y" || word == "yes" || word == "done") && rest.empty()))
     return {Answer::Kind::done, ""};
-  if (word == "n" || word == "no")
-    return {Answer::Kind::refused, rest.empty() ? "refused by the operator" : rest};
+  if (word == "n" || word == "no") {
+    const std::string category = named_category(rest);
+    if (!category.empty()) return correction(category);
+    return {Answer::Kind::refused, rest.empty() ? kRefused : rest, ""};
+  }
+  if ((word == "l" || word == "label") && !rest.empty()) return correction(rest);
   if ((word == "s" || word == "skip") && rest.empty()) return {Answer::Kind::skipped, "skipped by the operator"};
   if ((word == "q" || word == "quit") && rest.empty()) return {Answer::Kind::quit, ""};
   return {Answer::Kind::unrecognised, text};
@@ -78,7 +96,7 @@ std::string result_message(const Answer& answer) {
     case Answer::Kind::done:
       return "done by the operator";
     case Answer::Kind::refused:
-      return answer.reason == "refused by the operator" ? answer.reason : "refused by the operator: " + answer.reason;
+      return answer.reason == kRefused ? answer.reason : std::string(kRefused) + ": " + answer.reason;
     case Answer::Kind::skipped:
       return answer.reason;
     case Answer::Kind::quit:
@@ -88,18 +106,24 @@ std::string result_message(const Answer& answer) {
   throw std::invalid_argument("result_message: the answer '" + answer.reason + "' does not answer an action");
 }
 
+std::string parse_correction(const std::string& message) {
+  const std::string head = std::string(kRefused) + ": ";
+  if (message.rfind(head, 0) != 0) return "";
+  return named_category(trimmed(message.substr(head.size())));
+}
+
 bool result_success(const Answer& answer) { return answer.kind == Answer::Kind::done; }
 
 std::string answer_prompt(bool arm_executes) {
-  return arm_executes ? "let the arm do it? [Enter/y = yes, n REASON = no, s = skip, q = quit] "
-                      : "done? [Enter/y = done, n REASON = cannot, s = skip, q = quit] ";
+  return arm_executes ? "let the arm do it? [Enter/y = yes, n REASON = no, l CAT = no, it is a CAT, s = skip, q = quit] "
+                      : "done? [Enter/y = done, n REASON = cannot, l CAT = no, it is a CAT, s = skip, q = quit] ";
 }
 
 std::string answer_help(bool arm_executes) {
-  return arm_executes ? "answer y (or just Enter) to let the arm do it, n and a reason to refuse, s to skip it, "
-                        "q to stop being the operator"
-                      : "answer y (or just Enter) once it is done, n and a reason if you cannot do it, s to skip it, "
-                        "q to stop being the operator";
+  return arm_executes ? "answer y (or just Enter) to let the arm do it, n and a reason to refuse, 'n it is a CAT' or "
+                        "'l CAT' to refuse and say what the object is, s to skip it, q to stop being the operator"
+                      : "answer y (or just Enter) once it is done, n and a reason if you cannot do it, 'n it is a CAT' "
+                        "or 'l CAT' to refuse and say what the object is, s to skip it, q to stop being the operator";
 }
 
 }  // namespace gpipm::sorting

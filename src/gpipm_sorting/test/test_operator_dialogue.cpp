@@ -125,3 +125,39 @@ TEST(Prompt, NamesEveryAnswerForBothModes) {
   EXPECT_NE(answer_prompt(true).find("arm"), std::string::npos);
   EXPECT_EQ(answer_prompt(false).find("arm"), std::string::npos);
 }
+
+TEST(ParseAnswer, ACorrectionNamesTheCategoryAsTyped) {
+  for (const char* line : {"n it is a cup", "no It is a cup", " N it's a cup ", "n its a cup", "l cup", "LABEL cup",
+                           "label   cup\r"}) {
+    const Answer a = parse_answer(line);
+    EXPECT_EQ(a.kind, Answer::Kind::refused) << line;
+    EXPECT_EQ(a.label, "cup") << line;
+    EXPECT_FALSE(result_success(a));
+    EXPECT_EQ(result_message(a), "refused by the operator: it is a cup") << line;
+  }
+  EXPECT_EQ(parse_answer("n it is an Apple").label, "Apple");
+  EXPECT_EQ(parse_answer("n the bin is full").label, "");  // a reason, not a correction
+  EXPECT_EQ(parse_answer("n").label, "");
+  EXPECT_EQ(parse_answer("l").kind, Answer::Kind::unrecognised);  // a label needs a category
+  EXPECT_EQ(parse_answer("label").kind, Answer::Kind::unrecognised);
+}
+
+TEST(ParseCorrection, ReadsBackWhatResultMessageWrites) {
+  for (const char* line : {"n it is a cup", "l coffee mug", "n it's an apple"}) {
+    const Answer a = parse_answer(line);
+    EXPECT_EQ(parse_correction(result_message(a)), a.label) << line;
+  }
+  EXPECT_EQ(parse_correction("refused by the operator: it is a cup"), "cup");
+  EXPECT_EQ(parse_correction("refused by the operator: the bin is full"), "");
+  EXPECT_EQ(parse_correction("refused by the operator"), "");
+  EXPECT_EQ(parse_correction("done by the operator"), "");
+  EXPECT_EQ(parse_correction("refused: no object within 0.08 m"), "");
+  EXPECT_EQ(parse_correction("refused by the operator: it is a "), "");
+}
+
+TEST(Prompt, SaysHowToNameTheCategory) {
+  for (bool arm : {false, true}) {
+    EXPECT_NE(answer_prompt(arm).find("l CAT"), std::string::npos) << answer_prompt(arm);
+    EXPECT_NE(answer_help(arm).find("it is a CAT"), std::string::npos) << answer_help(arm);
+  }
+}

@@ -32,19 +32,27 @@ struct Answer {
   // refused: the person's reason, or "refused by the operator"; skipped: "skipped by the operator";
   // unrecognised: the line as typed (trimmed); empty otherwise.
   std::string reason;
+  // refused with a correction: the category the person named ("n it is a cup", "label cup"); else empty.
+  std::string label;
 };
 
 // One line typed by the person, case-insensitive, surrounding whitespace ignored:
 //   "" / y / yes / done        -> done
 //   n [REASON] / no [REASON]   -> refused (the reason keeps its original case)
+//   n it is a CAT / n it's an CAT, l CAT / label CAT
+//                              -> refused with label CAT (as typed), reason "it is a CAT": a correction
 //   s / skip                   -> skipped (a refusal to the coordinator)
 //   q / quit                   -> quit
 //   anything else              -> unrecognised (ask again with answer_help())
 Answer parse_answer(const std::string& line);
 
 // The ActionResult message for a done, refused or skipped answer, e.g. "refused by the operator: the bin is
-// full". Throws std::invalid_argument for quit and unrecognised (they answer no action).
+// full", or "refused by the operator: it is a cup" for a correction. Throws std::invalid_argument for quit and
+// unrecognised (they answer no action).
 std::string result_message(const Answer& answer);
+// The category a result message names as a correction, as result_message writes it ("refused by the operator:
+// it is a cup" or "... it's an apple"); empty when it names none. What the coordinator reads from an ActionResult.
+std::string parse_correction(const std::string& result_message);
 // True only for done.
 bool result_success(const Answer& answer);
 
