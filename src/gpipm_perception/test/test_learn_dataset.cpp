@@ -177,6 +177,20 @@ TEST_F(LearnDataset, RecordingGivesTheRowsOfItsPcd) {
   EXPECT_TRUE(contains(wrong.output, path("turntable.mcap")) && contains(wrong.output, "/nope")) << wrong.output;
 }
 
+TEST_F(LearnDataset, RealRosbag2RecordingOnItsOnlyCloudTopic) {
+  const std::string bag = data_dir() + "/ros2/perception_tutorial.mcap";
+  if (!fs::exists(bag)) GTEST_SKIP() << "no " << bag;
+  // rosbag2 (Humble) layout, ros2msg schema. The can stands about 0.93 m from the camera, slightly left of centre
+  // (ros2/README.md); its message is keyed as STEM_K.
+  std::ofstream(path("can.yaml")) << "perception_tutorial_0:\n  positions: [{at: [-0.06, 0.15, 0.935], label: can}]\n";
+  const CommandRun r = dataset(bag + " --labels " + path("can.yaml") + " -o " + path("can.csv"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Csv csv = read_csv(path("can.csv"));
+  ASSERT_EQ(csv.rows.size(), 1u) << r.output;
+  EXPECT_EQ(csv.rows[0][kWords], "can");
+  EXPECT_EQ(csv.rows[0].back(), "perception_tutorial_0");
+}
+
 TEST_F(LearnDataset, InteractiveLabelsFromStdinAndStopsOnQ) {
   const std::size_t n0 = segment(scene("learn0")).objects.size();
   ASSERT_GE(n0, 2u);
