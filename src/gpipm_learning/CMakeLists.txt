@@ -61,6 +61,8 @@ target_sources(gpipm_learning PRIVATE
   src/grouped_folds.cpp
   src/gp_classifier_model.cpp
   src/libsvm_handles.cpp
+  src/open_set.cpp
+  src/open_set_classifier.cpp
   src/svm_classifier.cpp
   src/svm_model_file.cpp
 )
@@ -106,6 +108,7 @@ if(BUILD_TESTING)
     test_laplace
     test_gradient
     test_prediction
+    test_open_set
     test_model_file
     test_bad_input
     test_optimisation
