@@ -29,8 +29,11 @@ const TrackView& most_confident(const std::vector<TrackView>& tracks) {
                            [](const TrackView& a, const TrackView& b) { return a.confidence() < b.confidence(); });
 }
 
-Decision sort(const TrackView& t, const std::string& why) {
-  return {Decision::Kind::sort, t.track_id, t.label(), why};
+// Into the bin of the most likely class; when that is the open set's "unknown", the object is set aside.
+Decision sort(const TrackView& t, const std::string& why, int unknown_bin) {
+  const int bin = t.label();
+  return {Decision::Kind::sort, t.track_id, bin,
+          bin >= 0 && bin == unknown_bin ? "unlike every known class, set aside: " + why : why};
 }
 
 // Sorts the most confident object when it passes the threshold; otherwise isolates the least certain object
@@ -45,7 +48,7 @@ class InteractivePolicy : public Policy {
     const TrackView& best = most_confident(tracks);
     if (best.confidence() >= options_.confidence_threshold)
       return sort(best, "confidence " + percent(best.confidence()) + " >= threshold " +
-                            percent(options_.confidence_threshold));
+                            percent(options_.confidence_threshold), options_.unknown_bin);
     const TrackView* unsure = nullptr;
     for (const TrackView& t : tracks)
       if (t.investigations < options_.max_investigations && (!unsure || t.confidence() < unsure->confidence()))
@@ -54,7 +57,8 @@ class InteractivePolicy : public Policy {
       return {Decision::Kind::isolate, unsure->track_id, -1,
               "least certain (confidence " + percent(unsure->confidence()) + "): isolate and look again"};
     return sort(best, "every uncertain object investigated " + std::to_string(options_.max_investigations) +
-                          " times: sort the most confident (" + percent(best.confidence()) + ")");
+                          " times: sort the most confident (" + percent(best.confidence()) + ")",
+                options_.unknown_bin);
   }
 
  private:
@@ -64,12 +68,16 @@ class InteractivePolicy : public Policy {
 
 class GreedyPolicy : public Policy {
  public:
+  explicit GreedyPolicy(int unknown_bin) : unknown_bin_(unknown_bin) {}
   std::string name() const override { return "greedy"; }
   Decision choose(const std::vector<TrackView>& tracks, int) override {
     if (tracks.empty()) return {Decision::Kind::none, 0, -1, "the table is empty"};
     const TrackView& best = most_confident(tracks);
-    return sort(best, "most confident (" + percent(best.confidence()) + ")");
+    return sort(best, "most confident (" + percent(best.confidence()) + ")", unknown_bin_);
   }
+
+ private:
+  int unknown_bin_;
 };
 
 class RandomPolicy : public Policy {
@@ -97,7 +105,7 @@ const std::vector<std::string>& policy_names() {
 
 std::unique_ptr<Policy> make_policy(const std::string& name, const PolicyOptions& options) {
   if (name == "gp_ipm" || name == "svm") return std::make_unique<InteractivePolicy>(name, options);
-  if (name == "greedy") return std::make_unique<GreedyPolicy>();
+  if (name == "greedy") return std::make_unique<GreedyPolicy>(options.unknown_bin);
   if (name == "random") return std::make_unique<RandomPolicy>(options.seed);
   throw std::invalid_argument("unknown policy '" + name + "' (gp_ipm, svm, greedy, random)");
 }

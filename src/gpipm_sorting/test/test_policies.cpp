@@ -65,3 +65,27 @@ TEST(Policies, EmptyTableAndUnknownNames) {
     EXPECT_NE(std::string(e.what()).find("gp_ipm, svm, greedy, random"), std::string::npos);
   }
 }
+
+// Open set: the classifier appends an "unknown" class (index 2 here), fused over views like the others.
+TEST(Policies, AnObjectMostLikelyUnknownIsSetAsideNotSortedIntoAKnownBin) {
+  PolicyOptions o;
+  o.unknown_bin = 2;
+  auto p = make_policy("gp_ipm", o);
+  const Decision d = p->choose({track(1, {0.05, 0.05, 0.9}), track(2, {0.5, 0.2, 0.3})}, 3);
+  EXPECT_EQ(d.kind, Decision::Kind::sort);
+  EXPECT_EQ(d.track_id, 1u);
+  EXPECT_EQ(d.bin, 2);
+  EXPECT_NE(d.reason.find("set aside"), std::string::npos) << d.reason;
+  // Unsure whether it is unknown: look again first; investigated enough, it goes where its belief points.
+  const Decision look = p->choose({track(1, {0.3, 0.1, 0.6})}, 3);
+  EXPECT_EQ(look.kind, Decision::Kind::isolate);
+  const Decision after = p->choose({track(1, {0.3, 0.1, 0.6}, 2)}, 3);
+  EXPECT_EQ(after.kind, Decision::Kind::sort);
+  EXPECT_EQ(after.bin, 2);
+  auto g = make_policy("greedy", o);
+  EXPECT_EQ(g->choose({track(1, {0.3, 0.1, 0.6})}, 3).bin, 2);
+  // A known object is sorted into its bin as before, and a closed-set policy never says "set aside".
+  EXPECT_EQ(p->choose({track(3, {0.9, 0.05, 0.05})}, 3).bin, 0);
+  const Decision closed = make_policy("gp_ipm")->choose({track(1, {0.05, 0.05, 0.9})}, 3);
+  EXPECT_EQ(closed.reason.find("set aside"), std::string::npos) << closed.reason;
+}

@@ -26,7 +26,7 @@ struct Decision {
   enum class Kind { sort, isolate, none };
   Kind kind = Kind::none;
   std::uint32_t track_id = 0;
-  int bin = -1;            // class index of the destination bin (sort)
+  int bin = -1;            // class index of the destination bin (sort); PolicyOptions::unknown_bin sets it aside
   std::string reason;      // why, for the cycle report
 };
 
@@ -34,6 +34,9 @@ struct PolicyOptions {
   double confidence_threshold = 0.8;  // gp_ipm / svm: sort only above this
   int max_investigations = 2;         // an object is isolated at most this often, then sorted anyway
   std::uint64_t seed = 1;             // random
+  // Open set: the class index of the "unknown" bin, where an object unlike every known class is set aside (the
+  // classifier appends it after the known classes; it is fused over views like any class). -1: closed set.
+  int unknown_bin = -1;
 };
 
 class Policy {
