@@ -4,6 +4,7 @@
 #include <map>
 #include <random>
 
+#include "gpipm_learning/open_set.hpp"
 #include "gpipm_scene/scene_model.hpp"
 #include "gpipm_sim/camera.hpp"
 #include "gpipm_sim/pcl_cloud.hpp"
@@ -133,7 +134,7 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
       if (!r.accepted) model.clear_expectation(track_id);
       rec.correct = r.accepted && rec.bin == rec.true_category;
       rec.outcome = r.accepted ? "sorted into " + rec.bin : "refused: " + r.reason;
-      if (r.accepted) (rec.correct ? result.correct : result.wrong)++;
+      if (r.accepted) (rec.correct ? result.correct : rec.bin == gpipm_learning::kUnknownClass ? result.set_aside : result.wrong)++;
     } else {
       model.expect_move(track_id);
       const sim::ActionResult r = arm.apply(world, sim::Action::move(object));

@@ -25,8 +25,10 @@ class SortCommand : public ::testing::Test {
  protected:
   std::string path(const std::string& name) const { return dir_.path(name); }
 
-  // A codebook of 8 words and 40 codes of two simulator categories: enough to train on, nothing to learn from.
-  void write_small_data() {
+  // A codebook of 8 words and 40 codes of two (or three) simulator categories: enough to train on, nothing to
+  // learn from.
+  void write_small_data(int categories = 2) {
+    const char* names[] = {"box", "can", "bottle"};
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     Eigen::MatrixXf centres(8, gpipm_perception::kFpfhBins);
@@ -36,8 +38,9 @@ class SortCommand : public ::testing::Test {
     for (int w = 0; w < 8; ++w) csv << "w" << w << ",";
     csv << "label,group\n";
     for (int i = 0; i < 40; ++i) {
-      for (int w = 0; w < 8; ++w) csv << u(rng) + (i % 2) * (w % 2) << ",";
-      csv << (i % 2 ? "can" : "box") << "," << (i % 2 ? "can_" : "box_") << i % 4 << "\n";
+      const int c = i % categories;
+      for (int w = 0; w < 8; ++w) csv << u(rng) + c * (w % 2) << ",";
+      csv << names[c] << "," << names[c] << "_" << i % 4 << "\n";
     }
   }
 
@@ -79,4 +82,35 @@ TEST_F(SortCommand, EvaluateMakesItsFoldersAndSaysHowLongTheSvmTrained) {
   EXPECT_FALSE(has(r.output, "//")) << "paths joined with a doubled slash:\n" << r.output;
 }
 
+// Open set: trained without a category, the worlds still hold it; the report says where known and unseen went.
+TEST_F(SortCommand, EvaluateWithAnUnseenCategoryReportsWhereKnownAndUnseenObjectsWent) {
+  write_small_data(3);
+  const CommandRun r = sort("evaluate --dataset " + path("views.csv") + " --codebook " + path("codebook.txt") +
+                            " --worlds 1 --min-objects 3 --max-objects 3 --max-cycles 3 --policies gp_ipm --unseen bottle");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "trained on 2 categories, unseen: bottle")) << r.output;
+  EXPECT_TRUE(has(r.output, "novelty threshold")) << r.output;
+  for (const std::string column : {"known right bin", "known set aside", "unseen set aside", "unseen wrong bin",
+                                   "wrong bins in total"})
+    EXPECT_TRUE(has(r.output, column)) << column << ":\n" << r.output;
+  EXPECT_TRUE(has(r.output, "| gp_ipm_closed |")) << "no closed-set row:\n" << r.output;
+}
+
+TEST_F(SortCommand, AnUnseenCategoryTheDatasetLacksIsRefusedBeforeTheTraining) {
+  write_small_data(3);
+  for (const std::string unseen : {"plate", "box,can"}) {
+    const CommandRun r = sort("evaluate --dataset " + path("views.csv") + " --codebook " + path("codebook.txt") +
+                              " --worlds 1 --unseen " + unseen);
+    EXPECT_NE(r.code, 0) << unseen << ": " << r.output;
+    EXPECT_TRUE(has(r.output, "--unseen")) << unseen << ": " << r.output;
+    EXPECT_TRUE(has(r.output, path("views.csv"))) << unseen << ": " << r.output;
+    EXPECT_FALSE(has(r.output, "training the")) << unseen << " refused only after the training:\n" << r.output;
+  }
+  const CommandRun q = sort("evaluate --dataset " + path("views.csv") + " --codebook " + path("codebook.txt") +
+                            " --unseen bottle --unknown-quantile 1.5");
+  EXPECT_NE(q.code, 0) << q.output;
+  EXPECT_TRUE(has(q.output, "--unknown-quantile")) << q.output;
+}
+
 }  // namespace
+

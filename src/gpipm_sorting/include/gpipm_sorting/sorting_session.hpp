@@ -51,6 +51,7 @@ struct SessionResult {
   std::size_t objects = 0;   // on the table at the start
   std::size_t correct = 0;   // sorted into their category's bin
   std::size_t wrong = 0;     // sorted into another bin
+  std::size_t set_aside = 0; // put into the open set's "unknown" bin (neither right nor wrong)
   std::size_t left = 0;      // still on the table at the end
   int investigations = 0;
   int disturbances = 0;        // unannounced moves made (SessionOptions::disturb_rate)

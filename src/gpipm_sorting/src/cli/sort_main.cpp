@@ -2,6 +2,7 @@
 //   gpipm sort evaluate --dataset DESCRIPTORS.csv --codebook FILE [--worlds N] [--min-objects A] [--max-objects B]
 //       [--policies gp_ipm,svm,greedy,random] [--threshold T] [--max-investigations K] [--max-cycles C] [--seed S]
 //       [--params FILE] [--no-noise] [--disturb RATE] [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]
+//       [--unseen A,B,C] [--open-set] [--unknown-quantile Q]
 //   N generated worlds of A..B objects of the dataset's categories, each sorted once by every policy (the same
 //   world, camera and noise seed for all), with the GP (gp_ipm, greedy, random) or the SVM (svm) trained on the
 //   dataset; prints the share of objects in the right bin per policy, cycles, isolations and per-stage timings.
@@ -20,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -27,6 +29,7 @@
 
 #include "gpipm_learning/csv_dataset.hpp"
 #include "gpipm_learning/gp_classifier_model.hpp"
+#include "gpipm_learning/open_set_classifier.hpp"
 #include "gpipm_learning/svm_classifier.hpp"
 #include "gpipm_perception/perception_parameters.hpp"
 #include "gpipm_sim/parametric_models.hpp"
@@ -34,6 +37,7 @@
 #include "gpipm_sorting/evaluation_plot.hpp"
 #include "gpipm_sorting/session_plot.hpp"
 #include "gpipm_sorting/sorting_session.hpp"
+#include "open_set_tally.hpp"
 #include "sample_statistics.hpp"
 #include "session_compare.hpp"
 #include "session_report.hpp"
@@ -60,11 +64,16 @@ std::string evaluate_usage() {
          "                           [--max-objects B] [--policies gp_ipm,svm,greedy,random] [--threshold T]\n"
          "                           [--max-investigations K] [--max-cycles C] [--seed S] [--params FILE] [--no-noise]\n"
          "                           [--disturb RATE] [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]\n"
+         "                           [--unseen A,B,C] [--open-set] [--unknown-quantile Q]\n"
          "  N generated worlds of A..B objects of the dataset's categories, each sorted by every policy on the same\n"
          "  world, camera and noise; the classifiers (GP for gp_ipm, greedy and random; SVM for svm) are trained on\n"
          "  DESCRIPTORS.csv (`gpipm sim dataset`) whose codes were made with the codebook FILE.\n"
          "  --disturb RATE: per cycle, the chance that an object is moved without telling the robot (counts what the\n"
-         "  scene model reports). --png-dir: evaluation.png and the first five worlds' sessions.\n" +
+         "  scene model reports). --png-dir: evaluation.png and the first five worlds' sessions.\n"
+         "  --open-set: the GP also says \"unknown\" (novelty above the --unknown-quantile of held-out known views,\n"
+         "  default 0.95) and gp_ipm and greedy set such objects aside; a gp_ipm_closed row runs the same GP without.\n"
+         "  --unseen A,B,C: the classifiers are trained without those categories, the worlds hold all of them; implies\n"
+         "  --open-set and adds a table of where the known and the unseen objects went.\n" +
          std::string(defaults);
 }
 const char* kReportUsage =
@@ -88,9 +97,15 @@ using gpipm::command_line::number;
 using gpipm::command_line::split_list;
 using gpipm::command_line::UsageError;
 
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : ",") + i;
+  return out;
+}
+
 // The GP and, when a policy needs it, the SVM, trained on `data` with a line before and after each: the SVM's
 // grid search alone takes many seconds on a full data set, and silence looks like a hang.
-void train_models(const gl::Dataset& data, gl::GpClassifierModel& gp_model, gl::SvmClassifier* svm_model) {
+void train_models(const gl::Dataset& data, gl::Classifier& gp_model, gl::SvmClassifier* svm_model) {
   const auto timed = [](const char* what, const std::function<std::string()>& fit) {
     std::fprintf(stderr, "[evaluate] training the %s...\n", what);
     const auto start = Clock::now();
@@ -119,7 +134,9 @@ int evaluate(const std::vector<std::string>& args) {
   int worlds = 50, min_objects = 4, max_objects = 10;
   std::vector<std::string> policies = {"gp_ipm", "svm", "greedy", "random"};
   SessionOptions options;
-  bool log_cycles = false;
+  bool log_cycles = false, open_set = false;
+  std::vector<std::string> unseen;
+  gl::OpenSetOptions open_set_options;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -140,6 +157,9 @@ int evaluate(const std::vector<std::string>& args) {
     else if (a == "--no-noise") options.noise = false;
     else if (a == "--disturb") options.disturb_rate = number(a, value());
     else if (a == "--log-cycles") log_cycles = true;
+    else if (a == "--open-set") open_set = true;
+    else if (a == "--unseen") unseen = split_list(value()), open_set = true;
+    else if (a == "--unknown-quantile") open_set_options.quantile = number(a, value());
     else if (a == "--png-dir") png_dir = value();
     else if (a == "-o" || a == "--output") output = value();
     else throw UsageError("unknown option " + a);
@@ -149,26 +169,42 @@ int evaluate(const std::vector<std::string>& args) {
     throw UsageError("--disturb expects a chance in [0, 1], got " + std::to_string(options.disturb_rate));
   if (worlds < 1 || min_objects < 1 || max_objects < min_objects || max_objects > 30)
     throw UsageError("need --worlds >= 1 and 1 <= --min-objects <= --max-objects <= 30");
+  if (!(open_set_options.quantile > 0.0 && open_set_options.quantile < 1.0))
+    throw UsageError("--unknown-quantile expects a value in (0, 1), got " + std::to_string(open_set_options.quantile));
   for (const auto& p : policies) make_policy(p);  // unknown names fail here, before any training
+  // The same GP without its "unknown" class, for comparison.
+  if (open_set && std::find(policies.begin(), policies.end(), "gp_ipm") != policies.end())
+    policies.insert(std::find(policies.begin(), policies.end(), "gp_ipm") + 1, "gp_ipm_closed");
   if (!output.empty()) gpipm::command_line::prepare_output_file("-o", output);
   if (!png_dir.empty()) gpipm::command_line::prepare_output_dir("--png-dir", png_dir);
 
   const gl::Dataset data = gl::read_csv_dataset(dataset_path);
+  const gl::Dataset train = unseen.empty() ? data : without_categories(data, unseen, "--unseen");
   for (const auto& c : data.class_names) {
     const auto& known = gpipm::sim::model_categories();
     if (std::find(known.begin(), known.end(), c) == known.end())
       throw std::runtime_error(dataset_path + ": class '" + c + "' is not a category the simulator can place");
   }
-  std::fprintf(stderr, "[evaluate] %zu views of %d classes from %s\n", data.size(), data.num_classes(),
+  std::fprintf(stderr, "[evaluate] %zu views of %d classes from %s\n", train.size(), train.num_classes(),
                dataset_path.c_str());
   auto gp_model = std::make_shared<gl::GpClassifierModel>();
+  auto open_model = std::make_shared<gl::OpenSetGpClassifier>(open_set_options);
   auto svm_model = std::make_shared<gl::SvmClassifier>();
   const bool need_svm = std::find(policies.begin(), policies.end(), "svm") != policies.end();
-  train_models(data, *gp_model, need_svm ? svm_model.get() : nullptr);
+  if (open_set) {
+    train_models(train, *open_model, need_svm ? svm_model.get() : nullptr);
+    *gp_model = gl::GpClassifierModel::from_trained(open_model->model());
+  } else {
+    train_models(train, *gp_model, need_svm ? svm_model.get() : nullptr);
+  }
   const auto sp = gp::parameters_from_file(params, "/table_segmenter", gp::declare_table_segmenter_parameters);
   const auto dp = gp::parameters_from_file(params, "/object_describer", gp::declare_description_parameters);
   const gp::Codebook codebook = gp::Codebook::load(codebook_path);
   const Recogniser with_gp(sp, dp, codebook, gp_model);
+  std::unique_ptr<Recogniser> with_open;
+  if (open_set) with_open = std::make_unique<Recogniser>(sp, dp, codebook, open_model);
+  const std::set<std::string> unseen_set(unseen.begin(), unseen.end());
+  std::map<std::string, OpenSetTally> tallies;
   std::unique_ptr<Recogniser> with_svm;
   if (need_svm) with_svm = std::make_unique<Recogniser>(sp, dp, codebook, svm_model);
 
@@ -201,11 +237,15 @@ int evaluate(const std::vector<std::string>& args) {
     for (const std::string& name : policies) {
       PolicyOptions po = options.policy;
       po.seed = options.seed + static_cast<std::uint64_t>(w);
-      auto policy = make_policy(name, po);
+      // gp_ipm and greedy take the open set's "unknown" (the last class); svm, random and gp_ipm_closed do not.
+      const bool open = open_set && (name == "gp_ipm" || name == "greedy");
+      if (open) po.unknown_bin = static_cast<int>(open_model->class_names().size()) - 1;
+      auto policy = make_policy(name == "gp_ipm_closed" ? "gp_ipm" : name, po);
       SessionOptions so = options;
       so.seed = options.seed * 31 + static_cast<std::uint64_t>(w);
-      const SessionResult r =
-          run_session(world, name == "svm" ? *with_svm : with_gp, *policy, data.class_names, so);
+      const SessionResult r = run_session(world, name == "svm" ? *with_svm : open ? *with_open : with_gp, *policy,
+                                          open ? open_model->class_names() : train.class_names, so);
+      if (open_set) tallies[name].add(world, r, unseen_set);
       if (log_cycles)
         for (const CycleRecord& c : r.cycles) {
           if (c.disturbed_object || !c.unexpected_changes.empty()) {
@@ -256,9 +296,14 @@ int evaluate(const std::vector<std::string>& args) {
     std::fprintf(stderr, "  %.0f s, ~%.0f s left%s", secs, secs / (w + 1) * (worlds - w - 1), isatty(2) ? "" : "\n");
   }
   if (isatty(2)) std::fprintf(stderr, "\n");
-  std::printf("%d worlds of %d-%d objects, %d categories (%s), threshold %.2f, at most %d isolations per object\n\n",
+  std::printf("%d worlds of %d-%d objects, %d categories (%s), threshold %.2f, at most %d isolations per object\n",
               worlds, min_objects, max_objects, data.num_classes(), dataset_path.c_str(),
               options.policy.confidence_threshold, options.policy.max_investigations);
+  if (open_set)
+    std::printf("open set: trained on %d categories%s; %s\n", train.num_classes(),
+                unseen.empty() ? "" : (", unseen: " + joined(unseen)).c_str(),
+                open_model->fit_summary().c_str());
+  std::printf("\n");
   std::printf("| policy | objects | right bin | wrong bin | left | right-bin share | per world, mean and 95 %% CI "
               "| cycles per object | isolations | unannounced moves detected | false alarms |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -272,6 +317,11 @@ int evaluate(const std::vector<std::string>& args) {
                 name.c_str(), t.objects, t.correct, t.wrong, t.left, 100.0 * pooled, 100.0 * mean, 100.0 * half,
                 double(t.cycles) / double(std::max<std::size_t>(1, t.objects)), t.investigations, t.detected,
                 t.disturbances, t.false_alarms);
+  }
+  if (open_set) {
+    std::vector<std::pair<std::string, OpenSetTally>> rows;
+    for (const auto& name : policies) rows.emplace_back(name, tallies[name]);
+    print_open_set_table(rows);
   }
   // The policies sorted the same worlds: the per-world difference is the fair comparison.
   const auto first = std::find(policies.begin(), policies.end(), "gp_ipm");
