@@ -11,6 +11,8 @@ launch:
   - arg: {name: world, default: "", description: "world YAML; empty: generate one from the seed"}
   - arg: {name: policy, default: "gp_ipm", description: "gp_ipm, greedy, random; svm with an SVM model (gpipm learn train --classifier svm)"}
   - arg: {name: threshold, default: "0.8", description: "confidence needed to sort (gp_ipm)"}
+  - arg: {name: unknown_threshold, default: "0.0", description: "open set: novelty above which an object is unknown and set aside; 0: off"}
+  - arg: {name: unknown_calibration, default: "", description: "open set: the model's training CSV, to calibrate that threshold from (groups held out)"}
   - arg: {name: record, default: "sorting_session.mcap", description: "MCAP file of the session"}
   - arg: {name: record_exclude, default: "^/rosout$", description: "topics (regular expression) the recording leaves out"}
   - arg: {name: map, default: "", description: "write the scene's octree (.bt) here at the end"}
@@ -99,6 +101,8 @@ launch:
           namespace: /perception
           param:
             - {name: model, value: "$(var model)"}
+            - {name: unknown_threshold, value: "$(var unknown_threshold)"}
+            - {name: unknown_calibration, value: "$(var unknown_calibration)"}
         - pkg: gpipm_sorting
           plugin: gpipm_sorting::SceneModel
           name: scene_model

@@ -17,6 +17,22 @@ parameters:
     type: integer
     default: 20160
     description: "GP models: Monte Carlo seed"
+  unknown_calibration:
+    type: string
+    default: ''
+    description: "GP models, open set: training CSV (with groups) to calibrate the threshold from"
+  unknown_quantile:
+    type: double
+    default: 0.95
+    description: "open set: the threshold is this quantile of held-out known views' novelty"
+  unknown_sharpness:
+    type: double
+    default: 8.0
+    description: "open set: how fast the unknown probability rises around the threshold"
+  unknown_threshold:
+    type: double
+    default: 0.0
+    description: "GP models, open set: novelty above which an object is more likely unknown; 0: off"
   use_sim_time:
     type: bool
     default: false

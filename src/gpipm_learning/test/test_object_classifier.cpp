@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "gpipm_learning/model_file.hpp"
+#include "gpipm_learning/open_set.hpp"
 #include "gpipm_learning/svm_model_file.hpp"
 #include "test_support.hpp"
 
@@ -29,10 +30,12 @@ Eigen::MatrixXd objects() {
   return x.cast<float>().cast<double>();
 }
 
-msg::ClassHypotheses classify_over_dds(const std::string& model_path) {
+msg::ClassHypotheses classify_over_dds(const std::string& model_path, const Eigen::MatrixXd& x = objects(),
+                                       const std::vector<std::pair<std::string, gpipm::ParameterValue>>& more = {}) {
   gpipm::ComponentLibrary library(GPIPM_LEARNING_COMPONENTS_LIBRARY);
   gpipm::NodeOptions options;
   options.parameter("model", model_path);
+  for (const auto& [name, value] : more) options.parameter(name, value);
   options.publish_logs = false;
   auto component = library.create("gpipm_learning::ObjectClassifier", options);
   gpipm::NodeOptions quiet;
@@ -47,7 +50,6 @@ msg::ClassHypotheses classify_over_dds(const std::string& model_path) {
         received = m;
       });
   msg::ObjectDescriptors in;
-  const Eigen::MatrixXd x = objects();
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
     msg::ObjectDescriptor d;
     d.object_id = static_cast<uint32_t>(10 + i);
@@ -145,6 +147,53 @@ TEST(ObjectClassifier, RejectsAFileThatIsNoModel) {
     EXPECT_NE(std::string(e.what()).find(path + ":1: not a gpipm_learning model file"), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
+}
+
+// Open set: an object far from every training cluster is "unknown"; the classes end in it.
+TEST(ObjectClassifier, CallsAnObjectUnlikeEveryKnownClassUnknownWithAThreshold) {
+  const Dataset train = test::random_clusters(45, 3, 3, 2.0, 65);
+  const GpClassifier gp = GpClassifier::fit(train);
+  const std::string path = test::temp_path("open_set.gpm");
+  save_model(gp, path);
+  Eigen::MatrixXd x(2, 3);
+  x.row(0) = train.features.row(0);  // a training view (novelty about 0.4-0.7 here: the classes saturate)
+  x.row(1) = Eigen::RowVector3d::Constant(60.0);
+  const msg::ClassHypotheses out = classify_over_dds(path, x, {{"unknown_threshold", gpipm::ParameterValue(0.85)}});
+  std::filesystem::remove(path);
+  ASSERT_EQ(out.hypotheses.size(), 2u);
+  for (const msg::ClassHypothesis& h : out.hypotheses) {
+    ASSERT_EQ(h.class_names.size(), 4u);
+    EXPECT_EQ(h.class_names.back(), kUnknownClass);
+    ASSERT_EQ(h.probabilities.size(), 4u);
+    ASSERT_EQ(h.latent_variance.size(), 4u);
+    double sum = 0;
+    for (double p : h.probabilities) sum += p;
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+  }
+  EXPECT_EQ(out.hypotheses[0].label, train.class_names[static_cast<std::size_t>(train.labels[0])]);
+  EXPECT_EQ(out.hypotheses[1].label, kUnknownClass);
+  EXPECT_GT(out.hypotheses[1].latent_variance.back(), 0.9);  // its novelty
+  EXPECT_GT(out.hypotheses[1].probabilities.back(), 0.5);
+}
+
+TEST(ObjectClassifier, RefusesACalibrationFileThatDoesNotFitTheModelNamingTheParameter) {
+  const GpClassifier gp = GpClassifier::fit(test::random_clusters(45, 3, 3, 2.0, 65));
+  const std::string model = test::temp_path("open_set_model.gpm"), csv = test::temp_path("open_set_known.csv");
+  save_model(gp, model);
+  test::write_text(csv, "a,b,label\n1,2,x\n3,4,y\n");
+  gpipm::ComponentLibrary library(GPIPM_LEARNING_COMPONENTS_LIBRARY);
+  gpipm::NodeOptions options;
+  options.parameter("model", model).parameter("unknown_calibration", csv);
+  options.publish_logs = false;
+  try {
+    library.create("gpipm_learning::ObjectClassifier", options);
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown_calibration"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(csv), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(model);
+  std::filesystem::remove(csv);
 }
 
 }  // namespace

@@ -7,6 +7,10 @@
 //   probability parameters are ignored.
 // The label is the class with the highest probability and the confidence that probability. A message whose
 // descriptors do not fit the model is rejected with a logged reason.
+// Open set (GP models, open_set.hpp): with `unknown_threshold` > 0, or `unknown_calibration` naming the training
+// CSV to calibrate the threshold from at load, the class names end in "unknown" and its probability is that the
+// object is unlike every known class; the label is "unknown" when that is the most likely. The "unknown" entry of
+// latent_mean is 0 and of latent_variance the novelty score (mean latent variance over a^2) the decision came from.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/class_hypotheses.hpp>
@@ -17,8 +21,10 @@
 #include <optional>
 
 #include "gpipm_learning/classifier_file.hpp"
+#include "gpipm_learning/csv_dataset.hpp"
 #include "gpipm_learning/gp_classifier.hpp"
 #include "gpipm_learning/model_file.hpp"
+#include "gpipm_learning/open_set.hpp"
 #include "gpipm_learning/svm_classifier.hpp"
 #include "gpipm_learning/svm_model_file.hpp"
 
@@ -48,6 +54,7 @@ class ObjectClassifier : public gpipm::Node {
         "samples", 1000, "GP models: Monte Carlo samples over the latent posterior per object"));
     probability_.seed = static_cast<uint64_t>(declare_parameter<int64_t>("seed", 20160, "GP models: Monte Carlo seed"));
     if (probability_.samples < 1) throw std::invalid_argument("parameter samples must be at least 1");
+    declare_open_set();
     pub_ = create_publisher<msg::ClassHypotheses>("hypotheses", gpipm::QoS::reliable(10));
     sub_ = create_subscription<msg::ObjectDescriptors>(
         "descriptors", gpipm::QoS::reliable(10), [this](const msg::ObjectDescriptors& m) { classify(m); });
@@ -68,6 +75,39 @@ class ObjectClassifier : public gpipm::Node {
   ~ObjectClassifier() override { stop_callbacks(); }
 
  private:
+  // The open set's parameters; a threshold from the calibration file wins over `unknown_threshold`.
+  void declare_open_set() {
+    OpenSetOptions o;
+    OpenSetCalibration given;
+    given.threshold = declare_parameter<double>(
+        "unknown_threshold", 0.0, "GP models, open set: novelty above which an object is more likely unknown; 0: off");
+    const auto calibration = declare_parameter<std::string>(
+        "unknown_calibration", "", "GP models, open set: training CSV (with groups) to calibrate the threshold from");
+    o.quantile = declare_parameter<double>("unknown_quantile", o.quantile,
+                                           "open set: the threshold is this quantile of held-out known views' novelty");
+    o.sharpness = declare_parameter<double>("unknown_sharpness", o.sharpness,
+                                            "open set: how fast the unknown probability rises around the threshold");
+    given.sharpness = o.sharpness;
+    if (!(given.threshold >= 0.0)) throw std::invalid_argument("parameter unknown_threshold must be >= 0");
+    if (given.threshold == 0.0 && calibration.empty()) return;
+    if (!gp_) {
+      get_logger().warn("the open-set parameters are ignored: %s is an SVM model (no latent variance)", model_path_.c_str());
+      return;
+    }
+    if (calibration.empty()) {
+      given.plan = "parameter unknown_threshold";
+      open_set_ = given;
+    } else {
+      const Dataset known = read_csv_dataset(calibration);
+      if (known.dimension() != gp_->dimension())
+        throw std::invalid_argument("parameter unknown_calibration: " + calibration + " has " +
+                                    std::to_string(known.dimension()) + " features, the model " + model_path_ + " " +
+                                    std::to_string(gp_->dimension()));
+      open_set_ = calibrate_open_set(known, *gp_, o);
+    }
+    get_logger().info("open set: novelty threshold %.4f (%s)", open_set_->threshold, open_set_->plan.c_str());
+  }
+
   int dimension() const { return gp_ ? gp_->dimension() : svm_->dimension(); }
   const std::vector<std::string>& class_names() const { return gp_ ? gp_->class_names() : svm_->class_names(); }
 
@@ -110,18 +150,29 @@ class ObjectClassifier : public gpipm::Node {
 
   void add_gp_hypotheses(const msg::ObjectDescriptors& in, const Eigen::MatrixXd& x, msg::ClassHypotheses& out) const {
     const Prediction p = gp_->predict(x, probability_);
+    Eigen::VectorXd novelty;
+    if (open_set_) novelty = novelty_scores(*gp_, p.latent);
+    const Eigen::MatrixXd probabilities =
+        open_set_ ? open_set_probabilities(p.probabilities, novelty, *open_set_) : p.probabilities;
+    std::vector<std::string> names = gp_->class_names();
+    if (open_set_) names.emplace_back(kUnknownClass);
     for (size_t i = 0; i < in.descriptors.size(); ++i) {
       const long r = static_cast<long>(i);
       msg::ClassHypothesis h;
       h.object_id = in.descriptors[i].object_id;
-      h.class_names = gp_->class_names();
+      h.class_names = names;
       for (int c = 0; c < gp_->num_classes(); ++c) {
-        h.probabilities.push_back(p.probabilities(r, c));
         h.latent_mean.push_back(p.latent.mean(r, c));
         h.latent_variance.push_back(p.latent.covariance[i](c, c));
       }
-      h.label = gp_->class_names()[static_cast<size_t>(p.labels[i])];
-      h.confidence = p.confidence[r];
+      if (open_set_) {
+        h.latent_mean.push_back(0.0);
+        h.latent_variance.push_back(novelty(r));
+      }
+      Eigen::Index best = 0;
+      h.confidence = probabilities.row(r).maxCoeff(&best);  // first of equal maxima, as GpClassifier::predict
+      for (Eigen::Index c = 0; c < probabilities.cols(); ++c) h.probabilities.push_back(probabilities(r, c));
+      h.label = names[static_cast<size_t>(best)];
       out.hypotheses.push_back(std::move(h));
     }
   }
@@ -145,6 +196,7 @@ class ObjectClassifier : public gpipm::Node {
   std::optional<GpClassifier> gp_;    // exactly one of gp_ and svm_ holds the model
   std::optional<SvmClassifier> svm_;
   ProbabilityOptions probability_;
+  std::optional<OpenSetCalibration> open_set_;  // set: the hypotheses end in "unknown"
   std::shared_ptr<gpipm::Publisher<msg::ClassHypotheses>> pub_;
   std::shared_ptr<gpipm::Subscription<msg::ObjectDescriptors>> sub_;
 };

@@ -11,6 +11,8 @@
 // `~/status` and in the log; when it is back (for `resume_grace`, so that other hosts find it too) the cycle
 // resumes where it was: the view is requested again, or the pending action sent again under its id (an executor
 // answers a repeat with the result it already gave).
+// When the classifier has an open set (its class names end in "unknown", ObjectClassifier's unknown_* parameters),
+// the policy sets an object most likely unknown aside into the "unknown" bin instead of a known category's.
 // With `rounds` > 1 an empty table starts the next round instead of ending: "round N" on `round` (the simulator
 // lays a new table, the scene model starts empty), and cycles go on; a soak run is many rounds.
 #include <gpipm/component.hpp>
@@ -22,6 +24,7 @@
 #include <gpipm_interfaces/msg/sorting_action.hpp>
 #include <std_msgs/msg/string.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -29,6 +32,7 @@
 #include <optional>
 #include <set>
 
+#include "gpipm_learning/open_set.hpp"
 #include "gpipm_sorting/policy.hpp"
 
 namespace gpipm_sorting {
@@ -48,6 +52,8 @@ class SortingCoordinator : public gpipm::Node {
         "max_investigations", po.max_investigations, "isolate an object at most this often"));
     po.seed = static_cast<uint64_t>(declare_parameter<int64_t>("seed", 1, "seed of the random policy"));
     policy_ = so::make_policy(policy, po);
+    policy_name_ = policy;
+    policy_options_ = po;
     max_cycles_ = static_cast<int>(declare_parameter<int64_t>("max_cycles", 40, "stop after this many cycles of a round"));
     rounds_ = static_cast<int>(declare_parameter<int64_t>("rounds", 1, "tables to sort, one after the other"));
     if (rounds_ < 1) throw std::invalid_argument("parameter rounds must be at least 1");
@@ -249,6 +255,7 @@ class SortingCoordinator : public gpipm::Node {
       hypotheses.push_back(std::move(h));
       tracks.push_back(std::move(v));
     }
+    if (!open_set_checked_ && !class_names_.empty()) adopt_open_set();
     for (uint32_t id : s.unexpected_changes)
       get_logger().warn("cycle %d: track %u changed without an action", cycle_, id);
     const so::Decision d = policy_->choose(tracks, static_cast<int>(class_names_.size()));
@@ -325,6 +332,16 @@ class SortingCoordinator : public gpipm::Node {
     observe();
   }
 
+  // The classes are known from the first scene state: an "unknown" among them is the open set's set-aside bin.
+  void adopt_open_set() {
+    open_set_checked_ = true;
+    const auto it = std::find(class_names_.begin(), class_names_.end(), gpipm_learning::kUnknownClass);
+    if (it == class_names_.end()) return;
+    policy_options_.unknown_bin = static_cast<int>(it - class_names_.begin());
+    policy_ = so::make_policy(policy_name_, policy_options_);
+    get_logger().info("open set: objects most likely '%s' are set aside into that bin", gpipm_learning::kUnknownClass);
+  }
+
   // A new table: what was learnt about this one's tracks does not carry over (the scene model's ids start again).
   void next_round() {
     ++round_;
@@ -350,6 +367,9 @@ class SortingCoordinator : public gpipm::Node {
   }
 
   std::unique_ptr<so::Policy> policy_;
+  std::string policy_name_;
+  so::PolicyOptions policy_options_;
+  bool open_set_checked_ = false;
   int max_cycles_ = 40, rounds_ = 1, round_ = 1, round_first_cycle_ = 0;
   std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2}, retrigger_after_{4},
       max_pause_{120}, round_delay_{0.5}, resume_grace_{1.5};
