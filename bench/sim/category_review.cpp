@@ -9,6 +9,7 @@
 //                          [--descriptors FILE.csv --codebook CODEBOOK]
 // --descriptors also writes the real segments' codes as `gpipm sim dataset` does (label box, group = scene).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -129,7 +130,11 @@ void add_real(Table& table, const std::string& data, const std::vector<std::stri
       if (out.dims.is_open()) out.dims << scene << ',' << j << ',' << d.long_side << ',' << d.short_side << ',' << d.height << '\n';
       if (out.codes.is_open()) write_code(out, *cloud, s.objects[j].indices, scene);
     }
-    std::fprintf(stderr, "[real] %s: %zu segments\n", scene.c_str(), s.objects.size());
+    // How the scene was seen, against the simulator's turntable (0.9 m, elevations 35 and 55 degrees).
+    const Eigen::Vector3f ray = s.objects.empty() ? Eigen::Vector3f::UnitZ() : s.objects.front().centroid;
+    const double elevation = std::asin(std::abs(s.plane.head<3>().dot(ray.normalized()))) * 180.0 / M_PI;
+    std::fprintf(stderr, "[real] %s: %zu segments, camera %.2f m from the first, %.0f degrees above the table\n",
+                 scene.c_str(), s.objects.size(), ray.norm(), elevation);
   }
 }
 

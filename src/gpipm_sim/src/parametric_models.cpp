@@ -248,8 +248,11 @@ const std::vector<Category>& categories() {
         range("well_fraction", 0.55, 0.7), segments(40, 72)},
        {{240, 240, 235}, {210, 90, 70}, {120, 160, 210}},
        plate},
+      // Packaging sizes as measured on the real mOSD and YCB boxes (bench/sim/category_review): a thin side
+      // (size_y, 3-9 cm), a wide one of 7-26 cm and a height of 5-27 cm. The earlier 4-20 x 3-10 x 3-24 cm
+      // made boxes smaller than real ones (none as wide as a cereal box) and slabs thicker than packaging.
       {"box",
-       {range("size_x", 0.04, 0.2), range("size_y", 0.03, 0.1), range("size_z", 0.03, 0.24)},
+       {range("size_x", 0.07, 0.26), range("size_y", 0.03, 0.09), range("size_z", 0.05, 0.27)},
        {{210, 60, 40}, {230, 200, 60}, {60, 110, 190}, {150, 90, 160}, {90, 160, 90}},
        box},
       {"ball",

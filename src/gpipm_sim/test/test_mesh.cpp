@@ -1,6 +1,7 @@
 // Triangle mesh measures, the convex hull and the parametric household models.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "gpipm_sim/convex_hull.hpp"
@@ -138,6 +139,21 @@ TEST(ParametricModels, SizesFollowParameters) {
   EXPECT_NEAR(b.size().x(), 0.066, 1e-4);
   const TriangleMesh box = make_model("box", {{"size_x", 0.1}, {"size_y", 0.05}, {"size_z", 0.2}});
   EXPECT_NEAR(volume(box), 0.001, 1e-9);
+}
+
+// The box category covers the real mOSD boxes (bench/sim/category_review) as they stand there: a 24 x 7 x 15 cm
+// cereal box on its long narrow side and a 20 x 6 x 27 cm box upright; random boxes have a thin side (3-9 cm),
+// as packaging does, and many stand taller than wide.
+TEST(ParametricModels, BoxesAreShapedAndStandLikeRealPackaging) {
+  EXPECT_NO_THROW(make_model("box", {{"size_x", 0.24}, {"size_y", 0.07}, {"size_z", 0.15}}));
+  EXPECT_NO_THROW(make_model("box", {{"size_x", 0.20}, {"size_y", 0.06}, {"size_z", 0.27}}));
+  int upright = 0;
+  for (uint64_t seed = 0; seed < 200; ++seed) {
+    const Eigen::Vector3d size = bounds(make_model(random_instance("box", seed))).size();
+    EXPECT_LE(std::min(size.x(), size.y()), 0.09 + 1e-6) << "seed " << seed;
+    upright += size.z() > std::max(size.x(), size.y());
+  }
+  EXPECT_GT(upright, 80);
 }
 
 TEST(ParametricModels, BadNamesAndValuesAreNamed) {
