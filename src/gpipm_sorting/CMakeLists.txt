@@ -22,7 +22,8 @@ add_library(gpipm_sorting SHARED
   src/sorting_session.cpp
   src/session_plot.cpp
   src/evaluation_plot.cpp
-  src/operator_dialogue.cpp)
+  src/operator_dialogue.cpp
+  src/session_learning.cpp)
 target_include_directories(gpipm_sorting PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gpipm_sorting PUBLIC Eigen3::Eigen gpipm_perception::gpipm_perception
@@ -56,7 +57,7 @@ install(TARGETS gpipm_sorting_components LIBRARY DESTINATION lib)
 # `gpipm sort evaluate|report|compare` (lib/gpipm_sorting/gpipm-sort).
 find_package(gpipm_bag REQUIRED)
 add_executable(gpipm-sort src/cli/sort_main.cpp src/cli/session_report.cpp src/cli/session_compare.cpp
-  src/cli/tty_operator.cpp src/cli/open_set_tally.cpp)
+  src/cli/tty_operator.cpp src/cli/open_set_tally.cpp src/cli/correction_tally.cpp)
 target_link_libraries(gpipm-sort PRIVATE gpipm_sorting gpipm_bag::gpipm_bag gpipm_interfaces::gpipm_interfaces
   gpipm_runtime::gpipm_runtime)
 install(TARGETS gpipm-sort DESTINATION lib/gpipm_sorting)
@@ -65,7 +66,7 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(name test_policies test_operator_dialogue)
+  foreach(name test_policies test_operator_dialogue test_session_learning)
     add_executable(${name} test/${name}.cpp)
     target_link_libraries(${name} PRIVATE gpipm_sorting GTest::gtest_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

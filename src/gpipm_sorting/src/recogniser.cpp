@@ -23,6 +23,12 @@ Recogniser::Recogniser(gp::SegmentationParameters segmentation, gp::DescriptionP
   if (!classifier_ || !classifier_->fitted()) throw std::invalid_argument("Recogniser: the classifier is not fitted");
 }
 
+Recogniser Recogniser::with_classifier(std::shared_ptr<const gpipm_learning::Classifier> classifier) const {
+  Recogniser copy = *this;
+  if (!classifier || !classifier->fitted()) throw std::invalid_argument("Recogniser: the classifier is not fitted");
+  copy.classifier_ = std::move(classifier);
+  return copy;
+}
 
 Recognition Recogniser::recognise(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud) const {
   Recognition r;
@@ -41,7 +47,8 @@ Recognition Recogniser::recognise(const pcl::PointCloud<pcl::PointXYZRGBA>& clou
   const Eigen::MatrixXd p = s.objects.empty() ? Eigen::MatrixXd() : classifier_->predict_proba(codes);
   r.stages.push_back({"classify", ms_since(t)});
   for (std::size_t k = 0; k < s.objects.size(); ++k)
-    r.objects.push_back({s.objects[k].indices, s.objects[k].centroid, p.row(static_cast<Eigen::Index>(k)).transpose()});
+    r.objects.push_back({s.objects[k].indices, s.objects[k].centroid, p.row(static_cast<Eigen::Index>(k)).transpose(),
+                         codes.row(static_cast<Eigen::Index>(k)).transpose()});
   return r;
 }
 

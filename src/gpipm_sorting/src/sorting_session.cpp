@@ -11,6 +11,7 @@
 #include "gpipm_sim/rgbd_camera.hpp"
 #include "gpipm_sim/sim_operator.hpp"
 #include "gpipm_sorting/scene_observation.hpp"
+#include "gpipm_sorting/session_learning.hpp"
 
 namespace gpipm::sorting {
 
@@ -47,6 +48,7 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
   std::map<int, int> investigations;
   // Tracks the operator found nothing at, twice: phantoms of the segmentation, not offered to the policy again.
   std::map<int, int> refusals;
+  SessionLearning learning(recogniser, classes, options.operator_corrects, options.scene.probability_floor);
   for (int cycle = 1; cycle <= options.max_cycles && !world.objects.empty(); ++cycle) {
     CycleRecord rec;
     rec.cycle = cycle;
@@ -71,13 +73,17 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
     rec.stages.push_back({"render", ms_since(t)});
     const auto perception_start = Clock::now();  // the observation exists: from here to the chosen action
     const pcl::PointCloud<pcl::PointXYZRGBA> cloud = sim::to_pcl_cloud(frame.cloud);
-    const Recognition recognition = recogniser.recognise(cloud);
+    const Recognition recognition = learning.recogniser().recognise(cloud);
     rec.stages.insert(rec.stages.end(), recognition.stages.begin(), recognition.stages.end());
     rec.segmented = recognition.objects.size();
     t = Clock::now();
     std::vector<ObjectEvidence> evidence;
     for (const RecognisedObject& r : recognition.objects) evidence.push_back({r.indices, r.probabilities});
-    model.integrate(make_observation(cloud, frame.world_T_camera, evidence));
+    std::vector<std::size_t> kept;  // observation object -> recognised object (one without finite points drops out)
+    const scene::IntegrationResult integration =
+        model.integrate(make_observation(cloud, frame.world_T_camera, evidence, &kept));
+    const std::vector<int> track_of = tracks_of_recognised(recognition, kept, integration.track_of_object);
+    learning.observe(recognition, track_of);
     rec.stages.push_back({"scene", ms_since(t)});
     // A report is about the disturbance when it places a change where the object was or went (a track sits on
     // the visible part of an object, some centimetres from its origin); any other report is a false alarm.
@@ -101,6 +107,7 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
       const auto& b = k.belief.probabilities();
       v.belief = Eigen::Map<const Eigen::VectorXd>(b.data(), static_cast<Eigen::Index>(b.size()));
       v.investigations = investigations[k.id];
+      learning.apply(v);
       rec.confidences.push_back(v.confidence());
       tracks.push_back(std::move(v));
     }
@@ -128,6 +135,14 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
     rec.true_category = world.find(object)->model.category;
     if (rec.decision.kind == Decision::Kind::sort) {
       rec.bin = classes.at(static_cast<std::size_t>(rec.decision.bin));
+      rec.operator_label = learning.told(track_id);
+      if (learning.refuses(rec.bin, rec.true_category)) {
+        rec.corrected_to = rec.true_category;
+        rec.outcome = "refused by the operator: it is a " + rec.true_category + " (not a " + rec.bin + ")";
+        rec.learnt = learning.correct(track_id, rec.true_category, recognition, track_of);
+        result.cycles.push_back(std::move(rec));
+        continue;
+      }
       model.expect_removal(track_id);
       const sim::ActionResult r = arm.apply(world, sim::Action::remove(object, rec.bin));
       rec.executed = r.accepted;
@@ -147,6 +162,8 @@ SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy
     result.cycles.push_back(std::move(rec));
   }
   result.left = world.objects.size();
+  result.corrections = learning.corrections();
+  result.views_learnt = learning.views_learnt();
   return result;
 }
 

@@ -26,6 +26,7 @@ class GpClassifierModel : public Classifier {
 
   // The trained classifier; throws LearningError before fit().
   const GpClassifier& model() const;
+  const ProbabilityOptions& probability_options() const { return probability_options_; }
 
  private:
   FitOptions fit_options_;

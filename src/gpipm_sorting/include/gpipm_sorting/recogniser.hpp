@@ -23,6 +23,7 @@ struct RecognisedObject {
   pcl::Indices indices;            // into the input cloud
   Eigen::Vector3f centroid;        // input cloud frame
   Eigen::VectorXd probabilities;   // parallel to the classifier's classes
+  Eigen::VectorXd code;            // the descriptor it was classified from (what a correction teaches)
 };
 
 struct StageTime {
@@ -41,6 +42,9 @@ class Recogniser {
   Recogniser(gpipm_perception::SegmentationParameters segmentation, gpipm_perception::DescriptionParameters description,
              gpipm_perception::Codebook codebook, std::shared_ptr<const gpipm_learning::Classifier> classifier);
   Recognition recognise(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud) const;
+  const std::shared_ptr<const gpipm_learning::Classifier>& classifier() const { return classifier_; }
+  // The same segmentation and description with another classifier (e.g. one updated by the operator).
+  Recogniser with_classifier(std::shared_ptr<const gpipm_learning::Classifier> classifier) const;
 
  private:
   gpipm_perception::TableSegmenter segmenter_;

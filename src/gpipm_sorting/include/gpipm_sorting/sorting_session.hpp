@@ -25,6 +25,9 @@ struct SessionOptions {
   // Per cycle after the first, the chance that someone moves a random object before the camera looks, without
   // telling the robot: the scene model should report it as an unexpected change.
   double disturb_rate = 0.0;
+  // The simulated operator refuses to sort an object into a wrong bin and names its category; the robot learns
+  // from it (session_learning.hpp). Off: every sort the robot chooses is executed.
+  bool operator_corrects = false;
 };
 
 struct CycleRecord {
@@ -43,6 +46,9 @@ struct CycleRecord {
   std::vector<double> confidences;  // of every track on the table, this cycle
   int disturbed_object = 0;        // moved unannounced before this cycle's view (0: none)
   std::vector<std::string> unexpected_changes;  // what the scene model reported this cycle
+  bool operator_label = false;     // sort: the bin is the operator's earlier correction, not the classifier's
+  std::string corrected_to;        // the category the operator named refusing this sort (empty: no correction)
+  std::string learnt;              // what the robot learnt from that correction
 };
 
 struct SessionResult {
@@ -54,6 +60,8 @@ struct SessionResult {
   std::size_t set_aside = 0; // put into the open set's "unknown" bin (neither right nor wrong)
   std::size_t left = 0;      // still on the table at the end
   int investigations = 0;
+  int corrections = 0;         // sorts the operator refused naming the right category
+  int views_learnt = 0;        // of which the GP was updated with the view
   int disturbances = 0;        // unannounced moves made (SessionOptions::disturb_rate)
   int disturbances_detected = 0;  // of which the scene model reported a change where the object was or went
   int false_alarms = 0;        // unexpected changes reported anywhere else

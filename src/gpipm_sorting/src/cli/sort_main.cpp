@@ -2,7 +2,7 @@
 //   gpipm sort evaluate --dataset DESCRIPTORS.csv --codebook FILE [--worlds N] [--min-objects A] [--max-objects B]
 //       [--policies gp_ipm,svm,greedy,random] [--threshold T] [--max-investigations K] [--max-cycles C] [--seed S]
 //       [--params FILE] [--no-noise] [--disturb RATE] [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]
-//       [--unseen A,B,C] [--open-set] [--unknown-quantile Q]
+//       [--unseen A,B,C] [--open-set] [--unknown-quantile Q] [--operator-corrects] [--mix CAT=W,..]
 //   N generated worlds of A..B objects of the dataset's categories, each sorted once by every policy (the same
 //   world, camera and noise seed for all), with the GP (gp_ipm, greedy, random) or the SVM (svm) trained on the
 //   dataset; prints the share of objects in the right bin per policy, cycles, isolations and per-stage timings.
@@ -37,6 +37,7 @@
 #include "gpipm_sorting/evaluation_plot.hpp"
 #include "gpipm_sorting/session_plot.hpp"
 #include "gpipm_sorting/sorting_session.hpp"
+#include "correction_tally.hpp"
 #include "open_set_tally.hpp"
 #include "sample_statistics.hpp"
 #include "session_compare.hpp"
@@ -64,7 +65,8 @@ std::string evaluate_usage() {
          "                           [--max-objects B] [--policies gp_ipm,svm,greedy,random] [--threshold T]\n"
          "                           [--max-investigations K] [--max-cycles C] [--seed S] [--params FILE] [--no-noise]\n"
          "                           [--disturb RATE] [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]\n"
-         "                           [--unseen A,B,C] [--open-set] [--unknown-quantile Q]\n"
+         "                           [--unseen A,B,C] [--open-set] [--unknown-quantile Q] [--operator-corrects]\n"
+         "                           [--mix CAT=W,..]\n"
          "  N generated worlds of A..B objects of the dataset's categories, each sorted by every policy on the same\n"
          "  world, camera and noise; the classifiers (GP for gp_ipm, greedy and random; SVM for svm) are trained on\n"
          "  DESCRIPTORS.csv (`gpipm sim dataset`) whose codes were made with the codebook FILE.\n"
@@ -73,7 +75,11 @@ std::string evaluate_usage() {
          "  --open-set: the GP also says \"unknown\" (novelty above the --unknown-quantile of held-out known views,\n"
          "  default 0.95) and gp_ipm and greedy set such objects aside; a gp_ipm_closed row runs the same GP without.\n"
          "  --unseen A,B,C: the classifiers are trained without those categories, the worlds hold all of them; implies\n"
-         "  --open-set and adds a table of where the known and the unseen objects went.\n" +
+         "  --open-set and adds a table of where the known and the unseen objects went.\n"
+         "  --operator-corrects: the operator refuses a sort into a wrong bin naming the category; the robot takes\n"
+         "  its word for that object and the GP learns the view (theta kept) for the rest of the session (the SVM\n"
+         "  does not learn). --mix cup=6: a category's weight in the worlds (default 1 each). Either adds a table\n"
+         "  of the robot's own sorts per category before and after the session's 3rd mistake with it.\n" +
          std::string(defaults);
 }
 const char* kReportUsage =
@@ -137,6 +143,7 @@ int evaluate(const std::vector<std::string>& args) {
   bool log_cycles = false, open_set = false;
   std::vector<std::string> unseen;
   gl::OpenSetOptions open_set_options;
+  std::map<std::string, double> mix_weights;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -160,6 +167,8 @@ int evaluate(const std::vector<std::string>& args) {
     else if (a == "--open-set") open_set = true;
     else if (a == "--unseen") unseen = split_list(value()), open_set = true;
     else if (a == "--unknown-quantile") open_set_options.quantile = number(a, value());
+    else if (a == "--operator-corrects") options.operator_corrects = true;
+    else if (a == "--mix") mix_weights = parse_category_weights(value(), a);
     else if (a == "--png-dir") png_dir = value();
     else if (a == "-o" || a == "--output") output = value();
     else throw UsageError("unknown option " + a);
@@ -210,6 +219,11 @@ int evaluate(const std::vector<std::string>& args) {
 
   gpipm::sim::CategoryMix mix;
   for (const auto& c : data.class_names) mix[c] = 1.0;
+  for (const auto& [c, weight] : mix_weights) {
+    if (!mix.count(c)) throw UsageError("--mix: '" + c + "' is not a category of " + dataset_path);
+    mix[c] = weight;
+  }
+  std::map<std::string, CorrectionTally> learning;
   std::mt19937_64 rng(options.seed);
   std::ofstream sessions_csv;
   if (!output.empty()) {
@@ -246,6 +260,7 @@ int evaluate(const std::vector<std::string>& args) {
       const SessionResult r = run_session(world, name == "svm" ? *with_svm : open ? *with_open : with_gp, *policy,
                                           open ? open_model->class_names() : train.class_names, so);
       if (open_set) tallies[name].add(world, r, unseen_set);
+      learning[name].add(r);
       if (log_cycles)
         for (const CycleRecord& c : r.cycles) {
           if (c.disturbed_object || !c.unexpected_changes.empty()) {
@@ -262,6 +277,7 @@ int evaluate(const std::vector<std::string>& args) {
                        c.decision.kind == Decision::Kind::sort ? "sort" : c.decision.kind == Decision::Kind::isolate ? "isolate" : "none",
                        c.decision.track_id, c.decision.reason.c_str(),
                        (c.outcome + (c.object_id ? " [object " + std::to_string(c.object_id) + ", a " + c.true_category + "]" : "")).c_str());
+          if (!c.learnt.empty()) std::fprintf(stderr, "  %s %s cycle %d: %s\n", r.world.c_str(), name.c_str(), c.cycle, c.learnt.c_str());
         }
       Totals& t = totals[name];
       t.objects += r.objects;
@@ -317,6 +333,13 @@ int evaluate(const std::vector<std::string>& args) {
                 name.c_str(), t.objects, t.correct, t.wrong, t.left, 100.0 * pooled, 100.0 * mean, 100.0 * half,
                 double(t.cycles) / double(std::max<std::size_t>(1, t.objects)), t.investigations, t.detected,
                 t.disturbances, t.false_alarms);
+  }
+  if (options.operator_corrects || !mix_weights.empty()) {
+    std::vector<std::pair<std::string, CorrectionTally>> rows;
+    for (const auto& name : policies) rows.emplace_back(name, learning[name]);
+    std::vector<std::string> weighted;
+    for (const auto& [c, weight] : mix_weights) weighted.push_back(c);
+    print_correction_table(rows, weighted);
   }
   if (open_set) {
     std::vector<std::pair<std::string, OpenSetTally>> rows;
