@@ -103,6 +103,10 @@ launch:
             - {name: model, value: "$(var model)"}
             - {name: unknown_threshold, value: "$(var unknown_threshold)"}
             - {name: unknown_calibration, value: "$(var unknown_calibration)"}
+          # The operator's labels ("n it is a cup" at the tty), as the scene model ties them to a view's object:
+          # the GP learns them and saves MODEL.updated.gpm beside the model.
+          remap:
+            - {from: labelled, to: /scene/labelled}
         - pkg: gpipm_sorting
           plugin: gpipm_sorting::SceneModel
           name: scene_model
@@ -118,6 +122,7 @@ launch:
             - {from: action, to: /sim/action}
             - {from: result, to: /sim/result}
             - {from: reset, to: /sorting/round}
+            - {from: correction, to: "$(var result_topic)"}
         - pkg: gpipm_sorting
           plugin: gpipm_sorting::SortingCoordinator
           name: sorting_coordinator

@@ -23,7 +23,8 @@ add_library(gpipm_sorting SHARED
   src/session_plot.cpp
   src/evaluation_plot.cpp
   src/operator_dialogue.cpp
-  src/session_learning.cpp)
+  src/session_learning.cpp
+  src/operator_labels.cpp)
 target_include_directories(gpipm_sorting PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gpipm_sorting PUBLIC Eigen3::Eigen gpipm_perception::gpipm_perception
@@ -66,7 +67,7 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(name test_policies test_operator_dialogue test_session_learning)
+  foreach(name test_policies test_operator_dialogue test_session_learning test_operator_labels)
     add_executable(${name} test/${name}.cpp)
     target_link_libraries(${name} PRIVATE gpipm_sorting GTest::gtest_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -81,5 +82,6 @@ if(BUILD_TESTING)
   add_executable(test_session_plot test/test_session_plot.cpp)
   target_link_libraries(test_session_plot PRIVATE gpipm_sorting opencv_imgcodecs GTest::gtest_main)
   gtest_discover_tests(test_session_plot DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
-  gpipm_add_command_test(test_sort_command gpipm-sort GPIPM_SORT_EXECUTABLE LIBS gpipm_sorting)
+  gpipm_add_command_test(test_sort_command gpipm-sort GPIPM_SORT_EXECUTABLE LIBS gpipm_sorting gpipm_bag::gpipm_bag
+    gpipm_interfaces::gpipm_interfaces gpipm_runtime::gpipm_runtime)
 endif()

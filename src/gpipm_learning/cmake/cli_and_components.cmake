@@ -8,7 +8,8 @@ target_link_libraries(gpipm-learn PRIVATE gpipm_learning gpipm_learning_plots)
 target_include_directories(gpipm-learn PRIVATE $<TARGET_PROPERTY:gpipm_runtime::gpipm_runtime,INTERFACE_INCLUDE_DIRECTORIES>)
 install(TARGETS gpipm-learn DESTINATION lib/gpipm_learning)
 
-add_library(gpipm_learning_components SHARED src/components/object_classifier.cpp)
+add_library(gpipm_learning_components SHARED src/components/object_classifier.cpp
+  src/components/operator_corrections.cpp)
 target_link_libraries(gpipm_learning_components PRIVATE gpipm_learning gpipm_runtime::gpipm_runtime)
 gpipm_register_component(gpipm_learning_components "gpipm_learning::ObjectClassifier")
 install(TARGETS gpipm_learning_components LIBRARY DESTINATION lib)
@@ -16,12 +17,16 @@ install(TARGETS gpipm_learning_components LIBRARY DESTINATION lib)
 # The component over DDS (each test binary in its own DDS domain, see gpipm_add_gtest).
 if(BUILD_TESTING)
   set(GPIPM_TEST_DOMAIN_BASE 210)
-  gpipm_add_gtest(test_object_classifier test/test_object_classifier.cpp test/test_support.cpp
-    LIBS gpipm_learning gpipm_runtime::gpipm_runtime TIMEOUT 120)
-  target_compile_definitions(test_object_classifier PRIVATE
-    GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}"
-    GPIPM_LEARNING_COMPONENTS_LIBRARY="$<TARGET_FILE:gpipm_learning_components>")
-  add_dependencies(test_object_classifier gpipm_learning_components)
+  # test_classifier_learning: learning from the operator's labels over DDS (`labelled`), the updated model saved
+  # beside the original.
+  foreach(name IN ITEMS test_object_classifier test_classifier_learning)
+    gpipm_add_gtest(${name} test/${name}.cpp test/test_support.cpp
+      LIBS gpipm_learning gpipm_runtime::gpipm_runtime TIMEOUT 120)
+    target_compile_definitions(${name} PRIVATE
+      GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}"
+      GPIPM_LEARNING_COMPONENTS_LIBRARY="$<TARGET_FILE:gpipm_learning_components>")
+    add_dependencies(${name} gpipm_learning_components)
+  endforeach()
   # `gpipm learn` as a process: unlabelled data, messages naming both files, output folders made before the work.
   gpipm_add_command_test(test_learn_command gpipm-learn GPIPM_LEARN_EXE)
 endif()

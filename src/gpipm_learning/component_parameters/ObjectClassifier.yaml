@@ -33,6 +33,10 @@ parameters:
     type: double
     default: 0.0
     description: "GP models, open set: novelty above which an object is more likely unknown; 0: off"
+  updated_model:
+    type: string
+    default: ''
+    description: "GP models: where the model updated by the operator's labels is saved; empty: MODEL.updated.gpm"
   use_sim_time:
     type: bool
     default: false

@@ -11,6 +11,9 @@
 // CSV to calibrate the threshold from at load, the class names end in "unknown" and its probability is that the
 // object is unlike every known class; the label is "unknown" when that is the most likely. The "unknown" entry of
 // latent_mean is 0 and of latent_variance the novelty score (mean latent variance over a^2) the decision came from.
+// Learning from the operator (GP models, operator_corrections.hpp): a ClassHypotheses on `labelled` names objects of
+// a recent view and their right labels; the GP is updated with their descriptors, saved to `updated_model` (default
+// MODEL.updated.gpm beside the model, never the model itself) and used for the next messages.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/class_hypotheses.hpp>
@@ -18,6 +21,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <optional>
 
 #include "gpipm_learning/classifier_file.hpp"
@@ -27,6 +31,7 @@
 #include "gpipm_learning/open_set.hpp"
 #include "gpipm_learning/svm_classifier.hpp"
 #include "gpipm_learning/svm_model_file.hpp"
+#include "operator_corrections.hpp"
 
 namespace gpipm_learning {
 
@@ -58,6 +63,7 @@ class ObjectClassifier : public gpipm::Node {
     pub_ = create_publisher<msg::ClassHypotheses>("hypotheses", gpipm::QoS::reliable(10));
     sub_ = create_subscription<msg::ObjectDescriptors>(
         "descriptors", gpipm::QoS::reliable(10), [this](const msg::ObjectDescriptors& m) { classify(m); });
+    declare_corrections();
     if (gp_) {
       get_logger().info("model with %d classes, %d features, log a^2 = %.3f, log b = %.3f, probabilities: %s",
                         gp_->num_classes(), gp_->dimension(), gp_->theta().log_signal_variance,
@@ -108,11 +114,38 @@ class ObjectClassifier : public gpipm::Node {
     get_logger().info("open set: novelty threshold %.4f (%s)", open_set_->threshold, open_set_->plan.c_str());
   }
 
+  void declare_corrections() {
+    const auto updated = declare_parameter<std::string>(
+        "updated_model", "", "GP models: where the model updated by the operator's labels is saved; empty: MODEL.updated.gpm");
+    if (!gp_) return;
+    corrections_.emplace(model_path_, updated);
+    labelled_sub_ = create_subscription<msg::ClassHypotheses>(
+        "labelled", gpipm::QoS::reliable(10), [this](const msg::ClassHypotheses& m) { learn(m); });
+  }
+
+  void learn(const msg::ClassHypotheses& labels) {
+    try {
+      std::unique_lock<std::mutex> lock(model_mutex_);
+      const GpClassifier current = *gp_;  // a copy: the update runs without blocking classify()
+      lock.unlock();
+      GpClassifier updated = corrections_->learn(current, labels);
+      lock.lock();
+      gp_ = std::move(updated);
+      get_logger().info("learnt %zu labelled object(s) (%s...): the model has %zu views, saved to %s",
+                        labels.hypotheses.size(), labels.hypotheses.empty() ? "" : labels.hypotheses[0].label.c_str(),
+                        gp_->labels().size(), corrections_->updated_path().c_str());
+    } catch (const std::exception& e) {
+      get_logger().warn("labelled objects not learnt: %s", e.what());
+    }
+  }
+
   int dimension() const { return gp_ ? gp_->dimension() : svm_->dimension(); }
   const std::vector<std::string>& class_names() const { return gp_ ? gp_->class_names() : svm_->class_names(); }
 
   void classify(const msg::ObjectDescriptors& in) {
     const auto start = std::chrono::steady_clock::now();
+    std::lock_guard<std::mutex> lock(model_mutex_);
+    if (corrections_) corrections_->remember(in);
     msg::ClassHypotheses out;
     out.header = in.header;
     out.timings = in.timings;
@@ -199,6 +232,9 @@ class ObjectClassifier : public gpipm::Node {
   std::optional<OpenSetCalibration> open_set_;  // set: the hypotheses end in "unknown"
   std::shared_ptr<gpipm::Publisher<msg::ClassHypotheses>> pub_;
   std::shared_ptr<gpipm::Subscription<msg::ObjectDescriptors>> sub_;
+  std::mutex model_mutex_;  // gp_ and corrections_ between classify() and learn()
+  std::optional<OperatorCorrections> corrections_;  // GP models
+  std::shared_ptr<gpipm::Subscription<msg::ClassHypotheses>> labelled_sub_;
 };
 
 }  // namespace gpipm_learning

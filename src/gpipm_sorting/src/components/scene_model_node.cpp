@@ -7,6 +7,10 @@
 // `semantic_dir`, each view's cloud is also written there coloured by the fused category of its objects
 // (gpipm_viz palette) as cycle_NNN.pcd and cycle_NNN.png, labels and confidences drawn. A message on `reset` (a new
 // table: the coordinator's next round) starts an empty model.
+// The operator's corrections: an ActionResult on `correction` (the coordinator's result topic) refused with "it is
+// a CAT" (operator_dialogue.hpp) makes CAT the track's belief from then on, and `labelled` (ClassHypotheses: the
+// stamp of the view the track was last seen in, its object id there, the label) tells the ObjectClassifier what
+// to learn.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm/transform_buffer.hpp>
@@ -27,6 +31,8 @@
 #include "gpipm_scene/scene_model.hpp"
 #include "gpipm_viz/semantic_cloud.hpp"
 #include "gpipm_viz/semantic_image.hpp"
+#include "gpipm_sorting/operator_dialogue.hpp"
+#include "gpipm_sorting/operator_labels.hpp"
 #include "gpipm_sorting/scene_observation.hpp"
 
 namespace gpipm_sorting {
@@ -86,8 +92,12 @@ class SceneModelNode : public gpipm::Node {
                                                           [this](const msg::SortingAction& a) { on_action(a); });
     result_sub_ = create_subscription<msg::ActionResult>("result", gpipm::QoS::reliable(10),
                                                          [this](const msg::ActionResult& r) { on_result(r); });
+    labelled_pub_ = create_publisher<msg::ClassHypotheses>("labelled", gpipm::QoS::reliable(10));
+    correction_sub_ = create_subscription<msg::ActionResult>("correction", gpipm::QoS::reliable(10),
+                                                             [this](const msg::ActionResult& r) { on_correction(r); });
     reset_sub_ = create_subscription<std_msgs::msg::String>("reset", gpipm::QoS::reliable(10), [this](const std_msgs::msg::String& m) {
       model_.emplace(parameters_);
+      labels_.clear();
       clouds_.clear();
       objects_.clear();
       hypotheses_.clear();
@@ -135,6 +145,7 @@ class SceneModelNode : public gpipm::Node {
     std::map<uint32_t, const msg::ClassHypothesis*> by_object;
     for (const auto& x : h.hypotheses) by_object[x.object_id] = &x;
     std::vector<gpipm::sorting::ObjectEvidence> evidence;
+    std::vector<uint32_t> evidence_ids;  // parallel to evidence: the segment's object id
     for (const auto& o : seg.objects) {
       const auto it = by_object.find(o.id);
       if (it == by_object.end()) continue;  // not classified (no usable points): nothing to fuse
@@ -144,9 +155,13 @@ class SceneModelNode : public gpipm::Node {
       e.probabilities = Eigen::Map<const Eigen::VectorXd>(it->second->probabilities.data(),
                                                           static_cast<Eigen::Index>(it->second->probabilities.size()));
       evidence.push_back(std::move(e));
+      evidence_ids.push_back(o.id);
     }
     std::vector<std::size_t> kept;  // observation object -> evidence entry (objects without finite points drop out)
     const auto result = model_->integrate(gpipm::sorting::make_observation(*cloud, t.transform, evidence, &kept));
+    std::vector<uint32_t> ids;
+    for (std::size_t k : kept) ids.push_back(evidence_ids[k]);
+    labels_.note_view(stamp_key(cloud_msg.header.stamp), ids, result.track_of_object);
     msg::SceneState s;
     s.header = cloud_msg.header;
     s.header.frame_id = world_frame_;
@@ -168,6 +183,12 @@ class SceneModelNode : public gpipm::Node {
       o.label = best >= 0 && best < static_cast<int>(class_names_.size()) ? class_names_[best] : "";
       o.confidence = k.belief.confidence();
       o.observations = static_cast<uint32_t>(k.views());
+      if (const int told = labels_.told(k.id); told >= 0) {  // the operator's word over the classifier's
+        o.belief.assign(class_names_.size(), 0.0);
+        o.belief[static_cast<std::size_t>(told)] = 1.0;
+        o.label = class_names_[static_cast<std::size_t>(told)];
+        o.confidence = 1.0;
+      }
       s.tracks.push_back(std::move(o));
     }
     for (const auto& c : model_->unexpected_changes()) {
@@ -233,6 +254,35 @@ class SceneModelNode : public gpipm::Node {
     pending_.erase(it);
   }
 
+  void on_correction(const msg::ActionResult& r) {
+    if (r.success) return;
+    const std::string label = gpipm::sorting::parse_correction(r.message);
+    if (label.empty()) return;
+    try {
+      const auto seen = labels_.correct(static_cast<int>(r.track_id), label, class_names_);
+      if (!seen) {
+        get_logger().warn("track %u is a %s, says the operator, but it was never seen: nothing to learn", r.track_id,
+                          label.c_str());
+        return;
+      }
+      msg::ClassHypotheses out;
+      out.header.stamp.sec = static_cast<int32_t>(seen->stamp_ns / 1000000000);
+      out.header.stamp.nanosec = static_cast<uint32_t>(seen->stamp_ns % 1000000000);
+      msg::ClassHypothesis h;
+      h.object_id = seen->object_id;
+      h.class_names = class_names_;
+      for (const auto& c : class_names_) h.probabilities.push_back(c == label ? 1.0 : 0.0);
+      h.label = label;
+      h.confidence = 1.0;
+      out.hypotheses.push_back(std::move(h));
+      labelled_pub_->publish(std::move(out));
+      get_logger().info("track %u is a %s, says the operator: object %u of the view at %lld ns sent to be learnt",
+                        r.track_id, label.c_str(), seen->object_id, static_cast<long long>(seen->stamp_ns));
+    } catch (const std::exception& e) {
+      get_logger().warn("%s", e.what());
+    }
+  }
+
   std::string world_frame_, save_map_, semantic_dir_;
   double uncertain_below_ = 0.0;
   gpipm::TransformBuffer buffer_;
@@ -244,6 +294,9 @@ class SceneModelNode : public gpipm::Node {
   std::map<int64_t, msg::SegmentedObjects> objects_;
   std::map<int64_t, msg::ClassHypotheses> hypotheses_;
   std::map<uint64_t, int> pending_;  // action id -> track id
+  gpipm::sorting::OperatorLabels labels_;
+  std::shared_ptr<gpipm::Publisher<msg::ClassHypotheses>> labelled_pub_;
+  std::shared_ptr<gpipm::Subscription<msg::ActionResult>> correction_sub_;
   std::shared_ptr<gpipm::Publisher<msg::SceneState>> state_pub_;
   std::shared_ptr<gpipm::Subscription<sensor_msgs::msg::PointCloud2>> points_sub_;
   std::shared_ptr<gpipm::Subscription<msg::SegmentedObjects>> objects_sub_;

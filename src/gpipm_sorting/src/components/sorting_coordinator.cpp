@@ -33,6 +33,7 @@
 #include <set>
 
 #include "gpipm_learning/open_set.hpp"
+#include "gpipm_sorting/operator_dialogue.hpp"
 #include "gpipm_sorting/policy.hpp"
 
 namespace gpipm_sorting {
@@ -312,7 +313,7 @@ class SortingCoordinator : public gpipm::Node {
   void on_result(const msg::ActionResult& r) {
     if (follow_) {
       // The recorded session's results: a refused track is offered less, exactly as it was live.
-      if (!r.success) ++refusals_[r.track_id];
+      if (!r.success && gpipm::sorting::parse_correction(r.message).empty()) ++refusals_[r.track_id];
       return;
     }
     if (phase_ != Phase::acting || r.action_id != action_id_) return;
@@ -322,7 +323,8 @@ class SortingCoordinator : public gpipm::Node {
     act.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - phase_started_).count();
     report_msg_.timings.push_back(act);
     if (!r.success) {
-      ++refusals_[r.track_id];  // twice refused: a phantom of the segmentation, not offered again
+      // Twice refused: a phantom of the segmentation, not offered again; unless the operator said what it is.
+      if (gpipm::sorting::parse_correction(r.message).empty()) ++refusals_[r.track_id];
       get_logger().warn("cycle %d: action refused: %s", cycle_, r.message.c_str());
     } else {
       get_logger().info("cycle %d: %s", cycle_, r.message.c_str());
