@@ -8,8 +8,15 @@
 #include <random>
 #include <string>
 
+#include <gpipm_interfaces/msg/cycle_report.hpp>
+#include <std_msgs/msg/string.hpp>
+
+#include "gpipm_bag/mcap_writer.hpp"
+#include "gpipm_bag/recorded_message.hpp"
 #include "gpipm_perception/codebook.hpp"
 #include "gpipm_perception/fpfh_features.hpp"
+#include "gpipm_sim/world_generator.hpp"
+#include "gpipm_sim/world_yaml.hpp"
 
 namespace fs = std::filesystem;
 
@@ -110,6 +117,44 @@ TEST_F(SortCommand, AnUnseenCategoryTheDatasetLacksIsRefusedBeforeTheTraining) {
                             " --unseen bottle --unknown-quantile 1.5");
   EXPECT_NE(q.code, 0) << q.output;
   EXPECT_TRUE(has(q.output, "--unknown-quantile")) << q.output;
+}
+
+// A recorded session of two sorts: one object into its category's bin, one set aside into the open set's "unknown".
+void write_open_set_session(const std::string& path) {
+  gpipm::sim::World world = gpipm::sim::generate_world(3, 2, {{"cup", 1.0}, {"bowl", 1.0}});
+  gpipm::bag::McapWriter writer(path);
+  const uint16_t text = writer.add_schema("std_msgs/msg/String", "ros2msg", std::string("string data\n"));
+  const uint16_t report = writer.add_schema("gpipm_interfaces/msg/CycleReport", "ros2msg", std::string(""));
+  const uint16_t worlds = writer.add_channel(text, "/sim/world", "cdr");
+  const uint16_t reports = writer.add_channel(report, "/sorting/report", "cdr");
+  const auto world_message = [&](uint32_t seq) {
+    std_msgs::msg::String m;
+    m.data = gpipm::sim::world_to_yaml(world);
+    writer.write_message(worlds, seq, 1000 + seq, 1000 + seq, gpipm::bag::encode_recorded(m));
+  };
+  world_message(0);
+  const std::string bins[] = {world.objects[0].model.category, "unknown"};
+  for (uint32_t k = 0; k < 2; ++k) {
+    gpipm_interfaces::msg::CycleReport r;
+    r.cycle = k + 1;
+    r.policy = "gp_ipm";
+    r.action.kind = gpipm_interfaces::msg::SortingAction::SORT;
+    r.action.bin = bins[k];
+    r.result.success = true;
+    writer.write_message(reports, k, 2000 + k, 2000 + k, gpipm::bag::encode_recorded(r));
+  }
+  world.removed = {{world.objects[0], bins[0]}, {world.objects[1], bins[1]}};
+  world.objects.clear();
+  world_message(1);
+  writer.close();
+}
+
+TEST_F(SortCommand, ReportCountsAnObjectSetAsideAsUnknownApartFromTheWrongBins) {
+  write_open_set_session(path("open_set.mcap"));
+  const CommandRun r = sort("report " + path("open_set.mcap"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "1 in the right bin, 0 in a wrong bin, 1 set aside as unknown")) << r.output;
+  EXPECT_FALSE(has(r.output, "wrong:")) << r.output;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "gpipm_bag/mcap_reader.hpp"
+#include "gpipm_learning/open_set.hpp"
 #include "gpipm_sim/world_yaml.hpp"
 #include "gpipm_sorting/session_plot.hpp"
 
@@ -71,7 +72,7 @@ int report_command(const std::vector<std::string>& args) {
   s.objects = worlds.empty() ? 0 : worlds.front().objects.size() + worlds.front().removed.size();
   s.left = worlds.empty() ? 0 : worlds.back().objects.size();
   std::map<std::string, std::vector<double>> stage_ms;
-  std::vector<std::string> wrong;
+  std::vector<std::string> wrong, set_aside;
   std::size_t sorts = 0, refused = 0;
   for (const msg::CycleReport& r : reports) {
     CycleRecord c;
@@ -89,8 +90,10 @@ int report_command(const std::vector<std::string>& args) {
       if (sorts < binned.size()) {
         c.true_category = binned[sorts].object.model.category;
         c.correct = c.true_category == c.bin;
-        (c.correct ? s.correct : s.wrong)++;
-        if (!c.correct) wrong.push_back(c.true_category + " into the " + c.bin + " bin");
+        const bool aside = c.bin == gpipm_learning::kUnknownClass;  // the open set's: neither right nor wrong
+        (c.correct ? s.correct : aside ? s.set_aside : s.wrong)++;
+        if (aside) set_aside.push_back(c.true_category);
+        else if (!c.correct) wrong.push_back(c.true_category + " into the " + c.bin + " bin");
       }
       ++sorts;
     }
@@ -102,9 +105,11 @@ int report_command(const std::vector<std::string>& args) {
   std::printf("  %zu cycles with an action: %zu sorts, %d isolations, %zu refused\n", reports.size(), sorts,
               s.investigations, refused);
   if (!worlds.empty()) {
-    std::printf("  %zu objects: %zu in the right bin, %zu in a wrong bin, %zu left on the table\n", s.objects,
-                s.correct, s.wrong, s.left);
+    std::printf("  %zu objects: %zu in the right bin, %zu in a wrong bin, %s%zu left on the table\n", s.objects,
+                s.correct, s.wrong,
+                s.set_aside ? (std::to_string(s.set_aside) + " set aside as unknown, ").c_str() : "", s.left);
     for (const auto& w : wrong) std::printf("    wrong: %s\n", w.c_str());
+    for (const auto& a : set_aside) std::printf("    set aside as unknown: %s\n", a.c_str());
   } else {
     std::printf("  no %s in the recording: the right bins are unknown\n", world_topic.c_str());
   }
