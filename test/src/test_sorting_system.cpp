@@ -4,6 +4,7 @@
 // nobody announced.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <gpipm/executor.hpp>
@@ -149,6 +150,55 @@ TEST_F(SortingSystem, APersonAtTheTerminalApprovesEveryActionOfTheDemo) {
   EXPECT_EQ(tty.stop(SIGINT, 20s), 0) << tty.output();
   EXPECT_TRUE(contains(tty.output(), "into the '")) << tty.output();
   EXPECT_TRUE(contains(tty.output(), "arm: ")) << tty.output();
+}
+
+TEST_F(SortingSystem, ALabelTypedByThePersonTeachesTheClassifier) {
+  // The person's first answer corrects the label ('label ball'), the rest approve. The scene model takes their
+  // word for that object, the classifier learns the view, saves the updated model beside the original (which stays
+  // as it was) and classifies with it; the table is still sorted to the end.
+  ::signal(SIGPIPE, SIG_IGN);  // the tty may end (its coordinator gone) while an answer is on its way
+  const std::string model = path("taught.gpm"), updated = path("taught.updated.gpm"), fifo = path("answers.fifo");
+  fs::copy_file(path("m.gpm"), model, fs::copy_options::overwrite_existing);
+  fs::remove(updated);
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  Background tty({"/bin/bash", "-c",
+                  "exec '" + gpipm_exe() +
+                      "' sort --operator tty --action /sorting/request --result /sorting/answer --forward /sim/action "
+                      "--forward-result /sim/result < '" + fifo + "'"},
+                 "tty");
+  std::ofstream answers(fifo);  // opens once the tty's shell has opened the other end
+  ASSERT_TRUE(answers.good());
+  Background demo(launch({"bringup/sorting_sim.launch.yaml", "model:=" + model, "codebook:=" + path("cb.txt"),
+                          "world:=" + path("world.yaml"), "action_topic:=/sorting/request",
+                          "result_topic:=/sorting/answer"}),
+                  "launch");
+  // An answer typed before an action waits is ignored, so the correction goes once the first action is shown.
+  ASSERT_TRUE(tty.wait_for_text("cycle 1, action", 120s)) << tty.output() << demo.output();
+  answers << "label ball" << std::endl;
+  const auto actions_shown = [](const std::string& o) {
+    std::size_t n = 0;
+    for (std::size_t at = 0; (at = o.find(", action ", at)) != std::string::npos; ++at) ++n;
+    return n;
+  };
+  ASSERT_TRUE(tty.wait_for_output([&](const std::string& o) { return actions_shown(o) >= 2; }, 60s))
+      << tty.output() << demo.output();
+  const auto deadline = std::chrono::steady_clock::now() + 240s;
+  // Answers only while the session goes on: once it is finished nobody reads them, and the pipe would fill.
+  while (demo.running() && std::chrono::steady_clock::now() < deadline) {
+    if (!contains(demo.output(), "sorting finished")) answers << "y" << std::endl;
+    tty.output();  // keep its output flowing too
+    std::this_thread::sleep_for(300ms);
+  }
+  EXPECT_EQ(demo.stop(SIGINT, 30s), 0) << demo.output();
+  EXPECT_TRUE(contains(demo.output(), "sorting finished: the table is empty")) << demo.output();
+  answers.close();
+  EXPECT_EQ(tty.stop(SIGINT, 20s), 0) << tty.output();
+  ASSERT_TRUE(fs::exists(updated)) << demo.output();
+  EXPECT_EQ(fs::file_size(model), fs::file_size(path("m.gpm"))) << "the original model must stay as it was";
+  EXPECT_GT(fs::file_size(updated), fs::file_size(model)) << "the updated model holds the learnt view too";
+  const CommandResult p = run_command({gpipm_exe(), "learn", "predict", updated, path("d.csv")}, 60s);
+  EXPECT_EQ(p.exit_code, 0) << p.output;
 }
 
 TEST_F(SortingSystem, SceneModelReportsAChangeNobodyAnnounced) {
