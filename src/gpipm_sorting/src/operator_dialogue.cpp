@@ -79,16 +79,16 @@ Answer parse_answer(const std::string& line) {
   const std::string word = lower(text.substr(0, text.find_first_of(" \t")));
   const std::string rest = word.size() < text.size() ? trimmed(text.substr(word.size())) : "";
   if (word.empty() || ((word == "y" || word == "yes" || word == "done") && rest.empty()))
-    return {Answer::Kind::done, ""};
+    return {Answer::Kind::done, "", ""};
   if (word == "n" || word == "no") {
     const std::string category = named_category(rest);
     if (!category.empty()) return correction(category);
     return {Answer::Kind::refused, rest.empty() ? kRefused : rest, ""};
   }
   if ((word == "l" || word == "label") && !rest.empty()) return correction(rest);
-  if ((word == "s" || word == "skip") && rest.empty()) return {Answer::Kind::skipped, "skipped by the operator"};
-  if ((word == "q" || word == "quit") && rest.empty()) return {Answer::Kind::quit, ""};
-  return {Answer::Kind::unrecognised, text};
+  if ((word == "s" || word == "skip") && rest.empty()) return {Answer::Kind::skipped, "skipped by the operator", ""};
+  if ((word == "q" || word == "quit") && rest.empty()) return {Answer::Kind::quit, "", ""};
+  return {Answer::Kind::unrecognised, text, ""};
 }
 
 std::string result_message(const Answer& answer) {
