@@ -31,6 +31,7 @@ add_library(gpipm_perception SHARED
   src/oriented_box.cpp
   src/fpfh_features.cpp
   src/codebook.cpp
+  src/descriptor_csv.cpp
   src/bag_of_words.cpp
   src/segmentation_image.cpp
   src/segmentation_score.cpp

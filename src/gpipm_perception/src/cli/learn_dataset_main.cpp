@@ -16,6 +16,7 @@
 
 #include "gpipm_perception/bag_of_words.hpp"
 #include "gpipm_perception/codebook.hpp"
+#include "gpipm_perception/descriptor_csv.hpp"
 #include "gpipm_perception/object_description.hpp"
 #include "gpipm_perception/perception_parameters.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
@@ -36,11 +37,6 @@ using Clock = std::chrono::steady_clock;
 class CaptureFailed : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-struct Row {
-  Eigen::VectorXf code;
-  std::string label, group;
 };
 
 struct Tally {
@@ -89,7 +85,7 @@ class DatasetBuilder {
     std::fprintf(stderr, "[dataset] skipped %s\n", why.c_str());
     ++tally_.bad;
   }
-  const std::vector<Row>& rows() const { return rows_; }
+  const std::vector<DescriptorRow>& rows() const { return rows_; }
   const Tally& tally() const { return tally_; }
 
  private:
@@ -139,21 +135,9 @@ class DatasetBuilder {
   const Describer& d_;
   std::unique_ptr<LabelFile> labels_;
   std::string picture_dir_;
-  std::vector<Row> rows_;
+  std::vector<DescriptorRow> rows_;
   Tally tally_;
 };
-
-void write_csv(const std::string& path, int words, const std::vector<Row>& rows) {
-  std::ofstream csv(path);
-  if (!csv) throw std::runtime_error("-o " + path + ": cannot write the file");
-  for (int w = 0; w < words; ++w) csv << "w" << w << ",";
-  csv << "label,group\n";
-  for (const Row& r : rows) {
-    for (Eigen::Index w = 0; w < r.code.size(); ++w) csv << r.code[w] << ",";
-    csv << r.label << "," << r.group << "\n";
-  }
-  if (!csv.flush()) throw std::runtime_error("-o " + path + ": writing failed");
-}
 
 int run(const Options& o) {
   gpipm::command_line::prepare_output_file("-o", o.output);
@@ -176,7 +160,7 @@ int run(const Options& o) {
   if (builder.rows().empty())
     throw std::runtime_error("no object was labelled in " + std::to_string(t.captures) + " captures (" +
                              std::to_string(t.objects) + " objects segmented); " + o.output + " not written");
-  write_csv(o.output, describer.codebook.words(), builder.rows());
+  write_descriptor_csv(o.output, "-o", describer.codebook.words(), builder.rows());
   std::string per_label;
   for (const auto& [label, n] : t.per_label) per_label += (per_label.empty() ? "" : ", ") + label + " " + std::to_string(n);
   std::printf("wrote %zu objects (%s) from %zu captures to %s; %zu objects without a label skipped, %zu captures "

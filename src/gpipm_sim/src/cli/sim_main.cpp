@@ -24,6 +24,7 @@
 
 #include "gpipm_perception/bag_of_words.hpp"
 #include "gpipm_perception/codebook.hpp"
+#include "gpipm_perception/descriptor_csv.hpp"
 #include "gpipm_perception/object_description.hpp"
 #include "gpipm_perception/perception_parameters.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
@@ -255,16 +256,10 @@ int dataset(const Options& o) {
     });
     if (!o.save_codebook.empty()) codebook.save(o.save_codebook);
   }
-  std::ofstream csv(o.output);
-  if (!csv) throw std::runtime_error("cannot write " + o.output);
-  for (int w = 0; w < codebook.words(); ++w) csv << "w" << w << ",";
-  csv << "label,group\n";
-  for (const View& v : views) {
-    const Eigen::VectorXf code = gp::encode(codebook, v.fpfh, dp.pooling);
-    for (Eigen::Index w = 0; w < code.size(); ++w) csv << code[w] << ",";
-    csv << v.label << "," << v.group << "\n";
-  }
-  if (!csv) throw std::runtime_error("writing " + o.output + " failed");
+  std::vector<gp::DescriptorRow> rows;
+  rows.reserve(views.size());
+  for (const View& v : views) rows.push_back({gp::encode(codebook, v.fpfh, dp.pooling), v.label, v.group});
+  gp::write_descriptor_csv(o.output, "-o", codebook.words(), rows);
   std::printf("wrote %zu views of %zu categories x %d instances to %s (%zu views without the object)%s%s\n",
               views.size(), categories.size(), o.instances, o.output.c_str(), missed,
               o.save_codebook.empty() ? "" : ", codebook ", o.save_codebook.c_str());
