@@ -12,12 +12,15 @@ find_package(yaml-cpp REQUIRED)
 # The container logic and the launcher, as a library the `gpipm` command and tests link.
 add_library(gpipm_container SHARED
   src/child_process.cpp
+  src/component_loading.cpp
   src/component_manager.cpp
   src/host_placement.cpp
   src/launch_description.cpp
   src/launch_plan_check.cpp
+  src/launch_processes.cpp
   src/launcher.cpp
   src/substitution.cpp
+  src/supervisor.cpp
 )
 target_include_directories(gpipm_container PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
