@@ -15,8 +15,9 @@ gpipm_register_component(gpipm_perception_components
   "gpipm_perception::TableSegmenter"
   "gpipm_perception::ObjectDescriber")
 
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 add_executable(gpipm-segment src/cli/segment_main.cpp)
-target_link_libraries(gpipm-segment PRIVATE gpipm_perception_parameters)
+target_link_libraries(gpipm-segment PRIVATE gpipm_perception_parameters nlohmann_json::nlohmann_json)
 install(TARGETS gpipm-segment DESTINATION lib/gpipm_perception)
 
 # `gpipm learn dataset` (lib/gpipm_perception/gpipm-learn-dataset, run by the gpipm dispatcher as a subcommand of
@@ -35,4 +36,6 @@ if(BUILD_TESTING)
   gpipm_add_command_test(test_learn_dataset gpipm-learn-dataset GPIPM_LEARN_DATASET_EXE
     LIBS gpipm_perception_parameters gpipm_bag::gpipm_bag TIMEOUT 300)
   target_compile_definitions(test_learn_dataset PRIVATE GPIPM_PERCEPTION_DEFAULT_DATA="${GPIPM_PERCEPTION_DEFAULT_DATA}")
+  gpipm_add_command_test(test_segment_command gpipm-segment GPIPM_SEGMENT_EXE
+    LIBS gpipm_perception nlohmann_json::nlohmann_json)
 endif()

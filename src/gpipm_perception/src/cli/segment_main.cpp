@@ -5,8 +5,11 @@
 
 #include <pcl/io/pcd_io.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -115,78 +118,111 @@ void write_labels(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const TableSe
   if (pcl::io::savePCDFileBinaryCompressed(path, out) != 0) throw std::runtime_error("cannot write " + path);
 }
 
-int segment_scenes(const Options& o) {
-  const SegmentationParameters sp = parameters_of(o, "/table_segmenter", declare_table_segmenter_parameters);
-  std::optional<DescriptionParameters> dp;
-  std::optional<Codebook> codebook;
-  std::optional<FpfhFeatures> features;
-  if (!o.codebook.empty()) {
-    dp = parameters_of(o, "/object_describer", declare_description_parameters);
-    codebook = Codebook::load(o.codebook);
-    features.emplace(dp->fpfh);
+// The describer's parameters, features and codebook, when --codebook asks for the objects' description too.
+struct Description {
+  DescriptionParameters parameters;
+  Codebook codebook;
+  FpfhFeatures features;
+};
+
+// Per-stage times of the repeated runs, in the order the stages first ran.
+struct Timings {
+  std::map<std::string, std::vector<double>> stages;
+  std::vector<std::string> order;
+  std::vector<double> totals;
+  int fpfh_rows = 0;
+
+  void add(const std::string& name, double milliseconds) {
+    if (!stages.count(name)) order.push_back(name);
+    stages[name].push_back(milliseconds);
   }
-  const TableSegmenter segmenter(sp);
+};
+
+// Describes every object as the ObjectDescriber does, timing FPFH and encoding over all of them.
+void describe_objects(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const TableSegmentation& s,
+                      const Description& d, Timings& timings) {
+  double fpfh_ms = 0, encode_ms = 0;
+  timings.fpfh_rows = 0;
+  for (const SegmentedObject& obj : s.objects) {
+    const ObjectCode c = describe_object(pcl::PointCloud<pcl::PointXYZRGBA>(cloud, obj.indices),
+                                         d.parameters.voxel_size, d.features, d.codebook, d.parameters.pooling);
+    fpfh_ms += c.fpfh_milliseconds;
+    encode_ms += c.encode_milliseconds;
+    timings.fpfh_rows += c.fpfh_rows;
+  }
+  timings.add("fpfh", fpfh_ms);
+  timings.add("encode", encode_ms);
+}
+
+// Segments (and describes) the scene `repeat` times; `s` is the last run's segmentation.
+Timings time_scene(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const TableSegmenter& segmenter,
+                   const std::optional<Description>& description, int repeat, TableSegmentation& s) {
+  Timings timings;
+  for (int r = 0; r < repeat; ++r) {
+    const auto start = Clock::now();
+    s = segmenter.segment(cloud);
+    for (const StageTime& t : s.stage_times) timings.add(t.name, t.milliseconds);
+    if (description) describe_objects(cloud, s, *description, timings);
+    timings.totals.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  }
+  return timings;
+}
+
+// Milliseconds and metres as the table prints them, to 3 decimals.
+double rounded(double value) { return std::round(value * 1000.0) / 1000.0; }
+
+nlohmann::ordered_json scene_json(const std::string& scene, std::size_t input_points, const TableSegmentation& s,
+                          const Timings& t, int repeat) {
+  using Json = nlohmann::ordered_json;  // keys in the order written, stages in the order they ran
+  Json sizes = Json::array(), points = Json::array(), stages = Json::object();
+  for (const SegmentedObject& obj : s.objects) {
+    const auto& e = obj.box.extents;
+    sizes.push_back({rounded(e.x()), rounded(e.y()), rounded(e.z())});
+    points.push_back(obj.indices.size());
+  }
+  for (const std::string& name : t.order) stages[name] = rounded(median(t.stages.at(name)));
+  return {{"scene", scene}, {"input_points", input_points}, {"status", to_string(s.status)},
+          {"objects", s.objects.size()}, {"object_sizes", sizes}, {"object_points", points},
+          {"fpfh_points", t.fpfh_rows}, {"stages_ms", stages}, {"total_ms", rounded(median(t.totals))},
+          {"repeat", repeat}};
+}
+
+void print_table(const std::string& scene, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const TableSegmentation& s,
+                 const Timings& t, int repeat) {
+  std::printf("%s: %zu points (%ux%u), %s: %s\n", scene.c_str(), cloud.size(), cloud.width, cloud.height,
+              to_string(s.status), s.message.c_str());
+  if (s.has_plane())
+    std::printf("  table: %.4f x + %.4f y + %.4f z + %.4f = 0, %zu points\n", s.plane[0], s.plane[1], s.plane[2],
+                s.plane[3], s.table_indices.size());
+  for (std::size_t k = 0; k < s.objects.size(); ++k) {
+    const SegmentedObject& obj = s.objects[k];
+    std::printf("  object %zu (label %zu): %7zu points, centroid (%.3f, %.3f, %.3f) m, box %.3f x %.3f x %.3f m, "
+                "height above table %.3f m\n",
+                k + 1, k + 2, obj.indices.size(), obj.centroid.x(), obj.centroid.y(), obj.centroid.z(),
+                obj.box.extents.x(), obj.box.extents.y(), obj.box.extents.z(), obj.height_above_table);
+  }
+  std::printf("  stages (ms%s):", repeat > 1 ? ", median" : "");
+  for (const auto& name : t.order) std::printf(" %s %.1f", name.c_str(), median(t.stages.at(name)));
+  std::printf(" | total %.1f\n", median(t.totals));
+}
+
+int segment_scenes(const Options& o) {
+  const TableSegmenter segmenter(parameters_of(o, "/table_segmenter", declare_table_segmenter_parameters));
+  std::optional<Description> description;
+  if (!o.codebook.empty()) {
+    const DescriptionParameters dp = parameters_of(o, "/object_describer", declare_description_parameters);
+    description.emplace(Description{dp, Codebook::load(o.codebook), FpfhFeatures(dp.fpfh)});
+  }
   if (!o.json) fs::create_directories(o.output_dir);
   for (const std::string& scene : o.scenes) {
     const auto cloud = load_pcd_as_pcl(scene);
     TableSegmentation s;
-    std::map<std::string, std::vector<double>> stages;
-    std::vector<std::string> order;
-    std::vector<double> totals;
-    int fpfh_rows = 0;
-    for (int r = 0; r < o.repeat; ++r) {
-      const auto start = Clock::now();
-      s = segmenter.segment(*cloud);
-      for (const StageTime& t : s.stage_times) {
-        if (!stages.count(t.name)) order.push_back(t.name);
-        stages[t.name].push_back(t.milliseconds);
-      }
-      if (codebook) {
-        double fpfh_ms = 0, encode_ms = 0;
-        fpfh_rows = 0;
-        for (const SegmentedObject& obj : s.objects) {
-          const ObjectCode c = describe_object(pcl::PointCloud<pcl::PointXYZRGBA>(*cloud, obj.indices), dp->voxel_size,
-                                               *features, *codebook, dp->pooling);
-          fpfh_ms += c.fpfh_milliseconds;
-          encode_ms += c.encode_milliseconds;
-          fpfh_rows += c.fpfh_rows;
-        }
-        for (const auto& [name, ms] : {std::pair<std::string, double>{"fpfh", fpfh_ms}, {"encode", encode_ms}}) {
-          if (!stages.count(name)) order.push_back(name);
-          stages[name].push_back(ms);
-        }
-      }
-      totals.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-    }
+    const Timings timings = time_scene(*cloud, segmenter, description, o.repeat, s);
     if (o.json) {
-      std::printf("{\"scene\": \"%s\", \"input_points\": %zu, \"status\": \"%s\", \"objects\": %zu, \"object_sizes\": [",
-                  scene.c_str(), cloud->size(), to_string(s.status), s.objects.size());
-      for (std::size_t k = 0; k < s.objects.size(); ++k) {
-        const auto& e = s.objects[k].box.extents;
-        std::printf("%s[%.3f, %.3f, %.3f]", k ? ", " : "", e.x(), e.y(), e.z());
-      }
-      std::printf("], \"object_points\": [");
-      for (std::size_t k = 0; k < s.objects.size(); ++k) std::printf("%s%zu", k ? ", " : "", s.objects[k].indices.size());
-      std::printf("], \"fpfh_points\": %d, \"stages_ms\": {", fpfh_rows);
-      for (std::size_t k = 0; k < order.size(); ++k) std::printf("%s\"%s\": %.3f", k ? ", " : "", order[k].c_str(), median(stages[order[k]]));
-      std::printf("}, \"total_ms\": %.3f, \"repeat\": %d}\n", median(totals), o.repeat);
+      std::cout << scene_json(scene, cloud->size(), s, timings, o.repeat).dump() << std::endl;
       continue;
     }
-    std::printf("%s: %zu points (%ux%u), %s: %s\n", scene.c_str(), cloud->size(), cloud->width, cloud->height,
-                to_string(s.status), s.message.c_str());
-    if (s.has_plane())
-      std::printf("  table: %.4f x + %.4f y + %.4f z + %.4f = 0, %zu points\n", s.plane[0], s.plane[1], s.plane[2],
-                  s.plane[3], s.table_indices.size());
-    for (std::size_t k = 0; k < s.objects.size(); ++k) {
-      const SegmentedObject& obj = s.objects[k];
-      std::printf("  object %zu (label %zu): %7zu points, centroid (%.3f, %.3f, %.3f) m, box %.3f x %.3f x %.3f m, "
-                  "height above table %.3f m\n",
-                  k + 1, k + 2, obj.indices.size(), obj.centroid.x(), obj.centroid.y(), obj.centroid.z(),
-                  obj.box.extents.x(), obj.box.extents.y(), obj.box.extents.z(), obj.height_above_table);
-    }
-    std::printf("  stages (ms%s):", o.repeat > 1 ? ", median" : "");
-    for (const auto& name : order) std::printf(" %s %.1f", name.c_str(), median(stages[name]));
-    std::printf(" | total %.1f\n", median(totals));
+    print_table(scene, *cloud, s, timings, o.repeat);
     const std::string base = (fs::path(o.output_dir) / stem_of(scene)).string();
     write_png(render_segmentation(*cloud, s), base + "_segmentation.png");
     write_labels(*cloud, s, base + "_labels.pcd");
