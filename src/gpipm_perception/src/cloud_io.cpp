@@ -28,24 +28,19 @@ bool is_number(const std::string& token) {
   return !token.empty() && end == token.c_str() + token.size();
 }
 
-}  // namespace
+// The header lines of a PCD file, read up to its DATA line; `in` is left at the first byte of the data.
+struct PcdHeader {
+  std::map<std::string, std::vector<std::string>> lines;
+  std::string data;  // the DATA line's format
+};
 
-// What PCL's reader trusts without checking (it crashes on some files and reads others as points), checked first:
-// a header with every line the data needs, sizes that agree with each other and with the file's length, and for
-// ASCII data only numbers, as many per line as the fields.
-void check_pcd_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) bad_pcd(path, "is a directory, not a file");
-  if (!std::filesystem::exists(path, ec)) throw CloudError("PCD file '" + path + "' does not exist");
-  const auto file_size = std::filesystem::file_size(path, ec);
-  if (ec) bad_pcd(path, "cannot read its size (" + ec.message() + ")");
-  if (file_size == 0) bad_pcd(path, "is empty");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) bad_pcd(path, "cannot be opened");
-  std::map<std::string, std::vector<std::string>> header;
-  std::string line, data;
+PcdHeader read_pcd_header(const std::string& path, std::istream& in) {
+  static const std::set<std::string> keys = {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT",
+                                             "VIEWPOINT", "POINTS", "DATA"};
+  PcdHeader header;
+  std::string line;
   int line_number = 0;
-  while (data.empty() && std::getline(in, line)) {
+  while (header.data.empty() && std::getline(in, line)) {
     ++line_number;
     if (line.size() > 4096 || line.find('\0') != std::string::npos)
       bad_pcd(path, "line " + std::to_string(line_number) + " is not a PCD header line (binary or overlong)");
@@ -56,79 +51,128 @@ void check_pcd_file(const std::string& path) {
     words >> key;
     std::vector<std::string> values;
     while (words >> word) values.push_back(word);
-    static const std::set<std::string> keys = {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT",
-                                               "VIEWPOINT", "POINTS", "DATA"};
     if (!keys.count(key))
       bad_pcd(path, "line " + std::to_string(line_number) + " starts with '" + key.substr(0, 40) +
                         "', not a PCD header keyword (is this a PCD file?)");
-    if (key == "DATA") data = values.empty() ? std::string("?") : values[0];
-    header[key] = std::move(values);
+    if (key == "DATA") header.data = values.empty() ? std::string("?") : values[0];
+    header.lines[key] = std::move(values);
   }
-  if (data.empty()) bad_pcd(path, "the header has no DATA line");
-  if (data != "ascii" && data != "binary" && data != "binary_compressed")
-    bad_pcd(path, "DATA is '" + data + "'; expected ascii, binary or binary_compressed");
+  if (header.data.empty()) bad_pcd(path, "the header has no DATA line");
+  if (header.data != "ascii" && header.data != "binary" && header.data != "binary_compressed")
+    bad_pcd(path, "DATA is '" + header.data + "'; expected ascii, binary or binary_compressed");
   for (const char* key : {"FIELDS", "SIZE", "TYPE", "WIDTH"})
-    if (!header.count(key) || header[key].empty()) bad_pcd(path, std::string("the header has no ") + key + " line");
-  const auto whole = [&](const std::string& key, const std::string& text) -> uint64_t {
-    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 12)
-      bad_pcd(path, key + " is '" + text + "', not a whole number of sensible size");
-    return std::stoull(text);
+    if (!header.lines.count(key) || header.lines[key].empty())
+      bad_pcd(path, std::string("the header has no ") + key + " line");
+  return header;
+}
+
+// What the header's sizes add up to.
+struct PcdLayout {
+  uint64_t point_bytes = 0, values_per_point = 0, points = 0;
+};
+
+uint64_t whole_number(const std::string& path, const std::string& key, const std::string& text) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 12)
+    bad_pcd(path, key + " is '" + text + "', not a whole number of sensible size");
+  return std::stoull(text);
+}
+
+PcdLayout pcd_layout(const std::string& path, std::map<std::string, std::vector<std::string>>& header) {
+  const auto first = [&](const char* key) -> const std::string* {
+    return header.count(key) && !header[key].empty() ? &header[key][0] : nullptr;
   };
   const size_t fields = header["FIELDS"].size();
   if (header["SIZE"].size() != fields || header["TYPE"].size() != fields ||
       (header.count("COUNT") && header["COUNT"].size() != fields))
     bad_pcd(path, "FIELDS names " + std::to_string(fields) + " fields but SIZE, TYPE or COUNT give another number");
-  uint64_t point_bytes = 0, values_per_point = 0;
+  PcdLayout layout;
   for (size_t f = 0; f < fields; ++f) {
-    const uint64_t size = whole("SIZE", header["SIZE"][f]);
-    const uint64_t count = header.count("COUNT") ? whole("COUNT", header["COUNT"][f]) : 1;
-    if (size != 1 && size != 2 && size != 4 && size != 8) bad_pcd(path, "field size " + std::to_string(size) + " is not 1, 2, 4 or 8");
-    point_bytes += size * count;
-    values_per_point += count;
+    const uint64_t size = whole_number(path, "SIZE", header["SIZE"][f]);
+    const uint64_t count = header.count("COUNT") ? whole_number(path, "COUNT", header["COUNT"][f]) : 1;
+    if (size != 1 && size != 2 && size != 4 && size != 8)
+      bad_pcd(path, "field size " + std::to_string(size) + " is not 1, 2, 4 or 8");
+    layout.point_bytes += size * count;
+    layout.values_per_point += count;
   }
-  const uint64_t width = whole("WIDTH", header["WIDTH"][0]);
-  const uint64_t height = header.count("HEIGHT") && !header["HEIGHT"].empty() ? whole("HEIGHT", header["HEIGHT"][0]) : 1;
-  const uint64_t points = header.count("POINTS") && !header["POINTS"].empty() ? whole("POINTS", header["POINTS"][0])
-                                                                              : width * height;
-  if (points != width * height)
-    bad_pcd(path, "POINTS " + std::to_string(points) + " is not WIDTH x HEIGHT = " + std::to_string(width * height));
+  const uint64_t width = whole_number(path, "WIDTH", header["WIDTH"][0]);
+  const uint64_t height = first("HEIGHT") ? whole_number(path, "HEIGHT", *first("HEIGHT")) : 1;
+  layout.points = first("POINTS") ? whole_number(path, "POINTS", *first("POINTS")) : width * height;
+  if (layout.points != width * height)
+    bad_pcd(path, "POINTS " + std::to_string(layout.points) + " is not WIDTH x HEIGHT = " +
+                      std::to_string(width * height));
+  return layout;
+}
+
+void check_compressed_data(const std::string& path, std::istream& in, uint64_t remaining, const PcdLayout& layout) {
+  const uint64_t bytes = layout.points * layout.point_bytes;
+  uint32_t sizes[2] = {0, 0};
+  if (remaining < 8 || !in.read(reinterpret_cast<char*>(sizes), 8)) bad_pcd(path, "compressed data ends before its sizes");
+  if (sizes[0] > remaining - 8)
+    bad_pcd(path, "compressed data claims " + std::to_string(sizes[0]) + " bytes, the file has " +
+                      std::to_string(remaining - 8));
+  if (sizes[1] != bytes)
+    bad_pcd(path, "compressed data unpacks to " + std::to_string(sizes[1]) + " bytes, but " +
+                      std::to_string(layout.points) + " points of " + std::to_string(layout.point_bytes) +
+                      " bytes are " + std::to_string(bytes));
+}
+
+// Only numbers, as many per line as the fields, and as many lines as the points.
+void check_ascii_data(const std::string& path, std::istream& in, uint64_t remaining, const PcdLayout& layout) {
+  // Each point is a line of at least two bytes (a digit and a newline): a count beyond that is not in the file.
+  if (layout.points * 2 > remaining + 1)
+    bad_pcd(path, std::to_string(layout.points) + " points cannot fit in the " + std::to_string(remaining) +
+                      " bytes of data");
+  std::string line;
+  uint64_t rows = 0;
+  while (rows < layout.points && std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string word;
+    uint64_t n = 0;
+    while (words >> word) {
+      if (!is_number(word))
+        bad_pcd(path, "data line " + std::to_string(rows + 1) + " has '" + word.substr(0, 40) + "', not a number");
+      ++n;
+    }
+    if (n == 0) continue;
+    if (n != layout.values_per_point)
+      bad_pcd(path, "data line " + std::to_string(rows + 1) + " has " + std::to_string(n) +
+                        " values, the fields need " + std::to_string(layout.values_per_point));
+    ++rows;
+  }
+  if (rows < layout.points)
+    bad_pcd(path, "the header promises " + std::to_string(layout.points) + " points, the data has " +
+                      std::to_string(rows));
+}
+
+uint64_t pcd_file_size(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) bad_pcd(path, "is a directory, not a file");
+  if (!std::filesystem::exists(path, ec)) throw CloudError("PCD file '" + path + "' does not exist");
+  const auto file_size = std::filesystem::file_size(path, ec);
+  if (ec) bad_pcd(path, "cannot read its size (" + ec.message() + ")");
+  if (file_size == 0) bad_pcd(path, "is empty");
+  return file_size;
+}
+
+}  // namespace
+
+// What PCL's reader trusts without checking (it crashes on some files and reads others as points), checked first:
+// a header with every line the data needs, sizes that agree with each other and with the file's length, and for
+// ASCII data only numbers, as many per line as the fields.
+void check_pcd_file(const std::string& path) {
+  const uint64_t file_size = pcd_file_size(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) bad_pcd(path, "cannot be opened");
+  PcdHeader header = read_pcd_header(path, in);
+  const PcdLayout layout = pcd_layout(path, header.lines);
   const uint64_t data_start = static_cast<uint64_t>(in.tellg());
   const uint64_t remaining = file_size - std::min<uint64_t>(file_size, data_start);
-  if (data == "binary" && points * point_bytes > remaining)
-    bad_pcd(path, std::to_string(points) + " points of " + std::to_string(point_bytes) + " bytes need " +
-                      std::to_string(points * point_bytes) + " bytes of data, the file has " + std::to_string(remaining));
-  if (data == "binary_compressed") {
-    uint32_t sizes[2] = {0, 0};
-    if (remaining < 8 || !in.read(reinterpret_cast<char*>(sizes), 8)) bad_pcd(path, "compressed data ends before its sizes");
-    if (sizes[0] > remaining - 8)
-      bad_pcd(path, "compressed data claims " + std::to_string(sizes[0]) + " bytes, the file has " + std::to_string(remaining - 8));
-    if (sizes[1] != points * point_bytes)
-      bad_pcd(path, "compressed data unpacks to " + std::to_string(sizes[1]) + " bytes, but " + std::to_string(points) +
-                        " points of " + std::to_string(point_bytes) + " bytes are " + std::to_string(points * point_bytes));
-  }
-  if (data == "ascii") {
-    // Each point is a line of at least two bytes (a digit and a newline): a count beyond that is not in the file.
-    if (points * 2 > remaining + 1)
-      bad_pcd(path, std::to_string(points) + " points cannot fit in the " + std::to_string(remaining) + " bytes of data");
-    uint64_t rows = 0;
-    while (rows < points && std::getline(in, line)) {
-      std::istringstream words(line);
-      std::string word;
-      uint64_t n = 0;
-      while (words >> word) {
-        if (!is_number(word))
-          bad_pcd(path, "data line " + std::to_string(rows + 1) + " has '" + word.substr(0, 40) + "', not a number");
-        ++n;
-      }
-      if (n == 0) continue;
-      if (n != values_per_point)
-        bad_pcd(path, "data line " + std::to_string(rows + 1) + " has " + std::to_string(n) + " values, the fields need " +
-                          std::to_string(values_per_point));
-      ++rows;
-    }
-    if (rows < points)
-      bad_pcd(path, "the header promises " + std::to_string(points) + " points, the data has " + std::to_string(rows));
-  }
+  if (header.data == "binary" && layout.points * layout.point_bytes > remaining)
+    bad_pcd(path, std::to_string(layout.points) + " points of " + std::to_string(layout.point_bytes) +
+                      " bytes need " + std::to_string(layout.points * layout.point_bytes) +
+                      " bytes of data, the file has " + std::to_string(remaining));
+  if (header.data == "binary_compressed") check_compressed_data(path, in, remaining, layout);
+  if (header.data == "ascii") check_ascii_data(path, in, remaining, layout);
 }
 
 sensor_msgs::msg::PointCloud2 load_pcd(const std::string& path) {

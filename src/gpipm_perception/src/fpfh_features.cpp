@@ -29,13 +29,20 @@ void FpfhParameters::validate() const {
 
 FpfhFeatures::FpfhFeatures(FpfhParameters parameters) : parameters_(parameters) { parameters_.validate(); }
 
-Eigen::MatrixXf FpfhFeatures::compute(const Cloud& scene, const pcl::Indices& object) const {
-  if (object.empty()) return Eigen::MatrixXf(0, kFpfhBins);
-  const float rn = parameters_.normal_radius, rf = parameters_.feature_radius;
+namespace {
 
-  // Only the scene around the object matters: points within rf of it need normals (they are the FPFH
-  // neighbours), and their normals need the points within rn of those.
-  Eigen::Array3f lo = Eigen::Array3f::Constant(std::numeric_limits<float>::infinity()), hi = -lo;
+// The scene around one object: only points within rf of it need normals (they are the FPFH neighbours), and
+// their normals need the points within rn of those.
+struct Surface {
+  Cloud::Ptr cloud = pcl::make_shared<Cloud>();
+  pcl::Indices scene_to_surface;
+  pcl::IndicesPtr needs_normal = pcl::make_shared<pcl::Indices>();  // into cloud
+};
+
+// The object's bounding box over its finite points; false when it has none. Throws for an index off the scene.
+bool object_bounds(const Cloud& scene, const pcl::Indices& object, Eigen::Array3f& lo, Eigen::Array3f& hi) {
+  lo = Eigen::Array3f::Constant(std::numeric_limits<float>::infinity());
+  hi = -lo;
   for (const auto i : object) {
     if (i < 0 || static_cast<size_t>(i) >= scene.size())
       throw std::out_of_range("FPFH object index " + std::to_string(i) + " outside the scene of " +
@@ -44,77 +51,101 @@ Eigen::MatrixXf FpfhFeatures::compute(const Cloud& scene, const pcl::Indices& ob
     lo = lo.min(scene[i].getArray3fMap());
     hi = hi.max(scene[i].getArray3fMap());
   }
-  if (!(lo <= hi).all()) return Eigen::MatrixXf(0, kFpfhBins);
-  auto surface = pcl::make_shared<Cloud>();
-  pcl::Indices scene_to_surface(scene.size(), -1);
-  auto needs_normal = pcl::make_shared<pcl::Indices>();  // into surface
+  return (lo <= hi).all();
+}
+
+Surface surface_around(const Cloud& scene, const Eigen::Array3f& lo, const Eigen::Array3f& hi, float rn, float rf) {
+  Surface out;
+  out.scene_to_surface.assign(scene.size(), -1);
   for (size_t i = 0; i < scene.size(); ++i) {
     const Eigen::Array3f p = scene[i].getArray3fMap();
     if (!p.allFinite() || (p < lo - (rf + rn)).any() || (p > hi + (rf + rn)).any()) continue;
-    const int s = static_cast<int>(surface->size());
-    surface->push_back(scene[i]);
-    scene_to_surface[i] = s;
-    if ((p >= lo - rf).all() && (p <= hi + rf).all()) needs_normal->push_back(s);
+    const int s = static_cast<int>(out.cloud->size());
+    out.cloud->push_back(scene[i]);
+    out.scene_to_surface[i] = s;
+    if ((p >= lo - rf).all() && (p <= hi + rf).all()) out.needs_normal->push_back(s);
   }
+  return out;
+}
 
+pcl::PointCloud<pcl::Normal> surface_normals(const Surface& surface, float rn, int threads) {
   pcl::PointCloud<pcl::Normal> normals;
-  {
-    auto tree = pcl::make_shared<GridSearch>(rn);
-    tree->setInputCloud(surface);
-    pcl::NormalEstimationOMP<pcl::PointXYZRGBA, pcl::Normal> estimation(parameters_.threads);
-    estimation.setInputCloud(surface);
-    estimation.setIndices(needs_normal);
-    estimation.setSearchMethod(tree);
-    estimation.setRadiusSearch(rn);
-    estimation.setViewPoint(0, 0, 0);
-    estimation.compute(normals);
+  auto tree = pcl::make_shared<GridSearch>(rn);
+  tree->setInputCloud(surface.cloud);
+  pcl::NormalEstimationOMP<pcl::PointXYZRGBA, pcl::Normal> estimation(threads);
+  estimation.setInputCloud(surface.cloud);
+  estimation.setIndices(surface.needs_normal);
+  estimation.setSearchMethod(tree);
+  estimation.setRadiusSearch(rn);
+  estimation.setViewPoint(0, 0, 0);
+  estimation.compute(normals);
+  return normals;
+}
+
+// The points the FPFH runs over, with their normals; rows: the object's among them.
+struct FeaturePoints {
+  Cloud::Ptr cloud = pcl::make_shared<Cloud>();
+  pcl::PointCloud<pcl::Normal>::Ptr normals = pcl::make_shared<pcl::PointCloud<pcl::Normal>>();
+  pcl::IndicesPtr rows = pcl::make_shared<pcl::Indices>();
+};
+
+// The feature_spacing cell of each point taken: a point in a cell already taken is left out.
+class SpacingCells {
+ public:
+  explicit SpacingCells(float spacing) : inverse_(spacing > 0 ? 1.0f / spacing : 0.0f) {}
+  bool take(const pcl::PointXYZRGBA& p) {
+    if (inverse_ <= 0) return true;
+    const Eigen::Array3f c = (p.getArray3fMap() * inverse_).floor();
+    const auto bits = [](float v) { return static_cast<uint64_t>(static_cast<int64_t>(v) + (1 << 20)) & 0x1fffff; };
+    return taken_.insert(bits(c.x()) | (bits(c.y()) << 21) | (bits(c.z()) << 42)).second;
   }
 
-  // FPFH over the points that got a normal (a NaN normal would put garbage into the neighbours' histograms),
-  // thinned to one per feature_spacing cell; object points are offered first so that they represent their cells.
-  std::vector<int> normal_of(surface->size(), -1);  // surface index -> row of `normals`
-  for (size_t k = 0; k < needs_normal->size(); ++k) {
+ private:
+  float inverse_;
+  std::unordered_set<uint64_t> taken_;
+};
+
+// The points that got a normal (a NaN normal would put garbage into the neighbours' histograms), thinned to one per
+// feature_spacing cell; object points are offered first so that they represent their cells.
+FeaturePoints feature_points(const Surface& surface, const pcl::PointCloud<pcl::Normal>& normals,
+                             const pcl::Indices& object, float feature_spacing) {
+  const Cloud& cloud = *surface.cloud;
+  std::vector<int> normal_of(cloud.size(), -1);  // surface index -> row of `normals`
+  for (size_t k = 0; k < surface.needs_normal->size(); ++k) {
     const pcl::Normal& n = normals[k];
     if (std::isfinite(n.normal_x) && std::isfinite(n.normal_y) && std::isfinite(n.normal_z))
-      normal_of[(*needs_normal)[k]] = static_cast<int>(k);
+      normal_of[(*surface.needs_normal)[k]] = static_cast<int>(k);
   }
-  std::vector<bool> is_object(surface->size(), false);
+  std::vector<bool> is_object(cloud.size(), false);
   for (const auto i : object)
-    if (scene_to_surface[i] >= 0) is_object[scene_to_surface[i]] = true;
-  auto with_normal = pcl::make_shared<Cloud>();
-  auto with_normal_normals = pcl::make_shared<pcl::PointCloud<pcl::Normal>>();
-  auto rows = pcl::make_shared<pcl::Indices>();
-  std::unordered_set<uint64_t> taken_cells;
-  const float inverse_spacing = parameters_.feature_spacing > 0 ? 1.0f / parameters_.feature_spacing : 0.0f;
+    if (surface.scene_to_surface[i] >= 0) is_object[surface.scene_to_surface[i]] = true;
+  FeaturePoints out;
+  SpacingCells cells(feature_spacing);
   const auto take = [&](int s) {
-    if (normal_of[s] < 0) return;
-    if (inverse_spacing > 0) {
-      const Eigen::Array3f c = ((*surface)[s].getArray3fMap() * inverse_spacing).floor();
-      const auto bits = [](float v) { return static_cast<uint64_t>(static_cast<int64_t>(v) + (1 << 20)) & 0x1fffff; };
-      if (!taken_cells.insert(bits(c.x()) | (bits(c.y()) << 21) | (bits(c.z()) << 42)).second) return;
-    }
-    if (is_object[s]) rows->push_back(static_cast<int>(with_normal->size()));
-    with_normal->push_back((*surface)[s]);
-    with_normal_normals->push_back(normals[normal_of[s]]);
+    if (normal_of[s] < 0 || !cells.take(cloud[s])) return;
+    if (is_object[s]) out.rows->push_back(static_cast<int>(out.cloud->size()));
+    out.cloud->push_back(cloud[s]);
+    out.normals->push_back(normals[normal_of[s]]);
   };
   for (const auto i : object)
-    if (scene_to_surface[i] >= 0) take(scene_to_surface[i]);
-  for (const auto s : *needs_normal)
+    if (surface.scene_to_surface[i] >= 0) take(surface.scene_to_surface[i]);
+  for (const auto s : *surface.needs_normal)
     if (!is_object[s]) take(s);
-  if (rows->empty()) return Eigen::MatrixXf(0, kFpfhBins);
+  return out;
+}
 
+// The FPFH of the rows, one histogram a row; rows with a non-finite histogram are left out.
+Eigen::MatrixXf histograms(const FeaturePoints& points, float rf, int threads) {
   pcl::PointCloud<pcl::FPFHSignature33> histograms;
-  {
-    auto tree = pcl::make_shared<GridSearch>(rf);
-    tree->setInputCloud(with_normal);
-    pcl::FPFHEstimationOMP<pcl::PointXYZRGBA, pcl::Normal, pcl::FPFHSignature33> estimation(parameters_.threads);
-    estimation.setInputCloud(with_normal);
-    estimation.setInputNormals(with_normal_normals);
-    estimation.setIndices(rows);
-    estimation.setSearchMethod(tree);
-    estimation.setRadiusSearch(rf);
-    estimation.compute(histograms);
-  }
+  auto tree = pcl::make_shared<GridSearch>(rf);
+  tree->setInputCloud(points.cloud);
+  pcl::FPFHEstimationOMP<pcl::PointXYZRGBA, pcl::Normal, pcl::FPFHSignature33> estimation(threads);
+  estimation.setInputCloud(points.cloud);
+  estimation.setInputNormals(points.normals);
+  estimation.setIndices(points.rows);
+  estimation.setSearchMethod(tree);
+  estimation.setRadiusSearch(rf);
+  estimation.compute(histograms);
   Eigen::MatrixXf features(histograms.size(), kFpfhBins);
   Eigen::Index kept = 0;
   for (const auto& h : histograms) {
@@ -124,6 +155,20 @@ Eigen::MatrixXf FpfhFeatures::compute(const Cloud& scene, const pcl::Indices& ob
   }
   features.conservativeResize(kept, kFpfhBins);
   return features;
+}
+
+}  // namespace
+
+Eigen::MatrixXf FpfhFeatures::compute(const Cloud& scene, const pcl::Indices& object) const {
+  if (object.empty()) return Eigen::MatrixXf(0, kFpfhBins);
+  const float rn = parameters_.normal_radius, rf = parameters_.feature_radius;
+  Eigen::Array3f lo, hi;
+  if (!object_bounds(scene, object, lo, hi)) return Eigen::MatrixXf(0, kFpfhBins);
+  const Surface surface = surface_around(scene, lo, hi, rn, rf);
+  const auto normals = surface_normals(surface, rn, parameters_.threads);
+  const FeaturePoints points = feature_points(surface, normals, object, parameters_.feature_spacing);
+  if (points.rows->empty()) return Eigen::MatrixXf(0, kFpfhBins);
+  return histograms(points, rf, parameters_.threads);
 }
 
 std::vector<Eigen::MatrixXf> FpfhFeatures::compute(const TableSegmentation& segmentation) const {

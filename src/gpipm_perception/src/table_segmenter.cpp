@@ -197,110 +197,369 @@ std::vector<SegmentedObject> segment_in_image(const Cloud& cloud, const pcl::Ind
   return out;
 }
 
+// 6. Points of the downsampled cloud above the table inside the prism over the hull.
+pcl::PointIndices::Ptr prism_points(const Cloud::ConstPtr& down, const Cloud::Ptr& hull,
+                                    const SegmentationParameters& P) {
+  auto prism = pcl::make_shared<pcl::PointIndices>();
+  pcl::ExtractPolygonalPrismData<pcl::PointXYZRGBA> extract;
+  extract.setInputCloud(down);
+  extract.setInputPlanarHull(hull);
+  extract.setHeightLimits(P.min_object_height, P.max_object_height);
+  extract.setViewPoint(0, 0, 0);
+  extract.segment(*prism);
+  return prism;
+}
+
+// 7. Euclidean clusters of the prism points (sizes are checked at full resolution later).
+std::vector<pcl::PointIndices> euclidean_clusters(const Cloud::ConstPtr& down, const pcl::PointIndices::Ptr& prism,
+                                                  const SegmentationParameters& P) {
+  std::vector<pcl::PointIndices> clusters;
+  if (prism->indices.empty()) return clusters;
+  auto tree = pcl::make_shared<GridSearch>(P.cluster_tolerance);
+  tree->setInputCloud(down, pcl::make_shared<pcl::Indices>(prism->indices));
+  pcl::EuclideanClusterExtraction<pcl::PointXYZRGBA> ec;
+  ec.setClusterTolerance(P.cluster_tolerance);
+  ec.setMinClusterSize(1);
+  ec.setMaxClusterSize(std::numeric_limits<int>::max());
+  ec.setSearchMethod(tree);
+  ec.setInputCloud(down);
+  ec.setIndices(prism);
+  ec.extract(clusters);
+  return clusters;
+}
+
+// A cluster back at full resolution: its points in the input cloud and the voxel each of them fell in.
+struct FullResolutionCluster {
+  SegmentedObject object;
+  std::vector<int> point_voxels;
+};
+
+// 8. Every workspace point in the height range whose voxel belongs to a cluster.
+std::vector<FullResolutionCluster> to_full_resolution(const Cloud& cloud, const pcl::Indices& workspace,
+                                                      const Cloud& down, const std::vector<pcl::PointIndices>& clusters,
+                                                      const Eigen::Vector4f& plane, const SegmentationParameters& P) {
+  std::vector<FullResolutionCluster> out(clusters.size());
+  if (P.voxel_size <= 0) {  // the downsampled cloud is the workspace points, in order
+    for (size_t c = 0; c < clusters.size(); ++c)
+      for (const auto v : clusters[c].indices) {
+        out[c].object.indices.push_back(workspace[v]);
+        out[c].point_voxels.push_back(v);
+      }
+    return out;
+  }
+  const VoxelKey key{1.0f / P.voxel_size};
+  std::unordered_map<uint64_t, std::pair<uint32_t, int>> voxel_by_key;  // -> (cluster, voxel)
+  for (size_t c = 0; c < clusters.size(); ++c)
+    for (const auto v : clusters[c].indices) voxel_by_key.emplace(key(down[v]), std::make_pair(uint32_t(c), int(v)));
+  for (const auto i : workspace) {
+    const float h = cloud[i].getVector3fMap().dot(plane.head<3>()) + plane[3];
+    if (!(h >= P.min_object_height && h <= P.max_object_height)) continue;
+    const auto it = voxel_by_key.find(key(cloud[i]));
+    if (it == voxel_by_key.end()) continue;
+    out[it->second.first].object.indices.push_back(i);
+    out[it->second.first].point_voxels.push_back(it->second.second);
+  }
+  return out;
+}
+
+// A cluster kept whole: its voxels are those of its points.
+SegmentedObject whole(FullResolutionCluster&& c) {
+  std::vector<int> voxels = std::move(c.point_voxels);
+  std::sort(voxels.begin(), voxels.end());
+  voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
+  c.object.voxel_indices.assign(voxels.begin(), voxels.end());
+  return std::move(c.object);
+}
+
+// A cluster split into parts: a voxel goes with the part that holds most of its points.
+std::vector<SegmentedObject> split_into(const FullResolutionCluster& c, std::vector<pcl::Indices>&& parts) {
+  std::unordered_map<pcl::index_t, size_t> part_of;
+  for (size_t k = 0; k < parts.size(); ++k)
+    for (const auto i : parts[k]) part_of.emplace(i, k);
+  std::unordered_map<int, std::vector<size_t>> votes;  // voxel -> points per part
+  for (size_t j = 0; j < c.object.indices.size(); ++j) {
+    const auto it = part_of.find(c.object.indices[j]);
+    if (it == part_of.end()) continue;
+    auto& v = votes[c.point_voxels[j]];
+    v.resize(parts.size(), 0);
+    ++v[it->second];
+  }
+  std::vector<SegmentedObject> split(parts.size());
+  for (size_t k = 0; k < parts.size(); ++k) split[k].indices = std::move(parts[k]);
+  for (const auto& [voxel, counts] : votes)
+    split[static_cast<size_t>(std::max_element(counts.begin(), counts.end()) - counts.begin())]
+        .voxel_indices.push_back(voxel);
+  for (auto& o : split) {
+    std::sort(o.indices.begin(), o.indices.end());
+    std::sort(o.voxel_indices.begin(), o.voxel_indices.end());
+  }
+  return split;
+}
+
+// 8b. Convexity split of every cluster in the size range, when convexity_split is on.
+std::vector<SegmentedObject> split_concave(const Cloud& cloud, std::vector<FullResolutionCluster>&& clusters,
+                                           const SegmentationParameters& P) {
+  std::vector<SegmentedObject> segments;
+  for (auto& c : clusters) {
+    const size_t n = c.object.indices.size();
+    std::vector<pcl::Indices> parts;
+    if (P.convexity_split && n >= P.min_cluster_points && n <= P.max_cluster_points)
+      parts = split_by_convexity(cloud, c.object.indices, P);
+    if (parts.size() <= 1) {
+      segments.push_back(whole(std::move(c)));
+      continue;
+    }
+    for (auto& o : split_into(c, std::move(parts))) segments.push_back(std::move(o));
+  }
+  return segments;
+}
+
 // Any cloud: Euclidean clusters of the downsampled points in the prism over the hull, back at full resolution,
 // each split where it turns concave (supervoxels + LCCP) when convexity_split is on.
 std::vector<SegmentedObject> cluster_and_split(const Cloud& cloud, const pcl::Indices& workspace,
-                                               const Cloud::ConstPtr& down_ptr, const Eigen::Vector4f& plane,
+                                               const Cloud::ConstPtr& down, const Eigen::Vector4f& plane,
                                                const Cloud::Ptr& hull, const SegmentationParameters& P,
                                                StageClock& clock) {
-  const Cloud& down = *down_ptr;
-  // 6. Points above the table inside the prism over the hull.
-  auto prism = pcl::make_shared<pcl::PointIndices>();
-  {
-    pcl::ExtractPolygonalPrismData<pcl::PointXYZRGBA> extract;
-    extract.setInputCloud(down_ptr);
-    extract.setInputPlanarHull(hull);
-    extract.setHeightLimits(P.min_object_height, P.max_object_height);
-    extract.setViewPoint(0, 0, 0);
-    extract.segment(*prism);
-  }
+  const auto prism = prism_points(down, hull, P);
   clock.stage("polygonal_prism");
-
-  // 7. Euclidean clusters of the prism points (sizes are checked at full resolution below).
-  std::vector<pcl::PointIndices> clusters;
-  if (!prism->indices.empty()) {
-    auto tree = pcl::make_shared<GridSearch>(P.cluster_tolerance);
-    tree->setInputCloud(down_ptr, pcl::make_shared<pcl::Indices>(prism->indices));
-    pcl::EuclideanClusterExtraction<pcl::PointXYZRGBA> ec;
-    ec.setClusterTolerance(P.cluster_tolerance);
-    ec.setMinClusterSize(1);
-    ec.setMaxClusterSize(std::numeric_limits<int>::max());
-    ec.setSearchMethod(tree);
-    ec.setInputCloud(down_ptr);
-    ec.setIndices(prism);
-    ec.extract(clusters);
-  }
+  const auto clusters = euclidean_clusters(down, prism, P);
   clock.stage("clustering");
-
-  // 8. Back to full resolution: every workspace point in the height range whose voxel belongs to a cluster.
-  std::vector<SegmentedObject> candidates(clusters.size());
-  std::vector<std::vector<int>> point_voxels(clusters.size());  // the voxel of each of a candidate's points
-  const auto in_height = [&](const pcl::PointXYZRGBA& p) {
-    const float h = p.getVector3fMap().dot(plane.head<3>()) + plane[3];
-    return h >= P.min_object_height && h <= P.max_object_height;
-  };
-  if (P.voxel_size > 0) {
-    const VoxelKey key{1.0f / P.voxel_size};
-    std::unordered_map<uint64_t, std::pair<uint32_t, int>> voxel_by_key;  // -> (cluster, voxel)
-    for (size_t c = 0; c < clusters.size(); ++c)
-      for (const auto v : clusters[c].indices) voxel_by_key.emplace(key(down[v]), std::make_pair(uint32_t(c), int(v)));
-    for (const auto i : workspace) {
-      if (!in_height(cloud[i])) continue;
-      const auto it = voxel_by_key.find(key(cloud[i]));
-      if (it == voxel_by_key.end()) continue;
-      candidates[it->second.first].indices.push_back(i);
-      point_voxels[it->second.first].push_back(it->second.second);
-    }
-  } else {
-    for (size_t c = 0; c < clusters.size(); ++c)
-      for (const auto v : clusters[c].indices) {
-        candidates[c].indices.push_back(workspace[v]);
-        point_voxels[c].push_back(v);
-      }
-  }
+  auto full = to_full_resolution(cloud, workspace, *down, clusters, plane, P);
   clock.stage("full_resolution");
-
-  // 8b. Convexity split of every cluster; a voxel goes with the segment that holds most of its points.
-  std::vector<SegmentedObject> segments;
-  for (size_t c = 0; c < candidates.size(); ++c) {
-    std::vector<pcl::Indices> parts;
-    if (P.convexity_split && candidates[c].indices.size() >= P.min_cluster_points &&
-        candidates[c].indices.size() <= P.max_cluster_points)
-      parts = split_by_convexity(cloud, candidates[c].indices, P);
-    if (parts.size() <= 1) {
-      std::vector<int> voxels = point_voxels[c];
-      std::sort(voxels.begin(), voxels.end());
-      voxels.erase(std::unique(voxels.begin(), voxels.end()), voxels.end());
-      candidates[c].voxel_indices.assign(voxels.begin(), voxels.end());
-      segments.push_back(std::move(candidates[c]));
-      continue;
-    }
-    std::unordered_map<pcl::index_t, size_t> part_of;
-    for (size_t k = 0; k < parts.size(); ++k)
-      for (const auto i : parts[k]) part_of.emplace(i, k);
-    std::unordered_map<int, std::vector<size_t>> votes;  // voxel -> points per part
-    for (size_t j = 0; j < candidates[c].indices.size(); ++j) {
-      const auto it = part_of.find(candidates[c].indices[j]);
-      if (it == part_of.end()) continue;
-      auto& v = votes[point_voxels[c][j]];
-      v.resize(parts.size(), 0);
-      ++v[it->second];
-    }
-    std::vector<SegmentedObject> split(parts.size());
-    for (size_t k = 0; k < parts.size(); ++k) split[k].indices = std::move(parts[k]);
-    for (const auto& [voxel, counts] : votes)
-      split[static_cast<size_t>(std::max_element(counts.begin(), counts.end()) - counts.begin())]
-          .voxel_indices.push_back(voxel);
-    for (auto& o : split) {
-      std::sort(o.indices.begin(), o.indices.end());
-      std::sort(o.voxel_indices.begin(), o.voxel_indices.end());
-      segments.push_back(std::move(o));
-    }
-  }
+  auto segments = split_concave(cloud, std::move(full), P);
   clock.stage("convexity_split");
   return segments;
 }
 
+// One TableSegmenter::segment call as named stages, in order. A stage that returns false has set the result's
+// status and message: the segmentation stops there.
+class SegmentationRun {
+ public:
+  SegmentationRun(const Cloud& cloud, const SegmentationParameters& P, TableSegmentation& result)
+      : cloud_(cloud), P_(P), result_(result), clock_(result.stage_times), input_(borrow(cloud)),
+        image_path_(P.surface_edges && cloud.isOrganized() && cloud.height > 1) {}
+
+  bool remove_nan();
+  bool crop_workspace();
+  void voxel_grid();
+  bool fit_plane();
+  bool convex_hull();
+  void find_objects();
+
+ private:
+  pcl::IndicesPtr voxel_grid_input() const;
+  void keep_table_points();
+  void describe_objects(std::vector<SegmentedObject>&& candidates);
+  void report_objects(size_t candidates_found);
+
+  const Cloud& cloud_;
+  const SegmentationParameters& P_;
+  TableSegmentation& result_;
+  StageClock clock_;
+  const Cloud::ConstPtr input_;
+  const bool image_path_;  // organised cloud with surface edges: objects found in the image (segment_in_image)
+  pcl::IndicesPtr finite_ = pcl::make_shared<pcl::Indices>();
+  pcl::IndicesPtr workspace_ = pcl::make_shared<pcl::Indices>();
+  pcl::PointIndices plane_inliers_;
+  Eigen::Vector4f plane_ = Eigen::Vector4f::Zero();
+  Cloud::Ptr hull_ = pcl::make_shared<Cloud>();
+};
+
+// 1. NaN removal (indices, so that everything stays addressable in the input cloud). Not
+// pcl::removeNaNFromPointCloud: it trusts is_dense, and a cloud that claims it wrongly would pass its NaNs on.
+bool SegmentationRun::remove_nan() {
+  finite_->reserve(cloud_.size());
+  for (size_t i = 0; i < cloud_.size(); ++i) {
+    const auto& p = cloud_[i];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite_->push_back(static_cast<pcl::index_t>(i));
+  }
+  clock_.stage("nan_removal");
+  if (!finite_->empty()) return true;
+  result_.status = SegmentationStatus::empty_input;
+  result_.message = cloud_.empty() ? "the cloud has no points"
+                                   : "all " + std::to_string(cloud_.size()) + " points of the cloud are NaN";
+  return false;
+}
+
+// 2. Workspace box, in the workspace frame.
+bool SegmentationRun::crop_workspace() {
+  pcl::CropBox<pcl::PointXYZRGBA> crop;
+  crop.setInputCloud(input_);
+  crop.setIndices(finite_);
+  crop.setMin(P_.workspace_min.homogeneous());
+  crop.setMax(P_.workspace_max.homogeneous());
+  crop.setTransform(Eigen::Affine3f(P_.camera_to_workspace.matrix()));
+  crop.filter(*workspace_);
+  clock_.stage("workspace_crop");
+  if (!workspace_->empty()) return true;
+  result_.status = SegmentationStatus::no_points_in_workspace;
+  result_.message = "none of the " + std::to_string(finite_->size()) + " finite points lies in the workspace box " +
+                    str(P_.workspace_min) + " - " + str(P_.workspace_max);
+  return false;
+}
+
+// The image path uses the voxel grid for the table's RANSAC only, so it takes every second pixel of every second
+// row: a 5 mm voxel spans two pixels or more up to 1.3 m from a VGA depth camera, and the grid costs a quarter.
+pcl::IndicesPtr SegmentationRun::voxel_grid_input() const {
+  if (!image_path_ || P_.voxel_size <= 0) return workspace_;
+  auto grid_input = pcl::make_shared<pcl::Indices>();
+  grid_input->reserve(workspace_->size() / 4 + 1);
+  for (const auto i : *workspace_)
+    if (on_sampling_grid(i, cloud_.width)) grid_input->push_back(i);
+  return grid_input;
+}
+
+// 3. Voxel grid (each output point is the centroid of the input points in one voxel).
+void SegmentationRun::voxel_grid() {
+  Cloud& down = *result_.downsampled;
+  if (P_.voxel_size > 0) {
+    const pcl::IndicesPtr grid_input = voxel_grid_input();
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D(cloud_, *grid_input, lo, hi);
+    const double cells = (std::floor((hi.x() - lo.x()) / P_.voxel_size) + 1) *
+                         (std::floor((hi.y() - lo.y()) / P_.voxel_size) + 1) *
+                         (std::floor((hi.z() - lo.z()) / P_.voxel_size) + 1);
+    if (cells > static_cast<double>(std::numeric_limits<int32_t>::max()))
+      throw std::invalid_argument("segmentation parameter voxel_size = " + str(P_.voxel_size) +
+                                  ": too small for the workspace points' extent (" +
+                                  str(Eigen::Vector3f((hi - lo).head<3>())) + " m), more than 2^31 voxels");
+    pcl::VoxelGrid<pcl::PointXYZRGBA> grid;
+    grid.setInputCloud(input_);
+    grid.setIndices(grid_input);
+    grid.setLeafSize(P_.voxel_size, P_.voxel_size, P_.voxel_size);
+    grid.filter(down);
+  } else {
+    pcl::copyPointCloud(cloud_, *workspace_, down);
+  }
+  clock_.stage("voxel_grid");
+}
+
+// 4. Table plane by RANSAC (optionally only planes near the expected orientation), then its points.
+bool SegmentationRun::fit_plane() {
+  const Cloud& down = *result_.downsampled;
+  pcl::ModelCoefficients coefficients;
+  if (down.size() >= 3) {
+    pcl::SACSegmentation<pcl::PointXYZRGBA> sac;
+    sac.setOptimizeCoefficients(true);
+    sac.setMethodType(pcl::SAC_RANSAC);
+    sac.setDistanceThreshold(P_.plane_distance);
+    sac.setMaxIterations(P_.plane_max_iterations);
+    if (P_.expected_plane_normal) {
+      sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+      sac.setAxis(P_.camera_to_workspace.linear().transpose() * P_.expected_plane_normal->normalized());
+      sac.setEpsAngle(P_.max_plane_angle);
+    } else {
+      sac.setModelType(pcl::SACMODEL_PLANE);
+    }
+    sac.setInputCloud(result_.downsampled);
+    sac.segment(plane_inliers_, coefficients);
+  }
+  clock_.stage("plane_ransac");
+  const size_t needed = std::max<size_t>(3, static_cast<size_t>(std::ceil(P_.min_plane_fraction * down.size())));
+  if (coefficients.values.size() != 4 || plane_inliers_.indices.size() < needed) {
+    result_.status = SegmentationStatus::no_plane;
+    result_.message = "no plane" + std::string(P_.expected_plane_normal ? " near the expected normal" : "") +
+                      ": the best has " + std::to_string(plane_inliers_.indices.size()) + " of " +
+                      std::to_string(down.size()) + " points within " + str(P_.plane_distance) +
+                      " m, at least " + std::to_string(needed) + " needed (min_plane_fraction " +
+                      str(P_.min_plane_fraction) + ")";
+    return false;
+  }
+  const auto& c = coefficients.values;
+  plane_ = Eigen::Vector4f(c[0], c[1], c[2], c[3]);
+  plane_ /= plane_.head<3>().norm();
+  if (plane_[3] < 0) plane_ = -plane_;  // the sensor (origin) is at distance d: make it positive
+  result_.plane = plane_;
+  keep_table_points();
+  return true;
+}
+
+// Table points at full resolution.
+void SegmentationRun::keep_table_points() {
+  for (const auto i : *workspace_) {
+    if (std::abs(cloud_[i].getVector3fMap().dot(plane_.head<3>()) + plane_[3]) <= P_.plane_distance)
+      result_.table_indices.push_back(i);
+  }
+  clock_.stage("table_points");
+}
+
+// 5. Convex hull of the inliers projected onto the plane.
+bool SegmentationRun::convex_hull() {
+  auto projected = pcl::make_shared<Cloud>();
+  pcl::copyPointCloud(*result_.downsampled, plane_inliers_, *projected);
+  for (auto& p : projected->points) {
+    const float h = p.getVector3fMap().dot(plane_.head<3>()) + plane_[3];
+    p.getVector3fMap() -= h * plane_.head<3>();
+  }
+  pcl::ConvexHull<pcl::PointXYZRGBA> chull;
+  chull.setDimension(2);
+  chull.setInputCloud(projected);
+  chull.reconstruct(*hull_);
+  clock_.stage("convex_hull");
+  if (hull_->size() < 3) {
+    result_.status = SegmentationStatus::no_plane;
+    result_.message = "the plane's " + std::to_string(plane_inliers_.indices.size()) +
+                      " inliers do not span an area (convex hull of " + std::to_string(hull_->size()) + " points)";
+    return false;
+  }
+  pcl::copyPointCloud(*hull_, result_.hull);
+  return true;
+}
+
+// 6.-8. The candidate segments over the table, in the image or as clusters; 9. the objects among them.
+void SegmentationRun::find_objects() {
+  std::vector<SegmentedObject> candidates =
+      image_path_ ? segment_in_image(cloud_, *workspace_, *result_.downsampled, plane_, *hull_, P_, clock_)
+                  : cluster_and_split(cloud_, *workspace_, result_.downsampled, plane_, hull_, P_, clock_);
+  const size_t candidates_found = candidates.size();
+  describe_objects(std::move(candidates));
+  report_objects(candidates_found);
+}
+
+// 9. Size limits, centroid, box; nearest first. The table keeps none of the objects' points.
+void SegmentationRun::describe_objects(std::vector<SegmentedObject>&& candidates) {
+  candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                  [&](const SegmentedObject& o) {
+                                    return o.indices.size() < P_.min_cluster_points ||
+                                           o.indices.size() > P_.max_cluster_points;
+                                  }),
+                   candidates.end());
+  // Each object's box on its own: objects in parallel (OpenMP).
+#pragma omp parallel for schedule(dynamic)
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    SegmentedObject& o = candidates[k];
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const auto i : o.indices) sum += cloud_[i].getVector3fMap().cast<double>();
+    o.centroid = (sum / static_cast<double>(o.indices.size())).cast<float>();
+    o.box = fit_oriented_box(cloud_, o.indices, plane_);
+    o.height_above_table = o.box.centre.dot(plane_.head<3>()) + plane_[3] + o.box.extents.z() / 2;
+  }
+  result_.objects = std::move(candidates);
+  std::sort(result_.objects.begin(), result_.objects.end(), [](const SegmentedObject& a, const SegmentedObject& b) {
+    return a.centroid.squaredNorm() < b.centroid.squaredNorm();
+  });
+  // An object's lowest points (min_object_height up to plane_distance) are its own, not the table's.
+  std::vector<bool> in_object(cloud_.size(), false);
+  for (const auto& o : result_.objects)
+    for (const auto i : o.indices) in_object[i] = true;
+  auto& table = result_.table_indices;
+  table.erase(std::remove_if(table.begin(), table.end(), [&](pcl::index_t i) { return in_object[i]; }), table.end());
+  clock_.stage("object_boxes");
+}
+
+void SegmentationRun::report_objects(size_t candidates_found) {
+  const std::string table_points = std::to_string(result_.table_indices.size());
+  if (result_.objects.empty()) {
+    result_.status = SegmentationStatus::no_objects;
+    result_.message = "table found (" + table_points + " points), but no object: " +
+                      std::to_string(candidates_found) + " candidate segments, none with " +
+                      std::to_string(P_.min_cluster_points) + " - " + std::to_string(P_.max_cluster_points) +
+                      " points";
+  } else {
+    result_.status = SegmentationStatus::ok;
+    result_.message = std::to_string(result_.objects.size()) + " object(s) on a table of " + table_points + " points";
+  }
+}
 
 }  // namespace
 
@@ -372,196 +631,16 @@ TableSegmenter::TableSegmenter(SegmentationParameters parameters) : parameters_(
 }
 
 TableSegmentation TableSegmenter::segment(const Cloud& cloud) const {
-  const SegmentationParameters& P = parameters_;
   if (cloud.size() != static_cast<size_t>(cloud.width) * cloud.height)
     throw CloudError("cloud has " + std::to_string(cloud.size()) + " points but width " +
                      std::to_string(cloud.width) + " x height " + std::to_string(cloud.height));
   TableSegmentation result;
   result.downsampled = pcl::make_shared<Cloud>();
-  StageClock clock(result.stage_times);
-  const Cloud::ConstPtr input = borrow(cloud);
-
-  // 1. NaN removal (indices, so that everything stays addressable in the input cloud). Not
-  // pcl::removeNaNFromPointCloud: it trusts is_dense, and a cloud that claims it wrongly would pass its NaNs on.
-  auto finite = pcl::make_shared<pcl::Indices>();
-  finite->reserve(cloud.size());
-  for (size_t i = 0; i < cloud.size(); ++i) {
-    const auto& p = cloud[i];
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(static_cast<pcl::index_t>(i));
-  }
-  clock.stage("nan_removal");
-  if (finite->empty()) {
-    result.status = SegmentationStatus::empty_input;
-    result.message = cloud.empty() ? "the cloud has no points"
-                                   : "all " + std::to_string(cloud.size()) + " points of the cloud are NaN";
-    return result;
-  }
-
-  // 2. Workspace box, in the workspace frame.
-  auto workspace = pcl::make_shared<pcl::Indices>();
-  {
-    pcl::CropBox<pcl::PointXYZRGBA> crop;
-    crop.setInputCloud(input);
-    crop.setIndices(finite);
-    crop.setMin(P.workspace_min.homogeneous());
-    crop.setMax(P.workspace_max.homogeneous());
-    crop.setTransform(Eigen::Affine3f(P.camera_to_workspace.matrix()));
-    crop.filter(*workspace);
-  }
-  clock.stage("workspace_crop");
-  if (workspace->empty()) {
-    result.status = SegmentationStatus::no_points_in_workspace;
-    result.message = "none of the " + std::to_string(finite->size()) + " finite points lies in the workspace box " +
-                     str(P.workspace_min) + " - " + str(P.workspace_max);
-    return result;
-  }
-
-  // 3. Voxel grid (each output point is the centroid of the input points in one voxel). The image path uses it for
-  // the table's RANSAC only, so it takes every second pixel of every second row: a 5 mm voxel spans two pixels or
-  // more up to 1.3 m from a VGA depth camera, and the grid costs a quarter.
-  const bool image_path = P.surface_edges && cloud.isOrganized() && cloud.height > 1;
-  pcl::IndicesPtr grid_input = workspace;
-  if (image_path && P.voxel_size > 0) {
-    grid_input = pcl::make_shared<pcl::Indices>();
-    grid_input->reserve(workspace->size() / 4 + 1);
-    for (const auto i : *workspace)
-      if (on_sampling_grid(i, cloud.width))
-        grid_input->push_back(i);
-  }
-  Cloud& down = *result.downsampled;
-  if (P.voxel_size > 0) {
-    Eigen::Vector4f lo, hi;
-    pcl::getMinMax3D(cloud, *grid_input, lo, hi);
-    const double cells = (std::floor((hi.x() - lo.x()) / P.voxel_size) + 1) *
-                         (std::floor((hi.y() - lo.y()) / P.voxel_size) + 1) *
-                         (std::floor((hi.z() - lo.z()) / P.voxel_size) + 1);
-    if (cells > static_cast<double>(std::numeric_limits<int32_t>::max()))
-      throw std::invalid_argument("segmentation parameter voxel_size = " + str(P.voxel_size) +
-                                  ": too small for the workspace points' extent (" +
-                                  str(Eigen::Vector3f((hi - lo).head<3>())) + " m), more than 2^31 voxels");
-    pcl::VoxelGrid<pcl::PointXYZRGBA> grid;
-    grid.setInputCloud(input);
-    grid.setIndices(grid_input);
-    grid.setLeafSize(P.voxel_size, P.voxel_size, P.voxel_size);
-    grid.filter(down);
-  } else {
-    pcl::copyPointCloud(cloud, *workspace, down);
-  }
-  clock.stage("voxel_grid");
-  const Cloud::ConstPtr down_ptr = result.downsampled;
-
-  // 4. Table plane by RANSAC (optionally only planes near the expected orientation).
-  pcl::PointIndices plane_inliers;
-  pcl::ModelCoefficients coefficients;
-  if (down.size() >= 3) {
-    pcl::SACSegmentation<pcl::PointXYZRGBA> sac;
-    sac.setOptimizeCoefficients(true);
-    sac.setMethodType(pcl::SAC_RANSAC);
-    sac.setDistanceThreshold(P.plane_distance);
-    sac.setMaxIterations(P.plane_max_iterations);
-    if (P.expected_plane_normal) {
-      const Eigen::Vector3f axis = P.camera_to_workspace.linear().transpose() * P.expected_plane_normal->normalized();
-      sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-      sac.setAxis(axis);
-      sac.setEpsAngle(P.max_plane_angle);
-    } else {
-      sac.setModelType(pcl::SACMODEL_PLANE);
-    }
-    sac.setInputCloud(down_ptr);
-    sac.segment(plane_inliers, coefficients);
-  }
-  clock.stage("plane_ransac");
-  const size_t needed = std::max<size_t>(3, static_cast<size_t>(std::ceil(P.min_plane_fraction * down.size())));
-  if (coefficients.values.size() != 4 || plane_inliers.indices.size() < needed) {
-    result.status = SegmentationStatus::no_plane;
-    result.message = "no plane" + std::string(P.expected_plane_normal ? " near the expected normal" : "") +
-                     ": the best has " + std::to_string(plane_inliers.indices.size()) + " of " +
-                     std::to_string(down.size()) + " points within " + str(P.plane_distance) +
-                     " m, at least " + std::to_string(needed) + " needed (min_plane_fraction " +
-                     str(P.min_plane_fraction) + ")";
-    return result;
-  }
-  Eigen::Vector4f plane(coefficients.values[0], coefficients.values[1], coefficients.values[2],
-                        coefficients.values[3]);
-  plane /= plane.head<3>().norm();
-  if (plane[3] < 0) plane = -plane;  // the sensor (origin) is at distance d: make it positive
-  result.plane = plane;
-
-  // Table points at full resolution.
-  for (const auto i : *workspace) {
-    if (std::abs(cloud[i].getVector3fMap().dot(plane.head<3>()) + plane[3]) <= P.plane_distance)
-      result.table_indices.push_back(i);
-  }
-  clock.stage("table_points");
-
-  // 5. Convex hull of the inliers projected onto the plane.
-  auto hull = pcl::make_shared<Cloud>();
-  {
-    auto projected = pcl::make_shared<Cloud>();
-    pcl::copyPointCloud(down, plane_inliers, *projected);
-    for (auto& p : projected->points) {
-      const float h = p.getVector3fMap().dot(plane.head<3>()) + plane[3];
-      p.getVector3fMap() -= h * plane.head<3>();
-    }
-    pcl::ConvexHull<pcl::PointXYZRGBA> chull;
-    chull.setDimension(2);
-    chull.setInputCloud(projected);
-    chull.reconstruct(*hull);
-  }
-  clock.stage("convex_hull");
-  if (hull->size() < 3) {
-    result.status = SegmentationStatus::no_plane;
-    result.message = "the plane's " + std::to_string(plane_inliers.indices.size()) +
-                     " inliers do not span an area (convex hull of " + std::to_string(hull->size()) + " points)";
-    return result;
-  }
-  pcl::copyPointCloud(*hull, result.hull);
-
-  std::vector<SegmentedObject> candidates =
-      image_path ? segment_in_image(cloud, *workspace, down, plane, *hull, P, clock)
-          : cluster_and_split(cloud, *workspace, down_ptr, plane, hull, P, clock);
-
-  // 9. Size limits, centroid, box; nearest first.
-  const size_t candidates_found = candidates.size();
-  candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
-                                  [&](const SegmentedObject& o) {
-                                    return o.indices.size() < P.min_cluster_points ||
-                                           o.indices.size() > P.max_cluster_points;
-                                  }),
-                   candidates.end());
-  // Each object's box on its own: objects in parallel (OpenMP).
-#pragma omp parallel for schedule(dynamic)
-  for (size_t k = 0; k < candidates.size(); ++k) {
-    SegmentedObject& o = candidates[k];
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (const auto i : o.indices) sum += cloud[i].getVector3fMap().cast<double>();
-    o.centroid = (sum / static_cast<double>(o.indices.size())).cast<float>();
-    o.box = fit_oriented_box(cloud, o.indices, plane);
-    o.height_above_table = o.box.centre.dot(plane.head<3>()) + plane[3] + o.box.extents.z() / 2;
-  }
-  result.objects = std::move(candidates);
-  std::sort(result.objects.begin(), result.objects.end(), [](const SegmentedObject& a, const SegmentedObject& b) {
-    return a.centroid.squaredNorm() < b.centroid.squaredNorm();
-  });
-  // An object's lowest points (min_object_height up to plane_distance) are its own, not the table's.
-  std::vector<bool> in_object(cloud.size(), false);
-  for (const auto& o : result.objects)
-    for (const auto i : o.indices) in_object[i] = true;
-  result.table_indices.erase(std::remove_if(result.table_indices.begin(), result.table_indices.end(),
-                                            [&](pcl::index_t i) { return in_object[i]; }),
-                             result.table_indices.end());
-  clock.stage("object_boxes");
-
-  if (result.objects.empty()) {
-    result.status = SegmentationStatus::no_objects;
-    result.message = "table found (" + std::to_string(result.table_indices.size()) + " points), but no object: " +
-                     std::to_string(candidates_found) + " candidate segments, none with " +
-                     std::to_string(P.min_cluster_points) + " - " + std::to_string(P.max_cluster_points) + " points";
-  } else {
-    result.status = SegmentationStatus::ok;
-    result.message = std::to_string(result.objects.size()) + " object(s) on a table of " +
-                     std::to_string(result.table_indices.size()) + " points";
-  }
+  SegmentationRun run(cloud, parameters_, result);
+  if (!run.remove_nan() || !run.crop_workspace()) return result;
+  run.voxel_grid();
+  if (!run.fit_plane() || !run.convex_hull()) return result;
+  run.find_objects();
   return result;
 }
 
