@@ -111,204 +111,255 @@ void SceneModel::place_voxels(Track& track, VoxelSet voxels) {
   track.box.size = box.sizes().array() + map_.resolution();
 }
 
+// One view's objects and how they matched the active tracks, built up by the stages of integrate.
+struct SceneModel::ViewMatch {
+  std::vector<VoxelSet> object_voxels;     // per object
+  std::vector<double> known_free_before;   // per object: share of its voxels the map had seen free
+  const ViewEvidence* evidence = nullptr;  // what this view saw, cell by cell
+  std::vector<std::size_t> active;         // the active tracks (indices into tracks_)
+  std::vector<PlaceEvidence> place;        // per active track: what this view saw where it was
+  std::vector<long> object_track;          // per object: index into `active`, or -1
+  std::vector<Sighting> sighting;          // per active track
+  // Where the robot's own actions of this view took objects from: a sorted track's place, or an isolated one's
+  // old place (a piece of that object left behind, segmented apart, vanishes with it).
+  std::vector<std::pair<int, Eigen::Vector3d>> acted_from;
+};
+
+namespace {
+
+UnexpectedChange unexpected_change(const Track& t, uint64_t cycle, const Eigen::Vector3d& was_at) {
+  UnexpectedChange change;
+  change.track_id = t.id;
+  change.kind = t.status == TrackStatus::moved ? ChangeKind::moved : ChangeKind::vanished;
+  change.cycle = cycle;
+  change.from = was_at;
+  change.description = "track " + std::to_string(t.id) + " " + to_string(t.status) + " without an action from " +
+                       format_point(was_at);
+  if (t.status == TrackStatus::moved) {
+    change.to = t.position;
+    change.description += " to " + format_point(t.position);
+  }
+  return change;
+}
+
+UnexpectedChange appeared_change(const Track& t, uint64_t cycle, double known_free_before) {
+  UnexpectedChange change;
+  change.track_id = t.id;
+  change.kind = ChangeKind::appeared;
+  change.cycle = cycle;
+  change.from = t.position;
+  char share[16];
+  std::snprintf(share, sizeof share, "%.0f", 100.0 * known_free_before);
+  change.description = "track " + std::to_string(t.id) + " appeared without an action at " +
+                       format_point(t.position) + ", where the map had seen " + share + " % of it free";
+  return change;
+}
+
+// The track the robot acted on nearest to a vanished one (within the gate, in the table plane), or 0.
+int acted_on_beside(const UnexpectedChange& c, const std::vector<std::pair<int, Eigen::Vector3d>>& acted_from,
+                    double gate_distance) {
+  int with = 0;
+  double nearest = gate_distance;
+  if (c.kind != ChangeKind::vanished) return 0;
+  for (const auto& [id, at] : acted_from) {
+    const double d = (at - c.from).head<2>().norm();
+    if (id != c.track_id && d <= nearest) {
+      nearest = d;
+      with = id;
+    }
+  }
+  return with;
+}
+
+}  // namespace
+
 IntegrationResult SceneModel::integrate(const Observation& observation) {
   const Clock::time_point start = Clock::now();
   validate_observation(observation, class_count_, parameters_.probability_sum_tolerance);
   if (class_count_ == 0 && !observation.objects.empty())
     class_count_ = static_cast<int>(observation.objects.front().class_probabilities.size());
-
   IntegrationResult result;
   result.cycle = ++cycle_;
   changes_.clear();
+  ViewMatch view;
+  observe(observation, view, result);
+  match_at_place(observation, view);
+  refind_elsewhere(observation, view);
+  update_tracks(observation, view, result);
+  explain_vanished_beside_actions(view);
+  create_tracks(observation, view, result);
+  result.milliseconds = milliseconds_since(start);
+  return result;
+}
+
+// The objects' voxels (and how much of them the map had seen free), the view into the map, and the active tracks
+// with what this view saw where each of them was.
+void SceneModel::observe(const Observation& observation, ViewMatch& view, IntegrationResult& result) {
   const std::size_t n_objects = observation.objects.size();
-  std::vector<VoxelSet> object_voxels(n_objects);
-  std::vector<double> known_free_before(n_objects, 0.0);  // share of each object's voxels the map had seen free
+  view.object_voxels.resize(n_objects);
+  view.known_free_before.assign(n_objects, 0.0);
   for (std::size_t o = 0; o < n_objects; ++o) {
-    object_voxels[o] = voxels_of(observation, observation.objects[o]);
-    known_free_before[o] = map_.free_share(object_voxels[o]);
+    view.object_voxels[o] = voxels_of(observation, observation.objects[o]);
+    view.known_free_before[o] = map_.free_share(view.object_voxels[o]);
   }
   const Clock::time_point map_start = Clock::now();
-  const ViewEvidence& view = map_.insert(observation.points, observation.sensor_origin);
+  view.evidence = &map_.insert(observation.points, observation.sensor_origin);
   result.map_milliseconds = milliseconds_since(map_start);
-  result.free_cells = view.free_cells();
-  result.occupied_cells = view.occupied_cells();
-  for (std::size_t o = 0; o < n_objects; ++o) map_.mark_segmented(object_voxels[o]);
+  result.free_cells = view.evidence->free_cells();
+  result.occupied_cells = view.evidence->occupied_cells();
+  for (std::size_t o = 0; o < n_objects; ++o) map_.mark_segmented(view.object_voxels[o]);
   result.track_of_object.assign(n_objects, 0);
-
-  // The active tracks and what this view saw where each of them was.
-  std::vector<std::size_t> active;
-  std::vector<PlaceEvidence> place;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     if (!is_active(tracks_[i].status)) continue;
-    active.push_back(i);
-    place.push_back(judge_place(tracks_[i].voxels, view, parameters_.min_observed_fraction, parameters_.free_fraction,
-                                parameters_.min_free_share));
+    view.active.push_back(i);
+    view.place.push_back(judge_place(tracks_[i].voxels, *view.evidence, parameters_.min_observed_fraction,
+                                     parameters_.free_fraction, parameters_.min_free_share));
   }
+  view.object_track.assign(n_objects, -1);
+  view.sighting.assign(view.active.size(), Sighting::none);
+}
 
-  // 1. Objects where a track is: by voxel overlap and centroid distance. A place seen (mostly) empty still
-  // matches an object that shares voxels with it: rays grazing an object's sides carve voxels that another
-  // viewpoint saw as its surface, and the shared voxels prove it is there. Without overlap, such a track is only
-  // re-found by appearance (step 2), so that a neighbour cannot take over the track of an object that left.
+// 1. Objects where a track is: by voxel overlap and centroid distance. A place seen (mostly) empty still matches an
+// object that shares voxels with it: rays grazing an object's sides carve voxels that another viewpoint saw as its
+// surface, and the shared voxels prove it is there. Without overlap, such a track is only re-found by appearance
+// (step 2), so that a neighbour cannot take over the track of an object that left.
+void SceneModel::match_at_place(const Observation& observation, ViewMatch& view) const {
   std::vector<AssociationCandidate> candidates;
-  for (std::size_t o = 0; o < n_objects; ++o) {
-    if (object_voxels[o].empty()) continue;
-    for (std::size_t a = 0; a < active.size(); ++a) {
-      const Track& t = tracks_[active[a]];
-      if (place[a] == PlaceEvidence::empty && overlap_share(object_voxels[o], t.voxels) < parameters_.min_overlap)
+  for (std::size_t o = 0; o < view.object_voxels.size(); ++o) {
+    const VoxelSet& voxels = view.object_voxels[o];
+    if (voxels.empty()) continue;
+    for (std::size_t a = 0; a < view.active.size(); ++a) {
+      const Track& t = tracks_[view.active[a]];
+      if (view.place[a] == PlaceEvidence::empty && overlap_share(voxels, t.voxels) < parameters_.min_overlap)
         continue;
-      const auto cost = placement_cost(object_voxels[o], observation.objects[o].centroid, t.voxels, t.position,
+      const auto cost = placement_cost(voxels, observation.objects[o].centroid, t.voxels, t.position,
                                        parameters_.gate_distance, parameters_.min_overlap);
       if (cost) candidates.push_back({o, a, *cost});
     }
   }
-  std::vector<long> object_track(n_objects, -1);  // index into `active`
-  std::vector<Sighting> sighting(active.size(), Sighting::none);
   for (const auto& [o, a] : assign_greedy(std::move(candidates))) {
-    object_track[o] = static_cast<long>(a);
-    const Track& t = tracks_[active[a]];
-    sighting[a] = Sighting::at_place;
-    if (t.expectation == Expectation::move) {
-      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-      for (const auto& key : object_voxels[o]) centre += map_.centre_of(key);
-      centre /= static_cast<double>(object_voxels[o].size());
-      if ((centre - t.position).norm() > parameters_.move_distance) sighting[a] = Sighting::elsewhere;
-    }
+    view.object_track[o] = static_cast<long>(a);
+    const Track& t = tracks_[view.active[a]];
+    view.sighting[a] = Sighting::at_place;
+    if (t.expectation != Expectation::move) continue;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const auto& key : view.object_voxels[o]) centre += map_.centre_of(key);
+    centre /= static_cast<double>(view.object_voxels[o].size());
+    if ((centre - t.position).norm() > parameters_.move_distance) view.sighting[a] = Sighting::elsewhere;
   }
+}
 
-  // 2. Tracks whose place was seen empty and that nothing matched there (nor were sorted off the table): look for
-  // them among the objects no track claimed, by size and class belief; more leniently for one the robot moved.
-  candidates.clear();
-  for (std::size_t a = 0; a < active.size(); ++a) {
-    const Track& t = tracks_[active[a]];
-    if (place[a] != PlaceEvidence::empty || sighting[a] != Sighting::none || t.expectation == Expectation::removal)
+// 2. Tracks whose place was seen empty and that nothing matched there (nor were sorted off the table): look for them
+// among the objects no track claimed, by size and class belief; more leniently for one the robot moved.
+void SceneModel::refind_elsewhere(const Observation& observation, ViewMatch& view) const {
+  std::vector<AssociationCandidate> candidates;
+  for (std::size_t a = 0; a < view.active.size(); ++a) {
+    const Track& t = tracks_[view.active[a]];
+    if (view.place[a] != PlaceEvidence::empty || view.sighting[a] != Sighting::none ||
+        t.expectation == Expectation::removal)
       continue;
     const double max_cost = t.expectation == Expectation::move ? parameters_.refind_max_cost_after_move
                                                                 : parameters_.refind_max_cost;
-    for (std::size_t o = 0; o < n_objects; ++o) {
-      if (object_track[o] >= 0 || object_voxels[o].empty()) continue;
+    for (std::size_t o = 0; o < view.object_voxels.size(); ++o) {
+      if (view.object_track[o] >= 0 || view.object_voxels[o].empty()) continue;
       const SegmentedObject& object = observation.objects[o];
       const auto cost = appearance_cost(object.box.size, object.class_probabilities, t.box.size, t.belief, max_cost);
       if (cost) candidates.push_back({o, a, *cost});
     }
   }
   for (const auto& [o, a] : assign_greedy(std::move(candidates))) {
-    object_track[o] = static_cast<long>(a);
-    sighting[a] = Sighting::elsewhere;
+    view.object_track[o] = static_cast<long>(a);
+    view.sighting[a] = Sighting::elsewhere;
   }
+}
 
-  // 3. Update the matched tracks and move every active track through its status machine.
-  std::vector<long> object_of_active(active.size(), -1);
-  // Where the robot's own actions of this view took objects from: a sorted track's place, or an isolated one's
-  // old place (a piece of that object left behind, segmented apart, vanishes with it).
-  std::vector<std::pair<int, Eigen::Vector3d>> acted_from;
-  for (std::size_t o = 0; o < n_objects; ++o)
-    if (object_track[o] >= 0) object_of_active[object_track[o]] = static_cast<long>(o);
-  for (std::size_t a = 0; a < active.size(); ++a) {
-    Track& t = tracks_[active[a]];
+// 3. Update the matched tracks and move every active track through its status machine.
+void SceneModel::update_tracks(const Observation& observation, ViewMatch& view, IntegrationResult& result) {
+  std::vector<long> object_of_active(view.active.size(), -1);
+  for (std::size_t o = 0; o < view.object_track.size(); ++o)
+    if (view.object_track[o] >= 0) object_of_active[view.object_track[o]] = static_cast<long>(o);
+  for (std::size_t a = 0; a < view.active.size(); ++a) {
+    Track& t = tracks_[view.active[a]];
     const Eigen::Vector3d was_at = t.position;
-    const Transition transition = next_status(t, place[a], sighting[a]);
+    const Transition transition = next_status(t, view.place[a], view.sighting[a]);
     if (object_of_active[a] >= 0) {
       const std::size_t o = static_cast<std::size_t>(object_of_active[a]);
-      const SegmentedObject& object = observation.objects[o];
-      if (sighting[a] == Sighting::elsewhere) {
-        place_voxels(t, object_voxels[o]);  // a new place: the old voxels say nothing about it
-      } else {
-        // Same place: keep what earlier views saw of it, minus what this view saw through.
-        VoxelSet kept;
-        kept.reserve(t.voxels.size());
-        for (const auto& key : t.voxels)
-          if (view.at(key) != CellEvidence::free) kept.push_back(key);
-        place_voxels(t, unite(kept, object_voxels[o]));
-      }
-      t.belief.fuse(object.class_probabilities, parameters_.probability_floor);
-      t.last_confidence = object.confidence;
-      t.last_seen_cycle = cycle_;
+      update_sighted_track(t, observation.objects[o], view.object_voxels[o], view.sighting[a] == Sighting::elsewhere,
+                           view);
       result.track_of_object[o] = t.id;
     }
     if (!transition.changed) continue;
     if (t.expectation == Expectation::move && transition.expectation == Expectation::none && !transition.unexpected)
-      acted_from.emplace_back(t.id, was_at);  // the announced move was seen done
+      view.acted_from.emplace_back(t.id, was_at);  // the announced move was seen done
     t.status = transition.status;
     t.expectation = transition.expectation;
     t.history.push_back({cycle_, t.status, transition.note});
-    if (!transition.unexpected) continue;
-    UnexpectedChange change;
-    change.track_id = t.id;
-    change.kind = t.status == TrackStatus::moved ? ChangeKind::moved : ChangeKind::vanished;
-    change.cycle = cycle_;
-    change.from = was_at;
-    change.description = "track " + std::to_string(t.id) + " " + to_string(t.status) + " without an action from " +
-                         format_point(was_at);
-    if (t.status == TrackStatus::moved) {
-      change.to = t.position;
-      change.description += " to " + format_point(t.position);
-    }
-    changes_.push_back(std::move(change));
+    if (transition.unexpected) changes_.push_back(unexpected_change(t, cycle_, was_at));
   }
+}
 
-  // A track that vanished beside one the robot took away (sorted or isolated) in this same view was a piece of that
-  // object (segmented apart from it), not a second object someone took away.
+void SceneModel::update_sighted_track(Track& t, const SegmentedObject& object, const VoxelSet& voxels,
+                                      bool elsewhere, const ViewMatch& view) {
+  if (elsewhere) {
+    place_voxels(t, voxels);  // a new place: the old voxels say nothing about it
+  } else {
+    // Same place: keep what earlier views saw of it, minus what this view saw through.
+    VoxelSet kept;
+    kept.reserve(t.voxels.size());
+    for (const auto& key : t.voxels)
+      if (view.evidence->at(key) != CellEvidence::free) kept.push_back(key);
+    place_voxels(t, unite(kept, voxels));
+  }
+  t.belief.fuse(object.class_probabilities, parameters_.probability_floor);
+  t.last_confidence = object.confidence;
+  t.last_seen_cycle = cycle_;
+}
+
+// A track that vanished beside one the robot took away (sorted or isolated) in this same view was a piece of that
+// object (segmented apart from it), not a second object someone took away.
+void SceneModel::explain_vanished_beside_actions(ViewMatch& view) {
   for (const Track& t : tracks_)
     if (t.status == TrackStatus::removed && !t.history.empty() && t.history.back().cycle == cycle_)
-      acted_from.emplace_back(t.id, t.position);
+      view.acted_from.emplace_back(t.id, t.position);
   for (auto c = changes_.begin(); c != changes_.end();) {
-    int with = 0;  // the nearest track the robot acted on within the gate
-    double nearest = parameters_.gate_distance;
-    if (c->kind == ChangeKind::vanished)
-      for (const auto& [id, at] : acted_from) {
-        const double d = (at - c->from).head<2>().norm();
-        if (id != c->track_id && d <= nearest) {
-          nearest = d;
-          with = id;
-        }
-      }
+    const int with = acted_on_beside(*c, view.acted_from, parameters_.gate_distance);
     if (!with) {
       ++c;
       continue;
     }
     Track& t = *find_track(c->track_id);
     t.status = TrackStatus::removed;
-    t.history.push_back({cycle_, TrackStatus::removed, "gone with track " + std::to_string(with) + ", which the robot took from beside it"});
+    t.history.push_back({cycle_, TrackStatus::removed,
+                         "gone with track " + std::to_string(with) + ", which the robot took from beside it"});
     c = changes_.erase(c);
   }
+}
 
-  // 4. Objects nobody claimed are new tracks. One standing where the map had seen free space appeared without an
-  // action, unless the robot moved an object in the last two views (the new one may be it, or a piece of it, not
-  // re-found).
+// 4. Objects nobody claimed are new tracks. One standing where the map had seen free space appeared without an
+// action, unless the robot moved an object in the last two views (the new one may be it, or a piece of it, not
+// re-found).
+void SceneModel::create_tracks(const Observation& observation, ViewMatch& view, IntegrationResult& result) {
   bool moved_recently = false;
   for (const Track& t : tracks_)
     if (t.move_announced_cycle > 0 && cycle_ - t.move_announced_cycle <= 2) moved_recently = true;
-  for (std::size_t o = 0; o < n_objects; ++o) {
-    if (object_track[o] >= 0 || object_voxels[o].empty()) continue;
+  for (std::size_t o = 0; o < view.object_voxels.size(); ++o) {
+    if (view.object_track[o] >= 0 || view.object_voxels[o].empty()) continue;
     const SegmentedObject& object = observation.objects[o];
     const bool appeared = cycle_ > 1 && !moved_recently &&
-                          known_free_before[o] >= parameters_.appear_free_share &&
-                          object_voxels[o].size() >= static_cast<std::size_t>(parameters_.appear_min_voxels);
+                          view.known_free_before[o] >= parameters_.appear_free_share &&
+                          view.object_voxels[o].size() >= static_cast<std::size_t>(parameters_.appear_min_voxels);
     Track t;
     t.id = next_id_++;
-    place_voxels(t, std::move(object_voxels[o]));
+    place_voxels(t, std::move(view.object_voxels[o]));
     t.belief.fuse(object.class_probabilities, parameters_.probability_floor);
     t.last_confidence = object.confidence;
     t.first_seen_cycle = t.last_seen_cycle = cycle_;
     t.history.push_back({cycle_, TrackStatus::present, "first seen"});
     result.track_of_object[o] = t.id;
     result.created.push_back(t.id);
-    if (appeared) {
-      UnexpectedChange change;
-      change.track_id = t.id;
-      change.kind = ChangeKind::appeared;
-      change.cycle = cycle_;
-      change.from = t.position;
-      char share[16];
-      std::snprintf(share, sizeof share, "%.0f", 100.0 * known_free_before[o]);
-      change.description = "track " + std::to_string(t.id) + " appeared without an action at " +
-                           format_point(t.position) + ", where the map had seen " + share + " % of it free";
-      changes_.push_back(std::move(change));
-    }
+    if (appeared) changes_.push_back(appeared_change(t, cycle_, view.known_free_before[o]));
     tracks_.push_back(std::move(t));
   }
-  result.milliseconds = milliseconds_since(start);
-  return result;
 }
 
 }  // namespace gpipm::scene

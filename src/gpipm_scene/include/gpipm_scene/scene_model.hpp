@@ -57,6 +57,17 @@ class SceneModel {
   VoxelSet voxels_of(const Observation& observation, const SegmentedObject& object) const;
   void place_voxels(Track& track, VoxelSet voxels);
 
+  // The stages of integrate, in order, over one view's objects and their matches (ViewMatch, scene_model.cpp).
+  struct ViewMatch;
+  void observe(const Observation& observation, ViewMatch& view, IntegrationResult& result);
+  void match_at_place(const Observation& observation, ViewMatch& view) const;
+  void refind_elsewhere(const Observation& observation, ViewMatch& view) const;
+  void update_tracks(const Observation& observation, ViewMatch& view, IntegrationResult& result);
+  void update_sighted_track(Track& track, const SegmentedObject& object, const VoxelSet& voxels, bool elsewhere,
+                            const ViewMatch& view);
+  void explain_vanished_beside_actions(ViewMatch& view);
+  void create_tracks(const Observation& observation, ViewMatch& view, IntegrationResult& result);
+
   SceneParameters parameters_;
   OccupancyMap map_;
   std::vector<Track> tracks_;
