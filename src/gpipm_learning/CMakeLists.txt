@@ -75,11 +75,12 @@ add_library(gpipm_learning_plots SHARED src/plots.cpp)
 target_link_libraries(gpipm_learning_plots PUBLIC gpipm_learning opencv_core PRIVATE opencv_imgproc opencv_imgcodecs)
 
 # The cross-validated comparison with scikit-learn (bench/learning/compare.py, run with /usr/bin/python3).
-find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(fmt REQUIRED)
 get_filename_component(GPIPM_LEARNING_COMPARE_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/../../bench/learning/compare.py" ABSOLUTE)
 get_filename_component(GPIPM_LEARNING_DATA_DEFAULT "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
 add_executable(learning_compare tools/learning_compare.cpp)
-target_link_libraries(learning_compare PRIVATE gpipm_learning gpipm_learning_plots yaml-cpp)
+target_link_libraries(learning_compare PRIVATE gpipm_learning gpipm_learning_plots nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(learning_compare PRIVATE
   GPIPM_LEARNING_COMPARE_SCRIPT="${GPIPM_LEARNING_COMPARE_SCRIPT}"
   GPIPM_LEARNING_DATA_DEFAULT="${GPIPM_LEARNING_DATA_DEFAULT}")

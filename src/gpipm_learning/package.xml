@@ -12,7 +12,9 @@
   <depend>libopenblas-dev</depend>
   <depend>libsvm-dev</depend>
   <depend>libopencv-dev</depend>
-  <depend>yaml-cpp</depend>
+  <depend>nlohmann-json3-dev</depend>
+  <depend>libcli11-dev</depend>
+  <depend>libfmt-dev</depend>
   <depend>gpipm_runtime</depend>
   <depend>gpipm_interfaces</depend>
   <test_depend>gtest</test_depend>

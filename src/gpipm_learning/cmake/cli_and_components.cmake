@@ -1,11 +1,16 @@
 # The command (`gpipm learn`, installed as lib/gpipm_learning/gpipm-learn) and the ObjectClassifier component.
 # Kept apart from the library's CMakeLists: the library has no DDS; only the component links the runtime.
 find_package(gpipm_runtime REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(gpipm-learn src/cli/learn_main.cpp)
-target_link_libraries(gpipm-learn PRIVATE gpipm_learning gpipm_learning_plots)
-# Only the runtime's header-only command-line rules (gpipm/command_line.hpp), not its DDS libraries.
-target_include_directories(gpipm-learn PRIVATE $<TARGET_PROPERTY:gpipm_runtime::gpipm_runtime,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(gpipm-learn PRIVATE gpipm_learning gpipm_learning_plots CLI11::CLI11)
+# Only the runtime's header-only command-line rules (gpipm/command_line.hpp, command_options.hpp), not its DDS
+# libraries; learning_compare (CMakeLists.txt) reads its options with them too.
+foreach(tool gpipm-learn learning_compare)
+  target_include_directories(${tool} PRIVATE $<TARGET_PROPERTY:gpipm_runtime::gpipm_runtime,INTERFACE_INCLUDE_DIRECTORIES>)
+endforeach()
+target_link_libraries(learning_compare PRIVATE CLI11::CLI11)
 install(TARGETS gpipm-learn DESTINATION lib/gpipm_learning)
 
 add_library(gpipm_learning_components SHARED src/components/object_classifier.cpp

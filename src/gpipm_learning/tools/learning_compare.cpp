@@ -10,7 +10,10 @@
 #include "gpipm_learning/plots.hpp"
 #include "gpipm_learning/svm_classifier.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include <gpipm/command_options.hpp>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
@@ -29,6 +32,7 @@
 #include <vector>
 
 using namespace gpipm_learning;
+namespace command_line = gpipm::command_line;
 namespace fs = std::filesystem;
 
 namespace {
@@ -65,68 +69,69 @@ struct Options {
   std::map<std::string, int> folds_override;
 };
 
-[[noreturn]] void usage(const std::string& error) {
-  if (!error.empty()) std::cerr << "learning_compare: " << error << "\n\n";
-  std::cerr <<
-      "usage: learning_compare [options]\n"
-      "  --data DIR             shared data folder (default $GPIPM_DATA, else " GPIPM_LEARNING_DATA_DEFAULT ")\n"
-      "  --sets a,b,...         data sets among iris,wine,glass,digits (default all)\n"
-      "  --folds NAME=K         override the number of folds of one data set (repeatable)\n"
-      "  --digits-subsample N   use a stratified subsample of N digits rows (default: all 1797)\n"
-      "  --work DIR             fold files, reports and JSON go here (default ./learning_compare_out)\n"
-      "  --plots DIR            PNG plots (default WORK/plots)\n"
-      "  --seed S               fold seed (default 1)\n"
-      "  --python EXE           Python interpreter (default /usr/bin/python3)\n"
-      "  --script PATH          compare.py (default $GPIPM_LEARNING_COMPARE_SCRIPT, else the source tree's)\n"
-      "  --no-sklearn | --no-gp | --no-svm   leave a method out\n"
-      "  --gp-monte-carlo       also our GP with Monte Carlo probabilities (default: softmax of the latent mean)\n";
-  std::exit(2);
+const char* kUsage =
+    "usage: learning_compare [options]\n"
+    "  --data DIR             shared data folder (default $GPIPM_DATA, else " GPIPM_LEARNING_DATA_DEFAULT ")\n"
+    "  --sets a,b,...         data sets among iris,wine,glass,digits (default all)\n"
+    "  --folds NAME=K         override the number of folds of one data set (repeatable)\n"
+    "  --digits-subsample N   use a stratified subsample of N digits rows (default: all 1797)\n"
+    "  --work DIR             fold files, reports and JSON go here (default ./learning_compare_out)\n"
+    "  --plots DIR            PNG plots (default WORK/plots)\n"
+    "  --seed S               fold seed (default 1)\n"
+    "  --python EXE           Python interpreter (default /usr/bin/python3)\n"
+    "  --script PATH          compare.py (default $GPIPM_LEARNING_COMPARE_SCRIPT, else the source tree's)\n"
+    "  --no-sklearn | --no-gp | --no-svm   leave a method out\n"
+    "  --gp-monte-carlo       also our GP with Monte Carlo probabilities (default: softmax of the latent mean)\n";
+
+std::string environment_or(const char* name, const char* fallback) {
+  const char* v = std::getenv(name);
+  return v != nullptr && *v != '\0' ? v : fallback;
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::stringstream in(s);
-  for (std::string part; std::getline(in, part, sep);)
-    if (!part.empty()) parts.push_back(part);
-  return parts;
+// --folds NAME=K, each K a whole number of at least 2.
+std::map<std::string, int> folds_of(const std::vector<std::string>& values) {
+  std::map<std::string, int> folds;
+  for (const std::string& v : values) {
+    const auto eq = v.find('=');
+    std::string k = eq == std::string::npos ? "" : v.substr(eq + 1);
+    if (eq == 0 || !command_line::whole_number(2)(k).empty())
+      throw command_line::UsageError("--folds expects NAME=K with K at least 2, got '" + v + "'");
+    folds[v.substr(0, eq)] = std::stoi(k);
+  }
+  return folds;
 }
 
 Options parse_options(int argc, char** argv) {
   Options o;
-  const char* env_data = std::getenv("GPIPM_DATA");
-  o.data_dir = env_data != nullptr && *env_data != '\0' ? env_data : GPIPM_LEARNING_DATA_DEFAULT;
-  const char* env_script = std::getenv("GPIPM_LEARNING_COMPARE_SCRIPT");
-  o.script = env_script != nullptr && *env_script != '\0' ? env_script : GPIPM_LEARNING_COMPARE_SCRIPT;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--data") o.data_dir = value();
-    else if (a == "--sets") o.sets = split(value(), ',');
-    else if (a == "--work") o.work_dir = value();
-    else if (a == "--plots") o.plots_dir = value();
-    else if (a == "--python") o.python = value();
-    else if (a == "--script") o.script = value();
-    else if (a == "--no-sklearn") o.sklearn = false;
-    else if (a == "--no-gp") o.ours_gp = false;
-    else if (a == "--gp-monte-carlo") o.ours_gp_monte_carlo = true;
-    else if (a == "--no-svm") o.ours_svm = false;
-    else if (a == "--seed") o.seed = std::stoull(value());
-    else if (a == "--digits-subsample") o.digits_subsample = std::stoul(value());
-    else if (a == "--folds") {
-      const std::string v = value();
-      const auto eq = v.find('=');
-      if (eq == std::string::npos) usage("--folds expects NAME=K, got '" + v + "'");
-      o.folds_override[v.substr(0, eq)] = std::stoi(v.substr(eq + 1));
-    } else if (a == "-h" || a == "--help") usage("");
-    else usage("unknown option '" + a + "'");
-  }
+  o.data_dir = environment_or("GPIPM_DATA", GPIPM_LEARNING_DATA_DEFAULT);
+  o.script = environment_or("GPIPM_LEARNING_COMPARE_SCRIPT", GPIPM_LEARNING_COMPARE_SCRIPT);
+  bool no_sklearn = false, no_gp = false, no_svm = false, help = false;
+  std::vector<std::string> folds;
+  CLI::App app;
+  app.set_help_flag();
+  app.add_option("--data", o.data_dir);
+  app.add_option("--sets", o.sets)->delimiter(',')->allow_extra_args(false);
+  app.add_option("--work", o.work_dir);
+  app.add_option("--plots", o.plots_dir);
+  app.add_option("--python", o.python);
+  app.add_option("--script", o.script);
+  app.add_flag("--no-sklearn", no_sklearn);
+  app.add_flag("--no-gp", no_gp);
+  app.add_flag("--gp-monte-carlo", o.ours_gp_monte_carlo);
+  app.add_flag("--no-svm", no_svm);
+  app.add_option("--seed", o.seed)->check(command_line::whole_number(0));
+  app.add_option("--digits-subsample", o.digits_subsample)->check(command_line::whole_number(0));
+  app.add_option("--folds", folds)->allow_extra_args(false);
+  app.add_flag("-h,--help", help);
+  command_line::parse_options(app, argc, argv);
+  if (help) throw command_line::UsageError("");
+  o.sklearn = !no_sklearn;
+  o.ours_gp = !no_gp;
+  o.ours_svm = !no_svm;
+  o.folds_override = folds_of(folds);
   for (const std::string& s : o.sets) {
-    if (std::none_of(kDataSets.begin(), kDataSets.end(), [&](const DataSetSpec& d) { return d.name == s; })) {
-      usage("unknown data set '" + s + "'");
-    }
+    if (std::none_of(kDataSets.begin(), kDataSets.end(), [&](const DataSetSpec& d) { return d.name == s; }))
+      throw command_line::UsageError("--sets: unknown data set '" + s + "'");
   }
   if (o.plots_dir.empty()) o.plots_dir = (fs::path(o.work_dir) / "plots").string();
   return o;
@@ -171,9 +176,8 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-// Runs compare.py on one data set, keeps its JSON output in `json_path` and returns it parsed (with
-// yaml-cpp: JSON is YAML's flow style).
-YAML::Node run_sklearn(const Options& o, const std::string& name, const std::string& data_path,
+// Runs compare.py on one data set, keeps its JSON output in `json_path` and returns it parsed.
+nlohmann::json run_sklearn(const Options& o, const std::string& name, const std::string& data_path,
                        const std::string& folds_path, const std::string& json_path) {
   const std::string command = shell_quote(o.python) + " " + shell_quote(o.script) + " --name " + shell_quote(name) +
                               " --data " + shell_quote(data_path) + " --folds " + shell_quote(folds_path);
@@ -190,9 +194,26 @@ YAML::Node run_sklearn(const Options& o, const std::string& name, const std::str
   }
   std::ofstream(json_path) << output;
   try {
-    return YAML::Load(output);
-  } catch (const YAML::Exception& e) {
+    return nlohmann::json::parse(output);
+  } catch (const nlohmann::json::exception& e) {
     throw FileFormatError(o.script + ": output is not JSON (" + e.what() + "): " + output.substr(0, 200));
+  }
+}
+
+// scikit-learn's scores from compare.py's JSON; a missing or mistyped field is an error naming the script.
+void add_sklearn_scores(const nlohmann::json& json, const std::string& script, const std::string& set,
+                        std::size_t examples, Row& row) {
+  try {
+    const auto rows = json.at("rows").get<std::size_t>();
+    if (rows != examples)
+      throw LearningError(fmt::format("{} evaluated {} rows of {}, expected {}", script, rows, set, examples));
+    for (const char* key : {"sklearn_gp_ovr", "sklearn_svc"}) {
+      const nlohmann::json& r = json.at("results").at(key);
+      row.scores[key] = {r.at("accuracy").get<double>(), r.at("nlpp").get<double>(), r.at("ece").get<double>(),
+                         r.at("seconds").get<double>()};
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw LearningError(fmt::format("{}: unexpected JSON for {} ({})", script, set, e.what()));
   }
 }
 
@@ -217,9 +238,7 @@ CrossValidationResult evaluate(Classifier& classifier, const Dataset& data, cons
 std::string cell(const Row& row, const std::string& key) {
   const auto it = row.scores.find(key);
   if (it == row.scores.end()) return "-";
-  char s[64];
-  std::snprintf(s, sizeof s, "%.4f / %.3f / %.3f", it->second.accuracy, it->second.nlpp, it->second.ece);
-  return s;
+  return fmt::format("{:.4f} / {:.3f} / {:.3f}", it->second.accuracy, it->second.nlpp, it->second.ece);
 }
 
 void print_table(const std::vector<Row>& rows, const std::vector<DataSetSpec>& specs, const Options& o) {
@@ -263,9 +282,7 @@ void print_table(const std::vector<Row>& rows, const std::vector<DataSetSpec>& s
     const long ours = std::lround(gp->second.accuracy * static_cast<double>(row.examples));
     const long theirs = std::lround(sk->second.accuracy * static_cast<double>(row.examples));
     all = all && ours >= theirs;
-    char s[96];
-    std::snprintf(s, sizeof s, "%s%s %ld vs %ld correct", detail.empty() ? "" : ", ", row.name.c_str(), ours, theirs);
-    detail += s;
+    detail += fmt::format("{}{} {} vs {} correct", detail.empty() ? "" : ", ", row.name, ours, theirs);
   }
   if (!complete) {
     std::printf("\n\"Our multi-class GP is at least as accurate as scikit-learn's one-vs-rest GP on every set\": not "
@@ -276,81 +293,92 @@ void print_table(const std::vector<Row>& rows, const std::vector<DataSetSpec>& s
   }
 }
 
+// One data set with --folds and --digits-subsample applied; `source_rows` are the rows kept (empty: all).
+Dataset load_set(const Options& o, DataSetSpec& spec, std::string& path, std::vector<std::size_t>& source_rows) {
+  if (o.folds_override.count(spec.name) != 0) {
+    spec.folds = o.folds_override.at(spec.name);
+    spec.why_folds.clear();
+  }
+  path = (fs::path(o.data_dir) / "classification" / spec.file).string();
+  if (!fs::exists(path)) throw FileFormatError(path + ": data file not found (set --data or GPIPM_DATA)");
+  Dataset data = read_csv_dataset(path);
+  if (spec.name == "digits" && o.digits_subsample > 0 && o.digits_subsample < data.size()) {
+    source_rows = stratified_subsample(data.labels, o.digits_subsample, o.seed);
+    data = data.subset(source_rows);
+    data.source = path + " (stratified subsample of " + std::to_string(source_rows.size()) + " rows)";
+    spec.why_folds = "subsample of " + std::to_string(source_rows.size()) + " rows";
+  }
+  std::cerr << spec.name << ": " << data.size() << " rows, " << data.dimension() << " features, "
+            << data.num_classes() << " classes\n";
+  return data;
+}
+
+// Every method asked for on one data set, on the same folds.
+Row compare_on(const Options& o, DataSetSpec& spec) {
+  std::string path;
+  std::vector<std::size_t> source_rows;
+  const Dataset data = load_set(o, spec, path, source_rows);
+  const FoldPlan plan = stratified_fold_plan(data, spec.folds, o.seed);
+  const std::string folds_path = (fs::path(o.work_dir) / (spec.name + ".folds.csv")).string();
+  write_fold_assignment(plan, data, folds_path, source_rows);
+  Row row;
+  row.name = spec.name;
+  row.examples = data.size();
+  row.folds = spec.folds;
+  if (o.ours_gp) {
+    GpClassifierModel gp;
+    row.scores["ours_gp"] = score_of(evaluate(gp, data, plan, "ours_gp", spec.name, o));
+  }
+  if (o.ours_gp_monte_carlo) {
+    ProbabilityOptions monte_carlo;
+    monte_carlo.method = ProbabilityMethod::kMonteCarlo;
+    GpClassifierModel gp({}, monte_carlo);
+    row.scores["ours_gp_mc"] = score_of(evaluate(gp, data, plan, "ours_gp_mc", spec.name, o));
+  }
+  if (o.ours_svm) {
+    SvmClassifier svm;
+    row.scores["ours_svm"] = score_of(evaluate(svm, data, plan, "ours_svm", spec.name, o));
+  }
+  if (o.sklearn) {
+    const nlohmann::json json =
+        run_sklearn(o, spec.name, path, folds_path, (fs::path(o.work_dir) / (spec.name + "_sklearn.json")).string());
+    add_sklearn_scores(json, o.script, spec.name, data.size(), row);
+  }
+  return row;
+}
+
+int compare(const Options& o) {
+  fs::create_directories(o.work_dir);
+  fs::create_directories(o.plots_dir);
+  if (o.sklearn && !fs::exists(o.script))
+    throw LearningError("compare script " + o.script + " not found (use --script or --no-sklearn)");
+  std::vector<Row> rows;
+  std::vector<DataSetSpec> used;
+  for (const DataSetSpec& spec0 : kDataSets) {
+    if (std::find(o.sets.begin(), o.sets.end(), spec0.name) == o.sets.end()) continue;
+    DataSetSpec spec = spec0;
+    rows.push_back(compare_on(o, spec));
+    used.push_back(spec);
+  }
+  print_table(rows, used, o);
+  std::printf("Per-method reports: %s/<set>_<method>.txt; plots: %s\n", o.work_dir.c_str(), o.plots_dir.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
   try {
-    fs::create_directories(o.work_dir);
-    fs::create_directories(o.plots_dir);
-    if (o.sklearn && !fs::exists(o.script)) {
-      throw LearningError("compare script " + o.script + " not found (use --script or --no-sklearn)");
+    return compare(parse_options(argc, argv));
+  } catch (const command_line::UsageError& e) {
+    if (*e.what() == '\0') {
+      std::cout << kUsage;
+      return 0;
     }
-    std::vector<Row> rows;
-    std::vector<DataSetSpec> used;
-    for (const DataSetSpec& spec0 : kDataSets) {
-      if (std::find(o.sets.begin(), o.sets.end(), spec0.name) == o.sets.end()) continue;
-      DataSetSpec spec = spec0;
-      if (o.folds_override.count(spec.name) != 0) {
-        spec.folds = o.folds_override.at(spec.name);
-        spec.why_folds.clear();
-      }
-      const std::string path = (fs::path(o.data_dir) / "classification" / spec.file).string();
-      if (!fs::exists(path)) throw FileFormatError(path + ": data file not found (set --data or GPIPM_DATA)");
-      Dataset data = read_csv_dataset(path);
-      std::vector<std::size_t> source_rows;
-      if (spec.name == "digits" && o.digits_subsample > 0 && o.digits_subsample < data.size()) {
-        source_rows = stratified_subsample(data.labels, o.digits_subsample, o.seed);
-        data = data.subset(source_rows);
-        data.source = path + " (stratified subsample of " + std::to_string(source_rows.size()) + " rows)";
-        spec.why_folds = "subsample of " + std::to_string(source_rows.size()) + " rows";
-      }
-      std::cerr << spec.name << ": " << data.size() << " rows, " << data.dimension() << " features, "
-                << data.num_classes() << " classes\n";
-      const FoldPlan plan = stratified_fold_plan(data, spec.folds, o.seed);
-      const std::string folds_path = (fs::path(o.work_dir) / (spec.name + ".folds.csv")).string();
-      write_fold_assignment(plan, data, folds_path, source_rows);
-
-      Row row;
-      row.name = spec.name;
-      row.examples = data.size();
-      row.folds = spec.folds;
-      if (o.ours_gp) {
-        GpClassifierModel gp;
-        row.scores["ours_gp"] = score_of(evaluate(gp, data, plan, "ours_gp", spec.name, o));
-      }
-      if (o.ours_gp_monte_carlo) {
-        ProbabilityOptions monte_carlo;
-        monte_carlo.method = ProbabilityMethod::kMonteCarlo;
-        GpClassifierModel gp({}, monte_carlo);
-        row.scores["ours_gp_mc"] = score_of(evaluate(gp, data, plan, "ours_gp_mc", spec.name, o));
-      }
-      if (o.ours_svm) {
-        SvmClassifier svm;
-        row.scores["ours_svm"] = score_of(evaluate(svm, data, plan, "ours_svm", spec.name, o));
-      }
-      if (o.sklearn) {
-        const YAML::Node json =
-            run_sklearn(o, spec.name, path, folds_path, (fs::path(o.work_dir) / (spec.name + "_sklearn.json")).string());
-        if (json["rows"].as<std::size_t>() != data.size()) {
-          throw LearningError(o.script + " evaluated " + json["rows"].as<std::string>() + " rows of " + spec.name +
-                              ", expected " + std::to_string(data.size()));
-        }
-        for (const char* key : {"sklearn_gp_ovr", "sklearn_svc"}) {
-          const YAML::Node r = json["results"][key];
-          if (!r) throw LearningError(o.script + ": no result '" + key + "' for " + spec.name);
-          row.scores[key] = {r["accuracy"].as<double>(), r["nlpp"].as<double>(), r["ece"].as<double>(),
-                             r["seconds"].as<double>()};
-        }
-      }
-      rows.push_back(row);
-      used.push_back(spec);
-    }
-    print_table(rows, used, o);
-    std::printf("Per-method reports: %s/<set>_<method>.txt; plots: %s\n", o.work_dir.c_str(), o.plots_dir.c_str());
+    std::cerr << "learning_compare: " << e.what() << "\n\n" << kUsage;
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "learning_compare: " << e.what() << "\n";
     return 1;
   }
-  return 0;
 }

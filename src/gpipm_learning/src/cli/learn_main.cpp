@@ -7,6 +7,7 @@
 //   gpipm learn evaluate MODEL DATA.csv [--plots DIR]
 //   gpipm learn evaluate --domain NAME=DATA.csv ... [--target NAME] [--classifier gp|svm] [--folds K] [--plots DIR]
 #include <gpipm/command_line.hpp>
+#include <gpipm/command_options.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -73,10 +74,7 @@ const char* kUsage =
     "           --interactive`: the descriptor CSV from real PCD files and MCAP recordings, segmented and described\n"
     "           as the perception components do (gpipm_perception's gpipm-learn-dataset; --help there).\n";
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using gpipm::command_line::UsageError;
 
 struct Options {
   std::vector<std::string> positional, domains;
@@ -91,35 +89,26 @@ struct Options {
 
 Options parse(int argc, char** argv, int first) {
   Options o;
-  for (int i = first; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
-      return argv[++i];
-    };
-    auto number = [&](const std::string& v) {
-      char* end = nullptr;
-      const long long n = std::strtoll(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0' || n < 0) throw UsageError("option " + a + " expects a whole number, got '" + v + "'");
-      return n;
-    };
-    if (a == "-o" || a == "--output") o.output = value();
-    else if (a == "--label-column") o.label_column = value();
-    else if (a == "--theta") o.theta = value();
-    else if (a == "--restarts") o.restarts = static_cast<int>(number(value()));
-    else if (a == "--samples") o.samples = static_cast<int>(number(value()));
-    else if (a == "--seed") o.seed = static_cast<unsigned long long>(number(value()));
-    else if (a == "--quiet") o.quiet = true;
-    else if (a == "--classifier") o.classifier = value();
-    else if (a == "--folds") o.folds = static_cast<int>(number(value())), o.folds_given = true;
-    else if (a == "--domain") o.domains.push_back(value());
-    else if (a == "--target") o.target = value();
-    else if (a == "--grouped") o.grouped = true;
-    else if (a == "--plots") o.plots = value();
-    else if (a == "--probabilities") o.probabilities = value();
-    else if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a);
-    else o.positional.push_back(a);
-  }
+  CLI::App app;
+  app.set_help_flag();
+  const CLI::Validator whole = gpipm::command_line::whole_number(0);
+  app.add_option("-o,--output", o.output);
+  app.add_option("--label-column", o.label_column);
+  app.add_option("--theta", o.theta);
+  app.add_option("--restarts", o.restarts)->check(whole);
+  app.add_option("--samples", o.samples)->check(whole);
+  app.add_option("--seed", o.seed)->check(whole);
+  app.add_flag("--quiet", o.quiet);
+  app.add_option("--classifier", o.classifier);
+  const CLI::Option* folds = app.add_option("--folds", o.folds)->check(whole);
+  app.add_option("--domain", o.domains)->allow_extra_args(false);
+  app.add_option("--target", o.target);
+  app.add_flag("--grouped", o.grouped);
+  app.add_option("--plots", o.plots);
+  app.add_option("--probabilities", o.probabilities);
+  app.add_option("positional", o.positional);
+  gpipm::command_line::parse_options(app, std::vector<std::string>(argv + first, argv + argc));
+  o.folds_given = folds->count() > 0;
   return o;
 }
 
