@@ -203,17 +203,62 @@ class PlyBody {
   PlyFormat format_;
 };
 
-}  // namespace
-
-TriangleMesh read_ply(const std::string& path, const MeshReadOptions& options) {
-  const std::string data = read_file(path, options);
-  if (data.empty()) throw MeshError(path, "", "empty file");
-  // Header: text lines up to "end_header".
-  std::size_t pos = 0, line = 0;
+// The header's elements, up to "end_header"; `body_offset` and `lines` (read so far) say where the data starts.
+struct PlyHeader {
   PlyFormat format = PlyFormat::ascii;
-  bool have_format = false, have_end = false;
   std::vector<PlyElement> elements;
-  while (pos < data.size()) {
+  std::size_t body_offset = 0, lines = 0;
+};
+
+PlyElement ply_element(const std::string& path, std::size_t line, std::istringstream& words, const std::string& text,
+                       const MeshReadOptions& options) {
+  PlyElement e;
+  long long count = -1;
+  words >> e.name >> count;
+  if (e.name.empty() || count < 0) throw MeshError(path, line_at(line), "malformed element line '" + text + "'");
+  e.count = static_cast<std::size_t>(count);
+  e.header_line = line;
+  if (e.name == "vertex") check_count(path, line_at(line), "vertex", e.count, options.max_vertices, "max_vertices");
+  if (e.name == "face") check_count(path, line_at(line), "face", e.count, options.max_faces, "max_faces");
+  return e;
+}
+
+PlyProperty ply_property(const std::string& path, std::size_t line, std::istringstream& words,
+                         const std::string& text) {
+  PlyProperty p;
+  std::string type;
+  words >> type;
+  if (type == "list") {
+    std::string count_type, item_type;
+    words >> count_type >> item_type >> p.name;
+    p.is_list = true;
+    if (!ply_type(count_type, p.count_type) || !ply_type(item_type, p.type)) {
+      throw MeshError(path, line_at(line), "unknown type in '" + text + "'");
+    }
+  } else {
+    words >> p.name;
+    if (!ply_type(type, p.type)) throw MeshError(path, line_at(line), "unknown property type '" + type + "'");
+  }
+  if (p.name.empty()) throw MeshError(path, line_at(line), "property without a name");
+  return p;
+}
+
+PlyFormat ply_format(const std::string& path, std::size_t line, std::istringstream& words) {
+  std::string f;
+  words >> f;
+  if (f == "ascii") return PlyFormat::ascii;
+  if (f == "binary_little_endian") return PlyFormat::binary_le;
+  if (f == "binary_big_endian") return PlyFormat::binary_be;
+  throw MeshError(path, line_at(line), "unknown format '" + f + "'");
+}
+
+// Header: text lines up to "end_header".
+PlyHeader read_ply_header(const std::string& path, const std::string& data, const MeshReadOptions& options) {
+  PlyHeader header;
+  std::size_t& pos = header.body_offset;
+  std::size_t& line = header.lines;
+  bool have_format = false, have_end = false;
+  while (pos < data.size() && !have_end) {
     const std::size_t eol = data.find('\n', pos);
     std::string text = data.substr(pos, eol == std::string::npos ? std::string::npos : eol - pos);
     pos = eol == std::string::npos ? data.size() : eol + 1;
@@ -224,138 +269,157 @@ TriangleMesh read_ply(const std::string& path, const MeshReadOptions& options) {
     words >> keyword;
     if (line == 1) {
       if (keyword != "ply") throw MeshError(path, line_at(line), "not a PLY file (first line is not 'ply')");
-      continue;
-    }
-    if (keyword == "format") {
-      std::string f;
-      words >> f;
-      if (f == "ascii") format = PlyFormat::ascii;
-      else if (f == "binary_little_endian") format = PlyFormat::binary_le;
-      else if (f == "binary_big_endian") format = PlyFormat::binary_be;
-      else throw MeshError(path, line_at(line), "unknown format '" + f + "'");
+    } else if (keyword == "format") {
+      header.format = ply_format(path, line, words);
       have_format = true;
     } else if (keyword == "element") {
-      PlyElement e;
-      long long count = -1;
-      words >> e.name >> count;
-      if (e.name.empty() || count < 0) throw MeshError(path, line_at(line), "malformed element line '" + text + "'");
-      e.count = static_cast<std::size_t>(count);
-      e.header_line = line;
-      if (e.name == "vertex") check_count(path, line_at(line), "vertex", e.count, options.max_vertices, "max_vertices");
-      if (e.name == "face") check_count(path, line_at(line), "face", e.count, options.max_faces, "max_faces");
-      elements.push_back(e);
+      header.elements.push_back(ply_element(path, line, words, text, options));
     } else if (keyword == "property") {
-      if (elements.empty()) throw MeshError(path, line_at(line), "property before any element");
-      PlyProperty p;
-      std::string type;
-      words >> type;
-      if (type == "list") {
-        std::string count_type, item_type;
-        words >> count_type >> item_type >> p.name;
-        p.is_list = true;
-        if (!ply_type(count_type, p.count_type) || !ply_type(item_type, p.type)) {
-          throw MeshError(path, line_at(line), "unknown type in '" + text + "'");
-        }
-      } else {
-        words >> p.name;
-        if (!ply_type(type, p.type)) throw MeshError(path, line_at(line), "unknown property type '" + type + "'");
-      }
-      if (p.name.empty()) throw MeshError(path, line_at(line), "property without a name");
-      elements.back().properties.push_back(p);
+      if (header.elements.empty()) throw MeshError(path, line_at(line), "property before any element");
+      header.elements.back().properties.push_back(ply_property(path, line, words, text));
     } else if (keyword == "end_header") {
       have_end = true;
-      break;
     } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty()) {
       throw MeshError(path, line_at(line), "unknown header keyword '" + keyword + "'");
     }
   }
   if (!have_end) throw MeshError(path, line_at(line), "header has no 'end_header' (truncated or not a PLY file)");
   if (!have_format) throw MeshError(path, "2", "header has no 'format' line");
+  return header;
+}
 
-  TriangleMesh mesh;
-  std::vector<Rgb8> vertex_colours;
-  PlyBody body(path, data, pos, line + 1, format);
-  for (const PlyElement& e : elements) {
-    const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
-    // Binary data smaller than the declared counts need is refused before allocating for them.
-    if (format != PlyFormat::ascii) {
-      std::size_t min_size = 0;
-      for (const auto& p : e.properties) min_size += p.is_list ? ply_size(p.count_type) : ply_size(p.type);
-      if (min_size > 0 && e.count > body.remaining() / min_size) {
-        throw MeshError(path, body.where(), "element '" + e.name + "' declares " + std::to_string(e.count) +
-                                                " items (header line " + std::to_string(e.header_line) +
-                                                ") but only " + std::to_string(body.remaining()) +
-                                                " bytes remain: truncated file");
-      }
-    }
-    int ix = -1, iy = -1, iz = -1, ir = -1, ig = -1, ib = -1, ilist = -1;
-    for (std::size_t k = 0; k < e.properties.size(); ++k) {
-      const std::string& n = e.properties[k].name;
-      if (n == "x") ix = int(k);
-      else if (n == "y") iy = int(k);
-      else if (n == "z") iz = int(k);
-      else if (n == "red" || n == "diffuse_red") ir = int(k);
-      else if (n == "green" || n == "diffuse_green") ig = int(k);
-      else if (n == "blue" || n == "diffuse_blue") ib = int(k);
-      else if (e.properties[k].is_list && (n == "vertex_indices" || n == "vertex_index")) ilist = int(k);
-    }
-    if (is_vertex) {
-      if (ix < 0 || iy < 0 || iz < 0) {
-        throw MeshError(path, line_at(e.header_line), "element 'vertex' lacks an x, y or z property");
-      }
-      mesh.vertices.reserve(e.count);
-    }
-    if (is_face && ilist < 0) {
-      throw MeshError(path, line_at(e.header_line), "element 'face' has no 'vertex_indices' list");
-    }
-    const bool colours = is_vertex && ir >= 0 && ig >= 0 && ib >= 0;
-    std::vector<double> values(e.properties.size());
-    std::vector<uint32_t> polygon;
-    for (std::size_t item = 0; item < e.count; ++item) {
-      const std::string what = e.name + " " + std::to_string(item);
-      for (std::size_t k = 0; k < e.properties.size(); ++k) {
-        const PlyProperty& p = e.properties[k];
-        if (!p.is_list) {
-          values[k] = body.read(p.type, what + " property '" + p.name + "'");
-          continue;
-        }
-        const double n = body.read(p.count_type, what + " list length");
-        if (!(n >= 0) || n > 1e6 || n != std::floor(n)) {
-          throw MeshError(path, body.where(), "bad list length " + std::to_string(n) + " in " + what);
-        }
-        polygon.clear();
-        for (std::size_t j = 0; j < static_cast<std::size_t>(n); ++j) {
-          const double idx = body.read(p.type, what + " index " + std::to_string(j));
-          if (static_cast<int>(k) == ilist && is_face) {
-            if (!(idx >= 0) || idx >= static_cast<double>(mesh.vertices.size()) || idx != std::floor(idx)) {
-              throw MeshError(path, body.where(), what + " refers to vertex " + std::to_string(idx) + " but there are " +
-                                                      std::to_string(mesh.vertices.size()) + " vertices");
-            }
-            polygon.push_back(static_cast<uint32_t>(idx));
-          }
-        }
-        if (static_cast<int>(k) == ilist && is_face) {
-          if (polygon.size() < 3) throw MeshError(path, body.where(), what + " has fewer than 3 vertices");
-          for (std::size_t j = 1; j + 1 < polygon.size(); ++j) {
-            mesh.faces.push_back({polygon[0], polygon[j], polygon[j + 1]});
-          }
-          check_count(path, body.where(), "face (after triangulation)", mesh.faces.size(), options.max_faces, "max_faces");
-        }
-      }
-      body.end_of_record(what);
-      if (is_vertex) {
-        mesh.vertices.emplace_back(static_cast<float>(values[ix]), static_cast<float>(values[iy]),
-                                   static_cast<float>(values[iz]));
-        if (colours) {
-          // Integer colours are 0..255; float colours 0..1.
-          const bool unit = e.properties[ir].type == PlyType::float32 || e.properties[ir].type == PlyType::float64;
-          auto c = [unit](double v) { return static_cast<uint8_t>(std::clamp(unit ? v * 255.0 : v, 0.0, 255.0)); };
-          vertex_colours.push_back({c(values[ir]), c(values[ig]), c(values[ib])});
-        }
-      }
-    }
+// Binary data smaller than the declared counts need is refused before allocating for them.
+void check_binary_size(const std::string& path, const PlyElement& e, const PlyBody& body) {
+  std::size_t min_size = 0;
+  for (const auto& p : e.properties) min_size += p.is_list ? ply_size(p.count_type) : ply_size(p.type);
+  if (min_size > 0 && e.count > body.remaining() / min_size) {
+    throw MeshError(path, body.where(), "element '" + e.name + "' declares " + std::to_string(e.count) +
+                                            " items (header line " + std::to_string(e.header_line) + ") but only " +
+                                            std::to_string(body.remaining()) + " bytes remain: truncated file");
   }
-  colour_faces(mesh, vertex_colours);
+}
+
+// Which properties of an element are the coordinates, the colour and the face's vertex list (-1: none).
+struct PlyColumns {
+  int x = -1, y = -1, z = -1, red = -1, green = -1, blue = -1, list = -1;
+};
+
+PlyColumns ply_columns(const PlyElement& e) {
+  PlyColumns c;
+  for (std::size_t k = 0; k < e.properties.size(); ++k) {
+    const std::string& n = e.properties[k].name;
+    if (n == "x") c.x = int(k);
+    else if (n == "y") c.y = int(k);
+    else if (n == "z") c.z = int(k);
+    else if (n == "red" || n == "diffuse_red") c.red = int(k);
+    else if (n == "green" || n == "diffuse_green") c.green = int(k);
+    else if (n == "blue" || n == "diffuse_blue") c.blue = int(k);
+    else if (e.properties[k].is_list && (n == "vertex_indices" || n == "vertex_index")) c.list = int(k);
+  }
+  return c;
+}
+
+// The body of a PLY file element by element into a mesh: vertices (with their colours) and faces (fanned into
+// triangles), each checked against what came before.
+class PlyMeshReader {
+ public:
+  PlyMeshReader(const std::string& path, PlyBody& body, const MeshReadOptions& options)
+      : path_(path), body_(body), options_(options) {}
+  void read(const PlyElement& e, bool binary);
+  TriangleMesh finish();
+
+ private:
+  void read_list(const PlyProperty& p, const std::string& what, bool polygon_list);
+  void add_polygon(const std::string& what);
+  void add_vertex(const PlyElement& e, const PlyColumns& c);
+
+  const std::string& path_;
+  PlyBody& body_;
+  const MeshReadOptions& options_;
+  TriangleMesh mesh_;
+  std::vector<Rgb8> vertex_colours_;
+  std::vector<double> values_;
+  std::vector<uint32_t> polygon_;
+};
+
+void PlyMeshReader::read(const PlyElement& e, bool binary) {
+  const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+  if (binary) check_binary_size(path_, e, body_);
+  const PlyColumns c = ply_columns(e);
+  if (is_vertex) {
+    if (c.x < 0 || c.y < 0 || c.z < 0) {
+      throw MeshError(path_, line_at(e.header_line), "element 'vertex' lacks an x, y or z property");
+    }
+    mesh_.vertices.reserve(e.count);
+  }
+  if (is_face && c.list < 0) throw MeshError(path_, line_at(e.header_line), "element 'face' has no 'vertex_indices' list");
+  values_.assign(e.properties.size(), 0.0);
+  for (std::size_t item = 0; item < e.count; ++item) {
+    const std::string what = e.name + " " + std::to_string(item);
+    for (std::size_t k = 0; k < e.properties.size(); ++k) {
+      const PlyProperty& p = e.properties[k];
+      if (!p.is_list) {
+        values_[k] = body_.read(p.type, what + " property '" + p.name + "'");
+        continue;
+      }
+      const bool polygon_list = static_cast<int>(k) == c.list && is_face;
+      read_list(p, what, polygon_list);
+      if (polygon_list) add_polygon(what);
+    }
+    body_.end_of_record(what);
+    if (is_vertex) add_vertex(e, c);
+  }
+}
+
+// A list property; the indices of a face's vertex list are checked and kept in polygon_.
+void PlyMeshReader::read_list(const PlyProperty& p, const std::string& what, bool polygon_list) {
+  const double n = body_.read(p.count_type, what + " list length");
+  if (!(n >= 0) || n > 1e6 || n != std::floor(n)) {
+    throw MeshError(path_, body_.where(), "bad list length " + std::to_string(n) + " in " + what);
+  }
+  polygon_.clear();
+  for (std::size_t j = 0; j < static_cast<std::size_t>(n); ++j) {
+    const double idx = body_.read(p.type, what + " index " + std::to_string(j));
+    if (!polygon_list) continue;
+    if (!(idx >= 0) || idx >= static_cast<double>(mesh_.vertices.size()) || idx != std::floor(idx)) {
+      throw MeshError(path_, body_.where(), what + " refers to vertex " + std::to_string(idx) + " but there are " +
+                                                std::to_string(mesh_.vertices.size()) + " vertices");
+    }
+    polygon_.push_back(static_cast<uint32_t>(idx));
+  }
+}
+
+void PlyMeshReader::add_polygon(const std::string& what) {
+  if (polygon_.size() < 3) throw MeshError(path_, body_.where(), what + " has fewer than 3 vertices");
+  for (std::size_t j = 1; j + 1 < polygon_.size(); ++j) mesh_.faces.push_back({polygon_[0], polygon_[j], polygon_[j + 1]});
+  check_count(path_, body_.where(), "face (after triangulation)", mesh_.faces.size(), options_.max_faces, "max_faces");
+}
+
+void PlyMeshReader::add_vertex(const PlyElement& e, const PlyColumns& c) {
+  mesh_.vertices.emplace_back(static_cast<float>(values_[c.x]), static_cast<float>(values_[c.y]),
+                              static_cast<float>(values_[c.z]));
+  if (c.red < 0 || c.green < 0 || c.blue < 0) return;
+  // Integer colours are 0..255; float colours 0..1.
+  const bool unit = e.properties[c.red].type == PlyType::float32 || e.properties[c.red].type == PlyType::float64;
+  auto u = [unit](double v) { return static_cast<uint8_t>(std::clamp(unit ? v * 255.0 : v, 0.0, 255.0)); };
+  vertex_colours_.push_back({u(values_[c.red]), u(values_[c.green]), u(values_[c.blue])});
+}
+
+TriangleMesh PlyMeshReader::finish() {
+  colour_faces(mesh_, vertex_colours_);
+  return std::move(mesh_);
+}
+
+}  // namespace
+
+TriangleMesh read_ply(const std::string& path, const MeshReadOptions& options) {
+  const std::string data = read_file(path, options);
+  if (data.empty()) throw MeshError(path, "", "empty file");
+  const PlyHeader header = read_ply_header(path, data, options);
+  PlyBody body(path, data, header.body_offset, header.lines + 1, header.format);
+  PlyMeshReader reader(path, body, options);
+  for (const PlyElement& e : header.elements) reader.read(e, header.format != PlyFormat::ascii);
+  TriangleMesh mesh = reader.finish();
   validate(mesh, path, options);
   return mesh;
 }

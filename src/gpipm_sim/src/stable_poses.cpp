@@ -46,25 +46,33 @@ Eigen::Matrix3d rotation_onto(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   return Eigen::AngleAxisd(std::atan2(s, c), axis / s).toRotationMatrix();
 }
 
-}  // namespace
+// The plane of every hull triangle: unit normal (zero for a degenerate one), offset along it, area.
+struct HullPlanes {
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<double> offsets, areas;
+};
 
-std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const StablePoseOptions& options) {
-  const TriangleMesh hull = convex_hull(mesh);
-  const Eigen::Vector3d com = centre_of_mass(mesh);
+HullPlanes hull_planes(const TriangleMesh& hull) {
   const std::size_t n = hull.faces.size();
-  std::vector<Eigen::Vector3d> normals(n);
-  std::vector<double> offsets(n), areas(n);
+  HullPlanes planes{std::vector<Eigen::Vector3d>(n), std::vector<double>(n), std::vector<double>(n)};
   for (std::size_t f = 0; f < n; ++f) {
     const Eigen::Vector3d a = hull.vertices[hull.faces[f][0]].cast<double>();
     const Eigen::Vector3d b = hull.vertices[hull.faces[f][1]].cast<double>();
     const Eigen::Vector3d c = hull.vertices[hull.faces[f][2]].cast<double>();
     const Eigen::Vector3d cross = (b - a).cross(c - a);
-    areas[f] = 0.5 * cross.norm();
-    normals[f] = areas[f] > 0 ? Eigen::Vector3d(cross.normalized()) : Eigen::Vector3d::Zero();
-    offsets[f] = normals[f].dot(a);
+    planes.areas[f] = 0.5 * cross.norm();
+    planes.normals[f] = planes.areas[f] > 0 ? Eigen::Vector3d(cross.normalized()) : Eigen::Vector3d::Zero();
+    planes.offsets[f] = planes.normals[f].dot(a);
   }
-  // Group coplanar hull triangles into support faces, largest triangles first so that each group's normal is
-  // that of its best-conditioned triangle.
+  return planes;
+}
+
+// Coplanar hull triangles grouped into support faces, largest triangles first so that each group's normal is that
+// of its best-conditioned triangle (its first member).
+std::vector<std::vector<std::size_t>> support_faces(const TriangleMesh& hull, const HullPlanes& planes,
+                                                    const StablePoseOptions& options) {
+  const std::size_t n = planes.areas.size();
+  const auto& areas = planes.areas;
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return areas[a] > areas[b]; });
@@ -79,61 +87,50 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const StablePoseO
     groups.push_back({});
     for (std::size_t j : order) {
       if (group[j] >= 0 || areas[j] <= 0) continue;
-      if (normals[j].dot(normals[i]) >= cos_tolerance && std::abs(offsets[j] - offsets[i]) <= distance_tolerance) {
+      if (planes.normals[j].dot(planes.normals[i]) >= cos_tolerance &&
+          std::abs(planes.offsets[j] - planes.offsets[i]) <= distance_tolerance) {
         group[j] = g;
         groups.back().push_back(j);
       }
     }
   }
+  return groups;
+}
 
-  std::vector<StablePose> poses;
-  // Nearly round objects (balls, fruit) may have no face with the wanted margin: they still rest on the face
-  // over which their centre of mass lies best.
-  StablePose best_unstable;
-  best_unstable.margin = -1;
-  double total = 0;
-  for (const auto& members : groups) {
-    const Eigen::Vector3d normal = normals[members.front()];
-    const double offset = offsets[members.front()];
-    // 2D coordinates in the support plane.
-    const Eigen::Vector3d u = normal.unitOrthogonal();
-    const Eigen::Vector3d v = normal.cross(u);
-    std::vector<Eigen::Vector2d> points;
-    double omega = 0;
-    for (std::size_t f : members) {
-      for (uint32_t k : hull.faces[f]) {
-        const Eigen::Vector3d p = hull.vertices[k].cast<double>();
-        points.emplace_back(u.dot(p), v.dot(p));
-      }
-      omega += solid_angle(hull.vertices[hull.faces[f][0]].cast<double>() - com,
-                           hull.vertices[hull.faces[f][1]].cast<double>() - com,
-                           hull.vertices[hull.faces[f][2]].cast<double>() - com);
+// The pose resting on one support face; its probability is (for now) the face's solid angle from the centre of
+// mass. False when the face spans no area.
+bool pose_on(const TriangleMesh& hull, const Eigen::Vector3d& com, const HullPlanes& planes,
+             const std::vector<std::size_t>& members, StablePose& pose) {
+  const Eigen::Vector3d normal = planes.normals[members.front()];
+  // 2D coordinates in the support plane.
+  const Eigen::Vector3d u = normal.unitOrthogonal();
+  const Eigen::Vector3d v = normal.cross(u);
+  std::vector<Eigen::Vector2d> points;
+  double omega = 0;
+  for (std::size_t f : members) {
+    for (uint32_t k : hull.faces[f]) {
+      const Eigen::Vector3d p = hull.vertices[k].cast<double>();
+      points.emplace_back(u.dot(p), v.dot(p));
     }
-    const std::vector<Eigen::Vector2d> polygon = convex_hull_2d(points);
-    if (polygon.size() < 3) continue;
-    const double margin = inside_margin(polygon, {u.dot(com), v.dot(com)});
-    StablePose pose;
-    pose.support_normal = normal;
-    pose.rotation = rotation_onto(normal, -Eigen::Vector3d::UnitZ());
-    pose.margin = margin;
-    pose.probability = omega;
-    pose.com_height = offset - normal.dot(com);
-    if (margin < options.min_margin) {
-      if (margin > 0 && margin > best_unstable.margin) best_unstable = pose;
-      continue;
-    }
-    poses.push_back(pose);
-    total += omega;
+    omega += solid_angle(hull.vertices[hull.faces[f][0]].cast<double>() - com,
+                         hull.vertices[hull.faces[f][1]].cast<double>() - com,
+                         hull.vertices[hull.faces[f][2]].cast<double>() - com);
   }
-  if (poses.empty() && best_unstable.margin > 0) {
-    poses.push_back(best_unstable);
-    total = best_unstable.probability;
-  }
-  if (poses.empty()) return poses;
+  const std::vector<Eigen::Vector2d> polygon = convex_hull_2d(points);
+  if (polygon.size() < 3) return false;
+  pose.support_normal = normal;
+  pose.rotation = rotation_onto(normal, -Eigen::Vector3d::UnitZ());
+  pose.margin = inside_margin(polygon, {u.dot(com), v.dot(com)});
+  pose.probability = omega;
+  pose.com_height = planes.offsets[members.front()] - normal.dot(com);
+  return true;
+}
+
+// Probabilities that sum to one, likeliest first; rare poses go, but never all of them: the most likely one stays.
+void normalise(std::vector<StablePose>& poses, double total, const StablePoseOptions& options) {
   for (auto& p : poses) p.probability /= total;
   std::stable_sort(poses.begin(), poses.end(),
                    [](const StablePose& a, const StablePose& b) { return a.probability > b.probability; });
-  // Rare poses go, but never all of them: the most likely one stays.
   poses.erase(std::remove_if(poses.begin() + 1, poses.end(),
                              [&](const StablePose& p) { return p.probability < options.min_probability; }),
               poses.end());
@@ -141,6 +138,35 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const StablePoseO
   double kept = 0;
   for (const auto& p : poses) kept += p.probability;
   for (auto& p : poses) p.probability /= kept;
+}
+
+}  // namespace
+
+std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const StablePoseOptions& options) {
+  const TriangleMesh hull = convex_hull(mesh);
+  const Eigen::Vector3d com = centre_of_mass(mesh);
+  const HullPlanes planes = hull_planes(hull);
+  std::vector<StablePose> poses;
+  // Nearly round objects (balls, fruit) may have no face with the wanted margin: they still rest on the face over
+  // which their centre of mass lies best.
+  StablePose best_unstable;
+  best_unstable.margin = -1;
+  double total = 0;
+  for (const auto& members : support_faces(hull, planes, options)) {
+    StablePose pose;
+    if (!pose_on(hull, com, planes, members, pose)) continue;
+    if (pose.margin < options.min_margin) {
+      if (pose.margin > 0 && pose.margin > best_unstable.margin) best_unstable = pose;
+      continue;
+    }
+    poses.push_back(pose);
+    total += pose.probability;
+  }
+  if (poses.empty() && best_unstable.margin > 0) {
+    poses.push_back(best_unstable);
+    total = best_unstable.probability;
+  }
+  if (!poses.empty()) normalise(poses, total, options);
   return poses;
 }
 
