@@ -138,18 +138,18 @@ double head_reprojection_rms(const HeadObservations& obs, const PanTiltHead& hea
   return count ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
 }
 
-HeadCalibrationResult calibrate_pan_tilt_head(const HeadObservations& obs, const PanTiltHead& initial,
-                                              const HeadCalibrationOptions& options) {
-  const std::vector<ViewJoints> used = checked_views(obs, initial, options);
-  const Eigen::Isometry3d target0 = initial_target_pose(obs, initial, used);
+namespace {
 
+// The solver's parameter blocks: the target pose (theta-u, translation) and the corrections of the pan-tilt link
+// and of each camera.
+struct HeadParameters {
   std::array<double, 6> target{}, pan_tilt{}, left{}, right{};
-  const Eigen::Vector3d r0 = theta_u_of(target0.linear());
-  for (int i = 0; i < 3; ++i) {
-    target[i] = r0[i];
-    target[3 + i] = target0.translation()[i];
-  }
-  ceres::Problem problem;
+};
+
+// One reprojection residual per observed corner of every used view and camera; the gauge (see the header): rotation
+// about / shift along the pan axis of pan_T_tilt, and about / along the tilt axis of the left camera.
+void add_residuals(ceres::Problem& problem, const HeadObservations& obs, const PanTiltHead& initial,
+                   const std::vector<ViewJoints>& used, const HeadCalibrationOptions& options, HeadParameters& x) {
   RefinementOptions loss_options;
   loss_options.loss = options.loss;
   loss_options.loss_scale_px = options.loss_scale_px;
@@ -161,21 +161,21 @@ HeadCalibrationResult calibrate_pan_tilt_head(const HeadObservations& obs, const
         Eigen::AngleAxisd(-(u.tilt + initial.tilt.offset), Eigen::Vector3d::UnitY()));
     for (HeadCamera c : kCameras) {
       const auto& points = obs.views[u.view].points(c);
-      double* correction = c == HeadCamera::left ? left.data() : right.data();
+      double* correction = c == HeadCamera::left ? x.left.data() : x.right.data();
       for (size_t k = 0; k < points.size(); ++k) {
         const detail::HeadReprojectionCost cost(pan_frame_T_base, initial.pan_T_tilt, tilt_frame_T_tilt,
                                                 initial.tilt_T_camera(c), obs.object_points[k], points[k],
                                                 obs.camera(c));
         problem.AddResidualBlock(detail::HeadReprojectionCost::create(cost), make_loss_function(loss_options),
-                                 target.data(), pan_tilt.data(), correction);
+                                 x.target.data(), x.pan_tilt.data(), correction);
       }
     }
   }
-  // The gauge (see the header): rotation about / shift along the pan axis of pan_T_tilt, and about / along the tilt
-  // axis of the left camera.
-  problem.SetManifold(pan_tilt.data(), new ceres::SubsetManifold(6, {2, 5}));
-  problem.SetManifold(left.data(), new ceres::SubsetManifold(6, {1, 4}));
+  problem.SetManifold(x.pan_tilt.data(), new ceres::SubsetManifold(6, {2, 5}));
+  problem.SetManifold(x.left.data(), new ceres::SubsetManifold(6, {1, 4}));
+}
 
+ceres::Solver::Summary solve(ceres::Problem& problem, const HeadCalibrationOptions& options) {
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_QR;  // 22 free parameters
   solver.max_num_iterations = options.max_iterations;
@@ -189,15 +189,12 @@ HeadCalibrationResult calibrate_pan_tilt_head(const HeadObservations& obs, const
   ceres::Solve(solver, &problem, &summary);
   if (summary.termination_type == ceres::FAILURE)
     throw CalibrationError("pan/tilt head calibration: the solver failed: " + summary.message);
+  return summary;
+}
 
-  HeadCalibrationResult result;
-  result.head = initial;
-  result.head.pan_T_tilt = corrected_link(initial.pan_T_tilt, pan_tilt);
-  result.head.tilt_T_left = corrected_link(initial.tilt_T_left, left);
-  result.head.tilt_T_right = corrected_link(initial.tilt_T_right, right);
-  result.base_T_target = pose_from_theta_u({target[3], target[4], target[5]}, {target[0], target[1], target[2]});
-  result.iterations = static_cast<int>(summary.iterations.size());
-  result.converged = summary.termination_type == ceres::CONVERGENCE;
+// Each used view's RMS per camera after the fit, and the RMS over all of them before and after.
+void report_errors(const HeadObservations& obs, const PanTiltHead& initial, const Eigen::Isometry3d& target0,
+                   const std::vector<ViewJoints>& used, HeadCalibrationResult& result) {
   double sum0 = 0, sum = 0;
   size_t count = 0;
   for (const auto& u : used) {
@@ -218,6 +215,33 @@ HeadCalibrationResult calibrate_pan_tilt_head(const HeadObservations& obs, const
   }
   result.initial_rms_px = std::sqrt(sum0 / static_cast<double>(count));
   result.rms_px = std::sqrt(sum / static_cast<double>(count));
+}
+
+}  // namespace
+
+HeadCalibrationResult calibrate_pan_tilt_head(const HeadObservations& obs, const PanTiltHead& initial,
+                                              const HeadCalibrationOptions& options) {
+  const std::vector<ViewJoints> used = checked_views(obs, initial, options);
+  const Eigen::Isometry3d target0 = initial_target_pose(obs, initial, used);
+  HeadParameters x;
+  const Eigen::Vector3d r0 = theta_u_of(target0.linear());
+  for (int i = 0; i < 3; ++i) {
+    x.target[i] = r0[i];
+    x.target[3 + i] = target0.translation()[i];
+  }
+  ceres::Problem problem;
+  add_residuals(problem, obs, initial, used, options, x);
+  const ceres::Solver::Summary summary = solve(problem, options);
+  HeadCalibrationResult result;
+  result.head = initial;
+  result.head.pan_T_tilt = corrected_link(initial.pan_T_tilt, x.pan_tilt);
+  result.head.tilt_T_left = corrected_link(initial.tilt_T_left, x.left);
+  result.head.tilt_T_right = corrected_link(initial.tilt_T_right, x.right);
+  result.base_T_target =
+      pose_from_theta_u({x.target[3], x.target[4], x.target[5]}, {x.target[0], x.target[1], x.target[2]});
+  result.iterations = static_cast<int>(summary.iterations.size());
+  result.converged = summary.termination_type == ceres::CONVERGENCE;
+  report_errors(obs, initial, target0, used, result);
   return result;
 }
 
