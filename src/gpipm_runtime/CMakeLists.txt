@@ -46,6 +46,7 @@ add_library(gpipm_runtime SHARED
   src/timer.cpp
   src/transform_buffer.cpp
   src/transforms.cpp
+  src/unique_fd.cpp
   src/waitable.cpp
 )
 target_include_directories(gpipm_runtime PUBLIC

@@ -6,10 +6,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 #include <gpipm/component_loader.hpp>
 
@@ -17,61 +19,76 @@ namespace gpipm::launch {
 
 namespace {
 constexpr size_t kTailLines = 30;
+
+// This process's environment with `extra` added, an entry of the same name replaced: made before fork(), since
+// after it a threaded process may only make async-signal-safe calls (putenv may allocate, and deadlock).
+std::vector<std::string> child_environment(const std::vector<std::string>& extra) {
+  std::vector<std::string> env;
+  for (char** e = environ; *e != nullptr; ++e) env.emplace_back(*e);
+  for (const std::string& x : extra) {
+    const std::string key = x.substr(0, x.find('=') + 1);
+    const auto same = std::find_if(env.begin(), env.end(), [&](const std::string& e) { return e.rfind(key, 0) == 0; });
+    if (same != env.end()) *same = x;
+    else env.push_back(x);
+  }
+  return env;
 }
+
+std::vector<char*> pointers(std::vector<std::string>& strings) {
+  std::vector<char*> out;
+  for (auto& s : strings) out.push_back(s.data());
+  out.push_back(nullptr);
+  return out;
+}
+
+// In the forked child: async-signal-safe calls only. An exec failure goes back through `err_fd` (close-on-exec).
+[[noreturn]] void exec_child(pid_t parent, int out_fd, int err_fd, char* const* argv, char* const* envp) {
+  ::setpgid(0, 0);
+  // In its own process group the child would outlive a launcher that is killed (SIGKILL, a crash): have the
+  // kernel send it SIGTERM then, so that it shuts down cleanly instead of running on as an orphan.
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) ::_exit(1);  // the parent died before prctl took effect
+  ::dup2(out_fd, STDOUT_FILENO);
+  ::dup2(out_fd, STDERR_FILENO);
+  // stdin from /dev/null: a closed fd 0 would be handed to the child's first socket.
+  const int devnull = ::open("/dev/null", O_RDONLY);
+  if (devnull > STDIN_FILENO) {
+    ::dup2(devnull, STDIN_FILENO);
+    ::close(devnull);  // else the program would inherit it
+  }
+  ::execvpe(argv[0], argv, envp);
+  const int err = errno;
+  (void)!::write(err_fd, &err, sizeof err);
+  ::_exit(127);
+}
+
+}  // namespace
 
 ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv, std::vector<std::string> extra_env)
     : name_(std::move(name)) {
   if (argv.empty()) throw std::runtime_error("process '" + name_ + "': empty command");
-  int pipefd[2];
-  if (::pipe2(pipefd, O_CLOEXEC) != 0) throw std::runtime_error("process '" + name_ + "': pipe failed");
+  const std::string what = "process '" + name_ + "'";
+  Pipe out = make_pipe(what);
   // An exec failure is reported through a close-on-exec pipe, so the caller gets a real error, not a dead child.
-  int errpipe[2];
-  if (::pipe2(errpipe, O_CLOEXEC) != 0) {
-    ::close(pipefd[0]);
-    ::close(pipefd[1]);
-    throw std::runtime_error("process '" + name_ + "': pipe failed");
-  }
-  std::vector<char*> args;
-  for (auto& a : argv) args.push_back(a.data());
-  args.push_back(nullptr);
+  Pipe exec_error = make_pipe(what);
+  std::vector<std::string> env = child_environment(extra_env);
+  const std::vector<char*> args = pointers(argv), envp = pointers(env);
   const pid_t parent = ::getpid();
   pid_ = ::fork();
-  if (pid_ < 0) {
-    const int err = errno;
-    for (int fd : {pipefd[0], pipefd[1], errpipe[0], errpipe[1]}) ::close(fd);
-    throw std::runtime_error("process '" + name_ + "': fork failed: " + std::strerror(err));
-  }
-  if (pid_ == 0) {
-    ::setpgid(0, 0);
-    // In its own process group the child would outlive a launcher that is killed (SIGKILL, a crash): have the
-    // kernel send it SIGTERM then, so that it shuts down cleanly instead of running on as an orphan.
-    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (::getppid() != parent) ::_exit(1);  // the parent died before prctl took effect
-    ::dup2(pipefd[1], STDOUT_FILENO);
-    ::dup2(pipefd[1], STDERR_FILENO);
-    // stdin from /dev/null: a closed fd 0 would be handed to the child's first socket.
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
-    for (auto& e : extra_env) ::putenv(e.data());
-    ::execvp(args[0], args.data());
-    const int err = errno;
-    (void)!::write(errpipe[1], &err, sizeof err);
-    ::_exit(127);
-  }
+  if (pid_ < 0) throw std::system_error(errno, std::generic_category(), what + ": fork failed");
+  if (pid_ == 0) exec_child(parent, out.write.get(), exec_error.write.get(), args.data(), envp.data());
   ::setpgid(pid_, pid_);  // also here: no race with an early signal
-  ::close(pipefd[1]);
-  ::close(errpipe[1]);
+  out.write.reset();
+  exec_error.write.reset();
   int err = 0;
-  const ssize_t n = ::read(errpipe[0], &err, sizeof err);
-  ::close(errpipe[0]);
+  const ssize_t n = ::read(exec_error.read.get(), &err, sizeof err);
   if (n == sizeof err) {
-    ::close(pipefd[0]);
     ::waitpid(pid_, nullptr, 0);
     exited_ = true;
-    throw std::runtime_error("process '" + name_ + "': cannot execute '" + argv[0] + "': " + std::strerror(err));
+    throw std::runtime_error(what + ": cannot execute '" + argv[0] + "': " + std::strerror(err));
   }
-  out_fd_ = pipefd[0];
-  ::fcntl(out_fd_, F_SETFL, ::fcntl(out_fd_, F_GETFL) | O_NONBLOCK);
+  out_ = std::move(out.read);
+  set_nonblocking(out_.get(), what);
 }
 
 ChildProcess::~ChildProcess() {
@@ -79,14 +96,13 @@ ChildProcess::~ChildProcess() {
     ::kill(-pid_, SIGKILL);
     ::waitpid(pid_, nullptr, 0);
   }
-  if (out_fd_ >= 0) ::close(out_fd_);
 }
 
 void ChildProcess::read_output(std::vector<std::string>& lines) {
-  if (out_fd_ < 0) return;
+  if (!out_) return;
   char buf[8192];
   for (;;) {
-    const ssize_t n = ::read(out_fd_, buf, sizeof buf);
+    const ssize_t n = ::read(out_.get(), buf, sizeof buf);
     if (n <= 0) {
       if (n == 0) {  // EOF: flush an unterminated last line
         if (!partial_.empty()) {
@@ -94,8 +110,7 @@ void ChildProcess::read_output(std::vector<std::string>& lines) {
           tail_.push_back(std::move(partial_));
           partial_.clear();
         }
-        ::close(out_fd_);
-        out_fd_ = -1;
+        out_.reset();
       }
       break;
     }

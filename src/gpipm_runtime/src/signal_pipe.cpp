@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <stdexcept>
 
 namespace gpipm {
 
@@ -22,8 +21,8 @@ void on_signal(int sig) {
 }  // namespace
 
 SignalPipe::SignalPipe() {
-  if (::pipe2(fds_, O_CLOEXEC | O_NONBLOCK) != 0) throw std::runtime_error("SignalPipe: pipe2 failed");
-  g_write_fd = fds_[1];
+  pipe_ = make_pipe("SignalPipe", O_NONBLOCK);
+  g_write_fd = pipe_.write.get();
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
@@ -33,18 +32,19 @@ SignalPipe::SignalPipe() {
 }
 
 SignalPipe& SignalPipe::instance() {
-  static SignalPipe pipe;
-  return pipe;
+  // Never destroyed: a handler may still run while the process exits, and must find its fd open.
+  static SignalPipe* pipe = new SignalPipe;
+  return *pipe;
 }
 
 int SignalPipe::poll() {
   unsigned char s = 0;
-  return ::read(fds_[0], &s, 1) == 1 ? s : 0;
+  return ::read(pipe_.read.get(), &s, 1) == 1 ? s : 0;
 }
 
 int SignalPipe::wait() {
   for (;;) {
-    pollfd p{fds_[0], POLLIN, 0};
+    pollfd p{pipe_.read.get(), POLLIN, 0};
     if (::poll(&p, 1, -1) < 0 && errno != EINTR) return 0;
     if (const int s = poll()) return s;
   }

@@ -9,11 +9,14 @@
 #include <string>
 #include <vector>
 
+#include <gpipm/unique_fd.hpp>
+
 namespace gpipm::launch {
 
 class ChildProcess {
  public:
-  // Throws std::runtime_error naming the executable when it cannot be started.
+  // `extra_env` ("NAME=value") is added to (or replaces in) this process's environment for the child. Throws
+  // std::runtime_error naming the process, and the executable or the call that failed, when it cannot be started.
   ChildProcess(std::string name, std::vector<std::string> argv, std::vector<std::string> extra_env = {});
   ~ChildProcess();  // kills a still-running child (SIGKILL to its group) and reaps it
   ChildProcess(const ChildProcess&) = delete;
@@ -21,7 +24,7 @@ class ChildProcess {
 
   const std::string& name() const { return name_; }
   pid_t pid() const { return pid_; }
-  int output_fd() const { return out_fd_; }
+  int output_fd() const { return out_.get(); }
   // Reads what is available; complete lines are appended to `lines` (and kept in the tail).
   void read_output(std::vector<std::string>& lines);
   // Non-blocking; true once the child has exited (status available).
@@ -37,7 +40,7 @@ class ChildProcess {
  private:
   std::string name_;
   pid_t pid_ = -1;
-  int out_fd_ = -1;
+  UniqueFd out_;  // the read end of the child's stdout and stderr
   bool exited_ = false;
   int status_ = 0;
   std::string partial_;
