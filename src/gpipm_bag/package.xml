@@ -10,6 +10,7 @@
   <buildtool_depend>pkg-config</buildtool_depend>
   <depend>gpipm_interfaces</depend>
   <depend>gpipm_runtime</depend>
+  <depend>gpipm_viz</depend>
   <depend>libzstd-dev</depend>
   <depend>liblz4-dev</depend>
   <depend>zlib</depend>

@@ -72,7 +72,9 @@ target_link_libraries(gpipm_learning PRIVATE ${LIBSVM_LIBRARY})
 # PNG plots in their own library, so the classifier library needs no OpenCV.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(gpipm_learning_plots SHARED src/plots.cpp)
-target_link_libraries(gpipm_learning_plots PUBLIC gpipm_learning opencv_core PRIVATE opencv_imgproc opencv_imgcodecs)
+# Pictures are written by gpipm_viz's one PNG writer.
+find_package(gpipm_viz REQUIRED)
+target_link_libraries(gpipm_learning_plots PUBLIC gpipm_learning opencv_core PRIVATE opencv_imgproc gpipm_viz::gpipm_viz)
 
 # The cross-validated comparison with scikit-learn (bench/learning/compare.py, run with /usr/bin/python3).
 find_package(nlohmann_json 3 CONFIG REQUIRED)
@@ -129,7 +131,8 @@ if(BUILD_TESTING)
   foreach(name IN ITEMS test_metrics test_cross_validation test_domain_evaluation test_svm test_svm_model_file
                         test_evaluation_bad_input test_plots)
     add_executable(${name} test/${name}.cpp test/test_support.cpp)
-    target_link_libraries(${name} PRIVATE gpipm_learning gpipm_learning_plots opencv_imgcodecs GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE gpipm_learning gpipm_learning_plots opencv_imgcodecs gpipm_viz::gpipm_viz
+      GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()

@@ -17,6 +17,7 @@
   <depend>libfmt-dev</depend>
   <depend>gpipm_runtime</depend>
   <depend>gpipm_interfaces</depend>
+  <depend>gpipm_viz</depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-sklearn</test_depend>
   <export><build_type>cmake</build_type></export>

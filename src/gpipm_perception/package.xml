@@ -9,6 +9,7 @@
   <depend>gpipm_interfaces</depend>
   <depend>gpipm_runtime</depend>
   <depend>gpipm_bag</depend>
+  <depend>gpipm_viz</depend>
   <depend>libpcl-dev</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>

@@ -11,7 +11,8 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(ZLIB REQUIRED)
+# Frame pictures are written by gpipm_viz's one PNG writer (OpenCV).
+find_package(gpipm_viz REQUIRED)
 
 # The whole simulator is one plain library: no DDS, so it can be built and tested alone.
 add_library(gpipm_sim SHARED
@@ -32,10 +33,10 @@ add_library(gpipm_sim SHARED
   src/depth_noise.cpp
   src/rgbd_camera.cpp
   src/sim_operator.cpp
-  src/png_writer.cpp)
+  src/frame_picture.cpp)
 target_include_directories(gpipm_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(gpipm_sim PUBLIC Eigen3::Eigen PRIVATE yaml-cpp ZLIB::ZLIB)
+target_link_libraries(gpipm_sim PUBLIC Eigen3::Eigen PRIVATE yaml-cpp gpipm_viz::gpipm_viz)
 
 get_filename_component(GPIPM_SIM_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
 add_executable(gpipm_sim_render_png bench/render_png.cpp)

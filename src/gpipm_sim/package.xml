@@ -11,7 +11,7 @@
   <depend>gpipm_runtime</depend>
   <depend>gpipm_perception</depend>
   <depend>yaml-cpp</depend>
-  <depend>zlib</depend>
+  <depend>gpipm_viz</depend>
   <test_depend>gtest</test_depend>
   <!-- optional: the segmentation test on rendered worlds is built only when these are found -->
   <test_depend>libpcl-dev</test_depend>

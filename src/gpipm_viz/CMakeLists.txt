@@ -21,6 +21,7 @@ add_library(gpipm_viz SHARED
   src/category_palette.cpp
   src/semantic_cloud.cpp
   src/semantic_image.cpp
+  src/png_file.cpp
   src/index_check.cpp
   src/write_failure.cpp)
 target_include_directories(gpipm_viz PUBLIC
@@ -49,7 +50,7 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(name test_viz)
+  foreach(name test_viz test_png_file)
     add_executable(${name} test/${name}.cpp)
     target_link_libraries(${name} PRIVATE gpipm_viz GTest::gtest_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

@@ -1,4 +1,5 @@
-# `gpipm bag export`: omgidl and ros2msg schema parsers, CDR decoder, JSONL/CSV/PCD/PNG writers (all DDS-free).
+# `gpipm bag export`: omgidl and ros2msg schema parsers, CDR decoder, JSONL/CSV/PCD writers and PNG through
+# gpipm_viz (all DDS-free).
 # Included from gpipm_bag's CMakeLists.txt after the gpipm_bag target (and gpipm-bag, if it exists)
 # is defined; tests are added when BUILD_TESTING is on.
 set(_bag_export_root "${CMAKE_CURRENT_LIST_DIR}/..")
@@ -10,8 +11,11 @@ target_sources(gpipm_bag PRIVATE
   ${_bag_export_root}/src/export/message_export.cpp
   ${_bag_export_root}/src/export/omgidl_schema.cpp
   ${_bag_export_root}/src/export/ros2msg_schema.cpp
-  ${_bag_export_root}/src/export/png_writer.cpp
 )
+
+# Exported camera images are written by gpipm_viz's one PNG writer (OpenCV).
+find_package(gpipm_viz REQUIRED)
+target_link_libraries(gpipm_bag PRIVATE gpipm_viz::gpipm_viz)
 
 # The command-line verb; bag_main.cpp calls run_export_command().
 if(TARGET gpipm-bag)

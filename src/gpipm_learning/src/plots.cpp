@@ -1,5 +1,7 @@
 #include "gpipm_learning/plots.hpp"
 
+#include <gpipm_viz/png_file.hpp>
+
 #include "gpipm_learning/errors.hpp"
 
 #include <opencv2/imgcodecs.hpp>
@@ -181,21 +183,11 @@ cv::Mat render_reliability_diagram(const std::vector<ReliabilityBin>& bins, doub
   return image;
 }
 
-void write_png(const cv::Mat& image, const std::string& path) {
-  bool written = false;
-  try {
-    written = cv::imwrite(path, image);
-  } catch (const cv::Exception& e) {
-    throw FileFormatError(path + ": cannot write PNG (" + e.what() + ")");
-  }
-  if (!written) throw FileFormatError(path + ": cannot write PNG");
-}
-
 std::vector<std::string> write_evaluation_plots(const ClassificationMetrics& metrics, const std::string& title,
                                                 const std::string& path_stem) {
   const std::vector<std::string> paths = {path_stem + "_confusion.png", path_stem + "_reliability.png"};
-  write_png(render_confusion_matrix(metrics.confusion, metrics.class_names, title), paths[0]);
-  write_png(render_reliability_diagram(metrics.reliability, metrics.expected_calibration_error, title), paths[1]);
+  gpipm::viz::write_png(render_confusion_matrix(metrics.confusion, metrics.class_names, title), paths[0]);
+  gpipm::viz::write_png(render_reliability_diagram(metrics.reliability, metrics.expected_calibration_error, title), paths[1]);
   return paths;
 }
 

@@ -1,7 +1,10 @@
 #include "test_support.hpp"
 
+#include "gpipm_learning/classification_metrics.hpp"
 #include "gpipm_learning/errors.hpp"
 #include "gpipm_learning/plots.hpp"
+
+#include <gpipm_viz/png_file.hpp>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -31,9 +34,16 @@ int bar_pixels(const cv::Mat& image) {
   return count;
 }
 
+// Two classes, each predicted right with probability 0.8.
+ClassificationMetrics metrics_for_plots() {
+  Eigen::MatrixXd p(2, 2);
+  p << 0.8, 0.2, 0.2, 0.8;
+  return evaluate_probabilities(p, {0, 1}, {"a", "b"});
+}
+
 cv::Mat write_and_read(const cv::Mat& image, const std::string& name) {
   const std::string path = test::temp_path(name);
-  write_png(image, path);
+  gpipm::viz::write_png(image, path);
   cv::Mat back = cv::imread(path, cv::IMREAD_COLOR);
   std::filesystem::remove(path);
   return back;
@@ -89,12 +99,15 @@ TEST(Plots, BadInput) {
   EXPECT_THROW(render_confusion_matrix(-Eigen::MatrixXi::Identity(2, 2), {"a", "b"}, "t"), DataError);
   EXPECT_THROW(render_reliability_diagram({}, 0.0, "t"), DataError);
   const cv::Mat image(10, 10, CV_8UC3, cv::Scalar(255, 255, 255));
+  const std::string stem = test::temp_path("no-such-dir") + "/x";
   try {
-    write_png(image, "/nonexistent-dir/x.png");
-    FAIL() << "expected FileFormatError";
-  } catch (const FileFormatError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.png: cannot write PNG"), std::string::npos) << e.what();
+    write_evaluation_plots(metrics_for_plots(), "t", stem);
+    FAIL() << "expected PngWriteError";
+  } catch (const gpipm::viz::PngWriteError& e) {
+    EXPECT_EQ(e.path(), stem + "_confusion.png");
+    EXPECT_NE(std::string(e.what()).find(stem + "_confusion.png"), std::string::npos) << e.what();
   }
+  EXPECT_FALSE(std::filesystem::exists(stem + "_confusion.png"));
 }
 
 }  // namespace

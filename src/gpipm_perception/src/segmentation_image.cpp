@@ -1,6 +1,5 @@
 #include "gpipm_perception/segmentation_image.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <pcl/common/point_tests.h>
@@ -8,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -194,20 +192,6 @@ cv::Mat render_segmentation_against_truth(const pcl::PointCloud<pcl::PointXYZRGB
   cv::rectangle(image, cv::Rect(0, 0, cols, 22), cv::Scalar(0, 0, 0), cv::FILLED);
   cv::putText(image, title, cv::Point(4, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   return image;
-}
-
-void write_png(const cv::Mat& image, const std::string& path) {
-  std::vector<uint8_t> bytes;
-  try {
-    if (image.empty() || !cv::imencode(".png", image, bytes))
-      throw std::runtime_error("cannot encode the image as PNG for '" + path + "'");
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("cannot encode the image as PNG for '" + path + "': " + e.what());
-  }
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw std::runtime_error("cannot write PNG file '" + path + "'");
 }
 
 }  // namespace gpipm_perception

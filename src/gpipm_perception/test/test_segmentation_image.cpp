@@ -16,6 +16,7 @@
 #include "gpipm_perception/cloud_io.hpp"
 #include "gpipm_perception/pcl_conversion.hpp"
 #include "gpipm_perception/segmentation_image.hpp"
+#include "gpipm_viz/png_file.hpp"
 #include "gpipm_perception/synthetic_tabletop.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
 
@@ -65,7 +66,7 @@ void check_organized(const std::string& name, const Cloud& cloud, const TableSeg
   for (const auto i : r.table_indices) bluer += at(image, cloud, i)[0] > static_cast<int>(cloud[i].b * 0.35f) + 20;
   EXPECT_GT(bluer, r.table_indices.size() * 9 / 10) << name;
   const fs::path png = fs::temp_directory_path() / ("gpipm_segmentation_" + name + ".png");
-  write_png(image, png.string());
+  gpipm::viz::write_png(image, png.string());
   const cv::Mat back = cv::imread(png.string(), cv::IMREAD_COLOR);
   ASSERT_FALSE(back.empty());
   EXPECT_EQ(cv::norm(back, image, cv::NORM_INF), 0.0) << "PNG is lossless";
@@ -124,7 +125,7 @@ TEST(SegmentationImage, UnorganizedCloudIsSeenFromAbove) {
     for (int x = 0; x < hsv.cols; ++x) saturated += hsv.at<cv::Vec3b>(y, x)[1] > 200 && hsv.at<cv::Vec3b>(y, x)[2] > 200;
   EXPECT_GT(saturated, 100u * r.objects.size());
   const fs::path png = fs::temp_directory_path() / "gpipm_segmentation_lms400.png";
-  write_png(image, png.string());
+  gpipm::viz::write_png(image, png.string());
   std::printf("lms400: %zu objects, picture %s\n", r.objects.size(), png.c_str());
 }
 
@@ -139,6 +140,4 @@ TEST(SegmentationImage, EmptyResultAndBadInput) {
   const auto big = to_pcl(make_synthetic_tabletop());
   const TableSegmentation other = TableSegmenter(SegmentationParameters{}).segment(*big);
   EXPECT_THROW(render_segmentation(nan, other), std::out_of_range);
-  EXPECT_THROW(write_png(image, "/nonexistent/dir/x.png"), std::runtime_error);
-  EXPECT_THROW(write_png(cv::Mat(), temp_path("empty.png").string()), std::runtime_error);
 }

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "gpipm_sim/png_writer.hpp"
+#include "gpipm_sim/frame_picture.hpp"
 #include "gpipm_sim/world_generator.hpp"
 #include "gpipm_sim/world_yaml.hpp"
 

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "gpipm_sim/mesh_builders.hpp"
-#include "gpipm_sim/png_writer.hpp"
+#include "gpipm_sim/frame_picture.hpp"
 #include "gpipm_sim/rgbd_camera.hpp"
 #include "gpipm_sim/world_generator.hpp"
 #include "test_data.hpp"

@@ -2,7 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "gpipm_viz/semantic_image.hpp"
+#include "gpipm_viz/png_file.hpp"
 
 #include <algorithm>
 #include <cstdio>

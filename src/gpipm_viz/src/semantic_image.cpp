@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -16,7 +15,6 @@
 
 #include "gpipm_viz/category_palette.hpp"
 #include "index_check.hpp"
-#include "write_failure.hpp"
 
 namespace gpipm::viz {
 
@@ -222,21 +220,6 @@ cv::Mat render_semantic_image(const pcl::PointCloud<pcl::PointXYZRGBA>& coloured
   for (std::size_t k = 0; k < objects.size(); ++k)
     if (d.anchors[k]) draw_label(d.image, taken, *d.anchors[k], label_text(objects[k]));
   return d.image;
-}
-
-void write_png(const cv::Mat& image, const std::string& path) {
-  if (image.empty()) throw std::runtime_error(detail::write_failure("PNG file", path, "the image is empty"));
-  std::vector<std::uint8_t> bytes;
-  try {
-    if (!cv::imencode(".png", image, bytes))
-      throw std::runtime_error(detail::write_failure("PNG file", path, "OpenCV cannot encode the image as PNG"));
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(detail::write_failure("PNG file", path, e.what()));
-  }
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw std::runtime_error(detail::write_failure("PNG file", path));
 }
 
 }  // namespace gpipm::viz

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "gpipm_viz/category_palette.hpp"
+#include "gpipm_viz/png_file.hpp"
 #include "gpipm_viz/semantic_cloud.hpp"
 #include "gpipm_viz/semantic_image.hpp"
 

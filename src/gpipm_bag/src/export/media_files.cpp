@@ -7,8 +7,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
+#include "gpipm_viz/png_file.hpp"
+
 #include "byte_order.hpp"
-#include "png_writer.hpp"
 
 namespace gpipm::bag::detail {
 
@@ -138,6 +141,48 @@ std::size_t write_point_cloud_pcd(const DecodedValue& cloud, const std::string& 
   return static_cast<std::size_t>(points);
 }
 
+namespace {
+
+enum class Convert { copy, swap_red_blue, mono16, depth_float };
+
+// A 16-bit sample of the message (its byte order given by is_bigendian) in the host's order.
+std::uint16_t sample16(const std::uint8_t* p, bool big_endian) {
+  return static_cast<std::uint16_t>(big_endian ? p[0] << 8 | p[1] : p[1] << 8 | p[0]);
+}
+
+// A 32FC1 depth in metres as 16-bit millimetres (0: no depth, or beyond 65.535 m).
+std::uint16_t depth_mm(const std::uint8_t* p, bool big_endian) {
+  std::uint8_t b[4];
+  std::memcpy(b, p, 4);
+  if (big_endian == host_is_little_endian()) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
+  float metres = 0;
+  std::memcpy(&metres, b, 4);
+  const double mm = std::isfinite(metres) && metres > 0 ? std::round(static_cast<double>(metres) * 1000.0) : 0.0;
+  return mm > 65535.0 ? 0 : static_cast<std::uint16_t>(mm);
+}
+
+// `in` (one CV_8U channel per source byte) as the picture OpenCV writes: BGR(A), 8-bit grey or 16-bit grey.
+cv::Mat picture_of(const cv::Mat& in, Convert convert, bool big_endian) {
+  cv::Mat out;
+  switch (convert) {
+    case Convert::copy: return in;
+    case Convert::swap_red_blue:
+      cv::cvtColor(in, out, in.channels() == 4 ? cv::COLOR_RGBA2BGRA : cv::COLOR_RGB2BGR);
+      return out;
+    case Convert::mono16:
+    case Convert::depth_float: break;
+  }
+  out.create(in.rows, in.cols / (convert == Convert::mono16 ? 2 : 4), CV_16UC1);
+  for (int y = 0; y < out.rows; ++y) {
+    const std::uint8_t* row = in.ptr<std::uint8_t>(y);
+    for (int x = 0; x < out.cols; ++x)
+      out.at<std::uint16_t>(y, x) = convert == Convert::mono16 ? sample16(row + 2 * x, big_endian) : depth_mm(row + 4 * x, big_endian);
+  }
+  return out;
+}
+
+}  // namespace
+
 void write_image_png(const DecodedValue& image, const std::string& path) {
   const char* type = "Image";
   const std::uint64_t width = unsigned_member(image, "width", type);
@@ -149,20 +194,15 @@ void write_image_png(const DecodedValue& image, const std::string& path) {
   if (encoding_value.kind != DecodedValue::Kind::text) throw std::runtime_error("Image member 'encoding' is not a string");
   const std::string encoding(encoding_value.text);
 
-  PngImage png;
-  png.width = static_cast<std::uint32_t>(width);
-  png.height = static_cast<std::uint32_t>(height);
   std::size_t in_pixel = 0;  // bytes per source pixel
-  enum class Convert { copy, swap_red_blue, mono16, depth_float } convert = Convert::copy;
-  if (encoding == "rgb8") png.color = PngColor::rgb, in_pixel = 3;
-  else if (encoding == "bgr8") png.color = PngColor::rgb, in_pixel = 3, convert = Convert::swap_red_blue;
-  else if (encoding == "rgba8") png.color = PngColor::rgba, in_pixel = 4;
-  else if (encoding == "bgra8") png.color = PngColor::rgba, in_pixel = 4, convert = Convert::swap_red_blue;
-  else if (encoding == "mono8" || encoding == "8UC1") png.color = PngColor::gray, in_pixel = 1;
-  else if (encoding == "mono16" || encoding == "16UC1")
-    png.color = PngColor::gray, png.bit_depth = 16, in_pixel = 2, convert = Convert::mono16;
-  else if (encoding == "32FC1")
-    png.color = PngColor::gray, png.bit_depth = 16, in_pixel = 4, convert = Convert::depth_float;
+  Convert convert = Convert::copy;  // OpenCV's order is BGR(A): rgb8 and rgba8 are swapped, bgr8 and bgra8 copied
+  if (encoding == "rgb8") in_pixel = 3, convert = Convert::swap_red_blue;
+  else if (encoding == "bgr8") in_pixel = 3;
+  else if (encoding == "rgba8") in_pixel = 4, convert = Convert::swap_red_blue;
+  else if (encoding == "bgra8") in_pixel = 4;
+  else if (encoding == "mono8" || encoding == "8UC1") in_pixel = 1;
+  else if (encoding == "mono16" || encoding == "16UC1") in_pixel = 2, convert = Convert::mono16;
+  else if (encoding == "32FC1") in_pixel = 4, convert = Convert::depth_float;
   else
     throw std::runtime_error("Image encoding '" + encoding +
                              "' cannot be written as PNG (supported: rgb8, bgr8, rgba8, bgra8, mono8, 8UC1, mono16, "
@@ -176,46 +216,11 @@ void write_image_png(const DecodedValue& image, const std::string& path) {
   if (data.count < step * (height - 1) + width * in_pixel)
     throw std::runtime_error("Image data holds " + std::to_string(data.count) + " bytes, less than height " +
                              std::to_string(height) + " x step " + std::to_string(step));
-
-  const std::size_t out_pixel = png_channels(png.color) * static_cast<std::size_t>(png.bit_depth / 8);
-  png.pixels.resize(static_cast<std::size_t>(width * height) * out_pixel);
-  const bool host_little = host_is_little_endian();
-  for (std::uint64_t y = 0; y < height; ++y) {
-    const std::uint8_t* in = data.data + y * step;
-    std::uint8_t* out = png.pixels.data() + y * width * out_pixel;
-    switch (convert) {
-      case Convert::copy: std::memcpy(out, in, width * in_pixel); break;
-      case Convert::swap_red_blue:
-        for (std::uint64_t x = 0; x < width; ++x) {
-          const std::uint8_t* p = in + x * in_pixel;
-          std::uint8_t* q = out + x * out_pixel;
-          q[0] = p[2], q[1] = p[1], q[2] = p[0];
-          if (in_pixel == 4) q[3] = p[3];
-        }
-        break;
-      case Convert::mono16:  // PNG wants big-endian samples
-        for (std::uint64_t x = 0; x < width; ++x) {
-          const std::uint8_t* p = in + 2 * x;
-          out[2 * x] = big_endian ? p[0] : p[1];
-          out[2 * x + 1] = big_endian ? p[1] : p[0];
-        }
-        break;
-      case Convert::depth_float:
-        for (std::uint64_t x = 0; x < width; ++x) {
-          std::uint8_t b[4];
-          std::memcpy(b, in + 4 * x, 4);
-          if (big_endian == host_little) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
-          float metres = 0;
-          std::memcpy(&metres, b, 4);
-          const double mm = std::isfinite(metres) && metres > 0 ? std::round(static_cast<double>(metres) * 1000.0) : 0.0;
-          const std::uint16_t v = mm > 65535.0 ? 0 : static_cast<std::uint16_t>(mm);
-          out[2 * x] = static_cast<std::uint8_t>(v >> 8);
-          out[2 * x + 1] = static_cast<std::uint8_t>(v);
-        }
-        break;
-    }
-  }
-  write_png_file(path, png);
+  // The message's bytes, not copied: OpenCV only reads them.
+  const int channels = convert == Convert::mono16 || convert == Convert::depth_float ? 1 : static_cast<int>(in_pixel);
+  const cv::Mat in(static_cast<int>(height), static_cast<int>(width * in_pixel / channels), CV_8UC(channels),
+                   const_cast<std::uint8_t*>(data.data), static_cast<std::size_t>(step));
+  gpipm::viz::write_png(picture_of(in, convert, big_endian), path);
 }
 
 }  // namespace gpipm::bag::detail

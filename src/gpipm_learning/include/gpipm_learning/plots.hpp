@@ -26,11 +26,8 @@ cv::Mat render_confusion_matrix(const Eigen::MatrixXi& confusion, const std::vec
 cv::Mat render_reliability_diagram(const std::vector<ReliabilityBin>& bins, double expected_calibration_error,
                                    const std::string& title);
 
-// Writes `image` as PNG; throws FileFormatError naming the path if it cannot be written.
-void write_png(const cv::Mat& image, const std::string& path);
-
 // Both pictures of one evaluation: `<path_stem>_confusion.png` and `<path_stem>_reliability.png`, titled
-// `title`. Returns the two paths written.
+// `title`. Returns the two paths written; gpipm::viz::PngWriteError names a file that cannot be written.
 std::vector<std::string> write_evaluation_plots(const ClassificationMetrics& metrics, const std::string& title,
                                                 const std::string& path_stem);
 

@@ -26,7 +26,4 @@ cv::Mat render_segmentation_against_truth(const pcl::PointCloud<pcl::PointXYZRGB
                                           const TableSegmentation& segmentation, const std::vector<uint32_t>& labels,
                                           const SegmentationScore& score, const std::string& title);
 
-// Throws std::runtime_error naming the path when the image cannot be written.
-void write_png(const cv::Mat& image, const std::string& path);
-
 }  // namespace gpipm_perception

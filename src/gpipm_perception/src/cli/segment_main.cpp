@@ -25,6 +25,7 @@
 #include "gpipm_perception/pcl_conversion.hpp"
 #include "gpipm_perception/segmentation_image.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
+#include "gpipm_viz/png_file.hpp"
 
 namespace {
 
@@ -224,7 +225,7 @@ int segment_scenes(const Options& o) {
     }
     print_table(scene, *cloud, s, timings, o.repeat);
     const std::string base = (fs::path(o.output_dir) / stem_of(scene)).string();
-    write_png(render_segmentation(*cloud, s), base + "_segmentation.png");
+    gpipm::viz::write_png(render_segmentation(*cloud, s), base + "_segmentation.png");
     write_labels(*cloud, s, base + "_labels.pcd");
     std::printf("  wrote %s_segmentation.png and %s_labels.pcd\n", base.c_str(), base.c_str());
   }

@@ -31,7 +31,7 @@
 #include "gpipm_sim/camera.hpp"
 #include "gpipm_sim/parametric_models.hpp"
 #include "gpipm_sim/pcl_cloud.hpp"
-#include "gpipm_sim/png_writer.hpp"
+#include "gpipm_sim/frame_picture.hpp"
 #include "gpipm_sim/rgbd_camera.hpp"
 #include "gpipm_sim/stable_poses.hpp"
 #include "gpipm_sim/world_generator.hpp"

@@ -30,6 +30,7 @@
 #include "gpipm_perception/pcl_conversion.hpp"
 #include "gpipm_scene/scene_model.hpp"
 #include "gpipm_viz/semantic_cloud.hpp"
+#include "gpipm_viz/png_file.hpp"
 #include "gpipm_viz/semantic_image.hpp"
 #include "gpipm_sorting/operator_dialogue.hpp"
 #include "gpipm_sorting/operator_labels.hpp"

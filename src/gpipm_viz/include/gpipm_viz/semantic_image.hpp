@@ -25,7 +25,4 @@ cv::Mat render_semantic_image(const pcl::PointCloud<pcl::PointXYZRGBA>& coloured
                               const std::vector<LabelledObject>& objects, const std::string& title,
                               double uncertain_below = 0.0);
 
-// Throws std::runtime_error naming the path when the image is empty or cannot be encoded or written.
-void write_png(const cv::Mat& image, const std::string& path);
-
 }  // namespace gpipm::viz

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "gpipm_perception/segmentation_image.hpp"
+#include "gpipm_viz/png_file.hpp"
 #include "object_labels.hpp"
 
 namespace gpipm_perception::dataset {
@@ -28,7 +29,7 @@ void describe(std::size_t i, const SegmentedObject& o) {
 Answers ask_labels(const Capture& capture, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                    const TableSegmentation& segmentation, const std::string& picture_dir, std::istream& in) {
   const std::string picture = (std::filesystem::path(picture_dir) / (capture.id + "_segmentation.png")).string();
-  write_png(render_segmentation(cloud, segmentation), picture);
+  gpipm::viz::write_png(render_segmentation(cloud, segmentation), picture);
   std::fprintf(stderr, "%s: %zu objects, numbered in %s\n", capture.where.c_str(), segmentation.objects.size(),
                picture.c_str());
   for (std::size_t i = 0; i < segmentation.objects.size(); ++i) describe(i + 1, segmentation.objects[i]);

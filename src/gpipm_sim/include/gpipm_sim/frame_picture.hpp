@@ -1,5 +1,6 @@
 #pragma once
-// Pictures of rendered frames for people: colour | depth (colour-mapped) | object ids, side by side, as PNG.
+// Pictures of rendered frames for people: colour | depth (colour-mapped) | object ids, side by side, as PNG
+// (written by gpipm_viz's one PNG writer).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,8 +18,7 @@ struct RgbImage {
 // table grey, each object a distinct colour.
 RgbImage frame_panel(const RgbdFrame& frame);
 
-// Throws std::runtime_error naming the path when it cannot be written.
-void write_png(const RgbImage& image, const std::string& path);
-inline void write_frame_png(const RgbdFrame& frame, const std::string& path) { write_png(frame_panel(frame), path); }
+// Throws gpipm::viz::PngWriteError (a std::runtime_error) naming the path when it cannot be written.
+void write_frame_png(const RgbdFrame& frame, const std::string& path);
 
 }  // namespace gpipm::sim
