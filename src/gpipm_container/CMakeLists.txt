@@ -17,6 +17,7 @@ add_library(gpipm_container SHARED
   src/host_placement.cpp
   src/launch_description.cpp
   src/launch_plan_check.cpp
+  src/launch_plan_print.cpp
   src/launch_processes.cpp
   src/launcher.cpp
   src/substitution.cpp

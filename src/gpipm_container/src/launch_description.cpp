@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "gpipm/names.hpp"
 #include "gpipm/parameter_file.hpp"
 #include "gpipm/parameter_value.hpp"
 
@@ -183,9 +184,18 @@ class Loader {
                   const std::map<std::string, GivenArg>& given);
   void let_action(Scope& scope, const YAML::Node& node, const YAML::Node& key);
   void set_env_action(Scope& scope, const YAML::Node& node, const YAML::Node& key);
+  void process_fields(const Scope& scope, const Fields& fields, const YAML::Node& key, const std::string& context,
+                      ProcessSpec& p);
+  void check_container_exec(const Scope& scope, const Fields& fields, const ContainerSpec& c,
+                            const std::string& context) const;
+  ComposableNodeSpec composable_node(const Scope& scope, const YAML::Node& item, const YAML::Node& list_key,
+                                     const std::string& where, const std::string& container_ns);
   void container_action(Scope& scope, const YAML::Node& node, const YAML::Node& key);
   void node_action(Scope& scope, const YAML::Node& node, const YAML::Node& key);
   void include_action(Scope& scope, const YAML::Node& node, const YAML::Node& key);
+  Field read_root(const Scope& scope) const;
+  void action(Scope& scope, const YAML::Node& item, const YAML::Node& list_key, const std::string& where,
+              const std::map<std::string, GivenArg>& given);
 
   PathResolver resolver_;
   std::vector<std::string> include_stack_;    // absolute paths being loaded
@@ -311,41 +321,36 @@ YAML::Node Loader::sequence_field(const Scope& scope, const Fields& fields, cons
   return field->value;
 }
 
+// The rules are ROS 2's, from the runtime (gpipm/names.hpp).
 std::string Loader::node_name(const Scope& scope, const Fields& fields,
                               const std::string& context) const {
   const std::string name = required_string(scope, fields, "name", context);
-  if (!is_name_token(name)) {
+  try {
+    validate_node_name(name);
+  } catch (const InvalidNameError& e) {
     fail(scope, fields.find("name")->value,
-         context + ": 'name' value '" + name +
-             "' is not a valid node name (letters, digits and '_', not starting with a digit, "
-             "no '/')");
+         context + ": 'name' value '" + name + "' is not a valid node name (" + e.reason() + ")");
   }
   return name;
 }
 
+// Relative (or empty) is taken from `base`; one trailing '/' is allowed.
 std::string Loader::namespace_field(const Scope& scope, const Fields& fields,
                                     const std::string& context, const std::string& base) const {
-  std::string ns = string_field(scope, fields, "namespace", context).value_or("");
+  const std::string ns = string_field(scope, fields, "namespace", context).value_or("");
   const bool absolute = !ns.empty() && ns.front() == '/';
-  const std::string body = absolute ? ns.substr(1) : ns;
-  std::string result = absolute ? "" : (base == "/" ? "" : base);
-  if (!body.empty()) {
-    std::string trimmed = body;
-    if (trimmed.back() == '/') trimmed.pop_back();
-    std::size_t begin = 0;
-    while (begin <= trimmed.size()) {
-      const std::size_t end = std::min(trimmed.find('/', begin), trimmed.size());
-      const std::string token = trimmed.substr(begin, end - begin);
-      if (!is_name_token(token)) {
-        fail(scope, fields.find("namespace")->value,
-             context + ": 'namespace' value '" + ns + "' is not a valid namespace ('" + token +
-                 "': tokens are letters, digits and '_', not starting with a digit)");
-      }
-      result += "/" + token;
-      begin = end + 1;
-    }
+  std::string body = absolute ? ns.substr(1) : ns;
+  if (body.empty()) return absolute || base.empty() ? "/" : base;
+  if (body.back() == '/') body.pop_back();
+  const std::string result = (absolute || base == "/" ? std::string() : base) + "/" + body;
+  try {
+    if (body.empty()) throw InvalidNameError("namespace", ns, "empty token", 1);
+    validate_namespace(result);
+  } catch (const InvalidNameError& e) {
+    fail(scope, fields.find("namespace")->value,
+         context + ": 'namespace' value '" + ns + "' is not a valid namespace (" + e.reason() + ")");
   }
-  return result.empty() ? "/" : result;
+  return result;
 }
 
 std::string Loader::resolve_file(const Scope& scope, const Field& field, const std::string& context,
@@ -604,78 +609,83 @@ void Loader::set_env_action(Scope& scope, const YAML::Node& node, const YAML::No
   plan.environment.push_back({name, string_field(scope, fields, "value", context).value_or(""), source_of(scope, key)});
 }
 
+// The keys of the process a container or a node is; each action adds its own.
+const std::vector<std::string> kProcessKeys = {"pkg", "exec", "name", "namespace", "required", "respawn",
+                                               "respawn_delay", "respawn_max_retries", "host", "launch-prefix"};
+
+std::vector<std::string> process_keys_and(const std::vector<std::string>& more) {
+  std::vector<std::string> keys = kProcessKeys;
+  keys.insert(keys.end(), more.begin(), more.end());
+  return keys;
+}
+
+void Loader::process_fields(const Scope& scope, const Fields& fields, const YAML::Node& key, const std::string& context,
+                            ProcessSpec& p) {
+  p.source = source_of(scope, key);
+  p.pkg = required_string(scope, fields, "pkg", context);
+  p.exec = required_string(scope, fields, "exec", context);
+  p.name = node_name(scope, fields, context);
+  p.ns = namespace_field(scope, fields, context, "/");
+  p.host = string_field(scope, fields, "host", context).value_or("");
+  p.prefix = words(scope, fields, "launch-prefix", context);
+  p.required = bool_field(scope, fields, "required", context, p.required);
+  p.respawn = respawn_policy(scope, fields, context);
+}
+
+void Loader::check_container_exec(const Scope& scope, const Fields& fields, const ContainerSpec& c,
+                                  const std::string& context) const {
+  if (c.pkg != "gpipm_container") return;
+  static const std::vector<std::string> kExecutables = {"component_container", "component_container_mt",
+                                                        "component_container_isolated"};
+  if (std::find(kExecutables.begin(), kExecutables.end(), c.exec) == kExecutables.end()) {
+    fail(scope, fields.find("exec")->value,
+         context + ": 'exec' value '" + c.exec + "' is not a gpipm_container executable " + "(expected one of " +
+             join(kExecutables) + ")");
+  }
+}
+
+ComposableNodeSpec Loader::composable_node(const Scope& scope, const YAML::Node& item, const YAML::Node& list_key,
+                                           const std::string& where, const std::string& container_ns) {
+  const Fields entry = read_fields(scope, item, list_key, where,
+                                   {"pkg", "plugin", "name", "namespace", "param", "remap", "extra_arg"},
+                                   {"pkg", "plugin", "name"});
+  ComposableNodeSpec spec;
+  spec.source = source_of(scope, item);
+  spec.pkg = required_string(scope, entry, "pkg", where);
+  spec.plugin = required_string(scope, entry, "plugin", where);
+  spec.name = node_name(scope, entry, where);
+  spec.ns = namespace_field(scope, entry, where, container_ns);
+  spec.params = params(scope, entry, "param", where, true);
+  spec.remaps = remaps(scope, entry, where);
+  spec.extra_args = params(scope, entry, "extra_arg", where, false);
+  register_name(scope, entry, fully_qualified_name(spec.ns, spec.name), spec.source, where);
+  return spec;
+}
+
 void Loader::container_action(Scope& scope, const YAML::Node& node, const YAML::Node& key) {
   const std::string context = described("node_container", node);
   const Fields fields =
-      read_fields(scope, node, key, context,
-                  {"pkg", "exec", "name", "namespace", "required", "respawn", "respawn_delay",
-                   "respawn_max_retries", "host", "launch-prefix", "composable_node"},
-                  {"pkg", "exec", "name"});
+      read_fields(scope, node, key, context, process_keys_and({"composable_node"}), {"pkg", "exec", "name"});
   ContainerSpec container;
-  container.source = source_of(scope, key);
-  container.pkg = required_string(scope, fields, "pkg", context);
-  container.exec = required_string(scope, fields, "exec", context);
-  if (container.pkg == "gpipm_container") {
-    static const std::vector<std::string> kExecutables = {
-        "component_container", "component_container_mt", "component_container_isolated"};
-    if (std::find(kExecutables.begin(), kExecutables.end(), container.exec) == kExecutables.end()) {
-      fail(scope, fields.find("exec")->value,
-           context + ": 'exec' value '" + container.exec +
-               "' is not a gpipm_container executable " + "(expected one of " + join(kExecutables) +
-               ")");
-    }
-  }
-  container.name = node_name(scope, fields, context);
-  container.ns = namespace_field(scope, fields, context, "/");
-  container.host = string_field(scope, fields, "host", context).value_or("");
-  container.required = bool_field(scope, fields, "required", context, true);
-  container.respawn = respawn_policy(scope, fields, context);
-  container.prefix = words(scope, fields, "launch-prefix", context);
-  register_name(scope, fields, fully_qualified_name(container.ns, container.name), container.source,
-                context);
-
-  const YAML::Node list =
-      sequence_field(scope, fields, "composable_node", context, "composable node maps");
+  process_fields(scope, fields, key, context, container);
+  check_container_exec(scope, fields, container, context);
+  register_name(scope, fields, fully_qualified_name(container.ns, container.name), container.source, context);
+  const YAML::Node list = sequence_field(scope, fields, "composable_node", context, "composable node maps");
   std::size_t index = 0;
   for (const YAML::Node& item : list) {
     const std::string where = context + ": composable_node[" + std::to_string(index++) + "]";
-    const Fields entry =
-        read_fields(scope, item, fields.find("composable_node")->key, where,
-                    {"pkg", "plugin", "name", "namespace", "param", "remap", "extra_arg"},
-                    {"pkg", "plugin", "name"});
-    ComposableNodeSpec spec;
-    spec.source = source_of(scope, item);
-    spec.pkg = required_string(scope, entry, "pkg", where);
-    spec.plugin = required_string(scope, entry, "plugin", where);
-    spec.name = node_name(scope, entry, where);
-    spec.ns = namespace_field(scope, entry, where, container.ns);
-    spec.params = params(scope, entry, "param", where, true);
-    spec.remaps = remaps(scope, entry, where);
-    spec.extra_args = params(scope, entry, "extra_arg", where, false);
-    register_name(scope, entry, fully_qualified_name(spec.ns, spec.name), spec.source, where);
-    container.nodes.push_back(std::move(spec));
+    container.nodes.push_back(composable_node(scope, item, fields.find("composable_node")->key, where, container.ns));
   }
   plan.containers.push_back(std::move(container));
 }
 
 void Loader::node_action(Scope& scope, const YAML::Node& node, const YAML::Node& key) {
   const std::string context = described("node", node);
-  const Fields fields = read_fields(
-      scope, node, key, context,
-      {"pkg", "exec", "name", "namespace", "args", "required", "respawn", "respawn_delay", "respawn_max_retries",
-       "host", "launch-prefix", "param", "remap"},
-      {"pkg", "exec", "name"});
+  const Fields fields =
+      read_fields(scope, node, key, context, process_keys_and({"args", "param", "remap"}), {"pkg", "exec", "name"});
   NodeSpec spec;
-  spec.source = source_of(scope, key);
-  spec.pkg = required_string(scope, fields, "pkg", context);
-  spec.exec = required_string(scope, fields, "exec", context);
-  spec.name = node_name(scope, fields, context);
-  spec.ns = namespace_field(scope, fields, context, "/");
-  spec.host = string_field(scope, fields, "host", context).value_or("");
+  process_fields(scope, fields, key, context, spec);
   spec.args = words(scope, fields, "args", context);
-  spec.prefix = words(scope, fields, "launch-prefix", context);
-  spec.required = bool_field(scope, fields, "required", context, false);
-  spec.respawn = respawn_policy(scope, fields, context);
   spec.params = params(scope, fields, "param", context, true);
   spec.remaps = remaps(scope, fields, context);
   register_name(scope, fields, fully_qualified_name(spec.ns, spec.name), spec.source, context);
@@ -708,19 +718,15 @@ void Loader::include_action(Scope& scope, const YAML::Node& node, const YAML::No
   load(path, path, given, false);
 }
 
-void Loader::load(const std::string& display, const std::string& absolute,
-                  const std::map<std::string, GivenArg>& given, bool top) {
-  Scope scope;
-  scope.path = display;
-  scope.absolute = absolute;
-
+// The file's root: a map with the single key 'launch', whose value is the sequence of actions.
+Field Loader::read_root(const Scope& scope) const {
+  const std::string& display = scope.path;
   std::error_code ec;
   if (std::filesystem::is_directory(display, ec)) throw LaunchError(display, 1, 1, "is a directory, not a launch file");
   std::ifstream in(display, std::ios::binary);
   if (!in) {
     const int error = errno;
-    throw LaunchError(display, 1, 1,
-                      "cannot open launch file: " + std::string(std::strerror(error)));
+    throw LaunchError(display, 1, 1, "cannot open launch file: " + std::string(std::strerror(error)));
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -728,117 +734,75 @@ void Loader::load(const std::string& display, const std::string& absolute,
   try {
     root = YAML::Load(text.str());
   } catch (const YAML::Exception& e) {
-    throw LaunchError(display, e.mark.is_null() ? 1 : e.mark.line + 1,
-                      e.mark.is_null() ? 1 : e.mark.column + 1, "YAML syntax error: " + e.msg);
+    throw LaunchError(display, e.mark.is_null() ? 1 : e.mark.line + 1, e.mark.is_null() ? 1 : e.mark.column + 1,
+                      "YAML syntax error: " + e.msg);
   }
   if (!root.IsMap()) {
     throw LaunchError(display, 1, 1,
-                      "a launch file is a map with the single key 'launch' (a sequence of "
-                      "actions), not " +
-                          kind(root));
+                      "a launch file is a map with the single key 'launch' (a sequence of actions), not " + kind(root));
   }
   const Fields top_fields = read_fields(scope, root, root, "launch file", {"launch"}, {"launch"});
-  const Field& launch = *top_fields.find("launch");
+  const Field launch = *top_fields.find("launch");
   if (!launch.value.IsNull() && !launch.value.IsSequence()) {
     fail(scope, launch.value, "'launch' must be a sequence of actions, not " + kind(launch.value));
   }
+  return launch;
+}
 
-  include_stack_.push_back(absolute);
-  static const std::vector<std::string> kActions = {"arg", "let", "set_env", "node_container", "node",
-                                                    "include"};
-  std::size_t index = 0;
-  for (const YAML::Node& item : launch.value) {
-    const std::string where = "launch[" + std::to_string(index++) + "]";
-    if (!item.IsMap() || item.size() != 1) {
-      std::vector<std::string> keys;
-      if (item.IsMap()) {
-        for (auto it = item.begin(); it != item.end(); ++it) {
-          keys.push_back(it->first.IsScalar() ? "'" + it->first.Scalar() + "'" : "?");
-        }
-      }
-      fail(scope, item.IsNull() ? launch.key : item,
-           where + ": an action is a map with exactly one key (one of " + join(kActions) + ")" +
-               (item.IsMap() ? ", this one has " + std::to_string(item.size()) + ": " + join(keys) +
-                                   " (check the indentation)"
-                             : ", not " + kind(item)));
+const std::vector<std::string> kActions = {"arg", "let", "set_env", "node_container", "node", "include"};
+
+// One item of 'launch': a map with one key, the action's name.
+void Loader::action(Scope& scope, const YAML::Node& item, const YAML::Node& list_key, const std::string& where,
+                    const std::map<std::string, GivenArg>& given) {
+  if (!item.IsMap() || item.size() != 1) {
+    std::vector<std::string> keys;
+    if (item.IsMap()) {
+      for (auto it = item.begin(); it != item.end(); ++it)
+        keys.push_back(it->first.IsScalar() ? "'" + it->first.Scalar() + "'" : "?");
     }
-    const YAML::Node key = item.begin()->first;
-    const YAML::Node body = item.begin()->second;
-    const std::string action = key.IsScalar() ? key.Scalar() : std::string();
-    if (action == "arg") {
-      arg_action(scope, body, key, given);
-    } else if (action == "let") {
-      let_action(scope, body, key);
-    } else if (action == "set_env") {
-      set_env_action(scope, body, key);
-    } else if (action == "node_container") {
-      container_action(scope, body, key);
-    } else if (action == "node") {
-      node_action(scope, body, key);
-    } else if (action == "include") {
-      include_action(scope, body, key);
-    } else {
-      fail(scope, key,
-           where + ": unknown action '" + action + "' (expected one of " + join(kActions) + ")");
-    }
+    fail(scope, item.IsNull() ? list_key : item,
+         where + ": an action is a map with exactly one key (one of " + join(kActions) + ")" +
+             (item.IsMap() ? ", this one has " + std::to_string(item.size()) + ": " + join(keys) +
+                                 " (check the indentation)"
+                           : ", not " + kind(item)));
   }
-  include_stack_.pop_back();
+  const YAML::Node key = item.begin()->first;
+  const YAML::Node body = item.begin()->second;
+  const std::string name = key.IsScalar() ? key.Scalar() : std::string();
+  if (name == "arg") return arg_action(scope, body, key, given);
+  if (name == "let") return let_action(scope, body, key);
+  if (name == "set_env") return set_env_action(scope, body, key);
+  if (name == "node_container") return container_action(scope, body, key);
+  if (name == "node") return node_action(scope, body, key);
+  if (name == "include") return include_action(scope, body, key);
+  fail(scope, key, where + ": unknown action '" + name + "' (expected one of " + join(kActions) + ")");
+}
 
+// Every arg given (on the command line or by an include) must be declared by the file.
+void check_given_args_declared(const Scope& scope, const std::map<std::string, GivenArg>& given) {
   for (const auto& [name, arg] : given) {
     if (scope.declared_args.count(name) != 0) continue;
     std::vector<std::string> declared;
     for (const auto& [declared_name, line] : scope.declared_args) declared.push_back(declared_name);
     throw LaunchError(arg.site.path, arg.site.line, arg.site.column,
-                      "launch argument '" + name + "' given " + arg.origin +
-                          " is not declared by " + display +
+                      "launch argument '" + name + "' given " + arg.origin + " is not declared by " + scope.path +
                           " (declared: " + (declared.empty() ? "none" : join(declared)) + ")");
   }
+}
+
+void Loader::load(const std::string& display, const std::string& absolute,
+                  const std::map<std::string, GivenArg>& given, bool top) {
+  Scope scope;
+  scope.path = display;
+  scope.absolute = absolute;
+  const Field launch = read_root(scope);
+  include_stack_.push_back(absolute);
+  std::size_t index = 0;
+  for (const YAML::Node& item : launch.value)
+    action(scope, item, launch.key, "launch[" + std::to_string(index++) + "]", given);
+  include_stack_.pop_back();
+  check_given_args_declared(scope, given);
   if (top) plan.args = scope.arg_values;
-}
-
-void print_params(std::ostringstream& out, const std::vector<ParamEntry>& params, const char* label,
-                  const std::string& indent) {
-  for (const ParamEntry& p : params) {
-    if (!p.file.empty()) {
-      out << indent << label << " file " << p.file << "  [" << p.source << "]\n";
-    } else {
-      out << indent << label << " " << p.name << " := " << p.value_text << "  [" << p.source
-          << "]\n";
-    }
-  }
-}
-
-// Quoted only when a shell would split or reinterpret it.
-// ", respawn (after 1 s, at most 3 times)" for the printed plan.
-std::string respawn_text(const RespawnPolicy& r) {
-  if (!r.enabled) return "";
-  std::ostringstream out;
-  out << ", respawn (after " << r.delay_s << " s"
-      << (r.max_retries >= 0 ? ", at most " + std::to_string(r.max_retries) + " times" : std::string()) << ")";
-  return out.str();
-}
-
-std::string shell_quoted(const std::string& arg) {
-  const bool plain = !arg.empty() && std::all_of(arg.begin(), arg.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) ||
-           std::string("-_./:=@%+,").find(c) != std::string::npos;
-  });
-  if (plain) return arg;
-  std::string quoted = "'";
-  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-void print_remaps(std::ostringstream& out, const std::vector<Remap>& remaps,
-                  const std::string& indent) {
-  for (const Remap& r : remaps) out << indent << "remap " << r.from << " := " << r.to << "\n";
-}
-
-std::string prefix_text(const std::vector<std::string>& prefix) {
-  if (prefix.empty()) return "";
-  std::string out = ", under";
-  for (const std::string& w : prefix) out += " " + shell_quoted(w);
-  return out;
 }
 
 }  // namespace
@@ -870,39 +834,6 @@ std::vector<std::string> split_words(const std::string& text) {
   if (quote != 0) throw std::invalid_argument("has an unterminated " + std::string(1, quote) + " quote: " + text);
   if (in_word) result.push_back(current);
   return result;
-}
-
-std::string LaunchPlan::to_string() const {
-  std::ostringstream out;
-  out << "launch file " << file << "\n";
-  for (const auto& [name, value] : args) out << "  arg " << name << " := " << value << "\n";
-  for (const EnvironmentSetting& e : environment)
-    out << "set_env " << e.name << "=" << shell_quoted(e.value) << "  [" << e.source << "]\n";
-  for (const ContainerSpec& c : containers) {
-    out << "container " << fully_qualified_name(c.ns, c.name) << "  (" << c.pkg << "/" << c.exec
-        << (c.required ? ", required" : ", optional") << respawn_text(c.respawn) << prefix_text(c.prefix)
-        << (c.host.empty() ? std::string() : ", host " + c.host) << ")  [" << c.source << "]\n";
-    for (const ComposableNodeSpec& n : c.nodes) {
-      out << "  component " << fully_qualified_name(n.ns, n.name) << "  " << n.plugin << " ("
-          << n.pkg << ")  [" << n.source << "]\n";
-      print_params(out, n.params, "param", "    ");
-      print_remaps(out, n.remaps, "    ");
-      print_params(out, n.extra_args, "extra_arg", "    ");
-    }
-  }
-  for (const NodeSpec& n : nodes) {
-    out << "node " << fully_qualified_name(n.ns, n.name) << "  (" << n.pkg << "/" << n.exec
-        << (n.required ? ", required" : ", optional") << respawn_text(n.respawn) << prefix_text(n.prefix)
-        << (n.host.empty() ? std::string() : ", host " + n.host) << ")  [" << n.source << "]\n";
-    if (!n.args.empty()) {
-      out << "    args";
-      for (const std::string& a : n.args) out << " " << shell_quoted(a);
-      out << "\n";
-    }
-    print_params(out, n.params, "param", "    ");
-    print_remaps(out, n.remaps, "    ");
-  }
-  return out.str();
 }
 
 LaunchPlan load_launch_file(const std::string& path,

@@ -47,16 +47,14 @@ void check_enclaves(const std::string& keystore, const std::vector<std::string>&
 }
 
 // The host's prefix, the launch-prefix (or the one the command line gives for it), the executable.
-PlannedProcess start_of(const std::string& kind, const std::string& name, const std::string& host,
-                        const std::string& source, const std::vector<std::string>& prefix, const std::string& pkg,
-                        const std::string& exec, const LauncherOptions& options) {
+PlannedProcess start_of(const std::string& kind, const ProcessSpec& spec, const LauncherOptions& options) {
   PlannedProcess p;
-  p.kind = kind, p.name = name, p.host = host;
-  p.argv = options.hosts.command_prefix(host, kind + " '" + name + "' (" + source + ")");
-  const auto given = options.prefixes.find(name);
-  const auto& used = given != options.prefixes.end() ? given->second : prefix;
+  p.kind = kind, p.name = spec.name, p.host = spec.host, p.required = spec.required, p.respawn = spec.respawn;
+  p.argv = options.hosts.command_prefix(spec.host, kind + " '" + spec.name + "' (" + spec.source + ")");
+  const auto given = options.prefixes.find(spec.name);
+  const auto& used = given != options.prefixes.end() ? given->second : spec.prefix;
   p.argv.insert(p.argv.end(), used.begin(), used.end());
-  p.argv.push_back(find_executable(pkg, exec));
+  p.argv.push_back(find_executable(spec.pkg, spec.exec));
   return p;
 }
 
@@ -76,14 +74,13 @@ void apply_environment(const LaunchPlan& plan) {
 std::vector<PlannedProcess> plan_processes(const LaunchPlan& plan, const LauncherOptions& options) {
   std::vector<PlannedProcess> procs;
   for (const auto& c : plan.containers) {
-    PlannedProcess p = start_of("container", c.name, c.host, c.source, c.prefix, c.pkg, c.exec, options);
-    p.required = c.required, p.respawn = c.respawn, p.container = &c;
+    PlannedProcess p = start_of("container", c, options);
+    p.container = &c;
     append(p.argv, ros_args(c.name, c.ns, {}, {}));
     procs.push_back(std::move(p));
   }
   for (const auto& n : plan.nodes) {
-    PlannedProcess p = start_of("node", n.name, n.host, n.source, n.prefix, n.pkg, n.exec, options);
-    p.required = n.required, p.respawn = n.respawn;
+    PlannedProcess p = start_of("node", n, options);
     append(p.argv, n.args);
     append(p.argv, ros_args(n.name, n.ns, n.remaps, n.params));
     procs.push_back(std::move(p));

@@ -6,26 +6,19 @@
 #include <filesystem>
 #include <vector>
 
+#include <gpipm/component_loader.hpp>
+
 namespace gpipm::launch {
 
 namespace fs = std::filesystem;
 
+// The component loader's prefixes: $(find-pkg-share) finds exactly the packages the container finds.
 std::optional<std::string> find_package_share(const std::string& package) {
   if (package.empty()) return std::nullopt;
-  for (const char* variable : {"GPIPM_PREFIX_PATH", "CMAKE_PREFIX_PATH"}) {
-    const char* value = std::getenv(variable);
-    if (value == nullptr) continue;
-    const std::string prefixes = value;
-    std::size_t begin = 0;
-    while (begin <= prefixes.size()) {
-      const std::size_t end = std::min(prefixes.find(':', begin), prefixes.size());
-      const std::string prefix = prefixes.substr(begin, end - begin);
-      begin = end + 1;
-      if (prefix.empty()) continue;
-      std::error_code error;
-      const fs::path share = fs::path(prefix) / "share" / package;
-      if (fs::is_directory(share, error)) return share.lexically_normal().string();
-    }
+  for (const std::string& prefix : component_search_prefixes()) {
+    std::error_code error;
+    const fs::path share = fs::path(prefix) / "share" / package;
+    if (fs::is_directory(share, error)) return share.lexically_normal().string();
   }
   return std::nullopt;
 }
@@ -146,7 +139,8 @@ class Substituter {
             "package '" + words[1] + "' not found for " + raw +
                 (context_.resolver ? std::string()
                                    : " (searched share/" + words[1] +
-                                         " under GPIPM_PREFIX_PATH and CMAKE_PREFIX_PATH)"),
+                                         " under the install prefixes of GPIPM_PREFIX_PATH, CMAKE_PREFIX_PATH and "
+                                         "COLCON_PREFIX_PATH)"),
             start);
       }
       return *share;

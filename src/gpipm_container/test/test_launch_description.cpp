@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
 
+#include "gpipm/component_loader.hpp"
 #include "gpipm/parameter_value.hpp"
 #include "gpipm_container/launch_description.hpp"
 #include "gpipm_container/substitution.hpp"
@@ -108,6 +110,24 @@ TEST(Substitution, DefaultResolverSearchesPrefixPaths) {
   EXPECT_EQ(find_package_share("pkg_c"), std::nullopt);
   unsetenv("GPIPM_PREFIX_PATH");
   setenv("CMAKE_PREFIX_PATH", old_cmake.c_str(), 1);
+}
+
+// One search: a package the container would load components from (here one only in an isolated colcon install) is
+// the package $(find-pkg-share) finds.
+TEST(Substitution, FindPkgShareSearchesWhereTheComponentLoaderSearches) {
+  TempDir dir;
+  dir.write("colcon_install/pkg_d/share/pkg_d/package.xml", "");
+  const char* old = std::getenv("COLCON_PREFIX_PATH");
+  const std::string old_colcon = old ? old : "";
+  setenv("COLCON_PREFIX_PATH", (dir.path() + "/colcon_install").c_str(), 1);
+  const auto loader = component_search_prefixes();
+  const std::string prefix = fs::weakly_canonical(dir.path() + "/colcon_install/pkg_d").string();
+  EXPECT_NE(std::find(loader.begin(), loader.end(), prefix), loader.end());
+  EXPECT_EQ(find_package_share("pkg_d"), prefix + "/share/pkg_d");
+  SubstitutionContext context;
+  EXPECT_EQ(substitute("$(find-pkg-share pkg_d)/x", context), prefix + "/share/pkg_d/x");
+  if (old) setenv("COLCON_PREFIX_PATH", old_colcon.c_str(), 1);
+  else unsetenv("COLCON_PREFIX_PATH");
 }
 
 // --- command-line args -----------------------------------------------------------------------

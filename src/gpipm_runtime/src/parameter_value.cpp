@@ -202,88 +202,84 @@ bool is_float_text(const std::string& s) {
   return i == s.size();
 }
 
-PlainScalar classify_plain(const std::string& s) {
-  PlainScalar r;
+// null, true/false in YAML 1.2's three spellings; false when `s` is neither.
+bool classify_null_or_bool(const std::string& s, PlainScalar& r) {
   if (s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL") {
     r.kind = PlainKind::Null;
-    return r;
+    return true;
   }
-  if (s == "true" || s == "True" || s == "TRUE") {
+  const bool is_true = s == "true" || s == "True" || s == "TRUE";
+  if (is_true || s == "false" || s == "False" || s == "FALSE") {
     r.kind = PlainKind::Bool;
-    r.bool_value = true;
-    return r;
+    r.bool_value = is_true;
+    return true;
   }
-  if (s == "false" || s == "False" || s == "FALSE") {
-    r.kind = PlainKind::Bool;
-    r.bool_value = false;
-    return r;
+  return false;
+}
+
+// Integers: decimal with optional sign, 0x hex, 0o octal. False when `s` is none.
+bool classify_integer(const std::string& s, PlainScalar& r) {
+  std::size_t start = 0;
+  bool negative = false;
+  if (s[0] == '+' || s[0] == '-') {
+    negative = s[0] == '-';
+    start = 1;
   }
-  // Integers: decimal with optional sign, 0x hex, 0o octal.
-  {
-    std::size_t start = 0;
-    bool negative = false;
-    if (s[0] == '+' || s[0] == '-') {
-      negative = s[0] == '-';
-      start = 1;
-    }
-    int base = 0;
-    std::size_t digits = start;
-    if (start == 0 && s.size() > 2 && s[0] == '0' && s[1] == 'x' && is_digits(s, 2, s.size(), 16)) {
-      base = 16;
-      digits = 2;
-    } else if (start == 0 && s.size() > 2 && s[0] == '0' && s[1] == 'o' &&
-               is_digits(s, 2, s.size(), 8)) {
-      base = 8;
-      digits = 2;
-    } else if (is_digits(s, start, s.size(), 10)) {
-      base = 10;
-    }
-    if (base != 0) {
-      r.kind = PlainKind::Integer;
-      // Parse the magnitude as unsigned so that INT64_MIN is representable.
-      std::uint64_t magnitude = 0;
-      const auto [ptr, ec] =
-          std::from_chars(s.data() + digits, s.data() + s.size(), magnitude, base);
-      (void)ptr;
-      const std::uint64_t limit = negative ? std::uint64_t{1} << 63 : (std::uint64_t{1} << 63) - 1;
-      if (ec != std::errc() || magnitude > limit) {
-        r.out_of_range = true;
-      } else if (negative) {
-        r.int_value = magnitude == (std::uint64_t{1} << 63)
-                          ? std::numeric_limits<std::int64_t>::min()
-                          : -static_cast<std::int64_t>(magnitude);
-      } else {
-        r.int_value = static_cast<std::int64_t>(magnitude);
-      }
-      return r;
-    }
+  int base = 0;
+  std::size_t digits = start;
+  if (start == 0 && s.size() > 2 && s[0] == '0' && s[1] == 'x' && is_digits(s, 2, s.size(), 16)) {
+    base = 16;
+    digits = 2;
+  } else if (start == 0 && s.size() > 2 && s[0] == '0' && s[1] == 'o' && is_digits(s, 2, s.size(), 8)) {
+    base = 8;
+    digits = 2;
+  } else if (is_digits(s, start, s.size(), 10)) {
+    base = 10;
   }
-  {
-    std::string t = s;
-    double sign = 1.0;
-    if (!t.empty() && (t[0] == '+' || t[0] == '-')) {
-      sign = t[0] == '-' ? -1.0 : 1.0;
-      t = t.substr(1);
-    }
-    if (t == ".inf" || t == ".Inf" || t == ".INF") {
-      r.kind = PlainKind::Double;
-      r.double_value = sign * std::numeric_limits<double>::infinity();
-      return r;
-    }
-    if (s == ".nan" || s == ".NaN" || s == ".NAN") {
-      r.kind = PlainKind::Double;
-      r.double_value = std::numeric_limits<double>::quiet_NaN();
-      return r;
-    }
+  if (base == 0) return false;
+  r.kind = PlainKind::Integer;
+  // Parse the magnitude as unsigned so that INT64_MIN is representable.
+  std::uint64_t magnitude = 0;
+  const auto [ptr, ec] = std::from_chars(s.data() + digits, s.data() + s.size(), magnitude, base);
+  (void)ptr;
+  const std::uint64_t limit = negative ? std::uint64_t{1} << 63 : (std::uint64_t{1} << 63) - 1;
+  if (ec != std::errc() || magnitude > limit) {
+    r.out_of_range = true;
+  } else if (negative) {
+    r.int_value = magnitude == (std::uint64_t{1} << 63) ? std::numeric_limits<std::int64_t>::min()
+                                                        : -static_cast<std::int64_t>(magnitude);
+  } else {
+    r.int_value = static_cast<std::int64_t>(magnitude);
   }
-  if (is_float_text(s)) {
+  return true;
+}
+
+// [-+].inf and .nan (unsigned), then the core schema's float text. False when `s` is no double.
+bool classify_double(const std::string& s, PlainScalar& r) {
+  const bool signed_text = s[0] == '+' || s[0] == '-';
+  const std::string t = signed_text ? s.substr(1) : s;
+  if (t == ".inf" || t == ".Inf" || t == ".INF") {
     r.kind = PlainKind::Double;
-    const std::size_t start = s[0] == '+' ? 1 : 0;
-    const auto [ptr, ec] = std::from_chars(s.data() + start, s.data() + s.size(), r.double_value);
-    (void)ptr;
-    if (ec == std::errc::result_out_of_range) r.out_of_range = true;
-    return r;
+    r.double_value = (s[0] == '-' ? -1.0 : 1.0) * std::numeric_limits<double>::infinity();
+    return true;
   }
+  if (s == ".nan" || s == ".NaN" || s == ".NAN") {
+    r.kind = PlainKind::Double;
+    r.double_value = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  if (!is_float_text(s)) return false;
+  r.kind = PlainKind::Double;
+  const std::size_t start = s[0] == '+' ? 1 : 0;
+  const auto [ptr, ec] = std::from_chars(s.data() + start, s.data() + s.size(), r.double_value);
+  (void)ptr;
+  if (ec == std::errc::result_out_of_range) r.out_of_range = true;
+  return true;
+}
+
+PlainScalar classify_plain(const std::string& s) {
+  PlainScalar r;
+  if (classify_null_or_bool(s, r) || classify_integer(s, r) || classify_double(s, r)) return r;
   r.kind = PlainKind::String;
   return r;
 }

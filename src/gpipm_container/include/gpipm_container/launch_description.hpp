@@ -88,24 +88,25 @@ struct RespawnPolicy {
   int max_retries = -1;
 };
 
-struct ContainerSpec {
+// What a container and a standalone node have in common: the process the launcher starts (a container is
+// required unless it says otherwise, a node is not).
+struct ProcessSpec {
   std::string pkg, exec, name, ns, host;
   std::vector<std::string> prefix;  // launch-prefix: what the process runs under (valgrind, heaptrack, gdb --args)
-  bool required = true;
+  bool required = false;
   RespawnPolicy respawn;
-  std::vector<ComposableNodeSpec> nodes;
   std::string source;
 };
 
-struct NodeSpec {
-  std::string pkg, exec, name, ns, host;
+struct ContainerSpec : ProcessSpec {
+  ContainerSpec() { required = true; }
+  std::vector<ComposableNodeSpec> nodes;
+};
+
+struct NodeSpec : ProcessSpec {
   std::vector<std::string> args;  // "args" split like a shell does (whitespace, '...', "...")
-  std::vector<std::string> prefix;  // launch-prefix, as for a container
-  bool required = false;
-  RespawnPolicy respawn;
   std::vector<ParamEntry> params;
   std::vector<Remap> remaps;
-  std::string source;
 };
 
 // One set_env action: the launcher sets it in its own environment before it starts anything, so every process

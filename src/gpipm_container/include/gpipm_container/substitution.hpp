@@ -16,7 +16,8 @@ namespace gpipm::launch {
 using PathResolver = std::function<std::optional<std::string>(const std::string& package)>;
 
 // The default resolver: the first "<prefix>/share/<package>" directory that exists, over the
-// ':'-separated prefixes of GPIPM_PREFIX_PATH, then of CMAKE_PREFIX_PATH.
+// prefixes the component loader searches (gpipm::component_search_prefixes: GPIPM_PREFIX_PATH,
+// CMAKE_PREFIX_PATH, COLCON_PREFIX_PATH and its packages, the running program's own prefix).
 std::optional<std::string> find_package_share(const std::string& package);
 
 class SubstitutionError : public std::runtime_error {
