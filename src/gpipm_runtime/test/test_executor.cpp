@@ -3,6 +3,7 @@
 
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
+#include <gpipm/testing/wait_until.hpp>
 #include <composition_interfaces/srv/list_nodes.hpp>
 #include <std_msgs/msg/string.hpp>
 
@@ -13,6 +14,7 @@ using namespace gpipm;
 using std_msgs::msg::String;
 using namespace std::chrono_literals;
 using composition_interfaces::srv::ListNodes;
+using gpipm::testing::wait_until;
 
 namespace {
 NodeOptions quiet() {
@@ -66,14 +68,13 @@ TEST(MultiThreadedExecutor, RunsCallbacksInParallelButEachSubscriptionInOrder) {
     s.data = std::to_string(i);
     pub->publish(s);
   }
-  for (int i = 0; i < 100; ++i) {
-    {
-      std::lock_guard<std::mutex> lock(m);
-      if (order.size() == 200) break;
-    }
-    std::this_thread::sleep_for(20ms);
-  }
-  std::this_thread::sleep_for(100ms);
+  wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(m);
+        return order.size() >= 200;
+      },
+      2s);
+  std::this_thread::sleep_for(100ms);  // a window for a duplicate to show up: there must be none
   ex.cancel();
   spinner.join();
   ASSERT_EQ(order.size(), 200u);
@@ -105,7 +106,7 @@ TEST(CallbackGate, DestroyingANodeWaitsForItsRunningCallback) {
     finished = true;
   });
   std::thread spinner([&] { ex.spin(); });
-  while (!in_callback) std::this_thread::sleep_for(1ms);
+  EXPECT_TRUE(wait_until([&] { return in_callback.load(); }, 5s)) << "the timer never fired";
   t.reset();
   n.reset();  // must block until the running callback finished
   EXPECT_TRUE(finished.load());
@@ -172,7 +173,7 @@ TEST(Timer, ResetWakesASleepingExecutor) {
   std::this_thread::sleep_for(100ms);  // the executor now waits with no deadline
   const auto start = std::chrono::steady_clock::now();
   t->reset();
-  while (ticks == 0 && std::chrono::steady_clock::now() - start < 2s) std::this_thread::sleep_for(1ms);
+  wait_until([&] { return ticks > 0; }, 2s);
   const auto late = std::chrono::steady_clock::now() - start;
   ex.cancel();
   spinner.join();
@@ -211,7 +212,7 @@ TEST(MultiThreadedExecutor, SlowCallbackDoesNotStarveOthersOnTwoThreads) {
     if (slow_running) ++fast_during_slow;
   });
   std::thread spinner([&] { ex.spin(); });
-  std::this_thread::sleep_for(700ms);
+  wait_until([&] { return fast_during_slow >= 20; }, 2s);
   ex.cancel();
   spinner.join();
   EXPECT_GE(fast_during_slow.load(), 20) << "the 10 ms timer barely ran while the slow one held a thread";
@@ -228,7 +229,7 @@ TEST(MultiThreadedExecutor, SpinReturnsOnlyAfterRunningCallbacksFinished) {
     finished = true;
   });
   std::thread spinner([&] { ex.spin(); });
-  while (!started) std::this_thread::sleep_for(1ms);
+  EXPECT_TRUE(wait_until([&] { return started.load(); }, 5s)) << "the timer never fired";
   ex.cancel();
   spinner.join();
   EXPECT_TRUE(finished.load()) << "spin() returned while a callback was still running";
@@ -249,7 +250,7 @@ TEST(CallbackGate, CallbackThrowingANonStdExceptionDoesNotWedgeTheNode) {
     n->stop_callbacks();
     closed = true;
   });
-  for (int i = 0; i < 200 && !closed; ++i) std::this_thread::sleep_for(5ms);
+  wait_until([&] { return closed.load(); }, 1s);
   EXPECT_TRUE(closed.load()) << "stop_callbacks() hung";
   if (!closed) closer.detach(); else closer.join();
 }
