@@ -32,6 +32,7 @@ add_library(gpipm_learning SHARED
   src/gp_classifier.cpp
   src/hyperparameter_search.cpp
   src/laplace_mode.cpp
+  src/laplace_mode_search.cpp
   src/latent_prediction.cpp
   src/lbfgs.cpp
   src/marginal_likelihood.cpp
@@ -117,6 +118,7 @@ if(BUILD_TESTING)
     test_optimisation
     test_sklearn_binary
     test_mode_search
+    test_laplace_mode_search
     test_classifier_update
   )
   foreach(name IN LISTS GPIPM_LEARNING_TESTS)

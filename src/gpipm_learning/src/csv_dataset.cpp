@@ -156,72 +156,77 @@ std::string describe_label_column(const std::vector<std::string>& names, std::si
   return names.empty() ? which : which + " ('" + names[column] + "')";
 }
 
-// Header or header-less layout: labels are values of one column, class names their distinct values.
-Dataset read_column_layout(const std::string& path, const std::vector<Line>& lines, bool has_header,
-                           const CsvDatasetOptions& options) {
-  const std::size_t width = lines.front().fields.size();
-  const bool no_labels = is_unlabelled(options);
-  if (width < (no_labels ? 1u : 2u))
-    throw FileFormatError(path + ":1: need at least one feature column and a label column");
-  std::size_t label_col = no_labels ? width : width - 1;  // width: none
-  std::size_t group_col = width;  // none
+// Where the labels and the groups are (width: none) and the header's names (empty without a header).
+struct ColumnLayout {
+  std::size_t label_col, group_col;
   std::vector<std::string> names;
-  if (has_header) {
-    names = lines.front().fields;
-    auto find = [&](const std::string& wanted) {
-      for (std::size_t c = 0; c < width; ++c)
-        if (lower(names[c]) == lower(wanted)) return c;
-      return width;
-    };
-    if (no_labels) {
-    } else if (!options.label_column.empty()) {
-      label_col = find(options.label_column);
-      if (label_col == width) throw FileFormatError(path + ":1: no label column named '" + options.label_column + "'");
-    } else {
-      for (const char* candidate : {"type", "label", "class", "target"}) {
-        const std::size_t c = find(candidate);
-        if (c != width) { label_col = c; break; }
-      }
-    }
-    if (!options.group_column.empty()) {
-      group_col = find(options.group_column);
-      if (group_col == width) throw FileFormatError(path + ":1: no group column named '" + options.group_column + "'");
-    } else {
-      for (const char* candidate : {"group", "instance"}) {
-        const std::size_t c = find(candidate);
-        if (c != width && c != label_col) { group_col = c; break; }
-      }
+};
+
+std::size_t column_named(const std::vector<std::string>& names, const std::string& wanted) {
+  for (std::size_t c = 0; c < names.size(); ++c)
+    if (lower(names[c]) == lower(wanted)) return c;
+  return names.size();
+}
+
+// The label column: the one named by --label-column, else the first named type, label, class or target, else the
+// last; the group column: the one named, else the first named group or instance that is not the labels.
+ColumnLayout find_columns(const std::string& path, const Line& head, bool has_header, bool no_labels,
+                          const CsvDatasetOptions& options) {
+  const std::size_t width = head.fields.size();
+  ColumnLayout layout{no_labels ? width : width - 1, width, {}};
+  if (!has_header) return layout;
+  layout.names = head.fields;
+  const auto find = [&](const std::string& wanted) { return column_named(layout.names, wanted); };
+  if (no_labels) {
+  } else if (!options.label_column.empty()) {
+    layout.label_col = find(options.label_column);
+    if (layout.label_col == width)
+      throw FileFormatError(path + ":1: no label column named '" + options.label_column + "'");
+  } else {
+    for (const char* candidate : {"type", "label", "class", "target"}) {
+      const std::size_t c = find(candidate);
+      if (c != width) { layout.label_col = c; break; }
     }
   }
-  const std::size_t first = has_header ? 1 : 0;
-  const std::size_t n = lines.size() - first;
-  std::vector<std::size_t> feature_cols;
-  for (std::size_t c = 0; c < width; ++c)
-    if (c != label_col && c != group_col) feature_cols.push_back(c);
+  if (!options.group_column.empty()) {
+    layout.group_col = find(options.group_column);
+    if (layout.group_col == width)
+      throw FileFormatError(path + ":1: no group column named '" + options.group_column + "'");
+  } else {
+    for (const char* candidate : {"group", "instance"}) {
+      const std::size_t c = find(candidate);
+      if (c != width && c != layout.label_col) { layout.group_col = c; break; }
+    }
+  }
+  return layout;
+}
 
-  Dataset data;
-  data.source = path;
-  if (has_header)
-    for (std::size_t c : feature_cols) data.feature_names.push_back(names[c]);
-  if (!no_labels) data.label_column = describe_label_column(names, label_col, width);
+// Features and groups of every data line into `data`, the labels as written into raw_labels; returns whether
+// every label is a finite number.
+bool read_rows(const std::string& path, const std::vector<Line>& lines, std::size_t first, const ColumnLayout& layout,
+               const std::vector<std::size_t>& feature_cols, bool no_labels, Dataset& data,
+               std::vector<std::string>& raw_labels) {
+  const std::size_t width = lines.front().fields.size(), n = lines.size() - first;
   data.features.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(feature_cols.size()));
-  std::vector<std::string> raw_labels(n);
+  raw_labels.assign(n, std::string());
   bool numeric_labels = true;
   for (std::size_t i = 0; i < n; ++i) {
     const Line& line = lines[first + i];
     check_width(path, line, width);
     for (std::size_t k = 0; k < feature_cols.size(); ++k)
       data.features(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = feature_value(path, line, feature_cols[k]);
-    if (group_col < width) data.groups.push_back(line.fields[group_col]);
+    if (layout.group_col < width) data.groups.push_back(line.fields[layout.group_col]);
     if (no_labels) continue;
-    raw_labels[i] = line.fields[label_col];
-    if (raw_labels[i].empty()) throw FileFormatError(at(path, line, label_col) + ": empty label");
+    raw_labels[i] = line.fields[layout.label_col];
+    if (raw_labels[i].empty()) throw FileFormatError(at(path, line, layout.label_col) + ": empty label");
     double v = 0.0;
     if (!parse_number(raw_labels[i], v) || !std::isfinite(v)) numeric_labels = false;
   }
-  if (n == 0) throw FileFormatError(path + ": no data lines");
-  if (no_labels) return data;
+  return numeric_labels;
+}
 
+// Class names: the distinct labels, in numeric order when all are numbers, else in order of appearance.
+void number_classes(const std::vector<std::string>& raw_labels, bool numeric_labels, Dataset& data) {
   std::map<std::string, int> index_of;
   if (numeric_labels) {
     std::vector<std::pair<double, std::string>> distinct;
@@ -242,8 +247,32 @@ Dataset read_column_layout(const std::string& path, const std::vector<Line>& lin
       data.class_names.push_back(s);
     }
   }
-  data.labels.reserve(n);
+  data.labels.reserve(raw_labels.size());
   for (const std::string& s : raw_labels) data.labels.push_back(index_of.at(s));
+}
+
+// Header or header-less layout: labels are values of one column, class names their distinct values.
+Dataset read_column_layout(const std::string& path, const std::vector<Line>& lines, bool has_header,
+                           const CsvDatasetOptions& options) {
+  const std::size_t width = lines.front().fields.size();
+  const bool no_labels = is_unlabelled(options);
+  if (width < (no_labels ? 1u : 2u))
+    throw FileFormatError(path + ":1: need at least one feature column and a label column");
+  const ColumnLayout layout = find_columns(path, lines.front(), has_header, no_labels, options);
+  std::vector<std::size_t> feature_cols;
+  for (std::size_t c = 0; c < width; ++c)
+    if (c != layout.label_col && c != layout.group_col) feature_cols.push_back(c);
+  Dataset data;
+  data.source = path;
+  if (has_header)
+    for (std::size_t c : feature_cols) data.feature_names.push_back(layout.names[c]);
+  if (!no_labels) data.label_column = describe_label_column(layout.names, layout.label_col, width);
+  const std::size_t first = has_header ? 1 : 0;
+  std::vector<std::string> raw_labels;
+  const bool numeric_labels = read_rows(path, lines, first, layout, feature_cols, no_labels, data, raw_labels);
+  if (lines.size() == first) throw FileFormatError(path + ": no data lines");
+  if (no_labels) return data;
+  number_classes(raw_labels, numeric_labels, data);
   return data;
 }
 

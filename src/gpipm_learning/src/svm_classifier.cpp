@@ -58,14 +58,8 @@ struct InnerFold {
   std::vector<int> test_labels;
 };
 
-}  // namespace
-
-void SvmClassifier::fit(const Dataset& train) { fit(train, SvmGridProgressCallback()); }
-
-void SvmClassifier::fit(const Dataset& train, const SvmGridProgressCallback& progress) {
-  const auto start = std::chrono::steady_clock::now();
-  trained_.reset();  // a failed fit must not leave the previous model in place
-  report_ = {};
+// At least two classes, each with examples.
+void check_training_set(const Dataset& train) {
   train.validate();
   if (train.num_classes() < 2) {
     throw DataError(source_of(train) + ": need at least two classes, got " + std::to_string(train.num_classes()));
@@ -77,70 +71,105 @@ void SvmClassifier::fit(const Dataset& train, const SvmGridProgressCallback& pro
                       ") has no training examples; remove it from the class names or add examples");
     }
   }
+}
+
+void check_search_options(const SvmOptions& options, const Dataset& train) {
+  check_grid(options.c_values, "C");
+  check_grid(options.gamma_values, "gamma");
+  if (options.inner_folds < 2) {
+    throw DataError("SvmClassifier: need at least 2 inner folds, got " + std::to_string(options.inner_folds));
+  }
+  if (std::min<int>(options.inner_folds, static_cast<int>(train.size())) < 2)
+    throw DataError(source_of(train) + ": too few examples (" + std::to_string(train.size()) + ") for a grid search");
+}
+
+// The rows of x (standardised features) and their labels.
+void take_rows(const Eigen::MatrixXd& x, const std::vector<int>& labels, const std::vector<std::size_t>& rows,
+               Eigen::MatrixXd& out_x, std::vector<int>& out_labels) {
+  out_x.resize(static_cast<Eigen::Index>(rows.size()), x.cols());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    out_x.row(static_cast<Eigen::Index>(r)) = x.row(static_cast<Eigen::Index>(rows[r]));
+    out_labels.push_back(labels[rows[r]]);
+  }
+}
+
+// Stratified inner folds of the training set (at most one per example).
+std::vector<InnerFold> inner_folds(const Eigen::MatrixXd& x, const Dataset& train, const SvmOptions& options) {
+  const int k = std::min<int>(options.inner_folds, static_cast<int>(train.size()));
+  std::vector<InnerFold> folds;
+  for (const std::vector<std::size_t>& test_rows : stratified_folds(train.labels, k, options.seed)) {
+    InnerFold f;
+    Eigen::MatrixXd train_x;
+    std::vector<int> train_labels;
+    take_rows(x, train.labels, complement_indices(train.size(), test_rows), train_x, train_labels);
+    f.train = std::make_unique<detail::LibsvmProblem>(train_x, train_labels);
+    take_rows(x, train.labels, test_rows, f.test_x, f.test_labels);
+    folds.push_back(std::move(f));
+  }
+  return folds;
+}
+
+// Test points of all folds predicted right by the models trained on the rest with parameters p.
+std::size_t correct_over_folds(const std::vector<InnerFold>& folds, const svm_parameter& p) {
+  std::vector<svm_node> nodes;
+  std::size_t correct = 0;
+  for (const InnerFold& f : folds) {
+    const detail::LibsvmModel m = detail::train_libsvm(*f.train, p, "SvmClassifier grid search");
+    for (Eigen::Index i = 0; i < f.test_x.rows(); ++i) {
+      detail::fill_nodes(f.test_x.row(i), nodes);
+      correct += static_cast<int>(svm_predict(m.get(), nodes.data())) == f.test_labels[static_cast<std::size_t>(i)];
+    }
+  }
+  return correct;
+}
+
+// C and gamma of the best inner-fold accuracy (strict: ties keep the earlier grid point); every grid point's score
+// goes into the report.
+void search_grid(const Eigen::MatrixXd& x, const Dataset& train, const SvmOptions& options,
+                 const SvmGridProgressCallback& progress, SvmFitReport& report, double& best_c, double& best_gamma) {
+  check_search_options(options, train);
+  const std::vector<InnerFold> folds = inner_folds(x, train, options);
+  const std::size_t grid_size = options.c_values.size() * options.gamma_values.size();
+  double best_accuracy = -1.0;
+  for (double c : options.c_values) {
+    for (double gamma : options.gamma_values) {
+      const svm_parameter p = detail::rbf_parameters(c, gamma, false, options.tolerance, options.cache_mb);
+      const double accuracy =
+          static_cast<double>(correct_over_folds(folds, p)) / static_cast<double>(train.size());
+      report.grid.push_back({c, gamma, accuracy});
+      if (progress) progress(report.grid.back(), report.grid.size(), grid_size);
+      if (accuracy > best_accuracy) {
+        best_accuracy = accuracy;
+        best_c = c;
+        best_gamma = gamma;
+      }
+    }
+  }
+  report.inner_accuracy = best_accuracy;
+}
+
+}  // namespace
+
+void SvmClassifier::fit(const Dataset& train) { fit(train, SvmGridProgressCallback()); }
+
+void SvmClassifier::fit(const Dataset& train, const SvmGridProgressCallback& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  trained_.reset();  // a failed fit must not leave the previous model in place
+  report_ = {};
+  check_training_set(train);
   Standardizer standardizer =
       options_.standardize
           ? Standardizer::fit(train.features)
           : Standardizer(Eigen::VectorXd::Zero(train.dimension()), Eigen::VectorXd::Ones(train.dimension()));
   const Eigen::MatrixXd x = standardizer.transform(train.features);
-
   double best_c = options_.c;
   double best_gamma = options_.gamma > 0.0 ? options_.gamma : 1.0 / train.dimension();
   if (options_.search) {
-    check_grid(options_.c_values, "C");
-    check_grid(options_.gamma_values, "gamma");
-    if (options_.inner_folds < 2) {
-      throw DataError("SvmClassifier: need at least 2 inner folds, got " + std::to_string(options_.inner_folds));
-    }
-    const int k = std::min<int>(options_.inner_folds, static_cast<int>(train.size()));
-    if (k < 2) throw DataError(source_of(train) + ": too few examples (" + std::to_string(train.size()) + ") for a grid search");
-    std::vector<InnerFold> folds;
-    for (const std::vector<std::size_t>& test_rows : stratified_folds(train.labels, k, options_.seed)) {
-      const std::vector<std::size_t> train_rows = complement_indices(train.size(), test_rows);
-      InnerFold f;
-      Eigen::MatrixXd train_x(static_cast<Eigen::Index>(train_rows.size()), x.cols());
-      std::vector<int> train_labels;
-      for (std::size_t r = 0; r < train_rows.size(); ++r) {
-        train_x.row(static_cast<Eigen::Index>(r)) = x.row(static_cast<Eigen::Index>(train_rows[r]));
-        train_labels.push_back(train.labels[train_rows[r]]);
-      }
-      f.train = std::make_unique<detail::LibsvmProblem>(train_x, train_labels);
-      f.test_x.resize(static_cast<Eigen::Index>(test_rows.size()), x.cols());
-      for (std::size_t r = 0; r < test_rows.size(); ++r) {
-        f.test_x.row(static_cast<Eigen::Index>(r)) = x.row(static_cast<Eigen::Index>(test_rows[r]));
-        f.test_labels.push_back(train.labels[test_rows[r]]);
-      }
-      folds.push_back(std::move(f));
-    }
-    std::vector<svm_node> nodes;
-    const std::size_t grid_size = options_.c_values.size() * options_.gamma_values.size();
-    double best_accuracy = -1.0;
-    for (double c : options_.c_values) {
-      for (double gamma : options_.gamma_values) {
-        const svm_parameter p = detail::rbf_parameters(c, gamma, false, options_.tolerance, options_.cache_mb);
-        std::size_t correct = 0;
-        for (const InnerFold& f : folds) {
-          const detail::LibsvmModel m = detail::train_libsvm(*f.train, p, "SvmClassifier grid search");
-          for (Eigen::Index i = 0; i < f.test_x.rows(); ++i) {
-            detail::fill_nodes(f.test_x.row(i), nodes);
-            correct += static_cast<int>(svm_predict(m.get(), nodes.data())) == f.test_labels[static_cast<std::size_t>(i)];
-          }
-        }
-        const double accuracy = static_cast<double>(correct) / static_cast<double>(train.size());
-        report_.grid.push_back({c, gamma, accuracy});
-        if (progress) progress(report_.grid.back(), report_.grid.size(), grid_size);
-        if (accuracy > best_accuracy) {  // strict: ties keep the earlier grid point
-          best_accuracy = accuracy;
-          best_c = c;
-          best_gamma = gamma;
-        }
-      }
-    }
-    report_.inner_accuracy = best_accuracy;
+    search_grid(x, train, options_, progress, report_, best_c, best_gamma);
   } else if (!std::isfinite(best_c) || best_c <= 0.0 || !std::isfinite(best_gamma)) {
     throw DataError("SvmClassifier: C = " + std::to_string(best_c) + " and gamma = " + std::to_string(best_gamma) +
                     " must be positive numbers");
   }
-
   auto trained = std::make_unique<Trained>(std::move(standardizer));
   trained->problem.emplace(x, train.labels);
   // libsvm's Platt scaling splits the data with rand(); seeding it makes the probabilities reproducible.
