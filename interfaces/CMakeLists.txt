@@ -31,7 +31,8 @@ function(gpipm_snake_case name out)
 endfunction()
 
 # The IDL front end: libidl's tree as gpipm_interfaces::model messages (also used by gpipm_bag for foreign schemas).
-add_library(gpipm_idl_model SHARED src/idl_walk.c src/idl_model.cpp src/type_model.cpp)
+add_library(gpipm_idl_model SHARED src/idl_walk.c src/idl_walk_text.c src/idl_capture.c src/idl_model.cpp
+                                   src/type_model.cpp)
 set_target_properties(gpipm_idl_model PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(gpipm_idl_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

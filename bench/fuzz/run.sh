@@ -32,8 +32,10 @@ sources[handeye_yaml]="gpipm_calibration/src/handeye_dataset.cpp gpipm_calibrati
   gpipm_calibration/src/nearest_name.cpp gpipm_calibration/src/pose_conversions.cpp
   gpipm_calibration/src/corner_refinement.cpp"
 libs[handeye_yaml]="-lyaml-cpp $(pkg-config --libs opencv4)"
-sources[cdr_decoder]="gpipm_bag/src/export/cdr_decoder.cpp gpipm_bag/src/export/omgidl_schema.cpp"
-libs[cdr_decoder]=""
+sources[cdr_decoder]="gpipm_bag/src/export/cdr_decoder.cpp gpipm_bag/src/export/omgidl_schema.cpp
+  gpipm_bag/src/export/message_schema.cpp"
+# the IDL front end (libidl through gpipm_interfaces's walk), linked as built
+libs[cdr_decoder]="-L$root/install/gpipm_interfaces/lib -Wl,-rpath,$root/install/gpipm_interfaces/lib -lgpipm_idl_model"
 all_targets="pcd_check parameter_file component_parameters launch_file csv_dataset handeye_yaml cdr_decoder"
 
 includes() {

@@ -4,7 +4,7 @@
 #include <set>
 #include <string>
 
-#include "idl_walk.h"
+#include "gpipm_interfaces/idl_walk.h"
 
 namespace gpipm_interfaces::model {
 namespace {
@@ -26,24 +26,33 @@ bool ros_name(const std::string& scope, std::string name, std::string& package, 
   return true;
 }
 
+// What has no ROS 2 form is refused here, not in the walk: gpipm_bag's schema model reads it from foreign schemas.
+const char* const kNoEnums = "enums are not supported; use integer constants in a <Struct>_Constants module";
+const char* const kKeyless = "keys are not supported: ROS 2 messages are keyless";
+
 class Builder {
  public:
   gpipm_idl_callbacks_t callbacks() {
     gpipm_idl_callbacks_t cb{};
     cb.context = this;
-    cb.on_struct = [](void* c, const char* where, const char* file, const char* scope, const char* name) {
-      return static_cast<Builder*>(c)->on_struct(where, file, scope, name);
+    cb.on_struct = [](void* c, const gpipm_idl_where_t* where, const char* file, const char* scope, const char* name,
+                      const gpipm_idl_struct_info_t* info) {
+      return static_cast<Builder*>(c)->on_struct(where->text, file, scope, name, *info);
     };
-    cb.on_field = [](void* c, const char* where, const char* name, const gpipm_idl_type_t* type, int container,
-                     uint32_t size, const char* def) {
-      return static_cast<Builder*>(c)->on_field(where, name, *type, container, size, def);
+    cb.on_member = [](void* c, const gpipm_idl_where_t* where, const char* name, const gpipm_idl_type_t* type,
+                      const gpipm_idl_member_info_t* info) {
+      return static_cast<Builder*>(c)->on_member(where->text, name, *type, *info);
     };
-    cb.on_constant = [](void* c, const char* where, const char* scope, const char* module, const char* name,
-                        const gpipm_idl_type_t* type, const char* literal) {
-      return static_cast<Builder*>(c)->on_constant(where, scope, module, name, *type, literal);
+    cb.on_enum = [](void* c, const gpipm_idl_where_t* where, const char*, const char*, uint32_t) {
+      return static_cast<Builder*>(c)->refuse(where->text, kNoEnums);
     };
-    cb.on_error = [](void* c, const char* where, const char* message) {
-      static_cast<Builder*>(c)->error_ = std::string(where) + ": error: " + message;
+    cb.on_enumerator = [](void*, const gpipm_idl_where_t*, const char*, uint32_t) { return 0; };
+    cb.on_constant = [](void* c, const gpipm_idl_where_t* where, const char* scope, const char* module,
+                        const char* name, const gpipm_idl_type_t* type, const char* literal) {
+      return static_cast<Builder*>(c)->on_constant(where->text, scope, module, name, *type, literal);
+    };
+    cb.on_error = [](void* c, const gpipm_idl_where_t* where, const char* message) {
+      static_cast<Builder*>(c)->refuse(where->text, message);
     };
     return cb;
   }
@@ -67,13 +76,19 @@ class Builder {
   }
 
  private:
-  int on_struct(const char* where, const char* file, const char* scope, const char* name) {
+  int refuse(const std::string& where, const std::string& message) {
+    if (error_.empty()) error_ = where + ": error: " + message;
+    return 1;
+  }
+
+  int on_struct(const char* where, const char* file, const char* scope, const char* name,
+                const gpipm_idl_struct_info_t& info) {
+    if (info.base_name) return refuse(where, "struct inheritance has no ROS 2 form");
+    if (info.has_keylist) return refuse(where, kKeyless);
     Message m;
-    if (!ros_name(scope, name, m.package, m.kind, m.name)) {
-      error_ = std::string(where) + ": error: struct '" + name + "' must be inside two modules, package and kind " +
-               "(module pkg { module msg { struct " + name + " {...}; }; };), not '" + scope + "'";
-      return 1;
-    }
+    if (!ros_name(scope, name, m.package, m.kind, m.name))
+      return refuse(where, std::string("struct '") + name + "' must be inside two modules, package and kind " +
+                               "(module pkg { module msg { struct " + name + " {...}; }; };), not '" + scope + "'");
     m.source = file;
     // Relative to the IDL root: "sensor_msgs/msg/PointCloud2.idl".
     const std::string marker = "/" + m.package + "/" + m.kind + "/";
@@ -85,29 +100,41 @@ class Builder {
     return 0;
   }
 
+  // A single (not array, not sequence) type.
   bool to_ref(const char* where, const gpipm_idl_type_t& t, TypeRef& out) {
+    if (t.kind == GPIPM_IDL_ENUM) return !refuse(where, kNoEnums);
+    if (t.kind == GPIPM_IDL_SEQUENCE) return !refuse(where, "a sequence of sequences has no ROS 2 form; wrap the inner one in a struct");
+    if (t.kind == GPIPM_IDL_ARRAY) return !refuse(where, "multi-dimensional arrays (or arrays in a sequence) have no ROS 2 form");
     out.kind = static_cast<Primitive>(t.kind);
-    out.string_bound = t.string_bound;
+    out.string_bound = t.bound;
     if (out.kind != Primitive::Struct) return true;
     std::string package, kind, name;
-    if (!ros_name(t.struct_scope, t.struct_name, package, kind, name)) {
-      error_ = std::string(where) + ": error: uses struct '" + t.struct_name + "' outside module pkg::msg";
-      return false;
-    }
+    if (!ros_name(t.scope, t.name, package, kind, name))
+      return !refuse(where, std::string("uses struct '") + t.name + "' outside module pkg::msg");
     out.struct_name = package + "::" + kind + "::" + name;
     return true;
   }
 
-  int on_field(const char* where, const char* name, const gpipm_idl_type_t& type, int container, uint32_t size,
-               const char* def) {
+  int on_member(const char* where, const char* name, const gpipm_idl_type_t& type,
+                const gpipm_idl_member_info_t& info) {
+    if (info.key) return refuse(where, kKeyless);
+    if (info.optional) return refuse(where, "@optional members have no ROS 2 form");
     Field f;
     f.name = name;
     f.where = where;
-    if (!to_ref(where, type, f.type)) return 1;
-    f.container = container == GPIPM_IDL_ARRAY ? Container::Array
-                  : container == GPIPM_IDL_SEQUENCE ? Container::Sequence : Container::None;
-    f.size = size;
-    if (def) f.default_value = def;
+    const gpipm_idl_type_t* single = &type;
+    if (type.kind == GPIPM_IDL_ARRAY || type.kind == GPIPM_IDL_SEQUENCE) {
+      if (type.kind == GPIPM_IDL_ARRAY && type.element->kind == GPIPM_IDL_SEQUENCE)
+        return refuse(where, "an array of sequences has no ROS 2 form");
+      f.container = type.kind == GPIPM_IDL_ARRAY ? Container::Array : Container::Sequence;
+      f.size = type.bound;
+      single = type.element;
+    }
+    if (!to_ref(where, *single, f.type)) return 1;
+    if (info.default_literal) {
+      if (f.container != Container::None) return refuse(where, "@default on an array or sequence is not supported");
+      f.default_value = info.default_literal;
+    }
     messages_.back().fields.push_back(std::move(f));
     return 0;
   }
@@ -116,17 +143,13 @@ class Builder {
                   const gpipm_idl_type_t& type, const char* literal) {
     const std::string mod = module;
     const std::string suffix = "_Constants";
-    if (mod.size() <= suffix.size() || mod.compare(mod.size() - suffix.size(), suffix.size(), suffix) != 0) {
-      error_ = std::string(where) + ": error: constants belong in a module named <Struct>_Constants beside the struct";
-      return 1;
-    }
+    if (mod.size() <= suffix.size() || mod.compare(mod.size() - suffix.size(), suffix.size(), suffix) != 0)
+      return refuse(where, "constants belong in a module named <Struct>_Constants beside the struct");
     Constant c;
     c.name = name;
     if (!to_ref(where, type, c.type)) return 1;
-    if (c.type.kind == Primitive::Struct || c.type.kind == Primitive::WString) {
-      error_ = std::string(where) + ": error: constants must be of a primitive type or string";
-      return 1;
-    }
+    if (c.type.kind == Primitive::Struct || c.type.kind == Primitive::WString)
+      return refuse(where, "constants must be of a primitive type or string");
     c.value = literal;
     // scope is "pkg::msg::X_Constants"; the struct is "pkg::msg::X"
     std::string s = scope;
@@ -171,9 +194,7 @@ std::vector<Message> messages_from_idl(const idl_pstate* pstate) {
 std::vector<Message> messages_from_idl_text(const std::string& text, const std::string& what) {
   Builder b;
   const gpipm_idl_callbacks_t cb = b.callbacks();
-  const int rc = gpipm_idl_walk_text(text.c_str(), &cb);
-  if (rc < 0) throw IdlModelError(what + ": the IDL does not parse");
-  if (rc != 0 || !b.error().empty()) throw IdlModelError(what + ": " + b.error());
+  if (gpipm_idl_walk_text(text.c_str(), &cb) != 0 || !b.error().empty()) throw IdlModelError(what + ": " + b.error());
   auto out = b.finish();
   if (!b.error().empty()) throw IdlModelError(what + ": " + b.error());
   return out;

@@ -1,8 +1,9 @@
 #ifndef GPIPM_INTERFACES__IDL_MODEL_HPP_
 #define GPIPM_INTERFACES__IDL_MODEL_HPP_
 
-// The IDL front end: the structs of a tree that Cyclone's libidl parsed (idlc hands one to its generator plugins;
-// idl_parse_string makes one from a schema text) as type_model.hpp messages.
+// The code generator's view of the IDL front end: the structs of a tree that Cyclone's libidl parsed (idlc hands one
+// to its generator plugins; idl_parse_string makes one from a schema text) as type_model.hpp messages. The walk
+// (idl_walk.h) reports all of IDL that gpipm_bag reads from foreign schemas; the refusals below are made here.
 //
 // Accepted: structs inside exactly two modules (`module sensor_msgs { module msg { struct X {...}; }; };`, the
 // layout rosidl gives ROS 2 IDL) or inside four with a `dds_` module and a trailing underscore

@@ -9,9 +9,13 @@ target_sources(gpipm_bag PRIVATE
   ${_bag_export_root}/src/export/json_text.cpp
   ${_bag_export_root}/src/export/media_files.cpp
   ${_bag_export_root}/src/export/message_export.cpp
+  ${_bag_export_root}/src/export/message_schema.cpp
   ${_bag_export_root}/src/export/omgidl_schema.cpp
   ${_bag_export_root}/src/export/ros2msg_schema.cpp
 )
+
+# omgidl schemas are read by the IDL front end of gpipm_interfaces (libidl; no DDS).
+target_link_libraries(gpipm_bag PRIVATE gpipm_interfaces::gpipm_idl_model)
 
 # Exported camera images are written by gpipm_viz's one PNG writer (OpenCV).
 find_package(gpipm_viz REQUIRED)

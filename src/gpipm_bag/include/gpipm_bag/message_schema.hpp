@@ -1,7 +1,8 @@
 #pragma once
 
 // The type model of an MCAP schema, which the CDR decoder reads messages with. Two front ends fill it:
-//  - `omgidl` (the IDL of a type, its dependencies first): modules, structs (ordered members, single inheritance),
+//  - `omgidl` (the IDL of a type, its dependencies first), read by Cyclone's libidl through gpipm_interfaces's IDL
+//    walk (idl_walk.h, the code generator's front end): modules, structs (ordered members, single inheritance),
 //    enums, typedefs and integer constants; member types are primitives, strings, named structs or enums,
 //    sequences (bounded or not) and fixed arrays (any number of dimensions). Unions, wide characters, fixed-point
 //    and `any` are rejected with a SchemaError.
@@ -106,7 +107,7 @@ struct EnumDef {
 
 class MessageSchema {
  public:
-  // Parses the whole text; throws SchemaError naming line:column and the offending token.
+  // Parses the whole text; throws SchemaError naming line:column (libidl's) and the token there.
   static MessageSchema from_omgidl(std::string_view text);
   // Parses a ros2msg schema whose record is named `root_name` ("pkg/msg/Name"); its structs are named
   // "pkg::msg::Name". Throws SchemaError naming the line.
@@ -127,7 +128,7 @@ class MessageSchema {
 
  private:
   MessageSchema();
-  friend class OmgIdlParser;
+  friend class OmgIdlBuilder;
   friend class Ros2MsgParser;
 
   // For the front ends: a node owned by the schema, and a primitive one.
