@@ -15,7 +15,9 @@ add_library(gpipm_container SHARED
   src/component_loading.cpp
   src/component_manager.cpp
   src/host_placement.cpp
+  src/launch_actions.cpp
   src/launch_description.cpp
+  src/launch_fields.cpp
   src/launch_plan_check.cpp
   src/launch_plan_print.cpp
   src/launch_processes.cpp
