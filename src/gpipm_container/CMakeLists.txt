@@ -8,6 +8,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(gpipm_runtime REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 
 # The container logic and the launcher, as a library the `gpipm` command and tests link.
 add_library(gpipm_container SHARED
@@ -41,7 +42,7 @@ endforeach()
 
 # Writes a component's declaration file (component_parameters/<Class>.yaml) from what its constructor declares.
 add_executable(describe_component src/describe_component.cpp)
-target_link_libraries(describe_component PRIVATE gpipm_container)
+target_link_libraries(describe_component PRIVATE gpipm_container CLI11::CLI11)
 install(TARGETS describe_component DESTINATION lib/gpipm_container)
 
 install(TARGETS gpipm_container EXPORT gpipm_containerTargets LIBRARY DESTINATION lib)
@@ -65,4 +66,7 @@ if(BUILD_TESTING)
     gpipm_add_gtest(${name} ${t} LIBS gpipm_container yaml-cpp ENV "GPIPM_TEST_DATA=${data}")
     target_compile_definitions(${name} PRIVATE GPIPM_TEST_DATA_DIR="${data}")
   endforeach()
+  target_compile_definitions(test_describe_component PRIVATE
+    GPIPM_DESCRIBE_COMPONENT="$<TARGET_FILE:describe_component>")
+  add_dependencies(test_describe_component describe_component)
 endif()

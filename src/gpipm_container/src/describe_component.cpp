@@ -7,45 +7,57 @@
 #include <gpipm/component_parameters.hpp>
 #include <gpipm/context.hpp>
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace {
 
-int describe(int argc, char** argv) {
-  std::string class_name, output;
-  gpipm::NodeOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto assign = arg.find(":=");
-    if (arg == "-o" && i + 1 < argc) {
-      output = argv[++i];
-    } else if (assign != std::string::npos) {
-      options.parameter(arg.substr(0, assign), gpipm::parse_parameter_value(arg.substr(assign + 2)));
-    } else if (class_name.empty()) {
-      class_name = arg;
-    } else {
-      std::cerr << "describe_component: unexpected argument '" << arg << "'\n";
-      return 2;
-    }
-  }
-  const auto colon = class_name.find("::");
-  if (colon == std::string::npos) {
-    std::cerr << "usage: describe_component PKG::CLASS [NAME:=VALUE ...] [-o FILE]\n";
-    return 2;
-  }
-  const gpipm::ComponentInfo info = gpipm::find_component(class_name.substr(0, colon), class_name);
-  options.context = gpipm::Context::default_context();
-  options.start_parameter_services = false;
-  options.publish_logs = false;
-  gpipm::ComponentLibrary library(info.library_path);
-  auto node = library.create(class_name, options);
+constexpr const char* kUsage =
+    "usage: describe_component PKG::CLASS [NAME:=VALUE ...] [-o FILE]\n"
+    "Constructs the component once with the parameters given and writes the parameters it declares (its\n"
+    "component_parameters/<Class>.yaml) to FILE, or to stdout.\n";
 
+struct Options {
+  std::string class_name, output;
+  gpipm::NodeOptions node;
+};
+
+// Throws CLI::ParseError naming the argument for a usage error; nullopt after --help.
+std::optional<Options> parse_options(int argc, char** argv) {
+  CLI::App app("describe_component");
+  app.set_help_flag();
+  bool help = false;
+  Options o;
+  std::vector<std::string> assignments;
+  app.add_flag("-h,--help", help);
+  app.add_option("class", o.class_name);
+  app.add_option("parameters", assignments);
+  app.add_option("-o,--output", o.output);
+  app.parse(argc, argv);
+  if (help) return std::nullopt;
+  if (o.class_name.find("::") == std::string::npos)
+    throw CLI::ValidationError("PKG::CLASS", "'" + o.class_name + "' is not of the form PKG::CLASS");
+  for (const std::string& a : assignments) {
+    const auto assign = a.find(":=");
+    if (assign == std::string::npos) throw CLI::ExtrasError({a});
+    o.node.parameter(a.substr(0, assign), gpipm::parse_parameter_value(a.substr(assign + 2)));
+  }
+  return o;
+}
+
+// What the constructed component declared; a parameter given here has no default to show.
+gpipm::ComponentParameters declared_parameters(gpipm::Node& node, const std::string& class_name,
+                                               const gpipm::NodeOptions& options) {
   gpipm::ComponentParameters declared;
   declared.class_name = class_name;
-  declared.node_name = node->get_name();
-  for (const gpipm::ParameterDescriptor& d : node->parameters().list()) {
+  declared.node_name = node.get_name();
+  for (const gpipm::ParameterDescriptor& d : node.parameters().list()) {
     gpipm::DeclaredParameter p;
     p.name = d.name;
     p.type = d.type;
@@ -53,19 +65,29 @@ int describe(int argc, char** argv) {
     p.read_only = d.read_only;
     const bool given = std::any_of(options.parameter_overrides.begin(), options.parameter_overrides.end(),
                                    [&](const gpipm::ParameterOverride& o) { return o.name == d.name; });
-    if (!given) p.default_value = node->parameters().get(d.name);
+    if (!given) p.default_value = node.parameters().get(d.name);
     declared.parameters.push_back(std::move(p));
   }
+  return declared;
+}
+
+int describe(Options o) {
+  const gpipm::ComponentInfo info = gpipm::find_component(o.class_name.substr(0, o.class_name.find("::")), o.class_name);
+  o.node.context = gpipm::Context::default_context();
+  o.node.start_parameter_services = false;
+  o.node.publish_logs = false;
+  gpipm::ComponentLibrary library(info.library_path);
+  auto node = library.create(o.class_name, o.node);
+  const std::string text = gpipm::to_yaml(declared_parameters(*node, o.class_name, o.node));
   node.reset();
-  const std::string text = gpipm::to_yaml(declared);
-  if (output.empty()) {
+  if (o.output.empty()) {
     std::cout << text;
     return 0;
   }
-  std::ofstream out(output);
+  std::ofstream out(o.output);
   out << text;
   if (!out.flush()) {
-    std::cerr << "describe_component: cannot write " << output << "\n";
+    std::cerr << "describe_component: cannot write " << o.output << "\n";
     return 1;
   }
   return 0;
@@ -74,8 +96,22 @@ int describe(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::optional<Options> options;
   try {
-    return describe(argc, argv);
+    options = parse_options(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "describe_component: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {  // a NAME:=VALUE whose value does not parse
+    std::cerr << "describe_component: " << e.what() << "\n";
+    return 2;
+  }
+  if (!options) {
+    std::cout << kUsage;
+    return 0;
+  }
+  try {
+    return describe(std::move(*options));
   } catch (const std::exception& e) {
     std::cerr << "describe_component: " << e.what() << "\n";
     return 1;
