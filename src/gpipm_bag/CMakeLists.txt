@@ -68,8 +68,9 @@ gpipm_register_component(gpipm_bag_components "gpipm_bag::BagRecorder")
 install(TARGETS gpipm_bag_components LIBRARY DESTINATION lib)
 
 # `gpipm bag record|play|export|info|recover` (lib/gpipm_bag/gpipm-bag, found by the gpipm command).
-add_executable(gpipm-bag src/cli/bag_main.cpp src/cli/record_command.cpp src/cli/play_command.cpp)
-target_link_libraries(gpipm-bag PRIVATE gpipm_bag_dds)
+add_executable(gpipm-bag src/cli/bag_main.cpp src/cli/info_json.cpp src/cli/record_command.cpp src/cli/play_command.cpp)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+target_link_libraries(gpipm-bag PRIVATE gpipm_bag_dds nlohmann_json::nlohmann_json)
 install(TARGETS gpipm-bag DESTINATION lib/gpipm_bag)
 # The independent peers (npm: @mcap/core, Foxglove's ROS 2 message libraries) and the scripts that drive them, for
 # the interoperability tests of this package and of gpipm_system_tests; `./run test` runs `npm ci` here.
@@ -99,12 +100,12 @@ if(BUILD_TESTING)
   # Real rosbag2 recordings (../shared/data/ros2; GPIPM_DATA overrides the folder) through info and export.
   get_filename_component(GPIPM_BAG_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
   add_executable(test_rosbag2_recordings test/test_rosbag2_recordings.cpp)
-  target_link_libraries(test_rosbag2_recordings PRIVATE gpipm_bag GTest::gtest_main)
+  target_link_libraries(test_rosbag2_recordings PRIVATE gpipm_bag nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(test_rosbag2_recordings PRIVATE GPIPM_BAG_COMMAND="$<TARGET_FILE:gpipm-bag>"
                              GPIPM_BAG_DEFAULT_DATA="${GPIPM_BAG_DEFAULT_DATA}")
   gtest_discover_tests(test_rosbag2_recordings DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
   add_executable(test_bag_command test/test_bag_command.cpp)
-  target_link_libraries(test_bag_command PRIVATE gpipm_bag GTest::gtest_main)
+  target_link_libraries(test_bag_command PRIVATE gpipm_bag nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(test_bag_command PRIVATE GPIPM_BAG_COMMAND="$<TARGET_FILE:gpipm-bag>")
   gtest_discover_tests(test_bag_command DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 

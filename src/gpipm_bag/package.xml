@@ -14,6 +14,8 @@
   <depend>libzstd-dev</depend>
   <depend>liblz4-dev</depend>
   <depend>zlib</depend>
+  <depend>nlohmann-json3-dev</depend>
+  <depend>libfmt-dev</depend>
   <test_depend>libpcl-dev</test_depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>

@@ -17,6 +17,11 @@ target_sources(gpipm_bag PRIVATE
 # omgidl schemas are read by the IDL front end of gpipm_interfaces (libidl; no DDS).
 target_link_libraries(gpipm_bag PRIVATE gpipm_interfaces::gpipm_idl_model)
 
+# JSON is written with nlohmann-json.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(fmt REQUIRED)
+target_link_libraries(gpipm_bag PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+
 # Exported camera images are written by gpipm_viz's one PNG writer (OpenCV).
 find_package(gpipm_viz REQUIRED)
 target_link_libraries(gpipm_bag PRIVATE gpipm_viz::gpipm_viz)
@@ -51,6 +56,7 @@ if(BUILD_TESTING)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
   endforeach()
   target_sources(test_bag_export PRIVATE ${_bag_export_root}/src/cli/export_command.cpp)
+  target_link_libraries(test_bag_export PRIVATE nlohmann_json::nlohmann_json)
   if(PCL_FOUND)
     target_include_directories(test_bag_export SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
     target_link_libraries(test_bag_export PRIVATE ${PCL_LIBRARIES})

@@ -4,6 +4,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -53,10 +55,20 @@ TEST(BagCommand, InfoPrintsTopicsCountsRatesAndMetadata) {
   EXPECT_NE(r.output.find("launch: bringup/demo.launch.yaml"), std::string::npos) << r.output;
   r = run("info " + path + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("\"topic\": \"/big\", \"type\": \"std_msgs/msg/String\", \"encoding\": \"cdr\", "
-                          "\"messages\": 10"),
-            std::string::npos)
-      << r.output;
+  nlohmann::json info;
+  ASSERT_NO_THROW(info = nlohmann::json::parse(r.output)) << r.output;
+  EXPECT_EQ(info.at("path"), path);
+  EXPECT_GT(info.at("compression").at("zstd").get<int>(), 0) << r.output;
+  bool big = false;
+  for (const nlohmann::json& t : info.at("topics"))
+    if (t.at("topic") == "/big") {
+      big = true;
+      EXPECT_EQ(t.at("type"), "std_msgs/msg/String");
+      EXPECT_EQ(t.at("encoding"), "cdr");
+      EXPECT_EQ(t.at("messages"), 10);
+    }
+  EXPECT_TRUE(big) << r.output;
+  EXPECT_EQ(info.at("metadata").at(0).at("entries").at("launch"), "bringup/demo.launch.yaml") << r.output;
   std::remove(path.c_str());
 }
 

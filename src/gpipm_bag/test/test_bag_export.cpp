@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -121,7 +123,7 @@ TEST(BagExport, HandMadeTopicToCsvAndJsonl) {
   // Log-time order; RFC 4180 quoting; NaN spelled so pandas reads it.
   EXPECT_EQ(read_file(csv),
             "log_time,publish_time,label,value,list,ok\r\n"
-            "1000,999,plain,1.5,\"[3, -4]\",true\r\n"
+            "1000,999,plain,1.5,\"[3,-4]\",true\r\n"
             "2000,1999,\"with \"\"quotes\"\", commas\nand a newline\",nan,[],false\r\n");
 
   const std::string jsonl = (dir.path() / "rows.jsonl").string();
@@ -402,11 +404,11 @@ print("ok")
   const CommandResult full = run_export(
       {bag_, "--topic", "/camera/points", "--format", "jsonl", "-o", out, "--no-media", "--full-bytes"});
   ASSERT_EQ(full.exit_code, 0) << full.err;
-  const std::string first_line = read_file(out).substr(0, read_file(out).find('\n'));
-  std::string expected_start = "\"data\": [";
-  for (int k = 0; k < 4; ++k) expected_start += std::to_string(clouds_[0].data[k]) + ",";
-  EXPECT_NE(first_line.find(expected_start), std::string::npos);
-  EXPECT_EQ(first_line.find("\"file\""), std::string::npos);
+  const nlohmann::json first = nlohmann::json::parse(read_file(out).substr(0, read_file(out).find('\n')));
+  const nlohmann::json& data = first.at("message").at("data");
+  ASSERT_EQ(data.size(), clouds_[0].data.size());
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(data.at(k), clouds_[0].data[k]) << k;
+  EXPECT_FALSE(first.contains("file"));
 }
 
 TEST_F(ExportOfRealMessages, ImagesGoToPngFilesNextToTheOutput) {

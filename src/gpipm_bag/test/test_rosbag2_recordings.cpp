@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -33,6 +35,14 @@ std::string slurp(const fs::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A JSONL file, each line parsed (a line that is not JSON throws, failing the test).
+std::vector<nlohmann::json> jsonl(const fs::path& p) {
+  std::vector<nlohmann::json> rows;
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);) rows.push_back(nlohmann::json::parse(line));
+  return rows;
 }
 
 struct TempDir {
@@ -68,9 +78,12 @@ TEST(Rosbag2Recordings, TalkerExportIsWhatWasRecorded) {
   const fs::path out = dir.path / "topic.jsonl";
   auto r = bag("export '" + talker + "' --topic /topic --format jsonl -o '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string text = slurp(out);
-  for (int i = 0; i < 10; ++i)
-    EXPECT_NE(text.find("\"data\": \"Hello, world! " + std::to_string(i) + "\""), std::string::npos) << text;
+  const std::vector<nlohmann::json> rows = jsonl(out);
+  ASSERT_GE(rows.size(), 10u) << slurp(out);
+  for (std::size_t i = 0; i < 10; ++i) {
+    EXPECT_EQ(rows[i].at("topic"), "/topic");
+    EXPECT_EQ(rows[i].at("message").at("data"), "Hello, world! " + std::to_string(i));
+  }
   // Every topic at once, the one without messages included; the log lines are minimal_publisher's.
   r = bag("export '" + talker + "' --all --format csv -o '" + dir.path.string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -90,10 +103,12 @@ TEST(Rosbag2Recordings, ACaptureOfARealCameraExportsItsCloud) {
                      out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("1 PCD files"), std::string::npos) << r.output;
-  const std::string text = slurp(out);
-  EXPECT_NE(text.find("\"frame_id\": \"camera_rgb_optical_frame\""), std::string::npos) << text.substr(0, 400);
-  EXPECT_NE(text.find("\"width\": 640"), std::string::npos);
-  EXPECT_NE(text.find("\"point_step\": 32"), std::string::npos);
+  const std::vector<nlohmann::json> rows = jsonl(out);
+  ASSERT_FALSE(rows.empty());
+  const nlohmann::json& cloud = rows[0].at("message");
+  EXPECT_EQ(cloud.at("header").at("frame_id"), "camera_rgb_optical_frame");
+  EXPECT_EQ(cloud.at("width"), 640);
+  EXPECT_EQ(cloud.at("point_step"), 32);
 }
 
 // A schema that cannot be decoded is an error naming the channel; the other channels are still exported.
@@ -118,5 +133,7 @@ TEST(Rosbag2Recordings, AnUndecodableChannelIsNamedAndTheOthersStillExport) {
   EXPECT_NE(r.output.find("not exported: /broken: schema 'pkg/msg/Broken'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("uses type Nope"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("exported 1 of 2 topics"), std::string::npos) << r.output;
-  EXPECT_NE(slurp(dir.path / "good.jsonl").find("\"data\": \"hello\""), std::string::npos);
+  const std::vector<nlohmann::json> good = jsonl(dir.path / "good.jsonl");
+  ASSERT_EQ(good.size(), 3u);
+  for (const nlohmann::json& row : good) EXPECT_EQ(row.at("message").at("data"), "hello");
 }

@@ -13,6 +13,7 @@
 
 #include "command_args.hpp"
 #include "export_command.hpp"
+#include "info_json.hpp"
 #include "gpipm_bag/compression.hpp"
 #include "gpipm_bag/mcap_error.hpp"
 #include "gpipm_bag/mcap_reader.hpp"
@@ -34,22 +35,13 @@ const char* kUsage =
 
 using gpipm::bag::cli::UsageError;
 
-// JSON string literal (the topics and types are ours, but metadata values may hold anything).
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const unsigned char c : s) {
-    if (c == '"' || c == '\\') out += '\\', out += static_cast<char>(c);
-    else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else out += static_cast<char>(c);
-  }
-  return out + "\"";
-}
-
 int info(const std::string& path, bool json) {
   const McapReader reader(path);
+  if (json) {
+    std::cout << gpipm::bag::cli::info_json(reader, path).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+              << "\n";
+    return 0;
+  }
   const Statistics& st = reader.statistics();
   const double duration = st.message_count ? (st.message_end_time - st.message_start_time) * 1e-9 : 0.0;
   const auto schema_name = [&](uint16_t id) {
@@ -62,50 +54,6 @@ int info(const std::string& path, bool json) {
   };
   std::map<std::string, uint64_t> compressions;
   for (const ChunkIndex& c : reader.chunk_indexes()) compressions[c.compression.empty() ? "none" : c.compression]++;
-  if (json) {
-    std::printf("{\"path\": %s, \"size\": %llu, \"profile\": %s, \"library\": %s, \"messages\": %llu, "
-                "\"start_ns\": %llu, \"end_ns\": %llu, \"duration_s\": %.9f, \"chunks\": %u, \"compression\": {",
-                quoted(path).c_str(), static_cast<unsigned long long>(reader.file_size()),
-                quoted(reader.header().profile).c_str(), quoted(reader.header().library).c_str(),
-                static_cast<unsigned long long>(st.message_count), static_cast<unsigned long long>(st.message_start_time),
-                static_cast<unsigned long long>(st.message_end_time), duration, st.chunk_count);
-    bool first = true;
-    for (const auto& [name, n] : compressions) {
-      std::printf("%s%s: %llu", first ? "" : ", ", quoted(name).c_str(), static_cast<unsigned long long>(n));
-      first = false;
-    }
-    std::printf("}, \"topics\": [");
-    first = true;
-    for (const auto& [id, ch] : reader.channels()) {
-      const uint64_t n = count_of(id);
-      std::printf("%s{\"topic\": %s, \"type\": %s, \"encoding\": %s, \"messages\": %llu, \"rate_hz\": %.3f}",
-                  first ? "" : ", ", quoted(ch.topic).c_str(), quoted(schema_name(ch.schema_id)).c_str(),
-                  quoted(ch.message_encoding).c_str(), static_cast<unsigned long long>(n),
-                  duration > 0 ? static_cast<double>(n) / duration : 0.0);
-      first = false;
-    }
-    std::printf("], \"metadata\": [");
-    first = true;
-    for (const Metadata& m : reader.read_metadata()) {
-      std::printf("%s{\"name\": %s, \"entries\": {", first ? "" : ", ", quoted(m.name).c_str());
-      bool first_entry = true;
-      for (const auto& [k, v] : m.metadata) {
-        std::printf("%s%s: %s", first_entry ? "" : ", ", quoted(k).c_str(), quoted(v).c_str());
-        first_entry = false;
-      }
-      std::printf("}}");
-      first = false;
-    }
-    std::printf("], \"attachments\": [");
-    first = true;
-    for (const AttachmentIndex& a : reader.attachment_indexes()) {
-      std::printf("%s{\"name\": %s, \"media_type\": %s, \"bytes\": %llu}", first ? "" : ", ", quoted(a.name).c_str(),
-                  quoted(a.media_type).c_str(), static_cast<unsigned long long>(a.data_size));
-      first = false;
-    }
-    std::printf("]}\n");
-    return 0;
-  }
   std::printf("file:        %s\nsize:        %.1f MB\nprofile:     %s (written by %s)\n", path.c_str(),
               static_cast<double>(reader.file_size()) / 1e6, reader.header().profile.c_str(),
               reader.header().library.c_str());

@@ -1,15 +1,19 @@
 #pragma once
 
-// JSON text of decoded CDR values, for the JSONL export and the sequence cells of the CSV export.
+// JSON of decoded CDR values (nlohmann-json), for the JSONL export and the sequence cells of the CSV export.
+
+#include <nlohmann/json.hpp>
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <string_view>
 
 #include "gpipm_bag/cdr_decoder.hpp"
 
 namespace gpipm::bag::detail {
+
+// Objects keep their members in the order written: a message's fields in the schema's order.
+using Json = nlohmann::ordered_json;
 
 struct JsonOptions {
   // Byte blocks longer than this become {"bytes": n, "fnv1a": "<16 hex digits>"} unless full_bytes.
@@ -20,11 +24,10 @@ struct JsonOptions {
 // 64-bit FNV-1a of the bytes.
 std::uint64_t fnv1a64(const std::uint8_t* data, std::size_t size);
 
-// Appends `text` as a JSON string literal; control characters are escaped and bytes that are not
-// valid UTF-8 become U+FFFD, so the output is always valid JSON.
-void append_json_string(std::string& out, std::string_view text);
-// Shortest text that reads back to the same value; NaN and infinities become null.
-void append_json_number(std::string& out, double value, bool is_float32);
-void append_json(std::string& out, const DecodedValue& value, const JsonOptions& options);
+// Shortest text that reads back to the same value (a float32 as a float32); for finite values.
+std::string shortest_number_text(double value, bool is_float32);
+Json to_json(const DecodedValue& value, const JsonOptions& options);
+// One line of JSON; bytes that are not valid UTF-8 become U+FFFD, so the output is always valid JSON.
+std::string json_line(const Json& json);
 
 }  // namespace gpipm::bag::detail

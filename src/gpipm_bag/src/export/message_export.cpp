@@ -56,9 +56,7 @@ void append_csv_cell(std::string& row, const std::string& cell) {
 std::string csv_number(double value, bool is_float32) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  std::string s;
-  detail::append_json_number(s, value, is_float32);
-  return s;
+  return detail::shortest_number_text(value, is_float32);
 }
 
 // Cells in the order csv_columns() names them: structures are walked, everything else is one cell.
@@ -80,7 +78,7 @@ void flatten_cells(const DecodedValue& value, std::string& row, const detail::Js
       case DecodedValue::Kind::enumerator:
         cell = v.text.empty() ? std::to_string(v.signed_integer) : std::string(v.text);
         break;
-      default: detail::append_json(cell, v, json); break;
+      default: cell = detail::json_line(detail::to_json(v, json)); break;
     }
     append_csv_cell(row, cell);
   }
@@ -224,16 +222,10 @@ ExportSummary export_topic(const McapReader& reader, const ExportOptions& option
         }
         line.clear();
         if (options.format == ExportFormat::jsonl) {
-          line += "{\"log_time\": " + std::to_string(m.log_time) + ", \"publish_time\": " +
-                  std::to_string(m.publish_time) + ", \"topic\": ";
-          detail::append_json_string(line, options.topic);
-          line += ", \"message\": ";
-          detail::append_json(line, value, json);
-          if (!media_file.empty()) {
-            line += ", \"file\": ";
-            detail::append_json_string(line, media_file);
-          }
-          line += "}\n";
+          detail::Json row = {{"log_time", m.log_time}, {"publish_time", m.publish_time}, {"topic", options.topic},
+                              {"message", detail::to_json(value, json)}};
+          if (!media_file.empty()) row["file"] = media_file;
+          line = detail::json_line(row) + "\n";
         } else {
           line += std::to_string(m.log_time) + "," + std::to_string(m.publish_time);
           flatten_cells(value, line, json, 0);
