@@ -221,6 +221,14 @@ class SortingCoordinator : public gpipm::Node {
     trigger_->publish(std::move(t));
   }
 
+  // What the policy is offered of a scene state: the tracks on the table (not refused twice), what the report
+  // keeps of each, and every track by id.
+  struct TableView {
+    std::vector<so::TrackView> tracks;
+    std::vector<msg::ClassHypothesis> hypotheses;
+    std::map<uint32_t, const msg::ObjectTrack*> by_id;
+  };
+
   void on_state(const msg::SceneState& s) {
     if (phase_ != Phase::observing) return;
     const gpipm::Time stamp = gpipm::Time::from_sec_nanosec(s.header.stamp.sec, s.header.stamp.nanosec);
@@ -231,11 +239,21 @@ class SortingCoordinator : public gpipm::Node {
       return;  // a view from before this cycle's trigger
     }
     const auto observed = Clock::now();
-    std::vector<so::TrackView> tracks;
-    std::vector<msg::ClassHypothesis> hypotheses;
-    std::map<uint32_t, const msg::ObjectTrack*> by_id;
+    TableView view = table_view(s);
+    if (!open_set_checked_ && !class_names_.empty()) adopt_open_set();
+    for (uint32_t id : s.unexpected_changes)
+      get_logger().warn("cycle %d: track %u changed without an action", cycle_, id);
+    const so::Decision d = policy_->choose(view.tracks, static_cast<int>(class_names_.size()));
+    start_report(s, view, observed);
+    if (d.kind == so::Decision::Kind::none) return on_empty_view();
+    empty_views_ = 0;
+    send_action(make_action(s, d, *view.by_id.at(d.track_id)), d, view.tracks.size(), observed);
+  }
+
+  TableView table_view(const msg::SceneState& s) {
+    TableView view;
     for (const auto& t : s.tracks) {
-      by_id[t.track_id] = &t;
+      view.by_id[t.track_id] = &t;
       const bool on_table = t.status == msg::ObjectTrack::STATUS_PRESENT ||
                             t.status == msg::ObjectTrack::STATUS_INVESTIGATING ||
                             t.status == msg::ObjectTrack::STATUS_MOVED;
@@ -253,33 +271,37 @@ class SortingCoordinator : public gpipm::Node {
       h.confidence = v.confidence();
       if (v.label() >= 0 && static_cast<std::size_t>(v.label()) < t.class_names.size())
         h.label = t.class_names[static_cast<std::size_t>(v.label())];
-      hypotheses.push_back(std::move(h));
-      tracks.push_back(std::move(v));
+      view.hypotheses.push_back(std::move(h));
+      view.tracks.push_back(std::move(v));
     }
-    if (!open_set_checked_ && !class_names_.empty()) adopt_open_set();
-    for (uint32_t id : s.unexpected_changes)
-      get_logger().warn("cycle %d: track %u changed without an action", cycle_, id);
-    const so::Decision d = policy_->choose(tracks, static_cast<int>(class_names_.size()));
+    return view;
+  }
+
+  void start_report(const msg::SceneState& s, TableView& view, Clock::time_point observed) {
     report_msg_ = msg::CycleReport{};
     report_msg_.header = s.header;
     report_msg_.cycle = static_cast<uint32_t>(cycle_);
-    report_msg_.object_count = static_cast<uint32_t>(tracks.size());
+    report_msg_.object_count = static_cast<uint32_t>(view.tracks.size());
     report_msg_.policy = policy_->name();
-    report_msg_.hypotheses = std::move(hypotheses);
+    report_msg_.hypotheses = std::move(view.hypotheses);
     msg::StageTiming wait;
     wait.stage = "observation";
     wait.milliseconds = std::chrono::duration<double, std::milli>(observed - phase_started_).count();
     report_msg_.timings = {wait};
-    if (d.kind == so::Decision::Kind::none) {
-      if (follow_) return;
-      if (++empty_views_ >= 2) {
-        if (round_ < rounds_) return next_round();
-        return finish("the table is empty after " + std::to_string(cycle_) + " cycles" +
-                      (rounds_ > 1 ? " (" + std::to_string(rounds_) + " rounds)" : ""));
-      }
-      return observe();  // look once more before concluding
+  }
+
+  // Nothing to act on: look once more before concluding that the table (or this round) is done.
+  void on_empty_view() {
+    if (follow_) return;
+    if (++empty_views_ >= 2) {
+      if (round_ < rounds_) return next_round();
+      return finish("the table is empty after " + std::to_string(cycle_) + " cycles" +
+                    (rounds_ > 1 ? " (" + std::to_string(rounds_) + " rounds)" : ""));
     }
-    empty_views_ = 0;
+    observe();
+  }
+
+  msg::SortingAction make_action(const msg::SceneState& s, const so::Decision& d, const msg::ObjectTrack& track) {
     msg::SortingAction a;
     a.header = s.header;
     a.action_id = ++action_id_;
@@ -287,12 +309,15 @@ class SortingCoordinator : public gpipm::Node {
     a.kind = d.kind == so::Decision::Kind::sort ? msg::SortingAction::SORT : msg::SortingAction::ISOLATE;
     a.track_id = d.track_id;
     if (d.kind == so::Decision::Kind::sort) a.bin = class_names_.at(static_cast<std::size_t>(d.bin));
-    const msg::ObjectTrack* track = by_id.at(d.track_id);
-    a.target.x = track->position.x;
-    a.target.y = track->position.y;
-    a.target.z = track->position.z;
+    a.target.x = track.position.x;
+    a.target.y = track.position.y;
+    a.target.z = track.position.z;
+    return a;
+  }
+
+  void send_action(msg::SortingAction a, const so::Decision& d, std::size_t objects, Clock::time_point observed) {
     if (d.kind == so::Decision::Kind::isolate) ++investigations_[d.track_id];
-    get_logger().info("cycle %d: %zu objects; %s track %u%s (%s)", cycle_, tracks.size(),
+    get_logger().info("cycle %d: %zu objects; %s track %u%s (%s)", cycle_, objects,
                       d.kind == so::Decision::Kind::sort ? "sort" : "isolate", d.track_id,
                       d.kind == so::Decision::Kind::sort ? (" into " + a.bin).c_str() : "", d.reason.c_str());
     msg::StageTiming decide;
