@@ -66,9 +66,10 @@ install(TARGETS gpipm_sim_components LIBRARY DESTINATION lib)
 
 # `gpipm sim render|dataset` (lib/gpipm_sim/gpipm-sim): the dataset runs the perception library on rendered views.
 find_package(gpipm_perception REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 add_executable(gpipm-sim src/cli/sim_main.cpp)
 target_link_libraries(gpipm-sim PRIVATE gpipm_sim gpipm_perception::gpipm_perception
-  gpipm_perception::gpipm_perception_parameters)
+  gpipm_perception::gpipm_perception_parameters CLI11::CLI11)
 install(TARGETS gpipm-sim DESTINATION lib/gpipm_sim)
 
 if(BUILD_TESTING)

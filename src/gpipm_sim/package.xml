@@ -12,6 +12,7 @@
   <depend>gpipm_perception</depend>
   <depend>yaml-cpp</depend>
   <depend>gpipm_viz</depend>
+  <depend>libcli11-dev</depend>
   <test_depend>gtest</test_depend>
   <!-- optional: the segmentation test on rendered worlds is built only when these are found -->
   <test_depend>libpcl-dev</test_depend>

@@ -13,9 +13,11 @@
 #include <filesystem>
 
 #include <gpipm/command_line.hpp>
+#include <gpipm/command_options.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -61,8 +63,6 @@ const char* kDatasetUsage =
     "  Output folders (of -o, --save-codebook, --png-dir) are created when missing, before any work.\n";
 const std::string kUsage = std::string(kRenderUsage) + kDatasetUsage;
 
-using gpipm::command_line::number;
-using gpipm::command_line::split_list;
 using gpipm::command_line::UsageError;
 
 struct Options {
@@ -78,31 +78,27 @@ Options parse(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError("no verb given");
   Options o;
   o.verb = args[0];
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "-o" || a == "--output") o.output = value();
-    else if (a == "--seed") o.seed = static_cast<uint64_t>(number(a, value()));
-    else if (a == "--objects") o.objects = static_cast<int>(number(a, value()));
-    else if (a == "--categories") o.categories = split_list(value());
-    else if (a == "--world") o.world_file = value();
-    else if (a == "--instances") o.instances = static_cast<int>(number(a, value()));
-    else if (a == "--azimuths") o.azimuths = static_cast<int>(number(a, value()));
-    else if (a == "--poses") o.poses = static_cast<int>(number(a, value()));
-    else if (a == "--elevations") {
-      o.elevations.clear();
-      for (const auto& e : split_list(value())) o.elevations.push_back(number(a, e));
-    } else if (a == "--params") o.params = value();
-    else if (a == "--codebook") o.codebook = value();
-    else if (a == "--save-codebook") o.save_codebook = value();
-    else if (a == "--words") o.words = static_cast<int>(number(a, value()));
-    else if (a == "--png-dir") o.png_dir = value();
-    else if (a == "--no-noise") o.noise = false;
-    else throw UsageError("unknown option " + a);
-  }
+  CLI::App app;
+  app.set_help_flag();
+  const CLI::Validator whole = gpipm::command_line::whole_number(0);
+  app.add_option("-o,--output", o.output);
+  app.add_option("--seed", o.seed)->check(whole);
+  app.add_option("--objects", o.objects)->check(whole);
+  app.add_option("--categories", o.categories)->delimiter(',')->allow_extra_args(false);
+  app.add_option("--world", o.world_file);
+  app.add_option("--instances", o.instances)->check(whole);
+  app.add_option("--azimuths", o.azimuths)->check(whole);
+  app.add_option("--poses", o.poses)->check(whole);
+  app.add_option("--elevations", o.elevations)->delimiter(',')->allow_extra_args(false);
+  app.add_option("--params", o.params);
+  app.add_option("--codebook", o.codebook);
+  app.add_option("--save-codebook", o.save_codebook);
+  app.add_option("--words", o.words)->check(whole);
+  app.add_option("--png-dir", o.png_dir);
+  bool no_noise = false;
+  app.add_flag("--no-noise", no_noise);
+  gpipm::command_line::parse_options(app, std::vector<std::string>(args.begin() + 1, args.end()));
+  o.noise = !no_noise;
   if (o.objects < 1 || o.objects > 30) throw UsageError("--objects must be in [1, 30]");
   if (o.instances < 1 || o.azimuths < 1 || o.poses < 1 || o.elevations.empty())
     throw UsageError("--instances, --poses, --azimuths and --elevations need at least one each");
@@ -165,103 +161,136 @@ struct View {
   Eigen::MatrixXf fpfh;
 };
 
+// The segment with the most pixels of the instance (id 1 in the ground truth); none when no segment has any.
+std::optional<std::size_t> instance_segment(const gp::TableSegmentation& s, const RgbdFrame& frame) {
+  std::size_t best = 0, best_hits = 0;
+  for (std::size_t j = 0; j < s.objects.size(); ++j) {
+    std::size_t hits = 0;
+    for (int idx : s.objects[j].indices) hits += frame.object_id[static_cast<std::size_t>(idx)] == 1;
+    if (hits > best_hits) best_hits = hits, best = j;
+  }
+  return best_hits ? std::optional<std::size_t>(best) : std::nullopt;
+}
+
+// Views done of the total, on standard error at most once a second (one line, rewritten on a terminal).
+class Progress {
+ public:
+  explicit Progress(std::size_t total) : total_(total) {}
+  void fewer(std::size_t views) { total_ -= views; }
+  void view_done(const std::string& group, std::size_t missed) {
+    ++done_;
+    if (Clock::now() - last_ <= std::chrono::seconds(1) && done_ != total_) return;
+    const double secs = std::chrono::duration<double>(Clock::now() - start_).count();
+    std::fprintf(stderr, "%s[dataset] %zu / %zu views (%s), %zu without the object, %.0f s, ~%.0f s left%s",
+                 tty_ ? "\r" : "", done_, total_, group.c_str(), missed, secs,
+                 secs / static_cast<double>(done_) * static_cast<double>(total_ - done_), tty_ ? "" : "\n");
+    last_ = Clock::now();
+  }
+  ~Progress() {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::size_t total_, done_ = 0;
+  const Clock::time_point start_ = Clock::now();
+  Clock::time_point last_ = start_;
+  const bool tty_ = isatty(2) != 0;
+};
+
+// The turntable capture: every view of every pose of every instance, segmented; the instance's FPFH rows.
+struct Capture {
+  const Options& o;
+  const gp::TableSegmenter segmenter;
+  const gp::DescriptionParameters dp;
+  const gp::FpfhFeatures features;
+  std::vector<View> views;
+  std::size_t missed = 0;
+
+  // One pose of one instance from every elevation and azimuth; a view where the instance is not found is
+  // counted and left out, as a real capture's failed view would be.
+  void pose(const World& world, uint64_t seed, const std::string& label, const std::string& group, std::size_t pose,
+            Progress& progress) {
+    RgbdCamera camera;
+    camera.noise().enabled = o.noise;
+    camera.reseed(seed);
+    for (double elevation : o.elevations)
+      for (int k = 0; k < o.azimuths; ++k) {
+        camera.set_pose(default_camera_pose(world.table, 0.9, elevation, 360.0 * k / o.azimuths));
+        const RgbdFrame frame = camera.render(world);
+        const auto cloud = to_pcl_cloud(frame.cloud);
+        const gp::TableSegmentation s = segmenter.segment(cloud);
+        const std::optional<std::size_t> best = instance_segment(s, frame);
+        if (!best) ++missed;
+        else {
+          const pcl::PointCloud<pcl::PointXYZRGBA> points(cloud, s.objects[*best].indices);
+          views.push_back({label, group, gp::object_fpfh(points, dp.voxel_size, features)});
+          if (!o.png_dir.empty() && k == 0)
+            write_frame_png(frame, (std::filesystem::path(o.png_dir) / (group + "_p" + std::to_string(pose) + "_e" +
+                                    std::to_string(static_cast<int>(elevation)) + ".png")).string());
+        }
+        progress.view_done(group, missed);
+      }
+  }
+
+  void all(const std::vector<std::string>& categories) {
+    const std::size_t per_pose = o.elevations.size() * static_cast<std::size_t>(o.azimuths);
+    Progress progress(categories.size() * o.instances * o.poses * per_pose);  // less where a pose is missing
+    for (std::size_t c = 0; c < categories.size(); ++c)
+      for (int i = 0; i < o.instances; ++i) {
+        const uint64_t seed = o.seed * 1000003 + c * 1009 + static_cast<uint64_t>(i);
+        const std::string group = categories[c] + "_" + std::to_string(i);
+        const std::vector<World> posed = instance_alone(categories[c], seed, o.poses);
+        progress.fewer((static_cast<std::size_t>(o.poses) - posed.size()) * per_pose);
+        for (std::size_t p = 0; p < posed.size(); ++p) pose(posed[p], seed, categories[c], group, p, progress);
+      }
+  }
+};
+
+// --codebook, else k-means on a sample of at most 100 000 FPFH rows of all views (reservoir sampling), saved to
+// --save-codebook when given.
+gp::Codebook codebook_for(const Options& o, const std::vector<View>& views) {
+  if (!o.codebook.empty()) return gp::Codebook::load(o.codebook);
+  Eigen::Index rows = 0;
+  for (const View& v : views) rows += v.fpfh.rows();
+  const Eigen::Index keep = std::min<Eigen::Index>(rows, 100000);
+  Eigen::MatrixXf sample(keep, gp::kFpfhBins);
+  std::mt19937_64 rng(o.seed);
+  Eigen::Index at = 0, seen = 0;
+  for (const View& v : views)
+    for (Eigen::Index r = 0; r < v.fpfh.rows(); ++r, ++seen) {
+      if (at < keep) sample.row(at++) = v.fpfh.row(r);
+      else {
+        const auto j = std::uniform_int_distribution<Eigen::Index>(0, seen)(rng);
+        if (j < keep) sample.row(j) = v.fpfh.row(r);
+      }
+    }
+  gp::Codebook codebook = gp::Codebook::learn(sample, o.words, o.seed, [](int iteration, double inertia) {
+    std::fprintf(stderr, "  k-means iteration %3d: inertia %.6g\n", iteration, inertia);
+  });
+  if (!o.save_codebook.empty()) codebook.save(o.save_codebook);
+  return codebook;
+}
+
 int dataset(const Options& o) {
   if (o.output.empty()) throw UsageError("dataset needs -o DESCRIPTORS.csv");
   gpipm::command_line::prepare_output_file("-o", o.output);
   if (!o.save_codebook.empty()) gpipm::command_line::prepare_output_file("--save-codebook", o.save_codebook);
   if (!o.png_dir.empty()) gpipm::command_line::prepare_output_dir("--png-dir", o.png_dir);
-  const auto sp = gp::parameters_from_file(o.params, "/table_segmenter", gp::declare_table_segmenter_parameters);
   const auto dp = gp::parameters_from_file(o.params, "/object_describer", gp::declare_description_parameters);
-  const gp::TableSegmenter segmenter(sp);
-  const gp::FpfhFeatures features(dp.fpfh);
+  Capture capture{o, gp::TableSegmenter(gp::parameters_from_file(o.params, "/table_segmenter",
+                                                                  gp::declare_table_segmenter_parameters)),
+                  dp, gp::FpfhFeatures(dp.fpfh), {}, 0};
   const std::vector<std::string> categories = o.categories.empty() ? model_categories() : o.categories;
-  const std::size_t per_pose = o.elevations.size() * static_cast<std::size_t>(o.azimuths);
-  std::size_t total = categories.size() * o.instances * o.poses * per_pose;  // less where an instance has fewer poses
-  std::vector<View> views;
-  std::size_t done = 0, missed = 0;
-  const auto start = Clock::now();
-  auto last_report = start;
-  const bool tty = isatty(2);
-  for (std::size_t c = 0; c < categories.size(); ++c) {
-    for (int i = 0; i < o.instances; ++i) {
-      const uint64_t seed = o.seed * 1000003 + c * 1009 + static_cast<uint64_t>(i);
-      const std::string group = categories[c] + "_" + std::to_string(i);
-      const std::vector<World> posed = instance_alone(categories[c], seed, o.poses);
-      total -= (static_cast<std::size_t>(o.poses) - posed.size()) * per_pose;
-      for (std::size_t pose = 0; pose < posed.size(); ++pose) {
-      const World& world = posed[pose];
-      RgbdCamera camera;
-      camera.noise().enabled = o.noise;
-      camera.reseed(seed);
-      for (double elevation : o.elevations) {
-        for (int k = 0; k < o.azimuths; ++k) {
-          camera.set_pose(default_camera_pose(world.table, 0.9, elevation, 360.0 * k / o.azimuths));
-          const RgbdFrame frame = camera.render(world);
-          const auto cloud = to_pcl_cloud(frame.cloud);
-          const gp::TableSegmentation s = segmenter.segment(cloud);
-          // The segment with the most pixels of the instance (ground truth); a view where none is found is
-          // counted and left out, as a real capture's failed view would be.
-          std::size_t best = 0, best_hits = 0;
-          for (std::size_t j = 0; j < s.objects.size(); ++j) {
-            std::size_t hits = 0;
-            for (int idx : s.objects[j].indices) hits += frame.object_id[static_cast<std::size_t>(idx)] == 1;
-            if (hits > best_hits) best_hits = hits, best = j;
-          }
-          if (best_hits == 0) {
-            ++missed;
-          } else {
-            const pcl::PointCloud<pcl::PointXYZRGBA> points(cloud, s.objects[best].indices);
-            views.push_back({categories[c], group, gp::object_fpfh(points, dp.voxel_size, features)});
-            if (!o.png_dir.empty() && k == 0)
-              write_frame_png(frame, (std::filesystem::path(o.png_dir) /
-                                      (group + "_p" + std::to_string(pose) + "_e" +
-                                       std::to_string(static_cast<int>(elevation)) + ".png")).string());
-          }
-          ++done;
-          if (Clock::now() - last_report > std::chrono::seconds(1) || done == total) {
-            const double secs = std::chrono::duration<double>(Clock::now() - start).count();
-            std::fprintf(stderr, "%s[dataset] %zu / %zu views (%s), %zu without the object, %.0f s, ~%.0f s left%s",
-                         tty ? "\r" : "", done, total, group.c_str(), missed, secs,
-                         secs / static_cast<double>(done) * static_cast<double>(total - done), tty ? "" : "\n");
-            last_report = Clock::now();
-          }
-        }
-      }
-      }
-    }
-  }
-  if (tty) std::fprintf(stderr, "\n");
-  if (views.empty()) throw std::runtime_error("no view produced a segmented object: check the perception parameters");
-  gp::Codebook codebook;
-  if (!o.codebook.empty()) {
-    codebook = gp::Codebook::load(o.codebook);
-  } else {
-    // k-means on a sample of at most 100 000 FPFH rows from all views (the codebook's inputs, not its outputs).
-    Eigen::Index rows = 0;
-    for (const View& v : views) rows += v.fpfh.rows();
-    const Eigen::Index keep = std::min<Eigen::Index>(rows, 100000);
-    Eigen::MatrixXf sample(keep, gp::kFpfhBins);
-    std::mt19937_64 rng(o.seed);
-    Eigen::Index at = 0, seen = 0;
-    for (const View& v : views)
-      for (Eigen::Index r = 0; r < v.fpfh.rows(); ++r, ++seen) {
-        if (at < keep) sample.row(at++) = v.fpfh.row(r);
-        else {
-          const auto j = std::uniform_int_distribution<Eigen::Index>(0, seen)(rng);  // reservoir sampling
-          if (j < keep) sample.row(j) = v.fpfh.row(r);
-        }
-      }
-    codebook = gp::Codebook::learn(sample, o.words, o.seed, [](int iteration, double inertia) {
-      std::fprintf(stderr, "  k-means iteration %3d: inertia %.6g\n", iteration, inertia);
-    });
-    if (!o.save_codebook.empty()) codebook.save(o.save_codebook);
-  }
+  capture.all(categories);
+  if (capture.views.empty())
+    throw std::runtime_error("no view produced a segmented object: check the perception parameters");
+  const gp::Codebook codebook = codebook_for(o, capture.views);
   std::vector<gp::DescriptorRow> rows;
-  rows.reserve(views.size());
-  for (const View& v : views) rows.push_back({gp::encode(codebook, v.fpfh, dp.pooling), v.label, v.group});
+  rows.reserve(capture.views.size());
+  for (const View& v : capture.views) rows.push_back({gp::encode(codebook, v.fpfh, dp.pooling), v.label, v.group});
   gp::write_descriptor_csv(o.output, "-o", codebook.words(), rows);
   std::printf("wrote %zu views of %zu categories x %d instances to %s (%zu views without the object)%s%s\n",
-              views.size(), categories.size(), o.instances, o.output.c_str(), missed,
+              capture.views.size(), categories.size(), o.instances, o.output.c_str(), capture.missed,
               o.save_codebook.empty() ? "" : ", codebook ", o.save_codebook.c_str());
   return 0;
 }
