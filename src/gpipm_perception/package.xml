@@ -10,6 +10,8 @@
   <depend>gpipm_runtime</depend>
   <depend>gpipm_bag</depend>
   <depend>gpipm_viz</depend>
+  <depend>libcli11-dev</depend>
+  <depend>nlohmann-json3-dev</depend>
   <depend>libpcl-dev</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>

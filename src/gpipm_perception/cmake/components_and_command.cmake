@@ -19,7 +19,9 @@ gpipm_register_component(gpipm_perception_components
 find_package(gpipm_viz REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 add_executable(gpipm-segment src/cli/segment_main.cpp)
-target_link_libraries(gpipm-segment PRIVATE gpipm_perception_parameters gpipm_viz::gpipm_viz nlohmann_json::nlohmann_json)
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(gpipm-segment PRIVATE gpipm_perception_parameters gpipm_viz::gpipm_viz nlohmann_json::nlohmann_json
+  CLI11::CLI11)
 install(TARGETS gpipm-segment DESTINATION lib/gpipm_perception)
 
 # `gpipm learn dataset` (lib/gpipm_perception/gpipm-learn-dataset, run by the gpipm dispatcher as a subcommand of
@@ -31,7 +33,8 @@ add_executable(gpipm-learn-dataset src/cli/learn_dataset_main.cpp
   src/cli/learn_dataset/interactive_labels.cpp
   src/cli/learn_dataset/label_file.cpp
   src/cli/learn_dataset/object_labels.cpp)
-target_link_libraries(gpipm-learn-dataset PRIVATE gpipm_perception_parameters gpipm_bag::gpipm_bag gpipm_viz::gpipm_viz)
+target_link_libraries(gpipm-learn-dataset PRIVATE gpipm_perception_parameters gpipm_bag::gpipm_bag gpipm_viz::gpipm_viz
+  CLI11::CLI11)
 install(TARGETS gpipm-learn-dataset DESTINATION lib/gpipm_perception)
 if(BUILD_TESTING)
   get_filename_component(GPIPM_PERCEPTION_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)

@@ -1,5 +1,6 @@
 // gpipm-segment (run as `gpipm segment ...`): the perception library on PCD files, as the TableSegmenter and
 // ObjectDescriber components run it, with pictures and labelled clouds to look at and per-stage timings.
+#include <gpipm/command_options.hpp>
 #include <gpipm/parameter_file.hpp>
 #include <gpipm/parameter_store.hpp>
 
@@ -45,10 +46,7 @@ const char* kUsage =
     "  one JSON object per scene instead of the table.\n"
     "  --learn-codebook: FPFH of every object of the scenes, k-means into N words (default 256), saved to OUT.\n";
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using gpipm::command_line::UsageError;
 
 struct Options {
   std::vector<std::string> scenes;
@@ -60,30 +58,22 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
-      return argv[++i];
-    };
-    auto positive = [&](const std::string& v) {
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0' || n < 1) throw UsageError(a + " expects a positive whole number, got '" + v + "'");
-      return static_cast<int>(n);
-    };
-    if (a == "--params") o.params = value();
-    else if (a == "-o" || a == "--output") o.output_dir = value();
-    else if (a == "--codebook") o.codebook = value();
-    else if (a == "--learn-codebook") o.learn_codebook = value();
-    else if (a == "--repeat") o.repeat = positive(value());
-    else if (a == "--words") o.words = positive(value());
-    else if (a == "--seed") o.seed = static_cast<uint64_t>(positive(value()));
-    else if (a == "--json") o.json = true;
-    else if (a == "-h" || a == "--help") throw UsageError("");
-    else if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a);
-    else o.scenes.push_back(a);
-  }
+  bool help = false;
+  CLI::App app;
+  app.set_help_flag();
+  const CLI::Validator positive = gpipm::command_line::whole_number(1);
+  app.add_option("--params", o.params);
+  app.add_option("-o,--output", o.output_dir);
+  app.add_option("--codebook", o.codebook);
+  app.add_option("--learn-codebook", o.learn_codebook);
+  app.add_option("--repeat", o.repeat)->check(positive);
+  app.add_option("--words", o.words)->check(positive);
+  app.add_option("--seed", o.seed)->check(positive);
+  app.add_flag("--json", o.json);
+  app.add_flag("-h,--help", help);
+  app.add_option("scenes", o.scenes);
+  gpipm::command_line::parse_options(app, argc, argv);
+  if (help) throw UsageError("");
   if (o.scenes.empty()) throw UsageError("no scene given");
   return o;
 }

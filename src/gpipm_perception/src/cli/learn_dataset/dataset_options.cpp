@@ -1,8 +1,7 @@
 #include "dataset_options.hpp"
 
 #include <gpipm/command_line.hpp>
-
-#include <cmath>
+#include <gpipm/command_options.hpp>
 
 #include "object_labels.hpp"
 
@@ -54,30 +53,22 @@ void check_options(const Options& o) {
 
 Options parse_options(const std::vector<std::string>& args) {
   Options o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "-o" || a == "--output") o.output = value();
-    else if (a == "--codebook") o.codebook = value();
-    else if (a == "--params") o.params = value();
-    else if (a == "--label") o.label = value();
-    else if (a == "--labels") o.labels_file = value();
-    else if (a == "--interactive") o.interactive = true;
-    else if (a == "--largest") o.largest = true;
-    else if (a == "--topic") o.capture.topic = value();
-    else if (a == "--every") {
-      const double n = gpipm::command_line::number(a, value());
-      if (n < 1 || n != std::floor(n) || n > 1e9) throw UsageError("--every expects a whole number >= 1");
-      o.capture.every = static_cast<int>(n);
-    } else if (a == "--group") o.group = value();
-    else if (a == "--skip-bad") o.skip_bad = true;
-    else if (a == "--png-dir") o.picture_dir = value();
-    else if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a);
-    else o.inputs.push_back(a);
-  }
+  CLI::App app;
+  app.set_help_flag();
+  app.add_option("-o,--output", o.output);
+  app.add_option("--codebook", o.codebook);
+  app.add_option("--params", o.params);
+  app.add_option("--label", o.label);
+  app.add_option("--labels", o.labels_file);
+  app.add_flag("--interactive", o.interactive);
+  app.add_flag("--largest", o.largest);
+  app.add_option("--topic", o.capture.topic);
+  app.add_option("--every", o.capture.every)->check(gpipm::command_line::whole_number(1));
+  app.add_option("--group", o.group);
+  app.add_flag("--skip-bad", o.skip_bad);
+  app.add_option("--png-dir", o.picture_dir);
+  app.add_option("inputs", o.inputs);
+  gpipm::command_line::parse_options(app, args);
   check_options(o);
   return o;
 }
