@@ -80,6 +80,7 @@ target_link_libraries(gpipm_learning_plots PUBLIC gpipm_learning opencv_core PRI
 # The cross-validated comparison with scikit-learn (bench/learning/compare.py, run with /usr/bin/python3).
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
+target_link_libraries(gpipm_learning_plots PRIVATE fmt::fmt)
 get_filename_component(GPIPM_LEARNING_COMPARE_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/../../bench/learning/compare.py" ABSOLUTE)
 get_filename_component(GPIPM_LEARNING_DATA_DEFAULT "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
 add_executable(learning_compare tools/learning_compare.cpp)

@@ -20,6 +20,7 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common io features filters kdtree sear
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 # PCL's *OMP estimators are templates compiled here: without OpenMP they run on one thread.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
 
 # The algorithms: no DDS here, testable alone.
 add_library(gpipm_perception SHARED
@@ -43,7 +44,7 @@ target_include_directories(gpipm_perception PUBLIC
 target_include_directories(gpipm_perception SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(gpipm_perception PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(gpipm_perception PUBLIC gpipm_interfaces::gpipm_interfaces Eigen3::Eigen
-  ${PCL_LIBRARIES} ${OpenCV_LIBS} PRIVATE OpenMP::OpenMP_CXX)
+  ${PCL_LIBRARIES} ${OpenCV_LIBS} PRIVATE OpenMP::OpenMP_CXX fmt::fmt)
 
 # The components: thin adapters from messages to the library.
 add_library(gpipm_perception_components SHARED

@@ -15,6 +15,7 @@
   <depend>libpcl-dev</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
+  <depend>libfmt-dev</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -29,7 +29,8 @@ target_include_directories(gpipm_viz PUBLIC
 # PCL clouds, Eigen vectors and cv::Mat appear in the public headers, so users get them too.
 target_include_directories(gpipm_viz SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(gpipm_viz PUBLIC ${PCL_DEFINITIONS})
-target_link_libraries(gpipm_viz PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} ${OpenCV_LIBS})
+find_package(fmt REQUIRED)
+target_link_libraries(gpipm_viz PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} ${OpenCV_LIBS} PRIVATE fmt::fmt)
 install(TARGETS gpipm_viz EXPORT gpipm_vizTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
 install(EXPORT gpipm_vizTargets NAMESPACE gpipm_viz:: DESTINATION share/gpipm_viz/cmake)

@@ -10,6 +10,7 @@
   <depend>eigen</depend>
   <depend>libpcl-dev</depend>
   <depend>libopencv-dev</depend>
+  <depend>libfmt-dev</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -1,6 +1,7 @@
 #include "gpipm_learning/plots.hpp"
 
 #include <gpipm_viz/png_file.hpp>
+#include <fmt/format.h>
 
 #include "gpipm_learning/errors.hpp"
 
@@ -59,9 +60,7 @@ cv::Scalar shade(double fraction) {
 }
 
 std::string fixed(double v, int decimals) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.*f", decimals, v);
-  return s;
+  return fmt::format("{:.{}f}", v, decimals);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <pcl/common/point_tests.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -39,10 +41,8 @@ cv::Vec3b shaded_table(const cv::Vec3b& background) {
 
 // Numbered from 1, as the SegmentedObjects message ids and `gpipm segment` number them.
 std::string object_label(size_t k, const SegmentedObject& o) {
-  char text[96];
-  std::snprintf(text, sizeof text, "%zu: %.0fx%.0fx%.0f cm", k + 1, 100 * o.box.extents.x(), 100 * o.box.extents.y(),
-                100 * o.box.extents.z());
-  return text;
+  return fmt::format("{}: {:.0f}x{:.0f}x{:.0f} cm", k + 1, 100 * o.box.extents.x(), 100 * o.box.extents.y(),
+                     100 * o.box.extents.z());
 }
 
 // The label beside the object's pixels, kept inside the image and clear of the labels already drawn, with a
@@ -183,10 +183,9 @@ cv::Mat render_segmentation_against_truth(const pcl::PointCloud<pcl::PointXYZRGB
     cv::drawContours(image, contours, -1, cv::Scalar(0, 0, 0), 3);
     cv::drawContours(image, contours, -1, cv::Scalar(c[0], c[1], c[2]), 1);
     if (!contours.empty()) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%.2f", m.best_iou);
       std::vector<cv::Rect> none;
-      draw_label(image, none, cv::boundingRect(contours.front()), text, m.best_iou >= 0.5 ? white : yellow);
+      draw_label(image, none, cv::boundingRect(contours.front()), fmt::format("{:.2f}", m.best_iou),
+                 m.best_iou >= 0.5 ? white : yellow);
     }
   }
   cv::rectangle(image, cv::Rect(0, 0, cols, 22), cv::Scalar(0, 0, 0), cv::FILLED);

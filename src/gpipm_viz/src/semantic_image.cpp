@@ -5,6 +5,8 @@
 
 #include <pcl/common/point_tests.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -132,9 +134,7 @@ void darken(cv::Mat& image, cv::Rect area, double keep) {
 }
 
 std::string label_text(const LabelledObject& o) {
-  char confidence[32];
-  std::snprintf(confidence, sizeof confidence, "%.2f", o.confidence);
-  return o.category + " " + confidence;
+  return fmt::format("{} {:.2f}", o.category, o.confidence);
 }
 
 // A ring on the anchor and the label to its right (left near the right edge), moved down past labels already
@@ -174,9 +174,7 @@ std::vector<std::pair<std::string, Rgb>> legend_entries(const std::vector<Labell
     if (!listed) entries.emplace_back(o.category, category_colour(o.category));
   }
   if (any_uncertain) {
-    char text[64];
-    std::snprintf(text, sizeof text, "uncertain (< %.2f)", uncertain_below);
-    entries.emplace_back(text, uncertain_colour());
+    entries.emplace_back(fmt::format("uncertain (< {:.2f})", uncertain_below), uncertain_colour());
   }
   return entries;
 }

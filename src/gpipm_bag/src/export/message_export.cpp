@@ -9,6 +9,7 @@
 
 #include "gpipm_bag/cdr_decoder.hpp"
 #include "json_text.hpp"
+#include <fmt/format.h>
 #include "media_files.hpp"
 
 namespace gpipm::bag {
@@ -90,9 +91,7 @@ struct TopicSchema {
 };
 
 std::string index_name(const std::string& slug, std::uint64_t index, const char* extension) {
-  char digits[24];
-  std::snprintf(digits, sizeof digits, "%06llu", static_cast<unsigned long long>(index));
-  return slug + "_" + digits + extension;
+  return fmt::format("{}_{:06}{}", slug, index, extension);
 }
 
 void make_directory(const std::string& dir) {
