@@ -36,7 +36,7 @@ foreach(variant IN ITEMS "component_container;0" "component_container_mt;1" "com
   list(GET variant 1 threading)
   add_executable(${exe} src/component_container.cpp)
   target_compile_definitions(${exe} PRIVATE GPIPM_CONTAINER_THREADING=${threading})
-  target_link_libraries(${exe} PRIVATE gpipm_container)
+  target_link_libraries(${exe} PRIVATE gpipm_container CLI11::CLI11)
   install(TARGETS ${exe} DESTINATION lib/gpipm_container)
 endforeach()
 
@@ -69,4 +69,7 @@ if(BUILD_TESTING)
   target_compile_definitions(test_describe_component PRIVATE
     GPIPM_DESCRIBE_COMPONENT="$<TARGET_FILE:describe_component>")
   add_dependencies(test_describe_component describe_component)
+  target_compile_definitions(test_container_command PRIVATE
+    GPIPM_COMPONENT_CONTAINER="$<TARGET_FILE:component_container>")
+  add_dependencies(test_container_command component_container)
 endif()

@@ -4,8 +4,12 @@
 #include <gpipm/executor.hpp>
 #include <gpipm/ros_args.hpp>
 
-#include <cstring>
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "gpipm_container/component_manager.hpp"
 
@@ -13,20 +17,32 @@
 #define GPIPM_CONTAINER_THREADING 0  // 0 single, 1 multi, 2 isolated
 #endif
 
-int main(int argc, char** argv) {
+namespace {
+
+constexpr const char* kUsage =
+    " [--ros-args -r __node:=NAME -r __ns:=/NS -p name:=value --params-file F --log-level L]\n"
+    "Hosts components loaded with `gpipm component load` or by `gpipm launch`.\n"
+    "Services: <node>/_container/load_node, unload_node, list_nodes.\n";
+
+// Its own option is --help; the rest is ROS's --ros-args (gpipm/ros_args.hpp). Throws CLI::ParseError naming an
+// argument that is neither.
+bool help_asked(std::vector<std::string> own_arguments) {
+  CLI::App app("component_container");
+  app.set_help_flag();
+  bool help = false;
+  app.add_flag("-h,--help", help);
+  std::reverse(own_arguments.begin(), own_arguments.end());  // CLI11 takes them last first
+  app.parse(own_arguments);
+  return help;
+}
+
+}  // namespace
+
+// Hosts components until SIGINT/SIGTERM; the exit code.
+static int run_container(const gpipm::NodeArguments& args) {
   using namespace gpipm;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::cout << "usage: " << argv[0]
-                << " [--ros-args -r __node:=NAME -r __ns:=/NS -p name:=value --params-file F --log-level L]\n"
-                   "Hosts components loaded with `gpipm component load` or by `gpipm launch`.\n"
-                   "Services: <node>/_container/load_node, unload_node, list_nodes.\n";
-      return 0;
-    }
-  }
   try {
     install_signal_handlers();
-    const NodeArguments args = parse_ros_args(argc, argv);
     NodeOptions options;
     options.parameter_overrides = args.parameters;
     options.parameter_files = args.parameter_files;
@@ -55,4 +71,23 @@ int main(int argc, char** argv) {
     std::cerr << "[FATAL] [component_container]: " << e.what() << std::endl;
     return 1;
   }
+}
+
+int main(int argc, char** argv) {
+  gpipm::NodeArguments args;
+  try {
+    args = gpipm::parse_ros_args(argc, argv);
+    const auto& own = args.unparsed;
+    if (help_asked(std::vector<std::string>(own.empty() ? own.end() : own.begin() + 1, own.end()))) {
+      std::cout << "usage: " << argv[0] << kUsage;
+      return 0;
+    }
+  } catch (const CLI::ParseError& e) {
+    std::cerr << argv[0] << ": " << e.what() << "\nusage: " << argv[0] << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "[FATAL] [component_container]: " << e.what() << std::endl;
+    return 1;
+  }
+  return run_container(args);
 }
