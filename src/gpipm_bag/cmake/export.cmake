@@ -27,8 +27,10 @@ find_package(gpipm_viz REQUIRED)
 target_link_libraries(gpipm_bag PRIVATE gpipm_viz::gpipm_viz)
 
 # The command-line verb; bag_main.cpp calls run_export_command().
+find_package(CLI11 CONFIG REQUIRED)
 if(TARGET gpipm-bag)
   target_sources(gpipm-bag PRIVATE ${_bag_export_root}/src/cli/export_command.cpp)
+  target_link_libraries(gpipm-bag PRIVATE CLI11::CLI11)
 endif()
 
 if(BUILD_TESTING)
@@ -56,6 +58,7 @@ if(BUILD_TESTING)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
   endforeach()
   target_sources(test_bag_export PRIVATE ${_bag_export_root}/src/cli/export_command.cpp)
+  target_link_libraries(test_bag_export PRIVATE CLI11::CLI11)
   target_link_libraries(test_bag_export PRIVATE nlohmann_json::nlohmann_json)
   if(PCL_FOUND)
     target_include_directories(test_bag_export SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

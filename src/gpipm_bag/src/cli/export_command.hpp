@@ -7,5 +7,3 @@
 // `export`. Returns the exit code: 0 done, 1 error (message on stderr), 2 usage error.
 int run_export_command(const std::vector<std::string>& args);
 
-// The usage text of the export verb (for the bag command's own help).
-const char* export_command_usage();
