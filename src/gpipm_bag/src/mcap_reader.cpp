@@ -170,6 +170,18 @@ void McapReader::read_footer_and_summary() {
 }
 
 void McapReader::read_summary(std::uint64_t footer_offset) {
+  check_summary_bounds(footer_offset);
+  const ByteBuffer summary = read_summary_bytes(footer_offset);
+  const std::uint64_t offsets_start = footer_.summary_offset_start;
+  const bool has_statistics = read_summary_records(summary, offsets_start != 0 ? offsets_start : footer_offset);
+  check_channel_schemas();
+  has_summary_ = true;
+  data_end_limit_ = footer_.summary_start;
+  has_statistics_ = has_statistics || options_.scan_data_section;
+  if (!has_statistics && options_.scan_data_section) count_statistics_from_data();
+}
+
+void McapReader::check_summary_bounds(std::uint64_t footer_offset) const {
   const std::uint64_t summary_start = footer_.summary_start;
   const std::uint64_t first_record_end = kMcapMagic.size() + kRecordPrefixSize;
   if (summary_start < first_record_end || summary_start > footer_offset) {
@@ -181,7 +193,11 @@ void McapReader::read_summary(std::uint64_t footer_offset) {
     fail(footer_offset, "Footer summary_offset_start " + std::to_string(offsets_start) + " is outside [" +
                             std::to_string(summary_start) + ", " + std::to_string(footer_offset) + "]");
   }
-  // Summary, summary offsets and the footer up to its CRC field: what the summary CRC covers.
+}
+
+// Summary, summary offsets and the footer up to its CRC field: what the summary CRC covers.
+ByteBuffer McapReader::read_summary_bytes(std::uint64_t footer_offset) const {
+  const std::uint64_t summary_start = footer_.summary_start;
   ByteBuffer summary(footer_offset - summary_start + kRecordPrefixSize + 16);
   file_->read_at(summary_start, summary.data(), summary.size(), "summary section");
   if (options_.verify_crcs && footer_.summary_crc != 0) {
@@ -193,7 +209,11 @@ void McapReader::read_summary(std::uint64_t footer_offset) {
                               std::to_string(actual));
     }
   }
-  const std::uint64_t summary_end = offsets_start != 0 ? offsets_start : footer_offset;
+  return summary;
+}
+
+bool McapReader::read_summary_records(const ByteBuffer& summary, std::uint64_t summary_end) {
+  const std::uint64_t summary_start = footer_.summary_start;
   bool has_statistics = false;
   std::uint64_t position = 0;
   while (summary_start + position < summary_end) {
@@ -214,51 +234,55 @@ void McapReader::read_summary(std::uint64_t footer_offset) {
     }
     record.content = summary.data() + position + kRecordPrefixSize;
     try {
-      switch (static_cast<Opcode>(record.opcode)) {
-        case Opcode::schema: {
-          Schema schema = parse_schema(record);
-          if (schema.id != 0) schemas_.insert_or_assign(schema.id, std::move(schema));
-          break;
-        }
-        case Opcode::channel: {
-          Channel channel = parse_channel(record);
-          channels_.insert_or_assign(channel.id, std::move(channel));
-          break;
-        }
-        case Opcode::statistics:
-          statistics_ = parse_statistics(record);
-          has_statistics = true;
-          break;
-        case Opcode::chunk_index: chunk_indexes_.push_back(parse_chunk_index(record)); break;
-        case Opcode::metadata_index: metadata_indexes_.push_back(parse_metadata_index(record)); break;
-        case Opcode::attachment_index: attachment_indexes_.push_back(parse_attachment_index(record)); break;
-        default: break;
-      }
+      has_statistics = apply_summary_record(record) || has_statistics;
     } catch (const McapError& error) {
       throw McapError(path_ + ": " + error.what());
     }
     position += kRecordPrefixSize + record.length;
   }
+  return has_statistics;
+}
+
+// One summary record into the reader's definitions and indexes; true for a Statistics record.
+bool McapReader::apply_summary_record(const RecordView& record) {
+  switch (static_cast<Opcode>(record.opcode)) {
+    case Opcode::schema: {
+      Schema schema = parse_schema(record);
+      if (schema.id != 0) schemas_.insert_or_assign(schema.id, std::move(schema));
+      return false;
+    }
+    case Opcode::channel: {
+      Channel channel = parse_channel(record);
+      channels_.insert_or_assign(channel.id, std::move(channel));
+      return false;
+    }
+    case Opcode::statistics: statistics_ = parse_statistics(record); return true;
+    case Opcode::chunk_index: chunk_indexes_.push_back(parse_chunk_index(record)); return false;
+    case Opcode::metadata_index: metadata_indexes_.push_back(parse_metadata_index(record)); return false;
+    case Opcode::attachment_index: attachment_indexes_.push_back(parse_attachment_index(record)); return false;
+    default: return false;
+  }
+}
+
+void McapReader::check_channel_schemas() const {
   for (const auto& [id, channel] : channels_) {
     if (channel.schema_id != 0 && schemas_.count(channel.schema_id) == 0) {
-      fail(summary_start, "channel " + std::to_string(id) + " ('" + channel.topic + "') refers to schema " +
-                              std::to_string(channel.schema_id) + ", which the summary does not hold");
+      fail(footer_.summary_start, "channel " + std::to_string(id) + " ('" + channel.topic + "') refers to schema " +
+                                      std::to_string(channel.schema_id) + ", which the summary does not hold");
     }
   }
-  has_summary_ = true;
-  data_end_limit_ = summary_start;
-  has_statistics_ = has_statistics || options_.scan_data_section;
-  if (!has_statistics && options_.scan_data_section) {
-    // Count from the data itself; the summary's definitions and indexes stay as they are.
-    std::vector<ChunkIndex> chunks;
-    std::vector<MetadataIndex> metadata;
-    std::vector<AttachmentIndex> attachments;
-    SummaryBuilder builder(schemas_, channels_, statistics_, chunks, metadata, attachments, false);
-    detail::DataSectionScanner scanner(*file_, options_.max_chunk_size, options_.verify_crcs);
-    scanner.scan(data_end_limit_, detail::ScanMode::full, detail::OnDamage::raise, builder);
-    statistics_.schema_count = static_cast<std::uint16_t>(schemas_.size());
-    statistics_.channel_count = static_cast<std::uint32_t>(channels_.size());
-  }
+}
+
+// A summary without Statistics: count from the data itself; the summary's definitions and indexes stay as they are.
+void McapReader::count_statistics_from_data() {
+  std::vector<ChunkIndex> chunks;
+  std::vector<MetadataIndex> metadata;
+  std::vector<AttachmentIndex> attachments;
+  SummaryBuilder builder(schemas_, channels_, statistics_, chunks, metadata, attachments, false);
+  detail::DataSectionScanner scanner(*file_, options_.max_chunk_size, options_.verify_crcs);
+  scanner.scan(data_end_limit_, detail::ScanMode::full, detail::OnDamage::raise, builder);
+  statistics_.schema_count = static_cast<std::uint16_t>(schemas_.size());
+  statistics_.channel_count = static_cast<std::uint32_t>(channels_.size());
 }
 
 void McapReader::scan_data_section() {

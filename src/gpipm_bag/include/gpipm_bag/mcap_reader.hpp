@@ -83,7 +83,15 @@ class McapReader {
 
  private:
   void read_footer_and_summary();
+  // The summary section, in stages: where it lies, its bytes (CRC checked), its records, their consistency.
   void read_summary(std::uint64_t footer_offset);
+  void check_summary_bounds(std::uint64_t footer_offset) const;
+  ByteBuffer read_summary_bytes(std::uint64_t footer_offset) const;
+  // Returns whether a Statistics record was among them.
+  bool read_summary_records(const ByteBuffer& summary, std::uint64_t summary_end);
+  bool apply_summary_record(const RecordView& record);
+  void check_channel_schemas() const;
+  void count_statistics_from_data();
   void scan_data_section();
   MessageView view_of(const MessageHeader& header, const std::uint8_t* data, std::size_t size,
                       const RecordView& where) const;
