@@ -55,7 +55,9 @@ add_library(gpipm_calibration SHARED
   src/pan_tilt_synthetic.cpp)
 target_include_directories(gpipm_calibration PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(gpipm_calibration PUBLIC ${OpenCV_LIBS} Eigen3::Eigen PRIVATE Ceres::ceres yaml-cpp)
+# The error plots are written by gpipm_viz's one PNG writer.
+find_package(gpipm_viz REQUIRED)
+target_link_libraries(gpipm_calibration PUBLIC ${OpenCV_LIBS} Eigen3::Eigen PRIVATE Ceres::ceres yaml-cpp gpipm_viz::gpipm_viz)
 target_include_directories(gpipm_calibration SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 if(OpenCV_aruco_FOUND)
   target_compile_definitions(gpipm_calibration PRIVATE GPIPM_CALIBRATION_HAVE_ARUCO)
@@ -117,7 +119,7 @@ if(BUILD_TESTING)
     add_executable(${name} test/${name}.cpp)
     target_compile_definitions(${name} PRIVATE GPIPM_CALIBRATION_DEFAULT_DATA="${GPIPM_CALIBRATION_DEFAULT_DATA}"
       GPIPM_CALIBRATE_EXE="$<TARGET_FILE:gpipm-calibrate>")
-    target_link_libraries(${name} PRIVATE gpipm_calibration GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE gpipm_calibration gpipm_viz::gpipm_viz GTest::gtest_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
 endif()

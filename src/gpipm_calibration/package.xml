@@ -14,6 +14,7 @@
   <depend>libapriltag-dev</depend>
   <depend>gpipm_interfaces</depend>
   <depend>gpipm_runtime</depend>
+  <depend>gpipm_viz</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

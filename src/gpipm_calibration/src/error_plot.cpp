@@ -1,5 +1,7 @@
 #include "gpipm_calibration/error_plot.hpp"
 
+#include <gpipm_viz/png_file.hpp>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -103,7 +105,7 @@ void write_error_plot_png(const ErrorTable& table, const std::string& path, cons
   }
   cv::putText(image, title + " (" + table.unit + "; bar mean, whisker +-std, diamond RMSE)", {left, 25}, kFont, 0.45,
               black, 1, cv::LINE_AA);
-  if (!cv::imwrite(path, image)) throw CalibrationError(path + ": cannot write PNG");
+  gpipm::viz::write_png(image, path);
 }
 
 }  // namespace gpipm::calibration

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "gpipm_calibration/error_plot.hpp"
+#include "gpipm_viz/png_file.hpp"
 #include "test_data.hpp"
 
 using namespace gpipm::calibration;
@@ -60,4 +61,19 @@ TEST(ErrorPlot, NoEmptyOverallBar) {
   write_error_plot_png(table, path, "per view");
   EXPECT_GT(overall_pixels(cv::imread(path)), 100);
   std::filesystem::remove(path);
+}
+
+TEST(ErrorPlot, AnUnwritableFileIsAnErrorNamingIt) {
+  ErrorTable table;
+  table.unit = "px";
+  table.rows.push_back(error_row("view0", {0.2}));
+  const std::string path = test::temp_path("no-such-dir").string() + "/errors.png";
+  try {
+    write_error_plot_png(table, path, "per view");
+    FAIL() << "no error";
+  } catch (const gpipm::viz::PngWriteError& e) {
+    EXPECT_EQ(e.path(), path);
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
 }

@@ -8,6 +8,7 @@
 
 namespace gpipm::calibration {
 
+// Throws gpipm::viz::PngWriteError (a std::runtime_error) naming the file when it cannot be written.
 void write_error_plot_png(const ErrorTable& table, const std::string& path, const std::string& title);
 
 // Bar labels: the names without the folder they all share (a view's file name), and names longer than max_chars
