@@ -125,115 +125,155 @@ std::vector<std::string> csv_columns(const StructDef& type) {
   return columns;
 }
 
-ExportSummary export_topic(const McapReader& reader, const ExportOptions& options, std::ostream& out) {
-  // The topic's channels and their schemas, parsed once each.
+namespace {
+
+// The channels of the exported topic, each with its schema parsed (once per schema).
+struct TopicChannels {
   std::map<std::uint16_t, std::shared_ptr<TopicSchema>> by_channel;
-  std::map<std::uint16_t, std::shared_ptr<TopicSchema>> by_schema;
-  std::uint64_t total = 0;
+  std::uint64_t total = 0;  // messages, as the statistics count them
   std::string type_name;
+};
+
+std::shared_ptr<TopicSchema> parse_topic_schema(const Schema& schema, const std::string& topic) {
+  try {
+    const std::string_view text(reinterpret_cast<const char*>(schema.data.data()), schema.data.size());
+    MessageSchema model = schema.encoding == "ros2msg" ? MessageSchema::from_ros2msg(text, schema.name)
+                                                       : MessageSchema::from_omgidl(text);
+    const StructDef* root = &model.root(schema.name);
+    return std::make_shared<TopicSchema>(TopicSchema{std::move(model), root});
+  } catch (const SchemaError& e) {
+    throw ExportError(topic + ": schema '" + schema.name + "': " + e.what());
+  }
+}
+
+// The schema of a channel of the topic, checked for what the export decodes.
+const Schema& decodable_schema(const McapReader& reader, std::uint16_t id, const Channel& channel,
+                               const std::string& topic) {
+  if (channel.message_encoding != "cdr")
+    throw ExportError(topic + ": message encoding '" + channel.message_encoding + "' (only cdr is decoded)");
+  const auto schema_it = reader.schemas().find(channel.schema_id);
+  if (schema_it == reader.schemas().end())
+    throw ExportError(topic + ": channel " + std::to_string(id) + " has no schema to decode with");
+  const Schema& schema = schema_it->second;
+  if (schema.encoding != "omgidl" && schema.encoding != "ros2msg")
+    throw ExportError(topic + ": schema '" + schema.name + "' has encoding '" + schema.encoding +
+                      "' (ros2msg and omgidl are decoded)");
+  return schema;
+}
+
+TopicChannels topic_channels(const McapReader& reader, const std::string& topic) {
+  TopicChannels found;
+  std::map<std::uint16_t, std::shared_ptr<TopicSchema>> by_schema;
   std::string topics;
   for (const auto& [id, channel] : reader.channels()) {
     topics += (topics.empty() ? "" : ", ") + channel.topic;
-    if (channel.topic != options.topic) continue;
-    if (channel.message_encoding != "cdr")
-      throw ExportError(options.topic + ": message encoding '" + channel.message_encoding + "' (only cdr is decoded)");
-    const auto schema_it = reader.schemas().find(channel.schema_id);
-    if (schema_it == reader.schemas().end())
-      throw ExportError(options.topic + ": channel " + std::to_string(id) + " has no schema to decode with");
-    const Schema& schema = schema_it->second;
-    if (schema.encoding != "omgidl" && schema.encoding != "ros2msg")
-      throw ExportError(options.topic + ": schema '" + schema.name + "' has encoding '" + schema.encoding +
-                        "' (ros2msg and omgidl are decoded)");
-    if (!type_name.empty() && type_name != schema.name)
-      throw ExportError(options.topic + ": channels carry different types (" + type_name + " and " + schema.name + ")");
-    type_name = schema.name;
+    if (channel.topic != topic) continue;
+    const Schema& schema = decodable_schema(reader, id, channel, topic);
+    if (!found.type_name.empty() && found.type_name != schema.name)
+      throw ExportError(topic + ": channels carry different types (" + found.type_name + " and " + schema.name + ")");
+    found.type_name = schema.name;
     auto& parsed = by_schema[schema.id];
-    if (!parsed) {
-      try {
-        const std::string_view text(reinterpret_cast<const char*>(schema.data.data()), schema.data.size());
-        MessageSchema model = schema.encoding == "ros2msg" ? MessageSchema::from_ros2msg(text, schema.name)
-                                                           : MessageSchema::from_omgidl(text);
-        const StructDef* root = &model.root(schema.name);
-        parsed = std::make_shared<TopicSchema>(TopicSchema{std::move(model), root});
-      } catch (const SchemaError& e) {
-        throw ExportError(options.topic + ": schema '" + schema.name + "': " + e.what());
-      }
-    }
-    by_channel[id] = parsed;
+    if (!parsed) parsed = parse_topic_schema(schema, topic);
+    found.by_channel[id] = parsed;
     const auto count = reader.statistics().channel_message_counts.find(id);
-    if (count != reader.statistics().channel_message_counts.end()) total += count->second;
+    if (count != reader.statistics().channel_message_counts.end()) found.total += count->second;
   }
-  if (by_channel.empty())
-    throw ExportError("topic '" + options.topic + "' is not in " + reader.path() +
+  if (found.by_channel.empty())
+    throw ExportError("topic '" + topic + "' is not in " + reader.path() +
                       " (topics: " + (topics.empty() ? std::string("none") : topics) + ")");
+  return found;
+}
 
-  const std::string short_type = short_name(type_name);
-  const bool is_cloud = ends_with(short_type, "PointCloud2") && !options.pcd_dir.empty();
-  const bool is_image = short_type == "Image" && !options.png_dir.empty();
-  if (is_cloud) make_directory(options.pcd_dir);
-  if (is_image) make_directory(options.png_dir);
-  const std::string slug = topic_slug(options.topic);
+// Which messages also go to media files (PointCloud2 to PCD, Image to PNG), named after the topic and index.
+class MediaWriter {
+ public:
+  MediaWriter(const ExportOptions& options, const std::string& type_name) : options_(options) {
+    const std::string short_type = short_name(type_name);
+    is_cloud_ = ends_with(short_type, "PointCloud2") && !options.pcd_dir.empty();
+    is_image_ = short_type == "Image" && !options.png_dir.empty();
+    if (is_cloud_) make_directory(options.pcd_dir);
+    if (is_image_) make_directory(options.png_dir);
+    slug_ = topic_slug(options.topic);
+  }
 
+  // The file name written for message `index` ("" when none), counted in `summary`.
+  std::string write(const DecodedValue& value, std::uint64_t index, ExportSummary& summary) const {
+    if (is_cloud_) {
+      const std::string file = index_name(slug_, index, ".pcd");
+      detail::write_point_cloud_pcd(value, (std::filesystem::path(options_.pcd_dir) / file).string());
+      ++summary.pcd_files;
+      return file;
+    }
+    if (is_image_) {
+      const std::string file = index_name(slug_, index, ".png");
+      detail::write_image_png(value, (std::filesystem::path(options_.png_dir) / file).string());
+      ++summary.png_files;
+      return file;
+    }
+    return "";
+  }
+
+ private:
+  const ExportOptions& options_;
+  bool is_cloud_ = false, is_image_ = false;
+  std::string slug_;
+};
+
+std::string csv_header(const StructDef& root) {
+  std::string line = "log_time,publish_time";
+  for (const std::string& c : csv_columns(root)) {
+    line += ',';
+    append_csv_cell(line, c);
+  }
+  return line + "\r\n";
+}
+
+// One message as its JSONL line or CSV row.
+std::string format_row(const MessageView& m, const DecodedValue& value, const std::string& media_file,
+                       const ExportOptions& options, const detail::JsonOptions& json) {
+  if (options.format == ExportFormat::jsonl) {
+    detail::Json row = {{"log_time", m.log_time}, {"publish_time", m.publish_time}, {"topic", options.topic},
+                        {"message", detail::to_json(value, json)}};
+    if (!media_file.empty()) row["file"] = media_file;
+    return detail::json_line(row) + "\n";
+  }
+  std::string line = std::to_string(m.log_time) + "," + std::to_string(m.publish_time);
+  flatten_cells(value, line, json, 0);
+  return line + "\r\n";
+}
+
+}  // namespace
+
+ExportSummary export_topic(const McapReader& reader, const ExportOptions& options, std::ostream& out) {
+  const TopicChannels channels = topic_channels(reader, options.topic);
+  const MediaWriter media(options, channels.type_name);
   detail::JsonOptions json;
   json.byte_summary_limit = options.byte_summary_limit;
   json.full_bytes = options.full_bytes;
   ExportSummary summary;
-  summary.type_name = type_name;
-
-  std::string line;
-  if (options.format == ExportFormat::csv) {
-    line = "log_time,publish_time";
-    for (const std::string& c : csv_columns(*by_channel.begin()->second->root)) {
-      line += ',';
-      append_csv_cell(line, c);
-    }
-    line += "\r\n";
-    out << line;
-  }
+  summary.type_name = channels.type_name;
+  if (options.format == ExportFormat::csv) out << csv_header(*channels.by_channel.begin()->second->root);
 
   reader.read_messages(
       [&](const MessageView& m) {
-        const auto it = by_channel.find(m.channel->id);
-        if (it == by_channel.end()) return true;
+        const auto it = channels.by_channel.find(m.channel->id);
+        if (it == channels.by_channel.end()) return true;
         const std::uint64_t index = summary.messages;
         const auto where = [&]() {
           return options.topic + " message " + std::to_string(index) + " (log_time " + std::to_string(m.log_time) + ")";
         };
         DecodedValue value;
-        try {
-          value = decode_cdr(*it->second->root, m.data, m.size);
-        } catch (const CdrDecodeError& e) {
-          throw ExportError(where() + ": " + e.what());
-        }
         std::string media_file;
         try {
-          if (is_cloud) {
-            media_file = index_name(slug, index, ".pcd");
-            detail::write_point_cloud_pcd(value, (std::filesystem::path(options.pcd_dir) / media_file).string());
-            ++summary.pcd_files;
-          } else if (is_image) {
-            media_file = index_name(slug, index, ".png");
-            detail::write_image_png(value, (std::filesystem::path(options.png_dir) / media_file).string());
-            ++summary.png_files;
-          }
-        } catch (const std::runtime_error& e) {
+          value = decode_cdr(*it->second->root, m.data, m.size);
+          media_file = media.write(value, index, summary);
+        } catch (const std::runtime_error& e) {  // CdrDecodeError, or a media file that cannot be written
           throw ExportError(where() + ": " + e.what());
         }
-        line.clear();
-        if (options.format == ExportFormat::jsonl) {
-          detail::Json row = {{"log_time", m.log_time}, {"publish_time", m.publish_time}, {"topic", options.topic},
-                              {"message", detail::to_json(value, json)}};
-          if (!media_file.empty()) row["file"] = media_file;
-          line = detail::json_line(row) + "\n";
-        } else {
-          line += std::to_string(m.log_time) + "," + std::to_string(m.publish_time);
-          flatten_cells(value, line, json, 0);
-          line += "\r\n";
-        }
-        out << line;
+        out << format_row(m, value, media_file, options, json);
         if (!out) throw ExportError(where() + ": writing the output failed");
         ++summary.messages;
-        if (options.progress) options.progress(summary.messages, total);
+        if (options.progress) options.progress(summary.messages, channels.total);
         return true;
       },
       ReadOrder::log_time);
