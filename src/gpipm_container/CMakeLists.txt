@@ -9,6 +9,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 find_package(gpipm_runtime REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt REQUIRED)
 
 # The container logic and the launcher, as a library the `gpipm` command and tests link.
 add_library(gpipm_container SHARED
@@ -28,7 +29,7 @@ add_library(gpipm_container SHARED
 )
 target_include_directories(gpipm_container PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(gpipm_container PUBLIC gpipm_runtime::gpipm_runtime PRIVATE yaml-cpp)
+target_link_libraries(gpipm_container PUBLIC gpipm_runtime::gpipm_runtime PRIVATE yaml-cpp fmt::fmt)
 
 # Three container executables, as ROS 2 has: single-threaded, multi-threaded, one thread per component.
 foreach(variant IN ITEMS "component_container;0" "component_container_mt;1" "component_container_isolated;2")

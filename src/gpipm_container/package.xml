@@ -9,6 +9,7 @@
   <depend>gpipm_runtime</depend>
   <depend>yaml-cpp</depend>
   <build_depend>libcli11-dev</build_depend>
+  <depend>libfmt-dev</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "gpipm/names.hpp"
 #include "gpipm/parameter_file.hpp"
 #include "launch_loader.hpp"
@@ -108,8 +110,7 @@ RespawnPolicy Loader::respawn_policy(const Scope& scope, const Fields& fields, c
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
     if (text.empty() || *end != '\0' || !(v >= lo && v <= hi))
-      fail(scope, field->value, context + ": '" + key + "' must be a number in [" + std::to_string(lo).substr(0, 4) +
-                                    ", " + std::to_string(hi).substr(0, 6) + "], not '" + text + "'");
+      fail(scope, field->value, fmt::format("{}: '{}' must be a number in [{}, {}], not '{}'", context, key, lo, hi, text));
     if (!r.enabled) fail(scope, field->key, context + ": '" + key + "' without 'respawn: true'");
     return v;
   };

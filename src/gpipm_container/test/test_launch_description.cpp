@@ -424,6 +424,10 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"respawn retries without respawn",
                   "launch:\n  - node: {pkg: p, exec: e, name: n, respawn_max_retries: 3}\n", 2, 0,
                   "'respawn_max_retries' without 'respawn: true'"},
+        // The range is the one enforced: 1e6 was printed as "100000" (std::to_string cut to six characters).
+        ErrorCase{"respawn retries out of range",
+                  "launch:\n  - node: {pkg: p, exec: e, name: n, respawn: true, respawn_max_retries: 2000000}\n", 2, 0,
+                  "'respawn_max_retries' must be a number in [-1, 1000000], not '2000000'"},
         ErrorCase{"respawn retries not whole",
                   "launch:\n  - node: {pkg: p, exec: e, name: n, respawn: true, respawn_max_retries: 1.5}\n", 2, 0,
                   "'respawn_max_retries' must be a whole number"},
