@@ -57,10 +57,11 @@ install(TARGETS gpipm_sorting_components LIBRARY DESTINATION lib)
 
 # `gpipm sort evaluate|report|compare` (lib/gpipm_sorting/gpipm-sort).
 find_package(gpipm_bag REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 add_executable(gpipm-sort src/cli/sort_main.cpp src/cli/sort_evaluate.cpp src/cli/session_report.cpp src/cli/session_compare.cpp
   src/cli/tty_operator.cpp src/cli/open_set_tally.cpp src/cli/correction_tally.cpp)
 target_link_libraries(gpipm-sort PRIVATE gpipm_sorting gpipm_bag::gpipm_bag gpipm_interfaces::gpipm_interfaces
-  gpipm_runtime::gpipm_runtime)
+  gpipm_runtime::gpipm_runtime CLI11::CLI11)
 install(TARGETS gpipm-sort DESTINATION lib/gpipm_sorting)
 
 include(CTest)

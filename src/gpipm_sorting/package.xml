@@ -16,6 +16,7 @@
   <depend>gpipm_scene</depend>
   <depend>gpipm_bag</depend>
   <depend>gpipm_viz</depend>
+  <build_depend>libcli11-dev</build_depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

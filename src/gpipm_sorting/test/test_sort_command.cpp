@@ -7,6 +7,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <utility>
 
 #include <gpipm_interfaces/msg/cycle_report.hpp>
 #include <std_msgs/msg/string.hpp>
@@ -155,6 +156,43 @@ TEST_F(SortCommand, ReportCountsAnObjectSetAsideAsUnknownApartFromTheWrongBins) 
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(has(r.output, "1 in the right bin, 0 in a wrong bin, 1 set aside as unknown")) << r.output;
   EXPECT_FALSE(has(r.output, "wrong:")) << r.output;
+}
+
+// Every verb's options through CLI11: a bad, fractional or missing value, or an unknown option, is a usage error
+// (exit 2) naming the option, before any file is read; `--option=value` works too.
+TEST_F(SortCommand, ABadOrMissingValueIsAUsageErrorNamingTheOption) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"evaluate --dataset d.csv --codebook c.txt --worlds 2.5", "--worlds"},
+      {"evaluate --dataset d.csv --codebook c.txt --threshold high", "--threshold"},
+      {"evaluate --dataset d.csv --codebook c.txt --seed -3", "--seed"},
+      {"evaluate --dataset d.csv --codebook c.txt --max-cycles", "--max-cycles"},
+      {"evaluate --dataset d.csv --codebook c.txt --wrolds 3", "--wrolds"},
+      {"report s.mcap --threshold", "--threshold"},
+      {"report s.mcap --threshold=x", "--threshold"},
+      {"compare a.mcap b.mcap --replay-topic", "--replay-topic"},
+      {"--operator tty --domain 3.5", "--domain"},
+      {"--operator tty --domain 300", "--domain"},
+      {"--operator tty --action ''", "--action"},
+      {"--operator tty --forward /arm", "--forward-result"},
+  };
+  for (const auto& [args, option] : cases) {
+    const CommandRun r = sort(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.output;
+    EXPECT_TRUE(has(r.output, option)) << args << ": " << r.output;
+    EXPECT_FALSE(has(r.output, "training")) << args << ": " << r.output;
+  }
+}
+
+// --png makes its folder, as every output option does.
+TEST_F(SortCommand, ReportTakesOptionEqualsValueAndMakesThePngFolder) {
+  write_open_set_session(path("open_set.mcap"));
+  const CommandRun r = sort("report --report-topic=/sorting/report " + path("open_set.mcap") + " --png=" +
+                            path("pictures/session.png"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("pictures/session.png"))) << r.output;
+  const CommandRun two = sort("report " + path("open_set.mcap") + " " + path("other.mcap"));
+  EXPECT_EQ(two.code, 2) << two.output;
+  EXPECT_TRUE(has(two.output, path("other.mcap"))) << two.output;
 }
 
 }  // namespace

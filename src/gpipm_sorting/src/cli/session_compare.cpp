@@ -1,6 +1,7 @@
 #include "session_compare.hpp"
 
 #include <gpipm/command_line.hpp>
+#include <gpipm/command_options.hpp>
 #include <gpipm_interfaces/msg/sorting_action.hpp>
 
 #include <cstdio>
@@ -56,17 +57,12 @@ std::string describe(const msg::SortingAction& a) {
 int compare_command(const std::vector<std::string>& args) {
   std::vector<std::string> files;
   std::string original_topic = "/sim/action", replay_topic = "/replay/action";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--original-topic") original_topic = value();
-    else if (a == "--replay-topic") replay_topic = value();
-    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
-    else files.push_back(a);
-  }
+  CLI::App app;
+  app.set_help_flag();  // sort_main prints the usage for --help
+  app.add_option("--original-topic", original_topic);
+  app.add_option("--replay-topic", replay_topic);
+  app.add_option("ORIGINAL REPLAY", files);
+  gpipm::command_line::parse_options(app, args);
   if (files.size() != 2) throw UsageError("compare needs ORIGINAL.mcap and REPLAY.mcap");
   const gpipm::bag::McapReader session(files[0]);
   const auto original = actions_by_view(session, original_topic);

@@ -4,6 +4,7 @@
 #include "sample_statistics.hpp"
 
 #include <gpipm/command_line.hpp>
+#include <gpipm/command_options.hpp>
 #include <gpipm_interfaces/msg/class_hypotheses.hpp>
 #include <gpipm_interfaces/msg/cycle_report.hpp>
 #include <std_msgs/msg/string.hpp>
@@ -24,106 +25,153 @@ namespace msg = gpipm_interfaces::msg;
 using gpipm::bag::decode_recorded;
 using gpipm::command_line::UsageError;
 
-int report_command(const std::vector<std::string>& args) {
-  std::string path, png, report_topic = "/sorting/report", world_topic = "/sim/world",
-                    hypotheses_topic = "/perception/hypotheses";
-  double threshold = 0.8;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--png") png = value();
-    else if (a == "--threshold") threshold = gpipm::command_line::number(a, value());
-    else if (a == "--report-topic") report_topic = value();
-    else if (a == "--world-topic") world_topic = value();
-    else if (a == "--hypotheses-topic") hypotheses_topic = value();
-    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
-    else if (path.empty()) path = a;
-    else throw UsageError("report takes one recording, got '" + path + "' and '" + a + "'");
-  }
-  if (path.empty()) throw UsageError("report needs the session's recording (SESSION.mcap)");
+namespace {
 
-  const gpipm::bag::McapReader reader(path);
+struct ReportOptions {
+  std::string path, png, report_topic = "/sorting/report", world_topic = "/sim/world",
+                         hypotheses_topic = "/perception/hypotheses";
+  double threshold = 0.8;
+};
+
+ReportOptions parse_report_options(const std::vector<std::string>& args) {
+  ReportOptions o;
+  std::vector<std::string> files;
+  CLI::App app;
+  app.set_help_flag();  // sort_main prints the usage for --help
+  app.add_option("--png", o.png);
+  app.add_option("--threshold", o.threshold);
+  app.add_option("--report-topic", o.report_topic);
+  app.add_option("--world-topic", o.world_topic);
+  app.add_option("--hypotheses-topic", o.hypotheses_topic);
+  app.add_option("SESSION", files);
+  gpipm::command_line::parse_options(app, args);
+  if (files.empty()) throw UsageError("report needs the session's recording (SESSION.mcap)");
+  if (files.size() > 1) throw UsageError("report takes one recording, got '" + files[0] + "' and '" + files[1] + "'");
+  o.path = files[0];
+  if (!o.png.empty()) gpipm::command_line::prepare_output_file("--png", o.png);  // before the recording is read
+  return o;
+}
+
+// What the recording holds on the report's three topics.
+struct RecordedSession {
   std::vector<msg::CycleReport> reports;
   std::vector<sim::World> worlds;  // every state of the simulated world, in order (empty on a real table)
   std::map<std::string, std::vector<double>> perception_ms;  // per stage, from each view's hypotheses
+};
+
+RecordedSession read_session(const ReportOptions& o) {
+  const gpipm::bag::McapReader reader(o.path);
+  RecordedSession r;
   reader.read_messages(
       [&](const gpipm::bag::MessageView& m) {
-        if (m.channel->topic == report_topic) reports.push_back(decode_recorded<msg::CycleReport>(m, path));
-        if (m.channel->topic == hypotheses_topic)
-          for (const auto& t : decode_recorded<msg::ClassHypotheses>(m, path).timings)
-            perception_ms[t.stage].push_back(t.milliseconds);
-        if (m.channel->topic == world_topic)
-          worlds.push_back(sim::parse_world(decode_recorded<std_msgs::msg::String>(m, path).data, path + ":" + world_topic));
+        if (m.channel->topic == o.report_topic) r.reports.push_back(decode_recorded<msg::CycleReport>(m, o.path));
+        if (m.channel->topic == o.hypotheses_topic)
+          for (const auto& t : decode_recorded<msg::ClassHypotheses>(m, o.path).timings)
+            r.perception_ms[t.stage].push_back(t.milliseconds);
+        if (m.channel->topic == o.world_topic)
+          r.worlds.push_back(
+              sim::parse_world(decode_recorded<std_msgs::msg::String>(m, o.path).data, o.path + ":" + o.world_topic));
         return true;
       },
       gpipm::bag::ReadOrder::log_time);
-  if (reports.empty())
-    throw std::runtime_error(path + ": no cycle reports on " + report_topic + " (not a sorting session?)");
+  if (r.reports.empty())
+    throw std::runtime_error(o.path + ": no cycle reports on " + o.report_topic + " (not a sorting session?)");
+  return r;
+}
 
-  // The n-th accepted sort took the n-th object the simulator lists as removed.
-  std::vector<sim::BinnedObject> binned;
-  if (!worlds.empty()) binned = worlds.back().removed;
-  SessionResult s;
-  s.policy = reports.front().policy;
-  s.world = worlds.empty() ? "(no simulated world recorded)" : worlds.front().name;
-  s.objects = worlds.empty() ? 0 : worlds.front().objects.size() + worlds.front().removed.size();
-  s.left = worlds.empty() ? 0 : worlds.back().objects.size();
+// The session as the report tells it: the result, and what the cycles add up to.
+struct SessionSummary {
+  SessionResult result;
   std::map<std::string, std::vector<double>> stage_ms;
   std::vector<std::string> wrong, set_aside;
   std::size_t sorts = 0, refused = 0;
-  for (const msg::CycleReport& r : reports) {
-    CycleRecord c;
-    c.cycle = static_cast<int>(r.cycle);
-    c.tracks = r.object_count;
-    c.decision.kind = r.action.kind == msg::SortingAction::SORT ? Decision::Kind::sort : Decision::Kind::isolate;
-    c.decision.track_id = r.action.track_id;
-    c.executed = r.result.success;
-    c.outcome = r.result.message;
-    c.bin = r.action.bin;
-    for (const auto& h : r.hypotheses) c.confidences.push_back(h.confidence);
-    for (const auto& t : r.timings) stage_ms[t.stage].push_back(t.milliseconds);
-    if (!r.result.success) ++refused;
+};
+
+CycleRecord cycle_record(const msg::CycleReport& r) {
+  CycleRecord c;
+  c.cycle = static_cast<int>(r.cycle);
+  c.tracks = r.object_count;
+  c.decision.kind = r.action.kind == msg::SortingAction::SORT ? Decision::Kind::sort : Decision::Kind::isolate;
+  c.decision.track_id = r.action.track_id;
+  c.executed = r.result.success;
+  c.outcome = r.result.message;
+  c.bin = r.action.bin;
+  for (const auto& h : r.hypotheses) c.confidences.push_back(h.confidence);
+  return c;
+}
+
+// An accepted sort against the object the simulator binned for it: right, wrong or set aside.
+void tally_sort(CycleRecord& c, const sim::BinnedObject& binned, SessionSummary& out) {
+  SessionResult& s = out.result;
+  c.true_category = binned.object.model.category;
+  c.correct = c.true_category == c.bin;
+  const bool aside = c.bin == gpipm_learning::kUnknownClass;  // the open set's: neither right nor wrong
+  (c.correct ? s.correct : aside ? s.set_aside : s.wrong)++;
+  if (aside) out.set_aside.push_back(c.true_category);
+  else if (!c.correct) out.wrong.push_back(c.true_category + " into the " + c.bin + " bin");
+}
+
+SessionSummary summarize(const RecordedSession& recorded) {
+  const auto& worlds = recorded.worlds;
+  SessionSummary out;
+  SessionResult& s = out.result;
+  s.policy = recorded.reports.front().policy;
+  s.world = worlds.empty() ? "(no simulated world recorded)" : worlds.front().name;
+  s.objects = worlds.empty() ? 0 : worlds.front().objects.size() + worlds.front().removed.size();
+  s.left = worlds.empty() ? 0 : worlds.back().objects.size();
+  // The n-th accepted sort took the n-th object the simulator lists as removed.
+  const std::vector<sim::BinnedObject> binned = worlds.empty() ? std::vector<sim::BinnedObject>{} : worlds.back().removed;
+  for (const msg::CycleReport& r : recorded.reports) {
+    CycleRecord c = cycle_record(r);
+    for (const auto& t : r.timings) out.stage_ms[t.stage].push_back(t.milliseconds);
+    if (!r.result.success) ++out.refused;
     if (r.result.success && c.decision.kind == Decision::Kind::sort) {
-      if (sorts < binned.size()) {
-        c.true_category = binned[sorts].object.model.category;
-        c.correct = c.true_category == c.bin;
-        const bool aside = c.bin == gpipm_learning::kUnknownClass;  // the open set's: neither right nor wrong
-        (c.correct ? s.correct : aside ? s.set_aside : s.wrong)++;
-        if (aside) set_aside.push_back(c.true_category);
-        else if (!c.correct) wrong.push_back(c.true_category + " into the " + c.bin + " bin");
-      }
-      ++sorts;
+      if (out.sorts < binned.size()) tally_sort(c, binned[out.sorts], out);
+      ++out.sorts;
     }
     if (r.result.success && c.decision.kind == Decision::Kind::isolate) ++s.investigations;
     s.cycles.push_back(std::move(c));
   }
+  return out;
+}
 
-  std::printf("session %s: policy %s, world '%s'\n", path.c_str(), s.policy.c_str(), s.world.c_str());
-  std::printf("  %zu cycles with an action: %zu sorts, %d isolations, %zu refused\n", reports.size(), sorts,
-              s.investigations, refused);
-  if (!worlds.empty()) {
+void print_medians(const char* title, const std::map<std::string, std::vector<double>>& ms) {
+  std::printf("%s", title);
+  for (const auto& [stage, v] : ms) std::printf(" %s %.1f", stage.c_str(), median(v));
+}
+
+void print_report(const ReportOptions& o, const RecordedSession& recorded, const SessionSummary& summary) {
+  const SessionResult& s = summary.result;
+  std::printf("session %s: policy %s, world '%s'\n", o.path.c_str(), s.policy.c_str(), s.world.c_str());
+  std::printf("  %zu cycles with an action: %zu sorts, %d isolations, %zu refused\n", recorded.reports.size(),
+              summary.sorts, s.investigations, summary.refused);
+  if (!recorded.worlds.empty()) {
     std::printf("  %zu objects: %zu in the right bin, %zu in a wrong bin, %s%zu left on the table\n", s.objects,
                 s.correct, s.wrong,
                 s.set_aside ? (std::to_string(s.set_aside) + " set aside as unknown, ").c_str() : "", s.left);
-    for (const auto& w : wrong) std::printf("    wrong: %s\n", w.c_str());
-    for (const auto& a : set_aside) std::printf("    set aside as unknown: %s\n", a.c_str());
+    for (const auto& w : summary.wrong) std::printf("    wrong: %s\n", w.c_str());
+    for (const auto& a : summary.set_aside) std::printf("    set aside as unknown: %s\n", a.c_str());
   } else {
-    std::printf("  no %s in the recording: the right bins are unknown\n", world_topic.c_str());
+    std::printf("  no %s in the recording: the right bins are unknown\n", o.world_topic.c_str());
   }
-  std::printf("  time per cycle, median ms:");
-  for (const auto& [stage, v] : stage_ms) std::printf(" %s %.1f", stage.c_str(), median(v));
+  print_medians("  time per cycle, median ms:", summary.stage_ms);
   std::printf(" (observation: from the trigger to the scene model's state)\n");
-  if (!perception_ms.empty()) {
-    std::printf("  of which perception, median ms per view:");
-    for (const auto& [stage, v] : perception_ms) std::printf(" %s %.1f", stage.c_str(), median(v));
+  if (!recorded.perception_ms.empty()) {
+    print_medians("  of which perception, median ms per view:", recorded.perception_ms);
     std::printf("\n");
   }
-  if (!png.empty()) {
-    write_session_png(s, png, threshold);
-    std::printf("  picture: %s\n", png.c_str());
+}
+
+}  // namespace
+
+int report_command(const std::vector<std::string>& args) {
+  const ReportOptions o = parse_report_options(args);
+  const RecordedSession recorded = read_session(o);
+  const SessionSummary summary = summarize(recorded);
+  print_report(o, recorded, summary);
+  if (!o.png.empty()) {
+    write_session_png(summary.result, o.png, o.threshold);
+    std::printf("  picture: %s\n", o.png.c_str());
   }
   return 0;
 }

@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include <gpipm/command_line.hpp>
+#include <gpipm/command_options.hpp>
 
 #include "gpipm_learning/csv_dataset.hpp"
 #include "gpipm_learning/gp_classifier_model.hpp"
@@ -40,7 +41,6 @@ namespace {
 namespace gp = gpipm_perception;
 namespace gl = gpipm_learning;
 using Clock = std::chrono::steady_clock;
-using command_line::number;
 using command_line::split_list;
 using command_line::UsageError;
 
@@ -76,39 +76,47 @@ void check(const EvaluateOptions& o) {
   for (const auto& p : o.policies) make_policy(p);  // unknown names fail here, before any training
 }
 
+// The options as CLI11 reads them; lists and the mix stay text until the whole line is read.
+struct EvaluateText {
+  std::string policies, unseen, mix;
+};
+
+void add_evaluate_options(CLI::App& app, EvaluateOptions& o, EvaluateText& text) {
+  SessionOptions& s = o.session;
+  const CLI::Validator whole = command_line::whole_number(0);
+  app.add_option("--dataset", o.dataset_path);
+  app.add_option("--codebook", o.codebook_path);
+  app.add_option("--params", o.params);
+  app.add_option("--worlds", o.worlds)->check(whole);
+  app.add_option("--min-objects", o.min_objects)->check(whole);
+  app.add_option("--max-objects", o.max_objects)->check(whole);
+  app.add_option("--policies", text.policies);
+  app.add_option("--threshold", s.policy.confidence_threshold);
+  app.add_option("--max-investigations", s.policy.max_investigations)->check(whole);
+  app.add_option("--max-cycles", s.max_cycles)->check(whole);
+  app.add_option("--seed", s.seed)->check(whole);
+  app.add_flag("!--no-noise", s.noise);
+  app.add_option("--disturb", s.disturb_rate);
+  app.add_flag("--log-cycles", o.log_cycles);
+  app.add_flag("--open-set", o.open_set);
+  app.add_option("--unseen", text.unseen);
+  app.add_option("--unknown-quantile", o.open_set_options.quantile);
+  app.add_flag("--operator-corrects", s.operator_corrects);
+  app.add_option("--mix", text.mix);
+  app.add_option("--png-dir", o.png_dir);
+  app.add_option("-o,--output", o.output);
+}
+
 EvaluateOptions parse_options(const std::vector<std::string>& args) {
   EvaluateOptions o;
-  SessionOptions& s = o.session;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
-      return args[++i];
-    };
-    auto integer = [&] { return static_cast<int>(number(a, value())); };
-    if (a == "--dataset") o.dataset_path = value();
-    else if (a == "--codebook") o.codebook_path = value();
-    else if (a == "--params") o.params = value();
-    else if (a == "--worlds") o.worlds = integer();
-    else if (a == "--min-objects") o.min_objects = integer();
-    else if (a == "--max-objects") o.max_objects = integer();
-    else if (a == "--policies") o.policies = split_list(value());
-    else if (a == "--threshold") s.policy.confidence_threshold = number(a, value());
-    else if (a == "--max-investigations") s.policy.max_investigations = integer();
-    else if (a == "--max-cycles") s.max_cycles = integer();
-    else if (a == "--seed") s.seed = static_cast<std::uint64_t>(number(a, value()));
-    else if (a == "--no-noise") s.noise = false;
-    else if (a == "--disturb") s.disturb_rate = number(a, value());
-    else if (a == "--log-cycles") o.log_cycles = true;
-    else if (a == "--open-set") o.open_set = true;
-    else if (a == "--unseen") o.unseen = split_list(value()), o.open_set = true;
-    else if (a == "--unknown-quantile") o.open_set_options.quantile = number(a, value());
-    else if (a == "--operator-corrects") s.operator_corrects = true;
-    else if (a == "--mix") o.mix_weights = parse_category_weights(value(), a);
-    else if (a == "--png-dir") o.png_dir = value();
-    else if (a == "-o" || a == "--output") o.output = value();
-    else throw UsageError("unknown option " + a);
-  }
+  EvaluateText text;
+  CLI::App app;
+  app.set_help_flag();  // sort_main prints the usage for --help
+  add_evaluate_options(app, o, text);
+  command_line::parse_options(app, args);
+  if (app.count("--policies")) o.policies = split_list(text.policies);
+  if (app.count("--unseen")) o.unseen = split_list(text.unseen), o.open_set = true;
+  if (app.count("--mix")) o.mix_weights = parse_category_weights(text.mix, "--mix");
   check(o);
   // The same GP without its "unknown" class, for comparison.
   if (o.open_set && o.runs("gp_ipm"))

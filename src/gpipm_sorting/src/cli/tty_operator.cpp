@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <gpipm/command_line.hpp>
+#include <gpipm/command_options.hpp>
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm/signal_pipe.hpp>
@@ -19,7 +20,6 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <deque>
@@ -68,25 +68,20 @@ struct TtyOptions {
   bool forwarding() const { return !forward_topic.empty(); }
 };
 
+// A topic name given empty would be refused only later, by DDS.
+const CLI::Validator kNonEmpty(
+    [](std::string& v) { return v.empty() ? std::string("needs a value, got an empty one") : std::string(); }, "TOPIC");
+
 TtyOptions parse_options(const std::vector<std::string>& args) {
   TtyOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size() || args[i + 1].empty()) throw UsageError("option " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--action") o.action_topic = value();
-    else if (a == "--result") o.result_topic = value();
-    else if (a == "--forward") o.forward_topic = value();
-    else if (a == "--forward-result") o.forward_result_topic = value();
-    else if (a == "--domain") {
-      const std::string v = value();
-      const double d = gpipm::command_line::number(a, v);
-      if (d != std::floor(d) || d < 0 || d > 232) throw UsageError("--domain expects 0..232, got '" + v + "'");
-      o.domain_id = static_cast<int>(d);
-    } else throw UsageError("unknown option '" + a + "' for --operator tty");
-  }
+  CLI::App app;
+  app.set_help_flag();  // run_tty_operator prints the usage for --help
+  app.add_option("--action", o.action_topic)->check(kNonEmpty);
+  app.add_option("--result", o.result_topic)->check(kNonEmpty);
+  app.add_option("--forward", o.forward_topic)->check(kNonEmpty);
+  app.add_option("--forward-result", o.forward_result_topic)->check(kNonEmpty);
+  app.add_option("--domain", o.domain_id)->check(gpipm::command_line::whole_number(0) & CLI::Range(0, 232));
+  gpipm::command_line::parse_options(app, args);
   if (o.forward_topic.empty() != o.forward_result_topic.empty())
     throw UsageError("--forward and --forward-result go together (the arm's action and result topics)");
   return o;
