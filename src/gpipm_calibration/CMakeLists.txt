@@ -69,8 +69,9 @@ else()
   message(STATUS "gpipm_calibration: apriltag not found; AprilTag targets are not supported")
 endif()
 
+find_package(CLI11 CONFIG REQUIRED)
 add_executable(gpipm-calibrate tools/gpipm_calibrate.cpp)
-target_link_libraries(gpipm-calibrate PRIVATE gpipm_calibration)
+target_link_libraries(gpipm-calibrate PRIVATE gpipm_calibration CLI11::CLI11)
 
 install(TARGETS gpipm_calibration EXPORT gpipm_calibrationTargets LIBRARY DESTINATION lib)
 install(EXPORT gpipm_calibrationTargets NAMESPACE gpipm_calibration:: DESTINATION share/gpipm_calibration/cmake)

@@ -15,6 +15,7 @@
   <depend>gpipm_interfaces</depend>
   <depend>gpipm_runtime</depend>
   <depend>gpipm_viz</depend>
+  <build_depend>libcli11-dev</build_depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

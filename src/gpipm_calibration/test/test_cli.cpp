@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -43,6 +45,27 @@ TEST(Cli, UsageAndErrorsExitCodes) {
   EXPECT_EQ(run("intrinsic").code, 2);
   EXPECT_EQ(run("intrinsic /nonexistent.png").code, 1);
   EXPECT_EQ(run("handeye --visp /nonexistent").code, 1);
+}
+
+// Every verb's options through CLI11: a fractional, bad or missing value, a missing --result, an unknown option or a
+// stray argument is a usage error (exit 2) naming it, before any image is read ("--cols 9.5" was read as 9).
+TEST(Cli, ABadOrMissingValueIsAUsageErrorNamingTheOption) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"intrinsic --cols 9.5 a.png", "--cols"},
+      {"intrinsic --square=wide a.png", "--square"},
+      {"stereo --left a.png --right b.png --rows", "--rows"},
+      {"stereo --left --right b.png", "--left"},
+      {"handeye --visp d --min-rotation x", "--min-rotation"},
+      {"handeye --visp d stray", "stray"},
+      {"handeye --visp d --bogus 1", "--bogus"},
+      {"evaluate --visp d", "--result"},
+  };
+  for (const auto& [args, option] : cases) {
+    const CommandRun r = run(args, true);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(option), std::string::npos) << args << ": " << r.out;
+    EXPECT_EQ(r.out.find("detecting"), std::string::npos) << args << ": " << r.out;
+  }
 }
 
 TEST(Cli, IntrinsicStereoHandeyeEvaluate) {

@@ -1,8 +1,10 @@
 // gpipm-calibrate: the `gpipm calibrate` verbs (intrinsic, stereo, handeye, evaluate). Progress goes to stderr,
 // tables to stdout. Usage errors exit 2, calibration errors exit 1.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -35,69 +37,38 @@ const char* kUsage =
     "TARGET: --target chessboard|circles|acircles|charuco --cols N --rows N --square S (default 9x6 chessboard, S=1)\n"
     "Hand-eye YAML dataset layout: see include/gpipm_calibration/handeye_dataset.hpp.\n";
 
-// Options with values; multi-valued ones (--left/--right and positionals) collect until the next option.
-struct Args {
-  std::map<std::string, std::string> values;
-  std::map<std::string, std::vector<std::string>> lists;
-  std::vector<std::string> positional;
-  bool has(const std::string& k) const { return values.count(k) > 0; }
-  std::string get(const std::string& k, const std::string& fallback = "") const {
-    auto it = values.find(k);
-    return it == values.end() ? fallback : it->second;
+// CLI11 reads each verb's options; a bad or missing value, an unknown option or a stray argument becomes a
+// UsageError naming it. (Not gpipm_runtime's command_options.hpp: this package builds without the runtime.)
+void parse_options(CLI::App& app, std::vector<std::string> words) {
+  app.set_help_flag();  // main prints the usage for --help
+  std::reverse(words.begin(), words.end());  // CLI11 takes them last first
+  try {
+    app.parse(words);
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(e.what());
   }
-  double number(const std::string& k, double fallback) const {
-    if (!has(k)) return fallback;
-    try {
-      size_t used = 0;
-      const double v = std::stod(get(k), &used);
-      if (used != get(k).size()) throw std::invalid_argument("");
-      return v;
-    } catch (const std::exception&) {
-      throw UsageError(k + ": not a number: '" + get(k) + "'");
-    }
-  }
+}
+
+struct TargetOptions {
+  std::string type = "chessboard";
+  int cols = 9, rows = 6;
+  double square = 1.0;
 };
 
-Args parse(const std::vector<std::string>& words, const std::vector<std::string>& valued,
-           const std::vector<std::string>& flags, const std::vector<std::string>& multi) {
-  Args a;
-  auto in = [](const std::vector<std::string>& v, const std::string& s) {
-    return std::find(v.begin(), v.end(), s) != v.end();
-  };
-  std::vector<std::string>* current = &a.positional;
-  for (size_t i = 0; i < words.size(); ++i) {
-    const std::string& w = words[i];
-    if (in(valued, w)) {
-      if (i + 1 >= words.size()) throw UsageError(w + " needs a value");
-      a.values[w] = words[++i];
-      current = &a.positional;
-    } else if (in(flags, w)) {
-      a.values[w] = "1";
-    } else if (in(multi, w)) {
-      current = &a.lists[w];
-    } else if (w.size() > 1 && w[0] == '-') {
-      throw UsageError("unknown option " + w);
-    } else {
-      current->push_back(w);
-    }
-  }
-  return a;
+void add_target_options(CLI::App& app, TargetOptions& t) {
+  app.add_option("--target", t.type);
+  app.add_option("--cols", t.cols);
+  app.add_option("--rows", t.rows);
+  app.add_option("--square", t.square);
 }
 
-const std::vector<std::string> kTargetOptions = {"--target", "--cols", "--rows", "--square"};
-
-CalibrationTarget target_of(const Args& a) {
+CalibrationTarget target_of(const TargetOptions& o) {
   CalibrationTarget t;
-  t.type = parse_target_type(a.get("--target", "chessboard"));
-  t.cols = static_cast<int>(a.number("--cols", 9));
-  t.rows = static_cast<int>(a.number("--rows", 6));
-  t.square_size = a.number("--square", 1.0);
+  t.type = parse_target_type(o.type);
+  t.cols = o.cols;
+  t.rows = o.rows;
+  t.square_size = o.square;
   return t;
-}
-
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
 }
 
 void report_missing(const std::vector<std::string>& without) {
@@ -105,14 +76,23 @@ void report_missing(const std::vector<std::string>& without) {
 }
 
 int intrinsic(const std::vector<std::string>& words) {
-  const Args a = parse(words, with(kTargetOptions, {"--model", "--name", "-o", "--png"}), {}, {});
-  if (a.positional.empty()) throw UsageError("intrinsic: no images given");
-  const CalibrationTarget target = target_of(a);
+  TargetOptions target_options;
+  std::string model = "plumb_bob", output, png;
+  std::vector<std::string> images;
   IntrinsicOptions options;
-  options.model = parse_distortion_model(a.get("--model", "plumb_bob"));
-  options.camera_name = a.get("--name", "camera");
-  std::cerr << "detecting the target in " << a.positional.size() << " images...\n";
-  const TargetViews views = detect_target_views(a.positional, target);
+  CLI::App app;
+  add_target_options(app, target_options);
+  app.add_option("--model", model);
+  app.add_option("--name", options.camera_name);
+  app.add_option("-o", output);
+  app.add_option("--png", png);
+  app.add_option("IMAGE", images);
+  parse_options(app, words);
+  if (images.empty()) throw UsageError("intrinsic: no images given");
+  const CalibrationTarget target = target_of(target_options);
+  options.model = parse_distortion_model(model);
+  std::cerr << "detecting the target in " << images.size() << " images...\n";
+  const TargetViews views = detect_target_views(images, target);
   report_missing(views.without_target);
   const IntrinsicResult r = calibrate_intrinsic(views, target, options);
   std::cerr << "calibrated in " << r.rounds << " rounds\n";
@@ -128,64 +108,96 @@ int intrinsic(const std::vector<std::string>& words) {
   const auto& k = r.camera.camera_matrix;
   std::printf("RMS %.4f px over %zu views; fx %.3f fy %.3f cx %.3f cy %.3f; %s\n", r.rms, r.used.size(), k(0, 0),
               k(1, 1), k(0, 2), k(1, 2), to_string(r.camera.distortion_model).c_str());
-  if (a.has("-o")) write_camera_info_yaml(a.get("-o"), r.camera), std::cerr << "wrote " << a.get("-o") << "\n";
-  if (a.has("--png")) write_error_plot_png(table, a.get("--png"), "reprojection RMS per view");
+  if (!output.empty()) write_camera_info_yaml(output, r.camera), std::cerr << "wrote " << output << "\n";
+  if (!png.empty()) write_error_plot_png(table, png, "reprojection RMS per view");
   return 0;
 }
 
+struct StereoCommand {
+  TargetOptions target;
+  std::string model = "plumb_bob", left_info, right_info, output, png;
+  std::vector<std::string> left, right;
+  bool joint = false;
+  double square_mm = 0.0;
+};
+
+StereoCommand parse_stereo(const std::vector<std::string>& words) {
+  StereoCommand c;
+  CLI::App app;
+  add_target_options(app, c.target);
+  app.add_option("--model", c.model);
+  app.add_option("--left-info", c.left_info);
+  app.add_option("--right-info", c.right_info);
+  app.add_option("--square-mm", c.square_mm);
+  app.add_option("-o", c.output);
+  app.add_option("--png", c.png);
+  app.add_flag("--joint", c.joint);
+  app.add_option("--left", c.left);  // the images until the next option
+  app.add_option("--right", c.right);
+  parse_options(app, words);
+  if (c.left.empty() || c.right.empty()) throw UsageError("stereo: give --left IMAGE... and --right IMAGE...");
+  return c;
+}
+
+// OUT (stereo.yaml: R, T, E, F and the two cameras' files) and its STEM_left.yaml, STEM_right.yaml.
+void write_stereo_yaml(const std::string& out, const StereoResult& s) {
+  const std::string stem = out.size() > 5 && out.substr(out.size() - 5) == ".yaml" ? out.substr(0, out.size() - 5) : out;
+  CameraInfo l = s.left, r = s.right;
+  l.camera_name = "left";
+  r.camera_name = "right";
+  write_camera_info_yaml(stem + "_left.yaml", l);
+  write_camera_info_yaml(stem + "_right.yaml", r);
+  std::ofstream f(out);
+  f.precision(17);
+  f << "left_camera_info: " << stem + "_left.yaml\nright_camera_info: " << stem + "_right.yaml\nrms_px: " << s.rms
+    << "\nR: [";
+  for (int i = 0; i < 9; ++i) f << (i ? ", " : "") << s.R.val[i];
+  f << "]\nT: [" << s.T[0] << ", " << s.T[1] << ", " << s.T[2] << "]\nE: [";
+  for (int i = 0; i < 9; ++i) f << (i ? ", " : "") << s.E.val[i];
+  f << "]\nF: [";
+  for (int i = 0; i < 9; ++i) f << (i ? ", " : "") << s.F.val[i];
+  f << "]\n";
+  if (!f) throw CalibrationError(out + ": write failed");
+  std::cerr << "wrote " << out << ", " << stem << "_left.yaml, " << stem << "_right.yaml\n";
+}
+
 int stereo(const std::vector<std::string>& words) {
-  const Args a = parse(words, with(kTargetOptions, {"--model", "--left-info", "--right-info", "--square-mm", "-o", "--png"}),
-                       {"--joint"}, {"--left", "--right"});
-  const auto left = a.lists.count("--left") ? a.lists.at("--left") : std::vector<std::string>{};
-  const auto right = a.lists.count("--right") ? a.lists.at("--right") : std::vector<std::string>{};
-  if (left.empty() || right.empty()) throw UsageError("stereo: give --left IMAGE... and --right IMAGE...");
-  if (!a.positional.empty()) throw UsageError("stereo: unexpected argument " + a.positional.front());
-  const CalibrationTarget target = target_of(a);
+  const StereoCommand c = parse_stereo(words);
+  const CalibrationTarget target = target_of(c.target);
   StereoOptions options;
-  options.intrinsic.model = parse_distortion_model(a.get("--model", "plumb_bob"));
-  options.refine_intrinsics = a.has("--joint");
+  options.intrinsic.model = parse_distortion_model(c.model);
+  options.refine_intrinsics = c.joint;
   std::optional<CameraInfo> li, ri;
-  if (a.has("--left-info")) li = read_camera_info_yaml(a.get("--left-info"));
-  if (a.has("--right-info")) ri = read_camera_info_yaml(a.get("--right-info"));
-  std::cerr << "detecting the target in " << left.size() << " pairs...\n";
-  const StereoViews views = detect_stereo_views(left, right, target);
+  if (!c.left_info.empty()) li = read_camera_info_yaml(c.left_info);
+  if (!c.right_info.empty()) ri = read_camera_info_yaml(c.right_info);
+  std::cerr << "detecting the target in " << c.left.size() << " pairs...\n";
+  const StereoViews views = detect_stereo_views(c.left, c.right, target);
   report_missing(views.without_target);
   const StereoResult s = calibrate_stereo(views, target, options, li, ri);
   std::printf("stereo RMS %.4f px over %zu pairs; |T| = %.4f (T = [%.4f %.4f %.4f]); rotation %.3f deg\n", s.rms,
               s.pairs.size(), cv::norm(s.T), s.T[0], s.T[1], s.T[2],
               cv::norm(cv::Vec3d(theta_u_of(Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(s.R.val))).data())) * 180 / M_PI);
   std::printf("rectified epipolar error %.4f px\n", rectified_epipolar_error(s, s.pairs));
-  const double mm = a.number("--square-mm", 0.0);
-  const ErrorTable table = evaluate_stereo(s, target, s.pairs, mm);
+  const ErrorTable table = evaluate_stereo(s, target, s.pairs, c.square_mm);
   std::printf("%s", format_error_table(table, "triangulated corners vs board geometry (best rigid fit)").c_str());
-  if (a.has("-o")) {
-    const std::string out = a.get("-o");
-    const std::string stem = out.size() > 5 && out.substr(out.size() - 5) == ".yaml" ? out.substr(0, out.size() - 5) : out;
-    CameraInfo l = s.left, r = s.right;
-    l.camera_name = "left";
-    r.camera_name = "right";
-    write_camera_info_yaml(stem + "_left.yaml", l);
-    write_camera_info_yaml(stem + "_right.yaml", r);
-    std::ofstream f(out);
-    f.precision(17);
-    f << "left_camera_info: " << stem + "_left.yaml\nright_camera_info: " << stem + "_right.yaml\nrms_px: " << s.rms
-      << "\nR: [";
-    for (int i = 0; i < 9; ++i) f << (i ? ", " : "") << s.R.val[i];
-    f << "]\nT: [" << s.T[0] << ", " << s.T[1] << ", " << s.T[2] << "]\nE: [";
-    for (int i = 0; i < 9; ++i) f << (i ? ", " : "") << s.E.val[i];
-    f << "]\nF: [";
-    for (int i = 0; i < 9; ++i) f << (i ? ", " : "") << s.F.val[i];
-    f << "]\n";
-    if (!f) throw CalibrationError(out + ": write failed");
-    std::cerr << "wrote " << out << ", " << stem << "_left.yaml, " << stem << "_right.yaml\n";
-  }
-  if (a.has("--png")) write_error_plot_png(table, a.get("--png"), "stereo 3D error per pair");
+  if (!c.output.empty()) write_stereo_yaml(c.output, s);
+  if (!c.png.empty()) write_error_plot_png(table, c.png, "stereo 3D error per pair");
   return 0;
 }
 
-HandEyeObservations load_observations(const Args& a) {
-  if (a.has("--visp") == a.has("--dataset")) throw UsageError("give exactly one of --visp DIR or --dataset FILE");
-  const HandEyeDataset data = a.has("--visp") ? read_visp_dataset(a.get("--visp")) : read_handeye_yaml(a.get("--dataset"));
+// Where hand-eye views come from: a ViSP folder or a YAML dataset, exactly one.
+struct HandEyeSource {
+  std::string visp, dataset;
+};
+
+void add_source_options(CLI::App& app, HandEyeSource& source) {
+  app.add_option("--visp", source.visp);
+  app.add_option("--dataset", source.dataset);
+}
+
+HandEyeObservations load_observations(const HandEyeSource& source) {
+  if (source.visp.empty() == source.dataset.empty()) throw UsageError("give exactly one of --visp DIR or --dataset FILE");
+  const HandEyeDataset data = !source.visp.empty() ? read_visp_dataset(source.visp) : read_handeye_yaml(source.dataset);
   std::cerr << "detecting the target in " << data.views.size() << " views (" << to_string(data.setup) << ")...\n";
   HandEyeObservations obs = detect_handeye_observations(data);
   report_missing(obs.without_target);
@@ -193,28 +205,43 @@ HandEyeObservations load_observations(const Args& a) {
 }
 
 void print_evaluation(const HandEyeObservations& obs, const Eigen::Isometry3d& X, const Eigen::Isometry3d& W,
-                      const Args& a) {
+                      const std::string& png) {
   const TargetSpread spread = target_pose_spread(obs, X);
   std::printf("target pose spread over the views: RMS %.3f mm / %.4f deg, mean %.3f mm / %.4f deg, max %.3f mm / "
               "%.4f deg\n", spread.rms_translation_mm, spread.rms_rotation_deg, spread.mean_translation_mm,
               spread.mean_rotation_deg, spread.max_translation_mm, spread.max_rotation_deg);
   const ErrorTable table = evaluate_handeye(obs, X, W);
   std::printf("%s", format_error_table(table, "target corners through the chain vs the calibrated target pose").c_str());
-  if (a.has("--png")) write_error_plot_png(table, a.get("--png"), "hand-eye 3D error per view");
+  if (!png.empty()) write_error_plot_png(table, png, "hand-eye 3D error per view");
+}
+
+struct HandEyeCommand {
+  HandEyeSource source;
+  MotionFilter filter;
+  RefinementOptions refinement;
+  std::string output, png;
+};
+
+HandEyeCommand parse_handeye(const std::vector<std::string>& words) {
+  HandEyeCommand c;
+  std::string loss = "huber";
+  CLI::App app;
+  add_source_options(app, c.source);
+  app.add_option("--loss", loss);
+  app.add_option("--loss-scale", c.refinement.loss_scale_px);
+  app.add_option("--min-rotation", c.filter.min_rotation_deg);
+  app.add_option("--min-axis-spread", c.filter.min_axis_spread_deg);
+  app.add_option("-o", c.output);
+  app.add_option("--png", c.png);
+  parse_options(app, words);
+  c.refinement.loss = parse_robust_loss(loss);
+  return c;
 }
 
 int handeye(const std::vector<std::string>& words) {
-  const Args a = parse(words, {"--visp", "--dataset", "--loss", "--loss-scale", "--min-rotation", "--min-axis-spread", "-o", "--png"},
-                       {}, {});
-  if (!a.positional.empty()) throw UsageError("handeye: unexpected argument " + a.positional.front());
-  MotionFilter filter;
-  filter.min_rotation_deg = a.number("--min-rotation", filter.min_rotation_deg);
-  filter.min_axis_spread_deg = a.number("--min-axis-spread", filter.min_axis_spread_deg);
-  RefinementOptions options;
-  options.loss = parse_robust_loss(a.get("--loss", "huber"));
-  options.loss_scale_px = a.number("--loss-scale", options.loss_scale_px);
-  const HandEyeObservations obs = load_observations(a);
-  const HandEyeResult r = calibrate_handeye(obs, filter, options);
+  const HandEyeCommand c = parse_handeye(words);
+  const HandEyeObservations obs = load_observations(c.source);
+  const HandEyeResult r = calibrate_handeye(obs, c.filter, c.refinement);
   for (const auto& v : r.rejected)
     std::printf("rejected view %s: reprojection RMS %.3f px (the intrinsic calibration's outlier rule)\n",
                 v.name.c_str(), v.rms_px);
@@ -236,19 +263,24 @@ int handeye(const std::vector<std::string>& words) {
   const Eigen::Vector3d st = translation_std_mm(r.refined.covariance_x), sr = rotation_std_deg(r.refined.covariance_x);
   std::printf("refined std: translation [%.3f %.3f %.3f] mm, rotation [%.4f %.4f %.4f] deg (sigma %.3f px)\n", st.x(),
               st.y(), st.z(), sr.x(), sr.y(), sr.z(), r.refined.sigma_px);
-  print_evaluation(r.observations, r.chosen.X, r.chosen.W, a);
-  if (a.has("-o")) write_handeye_yaml(a.get("-o"), r), std::cerr << "wrote " << a.get("-o") << "\n";
+  print_evaluation(r.observations, r.chosen.X, r.chosen.W, c.png);
+  if (!c.output.empty()) write_handeye_yaml(c.output, r), std::cerr << "wrote " << c.output << "\n";
   return 0;
 }
 
 int evaluate(const std::vector<std::string>& words) {
-  const Args a = parse(words, {"--visp", "--dataset", "--result", "--png"}, {}, {});
-  if (!a.has("--result")) throw UsageError("evaluate: --result handeye.yaml is required");
-  const HandEyeTransforms t = read_handeye_result_yaml(a.get("--result"));
-  const HandEyeObservations obs = load_observations(a);
+  HandEyeSource source;
+  std::string result, png;
+  CLI::App app;
+  add_source_options(app, source);
+  app.add_option("--result", result)->required();
+  app.add_option("--png", png);
+  parse_options(app, words);
+  const HandEyeTransforms t = read_handeye_result_yaml(result);
+  const HandEyeObservations obs = load_observations(source);
   if (obs.setup != t.setup)
-    throw CalibrationError(a.get("--result") + ": result is " + to_string(t.setup) + ", the data is " + to_string(obs.setup));
-  print_evaluation(obs, t.X, t.W, a);
+    throw CalibrationError(result + ": result is " + to_string(t.setup) + ", the data is " + to_string(obs.setup));
+  print_evaluation(obs, t.X, t.W, png);
   return 0;
 }
 
