@@ -61,6 +61,25 @@ const std::string& Background::output() {
   return output_;
 }
 
+::testing::AssertionResult wait_until(const std::function<bool()>& predicate, std::chrono::milliseconds timeout,
+                                      const std::string& what) {
+  const auto start = std::chrono::steady_clock::now();
+  while (!predicate()) {
+    if (std::chrono::steady_clock::now() - start > timeout)
+      return ::testing::AssertionFailure() << "timed out after " << timeout.count() << " ms waiting for " << what;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return ::testing::AssertionSuccess();
+}
+
+std::uint64_t recorded_messages(const std::string& output) {
+  static const std::regex progress(R"(\[record\] [0-9.]+ s +[0-9]+ topics +([0-9]+) messages)");
+  std::uint64_t messages = 0;
+  for (std::sregex_iterator it(output.begin(), output.end(), progress), end; it != end; ++it)
+    messages = std::stoull((*it)[1]);
+  return messages;
+}
+
 CommandResult run_command(const std::vector<std::string>& argv, std::chrono::milliseconds timeout) {
   CommandResult r;
   const auto start = std::chrono::steady_clock::now();

@@ -1,8 +1,10 @@
 #pragma once
 // Running real processes from system tests, with their output collected and a hard time limit.
 #include <gpipm_container/child_process.hpp>
+#include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -20,6 +22,13 @@ struct CommandResult {
 
 // Runs to completion (killed after `timeout`).
 CommandResult run_command(const std::vector<std::string>& argv, std::chrono::milliseconds timeout);
+
+// Polls `predicate` every 20 ms until it holds; past `timeout` a failure naming `what` did not happen.
+::testing::AssertionResult wait_until(const std::function<bool()>& predicate, std::chrono::milliseconds timeout,
+                                      const std::string& what);
+
+// The message count of the last progress line of `gpipm bag record` in `output` (0 before the first).
+std::uint64_t recorded_messages(const std::string& output);
 
 // A process running in the background while the test talks to it.
 class Background {

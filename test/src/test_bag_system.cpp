@@ -5,6 +5,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -134,7 +136,9 @@ TEST(BagSystem, SigkillLeavesARecoverableFile) {
   auto rec = start_recorder({"-o", out, "/points"}, "recorder");
   auto clouds = start_publisher({"--topic", "/points", "--kind", "cloud", "--rate", "30", "--count", "300"}, "clouds");
   ASSERT_TRUE(clouds->wait_for_text("matched", 20s)) << clouds->output();
-  std::this_thread::sleep_for(3s);
+  // Twice the clouds the check below needs, so that the complete chunks on disk are enough even if the writer lags.
+  ASSERT_TRUE(wait_until([&] { return recorded_messages(rec->output()) >= 60; }, 30s, "the recorder to take 60 clouds"))
+      << rec->output();
   ASSERT_TRUE(rec->running());
   rec->stop(SIGKILL, 10s);
   EXPECT_THROW(McapReader{out}, bag::McapError);  // no footer: not a valid file as it is
@@ -143,7 +147,7 @@ TEST(BagSystem, SigkillLeavesARecoverableFile) {
   const auto got = payloads(fixed);
   ASSERT_EQ(got.count("/points"), 1u);
   const auto& recovered = got.at("/points");
-  // Each cloud fills a chunk of its own, so about 3 s x 30 Hz of them are complete.
+  // Each cloud fills a chunk of its own, so most of the 60 taken are complete.
   EXPECT_GT(recovered.size(), 30u);
   // Every message up to the last complete chunk: the clouds' stamps are 0, 1, 2, ... without a gap.
   for (size_t i = 0; i < recovered.size(); ++i) {
@@ -255,7 +259,7 @@ TEST(BagSystem, PlayGivesTypedSubscribersTheRecordedBytes) {
   std::ifstream lines(rows);
   size_t n_rows = 0;
   for (std::string line; std::getline(lines, line);) {
-    EXPECT_TRUE(contains(line, "\"width\": 640")) << line.substr(0, 300);
+    EXPECT_EQ(nlohmann::json::parse(line).at("message").value("width", 0), 640) << line.substr(0, 300);
     ++n_rows;
   }
   EXPECT_EQ(n_rows, 10u);

@@ -394,7 +394,9 @@ TEST(Ros2Interop, FoxgloveDecodesEveryMessageOfAGpipmRecording) {
       },
       30s))
       << recorder.output();
-  std::this_thread::sleep_for(1s);  // the recorder's readers take the latched samples
+  ASSERT_TRUE(wait_until([&] { return recorded_messages(recorder.output()) >= topics; }, 20s,
+                         "the recorder to take every topic's latched sample"))
+      << recorder.output();
   EXPECT_EQ(recorder.stop(SIGINT, 20s), 0) << recorder.output();
   const auto r = run_command({"node", peers + "/read_mcap.mjs", bag}, 60s);
   EXPECT_EQ(r.exit_code, 0) << r.output;

@@ -9,19 +9,26 @@
 
 #include <gpipm/executor.hpp>
 #include <gpipm/node.hpp>
+#include <gpipm_interfaces/msg/action_result.hpp>
 #include <gpipm_interfaces/msg/class_hypotheses.hpp>
 #include <sensor_msgs/msg/point_cloud2.hpp>
 #include <gpipm_interfaces/msg/scene_state.hpp>
 #include <gpipm_interfaces/msg/segmented_objects.hpp>
+#include <gpipm_interfaces/msg/sorting_action.hpp>
 #include <std_msgs/msg/string.hpp>
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <memory>
 #include <thread>
 
 #include "gpipm_bag/mcap_reader.hpp"
+#include "gpipm_bag/recorded_message.hpp"
 #include "process_helpers.hpp"
 #include "sorting_test_data.hpp"
 
@@ -63,6 +70,21 @@ std::size_t files_named(const std::string& dir, const std::string& prefix, const
   return n;
 }
 
+using Stamp = std::pair<int32_t, uint32_t>;
+
+// The views (stamps) a recorded session decided an action on.
+std::set<Stamp> decided_views(const std::string& file, const std::string& topic) {
+  const gpipm::bag::McapReader reader(file);
+  std::set<Stamp> views;
+  reader.read_messages([&](const gpipm::bag::MessageView& m) {
+    if (m.channel->topic != topic) return true;
+    const auto a = gpipm::bag::decode_recorded<msg::SortingAction>(m, file);
+    views.insert({a.header.stamp.sec, a.header.stamp.nanosec});
+    return true;
+  });
+  return views;
+}
+
 TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
   fs::create_directories(path("pictures"));
   const CommandResult r = run_command(launch({"bringup/sorting_sim.launch.yaml", "model:=" + path("m.gpm"),
@@ -88,7 +110,9 @@ TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
   std::string line, last;
   while (std::getline(in, line)) last = line;
   size_t removed = 0;
-  for (size_t at = 0; (at = last.find("\"status\": 2", at)) != std::string::npos; ++at) ++removed;
+  const auto state = nlohmann::json::parse(last);
+  for (const auto& track : state.at("message").at("tracks"))
+    if (track.at("status") == msg::ObjectTrack::STATUS_REMOVED) ++removed;
   EXPECT_GE(removed, 4u) << last.substr(0, 2000);
 
   // One semantic picture and cloud per view.
@@ -110,13 +134,36 @@ TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
                     "replay");
   ASSERT_TRUE(replay.wait_for_text("loaded gpipm_bag::BagRecorder", 60s)) << replay.output();
   ASSERT_TRUE(replay.wait_for_text("loaded gpipm_sorting::SortingCoordinator", 60s)) << replay.output();
-  std::this_thread::sleep_for(3s);  // the recorder and the chain discover each other
+  // Before the views are played: the recorder records what the chain publishes, the chain listens to the views and
+  // the arm's results, and this test hears the replay's decisions.
+  for (const std::string topic : {"/perception/objects", "/perception/hypotheses", "/scene/state", "/replay/action"})
+    ASSERT_TRUE(replay.wait_for_text("recording " + topic + " ", 30s)) << topic << " not recorded\n" << replay.output();
+  NodeOptions o;
+  o.publish_logs = false;
+  Node n("replay_test", "/", o);
+  SingleThreadedExecutor ex;
+  ex.add_node(n);
+  std::set<Stamp> replayed;
+  auto decisions = n.create_subscription<msg::SortingAction>("/replay/action", QoS::reliable(100), [&](const msg::SortingAction& a) {
+    replayed.insert({a.header.stamp.sec, a.header.stamp.nanosec});
+  });
+  auto points = n.create_publisher<sensor_msgs::msg::PointCloud2>("/sensor/points", QoS::reliable(1));
+  auto results = n.create_publisher<msg::ActionResult>("/sim/result", QoS::reliable(1));
+  ASSERT_TRUE(points->wait_for_subscriptions(2, 20s)) << "segmenter and scene model on /sensor/points";
+  ASSERT_TRUE(results->wait_for_subscriptions(2, 20s)) << "scene model and coordinator on /sim/result";
+  ASSERT_TRUE(ex.spin_until([&] { return decisions->remote_publisher_count() > 0; }, 20s)) << "/replay/action";
   const CommandResult play = run_command({gpipm_exe(), "bag", "play", path("session.mcap"), "--topic", "/sensor/points",
                                           "--topic", "/tf_static", "--topic", "/sim/action", "--topic", "/sim/result",
                                           "--wait-for-subscribers", "10", "--rate", "0.5", "--no-progress"},
                                          180s);
   ASSERT_EQ(play.exit_code, 0) << play.output;
-  std::this_thread::sleep_for(3s);  // the last view through the chain
+  // The last view through the chain: a decision on every view the session decided on.
+  const std::set<Stamp> session_views = decided_views(path("session.mcap"), "/sim/action");
+  const auto all_decided = [&] {
+    return std::includes(replayed.begin(), replayed.end(), session_views.begin(), session_views.end());
+  };
+  EXPECT_TRUE(ex.spin_until(all_decided, 60s)) << replayed.size() << " of " << session_views.size()
+                                                << " views decided in the replay\n" << replay.output();
   EXPECT_EQ(replay.stop(SIGINT, 30s), 0) << replay.output();
   const CommandResult cmp = run_command({gpipm_exe(), "sort", "compare", path("session.mcap"), path("replay.mcap")}, 60s);
   EXPECT_TRUE(contains(cmp.output, "reproduced")) << cmp.output;
@@ -214,6 +261,10 @@ TEST_F(SortingSystem, SceneModelReportsAChangeNobodyAnnounced) {
                                                     [&](const msg::SceneState& s) { states.push_back(s); });
   auto trigger = n.create_publisher<std_msgs::msg::String>("/sensor/trigger", QoS::reliable(10));
   auto disturb = n.create_publisher<std_msgs::msg::String>("/sim/disturb", QoS::reliable(10));
+  // The world the sensor renders (latched): the sim's first, then the one the operator changed.
+  std::size_t worlds = 0;
+  auto world = n.create_subscription<std_msgs::msg::String>("/sim/world", QoS::latched(),
+                                                           [&](const std_msgs::msg::String&) { ++worlds; });
   ASSERT_TRUE(trigger->wait_for_subscriptions(1, 20s));
   ASSERT_TRUE(disturb->wait_for_subscriptions(1, 20s));
   ASSERT_TRUE(ex.spin_until([&] { return sub->remote_publisher_count() > 0; }, 20s));
@@ -225,7 +276,8 @@ TEST_F(SortingSystem, SceneModelReportsAChangeNobodyAnnounced) {
   // The operator moves object 1 without anyone asking; the next view shows it elsewhere.
   disturb->publish(std_msgs::msg::String{"move 1"});
   ASSERT_TRUE(system.wait_for_text("disturbed the world: move 1", 10s)) << system.output();
-  std::this_thread::sleep_for(300ms);  // the new world reaches the sensor
+  const std::size_t worlds_before = worlds;
+  ASSERT_TRUE(ex.spin_until([&] { return worlds > worlds_before; }, 10s)) << "the moved world on /sim/world";
   trigger->publish(std_msgs::msg::String{"look again"});
   ASSERT_TRUE(ex.spin_until([&] { return states.size() >= 2; }, 30s)) << system.output();
   EXPECT_FALSE(states.back().unexpected_changes.empty()) << system.output();
