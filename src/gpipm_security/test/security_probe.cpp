@@ -1,7 +1,8 @@
 // A process that tries to use one topic, as whatever credentials its environment gives it (none, valid, another
 // CA's, too narrow permissions): the secure-participant tests run it as the legitimate side and as the rogue.
 //   security_probe pub TOPIC SECONDS   publishes "probe N" every 20 ms; prints "published N matched M"
-//   security_probe sub TOPIC SECONDS   prints "received N" (N messages seen in that time)
+//   security_probe sub TOPIC SECONDS   prints "reading" once its reader exists, then "received N" (N messages seen
+//                                      in that time)
 // Exit 0 when the topic could be used, 3 when DDS refused (the error is printed), 2 on bad arguments.
 #include <gpipm/context.hpp>
 #include <gpipm/dds_topic.hpp>
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     const dds_entity_t reader = dds_create_reader(context->participant(), t.get(), nullptr, nullptr);
     if (reader < 0)
       throw std::runtime_error("creating a reader of " + topic + ": " + dds_strretcode(reader));
+    std::cout << "reading" << std::endl;  // the test starts the publisher now
     long received = 0;
     while (std::chrono::steady_clock::now() < until) {
       void* samples[16] = {nullptr};

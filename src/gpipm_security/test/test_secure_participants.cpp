@@ -32,10 +32,20 @@ class Probe {
                             " 2>&1";
     pipe_ = ::popen(cmd.c_str(), "r");
   }
+  // Reads output until a line starts with `word` (true) or the probe ends (false).
+  bool wait_for_line(const std::string& word) {
+    char buf[512];
+    while (pipe_ != nullptr && std::fgets(buf, sizeof buf, pipe_) != nullptr) {
+      output_ += buf;
+      if (std::string(buf).rfind(word, 0) == 0) return true;
+    }
+    return false;
+  }
   Result finish() {
     Result r;
     if (pipe_ == nullptr) return r;
     char buf[512];
+    r.output = std::move(output_);
     while (std::fgets(buf, sizeof buf, pipe_) != nullptr) r.output += buf;
     const int status = ::pclose(pipe_);
     pipe_ = nullptr;
@@ -48,6 +58,7 @@ class Probe {
 
  private:
   FILE* pipe_ = nullptr;
+  std::string output_;  // read by wait_for_line
 };
 
 long count_after(const std::string& output, const std::string& word) {
@@ -70,12 +81,13 @@ class SecureParticipants : public ::testing::Test {
   static std::string ours() { return (root_ / "ours").string(); }
   static std::string theirs() { return (root_ / "theirs").string(); }
 
-  // A subscriber (6 s) and a publisher (5 s, starting 0.5 s later) on one topic; returns (received, matched).
+  // A subscriber (6 s) and a publisher (5 s, starting once the subscriber's reader exists, or the subscriber was
+  // refused) on one topic; returns (received, matched).
   static std::pair<Result, Result> exchange(const std::string& pub_keystore, const std::string& pub_enclave,
                                             const std::string& sub_keystore, const std::string& sub_enclave,
                                             const std::string& topic) {
     Probe sub(sub_keystore, sub_enclave, "sub", topic, 6.0);
-    ::usleep(500000);
+    sub.wait_for_line("reading");  // or it ended, refused: the publisher must then get nothing through either
     Probe pub(pub_keystore, pub_enclave, "pub", topic, 5.0);
     Result p = pub.finish();
     Result s = sub.finish();
