@@ -193,4 +193,21 @@ TEST(BagCommand, UsageErrors) {
   EXPECT_NE(r.output.find("/nonexistent/file.mcap"), std::string::npos) << r.output;
 }
 
+// record and play read their options with CLI11: a bad value is refused (exit 2) before anything starts, naming
+// the option; --help is not an error.
+TEST(BagCommand, RecordAndPlayRefuseBadValuesNamingTheOption) {
+  for (const std::string args : {"record --duration abc", "record --split-size -5", "record --metadata novalue",
+                                 "record --no-such-option", "play x.mcap --wait-for-subscribers -1",
+                                 "play x.mcap --start -1", "play", "play a.mcap b.mcap"}) {
+    const auto r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    const auto dash = args.find("--");
+    if (dash == std::string::npos) continue;  // a wrong number of FILEs: no option to name
+    const std::string option = args.substr(dash, args.find(' ', dash) - dash);
+    EXPECT_NE(r.output.find(option), std::string::npos) << args << "\n" << r.output;
+  }
+  EXPECT_EQ(run("record --help").exit_code, 0);
+  EXPECT_EQ(run("play -h").exit_code, 0);
+}
+
 }  // namespace

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "command_args.hpp"
+#include "bag_verbs.hpp"
 #include "export_command.hpp"
 #include "info_json.hpp"
 #include "gpipm_bag/compression.hpp"

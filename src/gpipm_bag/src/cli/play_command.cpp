@@ -3,7 +3,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "command_args.hpp"
+#include "bag_verbs.hpp"
+#include "gpipm/command_options.hpp"
 #include "run_until_signal.hpp"
 #include "gpipm/context.hpp"
 #include "gpipm/signal_pipe.hpp"
@@ -18,42 +19,58 @@ const char* kPlayUsage =
     "  Republishes the recorded CDR with the original timing divided by R, from S seconds into the recording,\n"
     "  with the recorded QoS; --clock publishes /clock in recording time (--clock-rate, default 100 Hz).\n";
 
-}  // namespace
-
-int run_play_command(const std::vector<std::string>& argv) {
-  CommandArgs args(argv);
+// What the command line asks for, read by CLI11.
+struct PlayRequest {
   PlayerOptions options;
   std::vector<std::string> topics, files;
   std::string include, exclude;
-  while (!args.done()) {
-    const std::string a = args.next();
-    if (a == "--rate" || a == "-r") options.rate = args.number(a);
-    else if (a == "--start") options.start_offset_s = args.number(a);
-    else if (a == "--topic" || a == "-t") topics.push_back(args.value(a));
-    else if (a == "--regex" || a == "-e") include = args.value(a);
-    else if (a == "--exclude" || a == "-x") exclude = args.value(a);
-    else if (a == "--loop" || a == "-l") options.loop = true;
-    else if (a == "--clock") options.publish_clock = true;
-    else if (a == "--clock-rate") {
-      options.publish_clock = true;
-      options.clock_hz = args.number(a);
-    } else if (a == "--wait-for-subscribers")
-      options.wait_for_subscribers = std::chrono::milliseconds(static_cast<long>(args.number(a) * 1000));
-    else if (a == "--no-progress") options.progress_period = std::chrono::milliseconds(0);
-    else if (a == "-h" || a == "--help") {
-      std::cout << kPlayUsage;
-      return 0;
-    } else if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a + "\n" + kPlayUsage);
-    else files.push_back(a);
-  }
-  if (files.size() != 1) throw UsageError(std::string("play expects one FILE\n") + kPlayUsage);
-  if (options.start_offset_s < 0) throw UsageError("--start must be >= 0");
-  if (!(options.clock_hz > 0)) throw UsageError("--clock rate must be > 0");
+  double wait_for_subscribers_s = -1;
+  bool no_progress = false, help = false;
+};
+
+// Returns false when the person asked for --help (printed).
+bool read_request(const std::vector<std::string>& argv, PlayRequest& r) {
+  CLI::App app;
+  app.set_help_flag();
+  app.add_flag("-h,--help", r.help);
+  app.add_option("FILE", r.files);
+  app.add_option("-r,--rate", r.options.rate);
+  app.add_option("--start", r.options.start_offset_s);
+  app.add_option("-t,--topic", r.topics)->allow_extra_args(false);
+  app.add_option("-e,--regex", r.include);
+  app.add_option("-x,--exclude", r.exclude);
+  app.add_flag("-l,--loop", r.options.loop);
+  app.add_flag("--clock", r.options.publish_clock);
+  app.add_option("--clock-rate", r.options.clock_hz)->each([&r](const std::string&) { r.options.publish_clock = true; });
+  app.add_option("--wait-for-subscribers", r.wait_for_subscribers_s)->check(gpipm::command_line::number_at_least(0));
+  app.add_flag("--no-progress", r.no_progress);
+  gpipm::command_line::parse_options(app, argv);
+  if (r.help) std::cout << kPlayUsage;
+  return !r.help;
+}
+
+void apply_request(PlayRequest& r) {
+  if (r.files.size() != 1) throw UsageError(std::string("play expects one FILE\n") + kPlayUsage);
+  if (r.options.start_offset_s < 0) throw UsageError("--start must be >= 0");
+  if (!(r.options.clock_hz > 0)) throw UsageError("--clock rate must be > 0");
+  if (r.wait_for_subscribers_s >= 0)
+    r.options.wait_for_subscribers = std::chrono::milliseconds(static_cast<long>(r.wait_for_subscribers_s * 1000));
+  if (r.no_progress) r.options.progress_period = std::chrono::milliseconds(0);
   try {
-    options.selection = TopicSelection(topics, include, exclude);
+    r.options.selection = TopicSelection(r.topics, r.include, r.exclude);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+}
+
+}  // namespace
+
+int run_play_command(const std::vector<std::string>& argv) {
+  PlayRequest request;
+  if (!read_request(argv, request)) return 0;
+  apply_request(request);
+  const PlayerOptions& options = request.options;
+  const std::vector<std::string>& files = request.files;
   auto context = Context::default_context();
   SignalPipe::instance();
   Player player(context->participant(), files[0], options);

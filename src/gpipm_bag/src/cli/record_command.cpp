@@ -4,7 +4,8 @@
 #include <ctime>
 #include <iostream>
 
-#include "command_args.hpp"
+#include "bag_verbs.hpp"
+#include "gpipm/command_options.hpp"
 #include "run_until_signal.hpp"
 #include "gpipm/context.hpp"
 #include "gpipm/signal_pipe.hpp"
@@ -39,44 +40,66 @@ Compression parse_compression(const std::string& s) {
   throw UsageError("--compression must be zstd, lz4 or none, got '" + s + "'");
 }
 
-}  // namespace
-
-int run_record_command(const std::vector<std::string>& argv) {
-  CommandArgs args(argv);
+// What the command line asks for, read by CLI11.
+struct RecordRequest {
   RecorderOptions options;
-  options.output = default_output();
-  std::vector<std::string> topics;
-  std::string include, exclude;
-  double duration = 0;
-  while (!args.done()) {
-    const std::string a = args.next();
-    if (a == "-o" || a == "--output") options.output = args.value(a);
-    else if (a == "--regex" || a == "-e") include = args.value(a);
-    else if (a == "--exclude" || a == "-x") exclude = args.value(a);
-    else if (a == "--compression") options.writer.compression = parse_compression(args.value(a));
-    else if (a == "--split-size") options.split.max_bytes = static_cast<std::uint64_t>(args.number(a) * 1e6);
-    else if (a == "--split-duration") options.split.max_duration_ns = static_cast<std::uint64_t>(args.number(a) * 1e9);
-    else if (a == "--duration") duration = args.number(a);
-    else if (a == "--include-services") options.include_services = true;
-    else if (a == "--drain-quiet") options.drain_quiet = std::chrono::milliseconds(static_cast<long>(args.number(a)));
-    else if (a == "--no-progress") options.progress_period = std::chrono::milliseconds(0);
-    else if (a == "--attach") options.attachments.push_back(args.value(a));
-    else if (a == "--metadata") {
-      const std::string kv = args.value(a);
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) throw UsageError("--metadata expects KEY=VALUE, got '" + kv + "'");
-      options.session_metadata[kv.substr(0, eq)] = kv.substr(eq + 1);
-    } else if (a == "-h" || a == "--help") {
-      std::cout << kRecordUsage;
-      return 0;
-    } else if (a.size() > 1 && a[0] == '-') throw UsageError("unknown option " + a + "\n" + kRecordUsage);
-    else topics.push_back(a);
+  std::vector<std::string> topics, metadata;
+  std::string include, exclude, compression = "zstd";
+  double split_size_mb = 0, split_duration_s = 0, duration_s = 0, drain_quiet_ms = -1;
+  bool no_progress = false, help = false;
+};
+
+// Returns false when the person asked for --help (printed).
+bool read_request(const std::vector<std::string>& argv, RecordRequest& r) {
+  CLI::App app;
+  app.set_help_flag();
+  app.add_flag("-h,--help", r.help);
+  app.add_option("TOPIC", r.topics);
+  app.add_option("-o,--output", r.options.output);
+  app.add_option("-e,--regex", r.include);
+  app.add_option("-x,--exclude", r.exclude);
+  app.add_option("--compression", r.compression);
+  app.add_option("--split-size", r.split_size_mb)->check(gpipm::command_line::number_at_least(0));
+  app.add_option("--split-duration", r.split_duration_s)->check(gpipm::command_line::number_at_least(0));
+  app.add_option("--duration", r.duration_s)->check(gpipm::command_line::number_at_least(0));
+  app.add_flag("--include-services", r.options.include_services);
+  app.add_option("--drain-quiet", r.drain_quiet_ms)->check(gpipm::command_line::number_at_least(0));
+  app.add_flag("--no-progress", r.no_progress);
+  app.add_option("--attach", r.options.attachments)->allow_extra_args(false);
+  app.add_option("--metadata", r.metadata)->allow_extra_args(false);
+  gpipm::command_line::parse_options(app, argv);
+  if (r.help) std::cout << kRecordUsage;
+  return !r.help;
+}
+
+void apply_request(RecordRequest& r) {
+  RecorderOptions& o = r.options;
+  o.writer.compression = parse_compression(r.compression);
+  o.split.max_bytes = static_cast<std::uint64_t>(r.split_size_mb * 1e6);
+  o.split.max_duration_ns = static_cast<std::uint64_t>(r.split_duration_s * 1e9);
+  if (r.drain_quiet_ms >= 0) o.drain_quiet = std::chrono::milliseconds(static_cast<long>(r.drain_quiet_ms));
+  if (r.no_progress) o.progress_period = std::chrono::milliseconds(0);
+  for (const std::string& kv : r.metadata) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--metadata expects KEY=VALUE, got '" + kv + "'");
+    o.session_metadata[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
   try {
-    options.selection = TopicSelection(topics, include, exclude);
+    o.selection = TopicSelection(r.topics, r.include, r.exclude);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+}
+
+}  // namespace
+
+int run_record_command(const std::vector<std::string>& argv) {
+  RecordRequest request;
+  request.options.output = default_output();
+  if (!read_request(argv, request)) return 0;
+  apply_request(request);
+  RecorderOptions& options = request.options;
+  const double duration = request.duration_s;
 
   auto context = Context::default_context();
   SignalPipe::instance();  // handlers in place before the first sample

@@ -28,6 +28,19 @@ inline CLI::Validator whole_number(long long least) {
       "INT>=" + std::to_string(least));
 }
 
+// A number of at least `least` (CLI::NonNegativeNumber prints the range up to DBL_MAX in 300 digits).
+inline CLI::Validator number_at_least(double least) {
+  return CLI::Validator(
+      [least](std::string& v) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (v.empty() || *end != '\0' || !(x >= least))
+          return "expects a number of at least " + std::to_string(static_cast<long long>(least)) + ", got '" + v + "'";
+        return {};
+      },
+      "NUMBER>=" + std::to_string(static_cast<long long>(least)));
+}
+
 // Parses `args` (the tool's arguments without its name) into the app's variables.
 inline void parse_options(CLI::App& app, std::vector<std::string> args) {
   std::reverse(args.begin(), args.end());  // CLI11 takes them last first
