@@ -15,8 +15,9 @@ target_include_directories(gpipm_security PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gpipm_security PUBLIC gpipm_runtime::gpipm_runtime PRIVATE OpenSSL::Crypto)
 
+find_package(CLI11 CONFIG REQUIRED)
 add_executable(gpipm-security tools/gpipm_security.cpp)
-target_link_libraries(gpipm-security PRIVATE gpipm_security)
+target_link_libraries(gpipm-security PRIVATE gpipm_security CLI11::CLI11)
 
 install(TARGETS gpipm_security EXPORT gpipm_securityTargets LIBRARY DESTINATION lib)
 install(TARGETS gpipm-security DESTINATION lib/gpipm_security)

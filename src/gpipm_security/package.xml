@@ -8,6 +8,7 @@
   <buildtool_depend>cmake</buildtool_depend>
   <depend>gpipm_runtime</depend>
   <depend>libssl-dev</depend>
+  <build_depend>libcli11-dev</build_depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>
 </package>

@@ -1,9 +1,10 @@
 // gpipm security: make and inspect DDS Security keystores (installed as gpipm-security; `gpipm security ...`).
+#include <gpipm/command_options.hpp>
 #include <gpipm_security/keystore.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,56 +23,76 @@ constexpr const char* kUsage =
     "    gpipm launch FILE ... with GPIPM_SECURITY_KEYSTORE=KEYSTORE (or the launch file's set_env).\n"
     "  One process by hand: GPIPM_SECURITY_KEYSTORE=KEYSTORE GPIPM_SECURITY_ENCLAVE=NAME gpipm topic echo ...\n";
 
-int create(const std::vector<std::string>& args) {
-  std::string keystore;
-  std::vector<std::string> enclaves;
+// A topic as the permissions take it: a name or pattern from the root, or "*" (every topic).
+bool is_topic(const std::string& a) { return !a.empty() && (a[0] == '/' || a == "*"); }
+
+// `--publish /a /b robot`: a topic option takes the topics after it and stops at the first other argument, which
+// is an ENCLAVE again. CLI11 has no such stop rule (a list option takes everything up to the next option), so this
+// one part stays by hand: each topic becomes its own `--publish=TOPIC` before CLI11 reads the line.
+std::vector<std::string> one_topic_per_option(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a != "--publish" && a != "--subscribe") {
+      out.push_back(a);
+      continue;
+    }
+    const std::size_t before = out.size();
+    while (i + 1 < args.size() && is_topic(args[i + 1])) out.push_back(a + "=" + args[++i]);
+    if (out.size() == before) throw std::invalid_argument(a + " needs a topic (a name from /, or *)");
+  }
+  return out;
+}
+
+struct CreateOptions {
+  std::vector<std::string> names;  // KEYSTORE, then the enclaves
   gpipm::security::TopicPermissions permissions;
   bool restricted = false;
   int days = 3650;
-  std::vector<std::string>* list = nullptr;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--publish" || a == "--subscribe") {
-      if (!restricted) permissions = {{}, {}};
-      restricted = true;
-      list = a == "--publish" ? &permissions.publish : &permissions.subscribe;
-      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a topic");
-      continue;
-    }
-    if (a == "--days") {
-      if (i + 1 >= args.size()) throw std::invalid_argument("--days needs a number");
-      char* end = nullptr;
-      const long d = std::strtol(args[++i].c_str(), &end, 10);
-      if (*end != '\0' || d < 1 || d > 36500) throw std::invalid_argument("--days '" + args[i] + "': 1..36500");
-      days = static_cast<int>(d);
-      list = nullptr;
-      continue;
-    }
-    if (a.size() > 1 && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'");
-    if (list != nullptr && !a.empty() && (a[0] == '/' || a == "*")) {
-      list->push_back(a);
-      continue;
-    }
-    list = nullptr;
-    (keystore.empty() ? keystore : enclaves.emplace_back()) = a;
-  }
-  if (keystore.empty()) throw std::invalid_argument("create: name the KEYSTORE directory");
-  auto ks = gpipm::security::Keystore::open_or_create(keystore, days);
+};
+
+CreateOptions parse_create(const std::vector<std::string>& args) {
+  CreateOptions o;
+  std::vector<std::string> publish, subscribe;
+  const CLI::Validator topic(
+      [](std::string& t) { return is_topic(t) ? std::string() : "'" + t + "' is not a topic (a name from /, or *)"; },
+      "TOPIC");
+  CLI::App app;
+  app.set_help_flag();  // main prints the usage for --help
+  app.add_option("--publish", publish)->allow_extra_args(false)->check(topic);
+  app.add_option("--subscribe", subscribe)->allow_extra_args(false)->check(topic);
+  app.add_option("--days", o.days)->check(CLI::Range(1, 36500));
+  app.add_option("KEYSTORE ENCLAVE", o.names);
+  gpipm::command_line::parse_options(app, one_topic_per_option(args));
+  if (o.names.empty()) throw std::invalid_argument("create: name the KEYSTORE directory");
+  o.restricted = app.count("--publish") + app.count("--subscribe") > 0;
+  if (o.restricted) o.permissions = {publish, subscribe};
+  return o;
+}
+
+int create(const std::vector<std::string>& args) {
+  const CreateOptions o = parse_create(args);
+  auto ks = gpipm::security::Keystore::open_or_create(o.names[0], o.days);
   std::cout << (ks.created() ? "created" : "opened") << " keystore " << ks.layout().keystore << "\n";
-  for (const auto& e : enclaves) {
-    ks.create_enclave(e, permissions);
-    std::cout << "enclave " << e << ": " << ks.layout().enclave_dir(e)
-              << (restricted ? " (listed topics only)" : " (every topic)") << "\n";
+  for (auto e = o.names.begin() + 1; e != o.names.end(); ++e) {
+    ks.create_enclave(*e, o.permissions);
+    std::cout << "enclave " << *e << ": " << ks.layout().enclave_dir(*e)
+              << (o.restricted ? " (listed topics only)" : " (every topic)") << "\n";
   }
   return 0;
 }
 
 int list(const std::vector<std::string>& args) {
-  if (args.size() != 1) throw std::invalid_argument("list: name one KEYSTORE");
-  const gpipm::KeystoreLayout layout{args[0]};
+  std::vector<std::string> names;
+  CLI::App app;
+  app.set_help_flag();  // main prints the usage for --help
+  app.add_option("KEYSTORE", names);
+  gpipm::command_line::parse_options(app, args);
+  if (names.size() != 1) throw std::invalid_argument("list: name one KEYSTORE");
+  const gpipm::KeystoreLayout layout{names[0]};
   if (!std::filesystem::exists(layout.ca_certificate()))
-    throw std::invalid_argument("'" + args[0] + "' is not a keystore (no " + layout.ca_certificate() + ")");
-  const auto ks = gpipm::security::Keystore::open_or_create(args[0]);  // opens it: the CA is there
+    throw std::invalid_argument("'" + names[0] + "' is not a keystore (no " + layout.ca_certificate() + ")");
+  const auto ks = gpipm::security::Keystore::open_or_create(names[0]);  // opens it: the CA is there
   for (const auto& e : ks.enclaves()) std::cout << e << "\n";
   return 0;
 }
