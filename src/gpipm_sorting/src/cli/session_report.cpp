@@ -120,7 +120,8 @@ SessionSummary summarize(const RecordedSession& recorded) {
   s.objects = worlds.empty() ? 0 : worlds.front().objects.size() + worlds.front().removed.size();
   s.left = worlds.empty() ? 0 : worlds.back().objects.size();
   // The n-th accepted sort took the n-th object the simulator lists as removed.
-  const std::vector<sim::BinnedObject> binned = worlds.empty() ? std::vector<sim::BinnedObject>{} : worlds.back().removed;
+  const std::vector<sim::BinnedObject> binned =
+      worlds.empty() ? std::vector<sim::BinnedObject>{} : worlds.back().removed;
   for (const msg::CycleReport& r : recorded.reports) {
     CycleRecord c = cycle_record(r);
     for (const auto& t : r.timings) out.stage_ms[t.stage].push_back(t.milliseconds);
