@@ -294,12 +294,14 @@ TEST(BagSystem, BadArgumentsAndFilesAreNamed) {
   EXPECT_TRUE(contains(missing.output, "/nonexistent/x.mcap")) << missing.output;
   const CommandResult rate = run_command({gpipm_exe(), "bag", "play", "/nonexistent/x.mcap", "--rate", "fast"}, 20s);
   EXPECT_EQ(rate.exit_code, 2) << rate.output;
-  EXPECT_TRUE(contains(rate.output, "'fast'")) << rate.output;
+  // The message names the option and the value, in whatever words the parser uses.
+  EXPECT_TRUE(contains(rate.output, "--rate") && contains(rate.output, "fast")) << rate.output;
   const CommandResult attach = run_command({gpipm_exe(), "bag", "record", "--attach", "/nonexistent/launch.yaml",
                                             "-o", temp_path("never.mcap"), "--duration", "1"},
                                            20s);
   EXPECT_EQ(attach.exit_code, 1) << attach.output;
   EXPECT_TRUE(contains(attach.output, "/nonexistent/launch.yaml")) << attach.output;
+  EXPECT_NE(::access(temp_path("never.mcap").c_str(), F_OK), 0) << "a recording was started without its attachment";
 }
 
 }  // namespace
