@@ -58,16 +58,16 @@ TEST(Launch, TwoContainersExchangeCloudsOverDds) {
 TEST(Launch, SigintShutsEverythingDownWithinFiveSecondsWithExitCodeZero) {
   Background launcher({gpipm_exe(), "launch", workspace_file("bringup/cloud_demo.launch.yaml")}, "launch");
   ASSERT_TRUE(launcher.wait_for_text("loaded gpipm_perception::CloudMonitor", 30s)) << launcher.output();
-  // Stopped while clouds flow between the containers: once the monitor reports what it received.
+  // Stopped while clouds flow: once one has reached this process too.
   NodeOptions o;
   o.publish_logs = false;
   Node listener("sigint_test_listener", "/", o);
   SingleThreadedExecutor ex;
   ex.add_node(listener);
-  bool reported = false;
-  auto reports = listener.create_subscription<std_msgs::msg::String>(
-      "/cloud_monitor/report", QoS::reliable(10), [&](const std_msgs::msg::String&) { reported = true; });
-  ASSERT_TRUE(ex.spin_until([&] { return reported; }, 20s)) << "no report from the monitor\n" << launcher.output();
+  bool flowing = false;
+  auto clouds = listener.create_subscription<sensor_msgs::msg::PointCloud2>(
+      "/sensor/points", QoS::reliable(2), [&](const sensor_msgs::msg::PointCloud2&) { flowing = true; });
+  ASSERT_TRUE(ex.spin_until([&] { return flowing; }, 20s)) << "no cloud on /sensor/points\n" << launcher.output();
   double seconds = 0;
   const int code = launcher.stop(SIGINT, 10s, &seconds);
   const std::string out = launcher.output();
