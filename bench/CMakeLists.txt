@@ -1,13 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_benchmarks LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if(NOT CMAKE_BUILD_TYPE)
-  # Timing an unoptimised build would measure the compiler, not the transport.
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
-endif()
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
 find_package(gpipm_runtime REQUIRED)
 
@@ -39,8 +34,10 @@ install(PROGRAMS bag/fuzz_run.sh DESTINATION lib/${PROJECT_NAME} RENAME bag_fuzz
 
 # Segmentation in clutter against ground truth, beside PCL's LCCP and the thesis's chain (perception/clutter_run.sh).
 find_package(gpipm_perception REQUIRED)
+find_package(gpipm_viz REQUIRED)
 add_executable(clutter_bench perception/clutter_bench.cpp)
-target_link_libraries(clutter_bench PRIVATE gpipm_perception::gpipm_perception gpipm_perception::gpipm_perception_parameters)
+target_link_libraries(clutter_bench PRIVATE gpipm_perception::gpipm_perception gpipm_perception::gpipm_perception_parameters
+  gpipm_viz::gpipm_viz)
 install(TARGETS clutter_bench DESTINATION lib/${PROJECT_NAME})
 install(PROGRAMS perception/clutter_run.sh DESTINATION lib/${PROJECT_NAME} RENAME clutter_run.sh)
 

@@ -7,10 +7,12 @@
   <maintainer email="dev@gpipm.invalid">gpipm developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>gpipm_cmake</buildtool_depend>
   <depend>gpipm_runtime</depend>
   <depend>gpipm_learning</depend>
   <depend>gpipm_bag</depend>
   <depend>gpipm_perception</depend>
+  <depend>gpipm_viz</depend>
   <depend>gpipm_sim</depend>
   <depend>gpipm_container</depend>
   <depend>gpipm_cli</depend>

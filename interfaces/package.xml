@@ -9,6 +9,7 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>gpipm_cmake</buildtool_depend>
   <depend>cyclonedds</depend>
   <test_depend>gtest</test_depend>
 

@@ -1,10 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_system_tests LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
 find_package(gpipm_container REQUIRED)
 
@@ -51,19 +49,34 @@ if(BUILD_TESTING)
   set(GPIPM_TEST_DOMAIN_BASE 170)
   set(data "${CMAKE_CURRENT_SOURCE_DIR}/data")
   set(ws "${CMAKE_CURRENT_SOURCE_DIR}/..")
+  # The process helpers and the sorting test data, compiled once for all the system tests (each test compiled
+  # them again before).
+  find_package(gpipm_bag REQUIRED)
+  add_library(gpipm_system_test_support STATIC src/process_helpers.cpp src/sorting_test_data.cpp)
+  target_link_libraries(gpipm_system_test_support PUBLIC gpipm_container::gpipm_container gpipm_bag::gpipm_bag
+    GTest::gtest)
+  target_compile_definitions(gpipm_system_test_support PUBLIC
+    GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
   # A system test: src/NAME.cpp with the process helpers and EXTRA sources, told where the test data and the
   # workspace are.
   function(gpipm_system_test name)
     cmake_parse_arguments(S "" "TIMEOUT" "EXTRA;LIBS" ${ARGN})
     list(TRANSFORM S_EXTRA PREPEND src/)
-    gpipm_add_gtest(${name} src/${name}.cpp src/process_helpers.cpp ${S_EXTRA}
-      LIBS gpipm_container::gpipm_container ${S_LIBS} TIMEOUT ${S_TIMEOUT})
-    target_compile_definitions(${name} PRIVATE GPIPM_SYSTEM_TEST_DATA="${data}" GPIPM_WORKSPACE="${ws}")
+    gpipm_add_gtest(${name} src/${name}.cpp ${S_EXTRA}
+      LIBS gpipm_system_test_support ${S_LIBS} TIMEOUT ${S_TIMEOUT})
   endfunction()
   foreach(t IN ITEMS test_launch_system test_component_cli test_discovery_scale test_learning_system
                  test_perception_system test_help_system)
     gpipm_system_test(${t} TIMEOUT 300)
   endforeach()
+  # "Algorithms live in plain libraries with no DDS in them": checked on the installed libraries' dependencies.
+  set(algorithm_libraries "")
+  foreach(pkg IN ITEMS perception learning scene sim sorting calibration viz)
+    find_package(gpipm_${pkg} REQUIRED)
+    list(APPEND algorithm_libraries "$<TARGET_FILE:gpipm_${pkg}::gpipm_${pkg}>")
+  endforeach()
+  add_test(NAME AlgorithmLibrariesNeedNoDds
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/src/no_dds_in_algorithms.sh ${algorithm_libraries})
   # The simulation's components driven over DDS.
   find_package(yaml-cpp REQUIRED)
   gpipm_system_test(test_sim_system LIBS yaml-cpp TIMEOUT 300)
@@ -76,12 +89,12 @@ if(BUILD_TESTING)
   add_dependencies(test_ros2_interop ros2_peer)
   target_compile_definitions(test_ros2_interop PRIVATE GPIPM_INTEROP_DIR="${gpipm_bag_DIR}/../interop")
   # The sorting demo end to end, and the scene model's unexpected changes.
-  gpipm_system_test(test_sorting_system EXTRA sorting_test_data.cpp LIBS gpipm_bag::gpipm_bag TIMEOUT 900)
+  gpipm_system_test(test_sorting_system LIBS gpipm_bag::gpipm_bag TIMEOUT 900)
   # The demo with DDS Security: every process its own enclave; strangers see nothing.
-  gpipm_system_test(test_security_system EXTRA sorting_test_data.cpp LIBS gpipm_bag::gpipm_bag TIMEOUT 600)
+  gpipm_system_test(test_security_system LIBS gpipm_bag::gpipm_bag TIMEOUT 600)
   # Two minutes of the soak run (bench/soak): no thread, descriptor or sample leaks, memory bounded.
-  gpipm_system_test(test_soak_system EXTRA sorting_test_data.cpp LIBS gpipm_bag::gpipm_bag TIMEOUT 600)
+  gpipm_system_test(test_soak_system LIBS gpipm_bag::gpipm_bag TIMEOUT 600)
   # The demo over several hosts (network namespaces on a private bridge), needs root.
-  gpipm_system_test(test_multihost_system EXTRA test_network.cpp sorting_test_data.cpp LIBS gpipm_bag::gpipm_bag
+  gpipm_system_test(test_multihost_system EXTRA test_network.cpp LIBS gpipm_bag::gpipm_bag
     TIMEOUT 900)
 endif()

@@ -6,6 +6,7 @@
   <maintainer email="dev@gpipm.invalid">gpipm developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>gpipm_cmake</buildtool_depend>
   <depend>gpipm_container</depend>
   <depend>gpipm_cli</depend>
   <depend>gpipm_bag</depend>
@@ -14,6 +15,9 @@
   <depend>gpipm_perception</depend>
   <depend>gpipm_learning</depend>
   <depend>gpipm_security</depend>
+  <depend>gpipm_scene</depend>
+  <depend>gpipm_calibration</depend>
+  <depend>gpipm_viz</depend>
   <depend>gpipm_benchmarks</depend>
   <test_depend>gtest</test_depend>
   <export><build_type>cmake</build_type></export>

@@ -1,10 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_bag LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
@@ -32,18 +30,11 @@ target_link_libraries(gpipm_bag PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLI
 
 install(TARGETS gpipm_bag EXPORT gpipm_bagTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
-install(EXPORT gpipm_bagTargets NAMESPACE gpipm_bag:: DESTINATION share/gpipm_bag/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_bagConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(gpipm_interfaces)
-find_dependency(gpipm_runtime)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_bagTargets.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_bagConfig.cmake" DESTINATION share/gpipm_bag/cmake)
+gpipm_install_config()
 
 # Recorder and player: the DDS side, kept out of the file library.
-find_package(gpipm_interfaces REQUIRED)
-find_package(gpipm_runtime REQUIRED)
+gpipm_public_dependency(gpipm_interfaces)
+gpipm_public_dependency(gpipm_runtime)
 find_package(Git QUIET)
 set(GPIPM_GIT_REVISION "unknown")
 if(GIT_FOUND)

@@ -1,16 +1,11 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_calibration LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
-endif()
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d OPTIONAL_COMPONENTS aruco)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+gpipm_public_dependency(OpenCV COMPONENTS core imgproc imgcodecs calib3d OPTIONAL_COMPONENTS aruco)
+gpipm_public_dependency(Eigen3 3.3 NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(yaml-cpp REQUIRED)
 # AprilTag (eye-to-hand target): optional, Debian's libapriltag-dev ships a pkg-config file.
@@ -74,14 +69,7 @@ add_executable(gpipm-calibrate tools/gpipm_calibrate.cpp)
 target_link_libraries(gpipm-calibrate PRIVATE gpipm_calibration CLI11::CLI11)
 
 install(TARGETS gpipm_calibration EXPORT gpipm_calibrationTargets LIBRARY DESTINATION lib)
-install(EXPORT gpipm_calibrationTargets NAMESPACE gpipm_calibration:: DESTINATION share/gpipm_calibration/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_calibrationConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(OpenCV COMPONENTS core imgproc imgcodecs calib3d)
-find_dependency(Eigen3 3.3 NO_MODULE)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_calibrationTargets.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_calibrationConfig.cmake" DESTINATION share/gpipm_calibration/cmake)
+gpipm_install_config()
 install(TARGETS gpipm-calibrate RUNTIME DESTINATION lib/gpipm_calibration)
 install(DIRECTORY include/ DESTINATION include)
 

@@ -1,9 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_cli LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
 find_package(gpipm_container REQUIRED)
 

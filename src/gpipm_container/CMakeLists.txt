@@ -1,12 +1,10 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_container LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
-find_package(gpipm_runtime REQUIRED)
+gpipm_public_dependency(gpipm_runtime)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
@@ -48,13 +46,7 @@ install(TARGETS describe_component DESTINATION lib/gpipm_container)
 
 install(TARGETS gpipm_container EXPORT gpipm_containerTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
-install(EXPORT gpipm_containerTargets NAMESPACE gpipm_container:: DESTINATION share/gpipm_container/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_containerConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(gpipm_runtime)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_containerTargets.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_containerConfig.cmake" DESTINATION share/gpipm_container/cmake)
+gpipm_install_config()
 
 if(BUILD_TESTING)
   enable_testing()

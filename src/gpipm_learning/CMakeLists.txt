@@ -1,16 +1,10 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_learning LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  # The dense linear algebra is unusably slow unoptimised.
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
-endif()
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+gpipm_public_dependency(Eigen3 3.3 NO_MODULE)
 find_package(ZLIB REQUIRED)
 # The n x n factorisations and products of the GP go straight to BLAS/LAPACK (src/dense_linear_algebra.cpp)
 # rather than through Eigen: no -march flags or EIGEN_USE_* macros, so every gpipm target sees the same
@@ -71,7 +65,7 @@ target_include_directories(gpipm_learning PRIVATE ${LIBSVM_INCLUDE_DIR})
 target_link_libraries(gpipm_learning PRIVATE ${LIBSVM_LIBRARY})
 
 # PNG plots in their own library, so the classifier library needs no OpenCV.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+gpipm_public_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
 add_library(gpipm_learning_plots SHARED src/plots.cpp)
 # Pictures are written by gpipm_viz's one PNG writer.
 find_package(gpipm_viz REQUIRED)
@@ -93,14 +87,7 @@ install(TARGETS learning_compare RUNTIME DESTINATION lib/${PROJECT_NAME})
 
 install(TARGETS gpipm_learning EXPORT gpipm_learningTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
-install(EXPORT gpipm_learningTargets NAMESPACE gpipm_learning:: DESTINATION share/gpipm_learning/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_learningConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(Eigen3 3.3 NO_MODULE)
-find_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_learningTargets.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_learningConfig.cmake" DESTINATION share/gpipm_learning/cmake)
+gpipm_install_config()
 
 include(CTest)
 if(BUILD_TESTING)
@@ -122,8 +109,14 @@ if(BUILD_TESTING)
     test_laplace_mode_search
     test_classifier_update
   )
+  # The tests' shared helpers, compiled once (in each of the 20 tests they were a fifth of the package's build).
+  add_library(gpipm_learning_test_support STATIC test/test_support.cpp)
+  target_link_libraries(gpipm_learning_test_support PUBLIC gpipm_learning GTest::gtest)
+  target_compile_definitions(gpipm_learning_test_support PRIVATE
+    GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}")
   foreach(name IN LISTS GPIPM_LEARNING_TESTS)
-    add_executable(${name} test/${name}.cpp test/test_support.cpp)
+    add_executable(${name} test/${name}.cpp)
+    target_link_libraries(${name} PRIVATE gpipm_learning_test_support)
     target_link_libraries(${name} PRIVATE gpipm_learning GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
       GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}"
@@ -133,8 +126,8 @@ if(BUILD_TESTING)
   # Evaluation tests; test_plots also needs the plotting library.
   foreach(name IN ITEMS test_metrics test_cross_validation test_domain_evaluation test_svm test_svm_model_file
                         test_evaluation_bad_input test_plots)
-    add_executable(${name} test/${name}.cpp test/test_support.cpp)
-    target_link_libraries(${name} PRIVATE gpipm_learning gpipm_learning_plots opencv_imgcodecs gpipm_viz::gpipm_viz
+    add_executable(${name} test/${name}.cpp)
+    target_link_libraries(${name} PRIVATE gpipm_learning_test_support gpipm_learning gpipm_learning_plots opencv_imgcodecs gpipm_viz::gpipm_viz
       GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,23 +1,15 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_perception LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
-find_package(gpipm_interfaces REQUIRED)
-find_package(gpipm_runtime REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-# Debian 12: PCL's config loads VTK, whose VTK::mpi target links MPI::MPI_C without finding MPI. We use no VTK;
-# an empty stand-in target lets the configuration load without installing an MPI implementation.
-find_package(MPI QUIET COMPONENTS C)
-if(NOT TARGET MPI::MPI_C)
-  add_library(MPI::MPI_C INTERFACE IMPORTED)
-endif()
-find_package(PCL 1.12 REQUIRED COMPONENTS common io features filters kdtree search segmentation sample_consensus
+gpipm_public_dependency(gpipm_interfaces)
+gpipm_public_dependency(gpipm_runtime)
+gpipm_public_dependency(Eigen3 3.3 NO_MODULE)
+gpipm_public_dependency(PCL 1.12 COMPONENTS common io features filters kdtree search segmentation sample_consensus
   surface)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+gpipm_public_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
 # PCL's *OMP estimators are templates compiled here: without OpenMP they run on one thread.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
@@ -59,21 +51,7 @@ install(TARGETS gpipm_perception EXPORT gpipm_perceptionTargets LIBRARY DESTINAT
 install(TARGETS gpipm_perception_components LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
 # find_package(gpipm_perception) gives gpipm_perception::gpipm_perception (the simulation's tests use it).
-install(EXPORT gpipm_perceptionTargets NAMESPACE gpipm_perception:: DESTINATION share/gpipm_perception/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_perceptionConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(gpipm_interfaces)
-find_dependency(gpipm_runtime)
-find_dependency(Eigen3 3.3 NO_MODULE)
-find_package(MPI QUIET COMPONENTS C)
-if(NOT TARGET MPI::MPI_C)
-  add_library(MPI::MPI_C INTERFACE IMPORTED)
-endif()
-find_dependency(PCL 1.12 COMPONENTS common io features filters kdtree search segmentation sample_consensus surface)
-find_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_perceptionTargets.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_perceptionConfig.cmake" DESTINATION share/gpipm_perception/cmake)
+gpipm_install_config()
 
 if(BUILD_TESTING)
   enable_testing()

@@ -6,6 +6,7 @@
   <maintainer email="dev@gpipm.invalid">gpipm developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>gpipm_cmake</buildtool_depend>
   <depend>gpipm_interfaces</depend>
   <depend>gpipm_runtime</depend>
   <depend>gpipm_bag</depend>

@@ -1,16 +1,14 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_runtime LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
-find_package(gpipm_interfaces REQUIRED)
-find_package(CycloneDDS REQUIRED)
-find_package(yaml-cpp REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Threads REQUIRED)
+gpipm_public_dependency(gpipm_interfaces)
+gpipm_public_dependency(CycloneDDS)
+gpipm_public_dependency(yaml-cpp)
+gpipm_public_dependency(Eigen3 3.3 NO_MODULE)
+gpipm_public_dependency(Threads)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # only to keep it alive until DDS Security's threads end
 
 add_library(gpipm_runtime SHARED
@@ -81,19 +79,7 @@ endforeach()
 install(TARGETS gpipm_runtime EXPORT gpipm_runtimeTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
 install(FILES ${GPIPM_DDS_PROFILES} DESTINATION share/gpipm_runtime)
-install(EXPORT gpipm_runtimeTargets NAMESPACE gpipm_runtime:: DESTINATION share/gpipm_runtime/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_runtimeConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(gpipm_interfaces)
-find_dependency(CycloneDDS)
-find_dependency(Eigen3 3.3 NO_MODULE)
-find_dependency(yaml-cpp)
-find_dependency(Threads)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_runtimeTargets.cmake\")
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_runtime-extras.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_runtimeConfig.cmake" cmake/gpipm_runtime-extras.cmake
-  DESTINATION share/gpipm_runtime/cmake)
+gpipm_install_config(EXTRAS cmake/gpipm_runtime-extras.cmake)
 
 if(BUILD_TESTING)
   enable_testing()

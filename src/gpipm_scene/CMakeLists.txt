@@ -1,18 +1,13 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_scene LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
-endif()
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
 option(BUILD_TESTING "Build the GoogleTest tests (they need gpipm_sim)" ON)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(octomap REQUIRED)  # Debian's liboctomap-dev: imported target `octomap` (with octomath)
+gpipm_public_dependency(Eigen3 3.3 NO_MODULE)
+gpipm_public_dependency(octomap)  # Debian's liboctomap-dev: imported target `octomap` (with octomath)
 
 # The scene model is one plain library: no DDS, so the sorting components and tests can use it directly.
 add_library(gpipm_scene SHARED
@@ -32,14 +27,7 @@ target_include_directories(gpipm_scene PUBLIC
 target_link_libraries(gpipm_scene PUBLIC Eigen3::Eigen octomap octomath)
 
 install(TARGETS gpipm_scene EXPORT gpipm_sceneTargets LIBRARY DESTINATION lib)
-install(EXPORT gpipm_sceneTargets NAMESPACE gpipm_scene:: DESTINATION share/gpipm_scene/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_sceneConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(Eigen3 3.3 NO_MODULE)
-find_dependency(octomap)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_sceneTargets.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_sceneConfig.cmake" DESTINATION share/gpipm_scene/cmake)
+gpipm_install_config()
 install(DIRECTORY include/ DESTINATION include)
 
 # The tests and the bench render worlds with gpipm_sim (a test dependency only: the library does not need it).

@@ -1,12 +1,10 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_security LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
-find_package(gpipm_runtime REQUIRED)
+gpipm_public_dependency(gpipm_runtime)
 find_package(OpenSSL 3 REQUIRED)
 
 # Keystores (CA, governance, enclaves) with OpenSSL; no DDS here, only the layout the runtime reads.
@@ -22,13 +20,7 @@ target_link_libraries(gpipm-security PRIVATE gpipm_security CLI11::CLI11)
 install(TARGETS gpipm_security EXPORT gpipm_securityTargets LIBRARY DESTINATION lib)
 install(TARGETS gpipm-security DESTINATION lib/gpipm_security)
 install(DIRECTORY include/ DESTINATION include)
-install(EXPORT gpipm_securityTargets NAMESPACE gpipm_security:: DESTINATION share/gpipm_security/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_securityConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(gpipm_runtime)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_securityTargets.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_securityConfig.cmake" DESTINATION share/gpipm_security/cmake)
+gpipm_install_config()
 
 if(BUILD_TESTING)
   enable_testing()

@@ -1,15 +1,10 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_sim LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
-endif()
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+gpipm_public_dependency(Eigen3 3.3 NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 # Frame pictures are written by gpipm_viz's one PNG writer (OpenCV).
 find_package(gpipm_viz REQUIRED)
@@ -43,13 +38,7 @@ add_executable(gpipm_sim_render_png bench/render_png.cpp)
 target_link_libraries(gpipm_sim_render_png PRIVATE gpipm_sim)
 
 install(TARGETS gpipm_sim EXPORT gpipm_simTargets LIBRARY DESTINATION lib)
-install(EXPORT gpipm_simTargets NAMESPACE gpipm_sim:: DESTINATION share/gpipm_sim/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_simConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(Eigen3 3.3 NO_MODULE)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_simTargets.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_simConfig.cmake" DESTINATION share/gpipm_sim/cmake)
+gpipm_install_config()
 install(TARGETS gpipm_sim_render_png RUNTIME DESTINATION lib/gpipm_sim)
 install(DIRECTORY include/ DESTINATION include)
 

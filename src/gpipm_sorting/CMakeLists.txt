@@ -1,18 +1,16 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_sorting LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(gpipm_perception REQUIRED)
-find_package(gpipm_learning REQUIRED)
-find_package(gpipm_sim REQUIRED)
-find_package(gpipm_scene REQUIRED)
+gpipm_public_dependency(gpipm_perception)
+gpipm_public_dependency(gpipm_learning)
+gpipm_public_dependency(gpipm_sim)
+gpipm_public_dependency(gpipm_scene)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-find_package(gpipm_viz REQUIRED)
+gpipm_public_dependency(gpipm_viz)
 
 # Policies, the DDS-free sorting session and its picture.
 add_library(gpipm_sorting SHARED
@@ -32,17 +30,7 @@ target_link_libraries(gpipm_sorting PUBLIC Eigen3::Eigen gpipm_perception::gpipm
   gpipm_scene::gpipm_scene PRIVATE ${OpenCV_LIBS} gpipm_viz::gpipm_viz)
 install(TARGETS gpipm_sorting EXPORT gpipm_sortingTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
-install(EXPORT gpipm_sortingTargets NAMESPACE gpipm_sorting:: DESTINATION share/gpipm_sorting/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_sortingConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(gpipm_perception)
-find_dependency(gpipm_learning)
-find_dependency(gpipm_sim)
-find_dependency(gpipm_scene)
-find_dependency(gpipm_viz)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_sortingTargets.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_sortingConfig.cmake" DESTINATION share/gpipm_sorting/cmake)
+gpipm_install_config()
 
 # The SceneModel and SortingCoordinator components.
 find_package(gpipm_interfaces REQUIRED)

@@ -1,20 +1,12 @@
 cmake_minimum_required(VERSION 3.16)
 project(gpipm_viz LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-add_compile_options(-Wall -Wextra -Wpedantic)
+find_package(gpipm_cmake REQUIRED)  # gpipm_package(), gpipm_public_dependency(), gpipm_install_config()
+gpipm_package()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-# Debian 12: PCL's config loads VTK, whose VTK::mpi target links MPI::MPI_C without finding MPI. We use no VTK;
-# an empty stand-in target lets the configuration load without installing an MPI implementation.
-find_package(MPI QUIET COMPONENTS C)
-if(NOT TARGET MPI::MPI_C)
-  add_library(MPI::MPI_C INTERFACE IMPORTED)
-endif()
-find_package(PCL 1.12 REQUIRED COMPONENTS common io)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+gpipm_public_dependency(Eigen3 3.3 NO_MODULE)
+gpipm_public_dependency(PCL 1.12 COMPONENTS common io)
+gpipm_public_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
 
 # Palette, semantic colouring of clouds and their PCD/PNG pictures: no DDS, testable alone.
 add_library(gpipm_viz SHARED
@@ -33,19 +25,7 @@ find_package(fmt REQUIRED)
 target_link_libraries(gpipm_viz PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} ${OpenCV_LIBS} PRIVATE fmt::fmt)
 install(TARGETS gpipm_viz EXPORT gpipm_vizTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
-install(EXPORT gpipm_vizTargets NAMESPACE gpipm_viz:: DESTINATION share/gpipm_viz/cmake)
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/gpipm_vizConfig.cmake"
-"include(CMakeFindDependencyMacro)
-find_dependency(Eigen3 3.3 NO_MODULE)
-find_package(MPI QUIET COMPONENTS C)
-if(NOT TARGET MPI::MPI_C)
-  add_library(MPI::MPI_C INTERFACE IMPORTED)
-endif()
-find_dependency(PCL 1.12 COMPONENTS common io)
-find_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
-include(\"\${CMAKE_CURRENT_LIST_DIR}/gpipm_vizTargets.cmake\")
-")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/gpipm_vizConfig.cmake" DESTINATION share/gpipm_viz/cmake)
+gpipm_install_config()
 
 include(CTest)
 if(BUILD_TESTING)

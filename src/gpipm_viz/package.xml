@@ -7,6 +7,7 @@
   <maintainer email="dev@gpipm.invalid">gpipm developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
+  <buildtool_depend>gpipm_cmake</buildtool_depend>
   <depend>eigen</depend>
   <depend>libpcl-dev</depend>
   <depend>libopencv-dev</depend>

@@ -40,12 +40,7 @@ if(BUILD_TESTING)
   # tests are compiled out (they say so when run).
   find_package(gpipm_interfaces QUIET)
   # PCL reads the exported PCD files back independently of our writer.
-  # (Debian 12's PCL config loads VTK, whose VTK::mpi needs an MPI::MPI_C target; see gpipm_perception.)
-  find_package(MPI QUIET COMPONENTS C)
-  if(NOT TARGET MPI::MPI_C)
-    add_library(MPI::MPI_C INTERFACE IMPORTED)
-  endif()
-  find_package(PCL 1.10 QUIET COMPONENTS common io)
+  gpipm_find_pcl(1.10 QUIET COMPONENTS common io)
 
   foreach(name test_omgidl_schema test_ros2msg_schema test_cdr_decoder test_bag_export)
     add_executable(${name} ${_bag_export_root}/test/${name}.cpp)

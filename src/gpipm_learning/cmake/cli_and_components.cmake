@@ -25,8 +25,8 @@ if(BUILD_TESTING)
   # test_classifier_learning: learning from the operator's labels over DDS (`labelled`), the updated model saved
   # beside the original.
   foreach(name IN ITEMS test_object_classifier test_classifier_learning)
-    gpipm_add_gtest(${name} test/${name}.cpp test/test_support.cpp
-      LIBS gpipm_learning gpipm_runtime::gpipm_runtime TIMEOUT 120)
+    gpipm_add_gtest(${name} test/${name}.cpp
+      LIBS gpipm_learning_test_support gpipm_learning gpipm_runtime::gpipm_runtime TIMEOUT 120)
     target_compile_definitions(${name} PRIVATE
       GPIPM_LEARNING_DEFAULT_DATA="${GPIPM_LEARNING_DEFAULT_DATA}"
       GPIPM_LEARNING_COMPONENTS_LIBRARY="$<TARGET_FILE:gpipm_learning_components>")
