@@ -19,8 +19,8 @@ namespace {
 using namespace gpipm::bag;
 
 const char* const kDescription =
-    "gpipm bag export FILE --topic T --format csv|jsonl [-o OUT] [options]\n"
-    "gpipm bag export FILE --all --format csv|jsonl -o DIR [options]\n"
+    "usage: gpipm bag export FILE --topic T --format csv|jsonl [-o OUT] [options]\n"
+    "       gpipm bag export FILE --all --format csv|jsonl -o DIR [options]\n"
     "  Decodes every message of topic T with the schema stored in FILE (ros2msg, as rosbag2 writes, or\n"
     "  omgidl) and writes one JSON object (jsonl) or one row (csv) per message to OUT (default: standard\n"
     "  output). With --all, every topic goes to DIR/<topic>.<format>; a topic that cannot be decoded is\n"
