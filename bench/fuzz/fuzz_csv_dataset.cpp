@@ -6,16 +6,16 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = gpipm_fuzz::write_input("input.csv", data, size);
-  gpipm_learning::CsvDatasetOptions unlabelled;
+  gpipm::learning::CsvDatasetOptions unlabelled;
   unlabelled.label_column = "none";
-  const auto read = [&](const gpipm_learning::CsvDatasetOptions& options) {
+  const auto read = [&](const gpipm::learning::CsvDatasetOptions& options) {
     try {
-      gpipm_learning::read_csv_dataset(path, options);
-    } catch (const gpipm_learning::DataError& e) {
+      gpipm::learning::read_csv_dataset(path, options);
+    } catch (const gpipm::learning::DataError& e) {
       if (std::string(e.what()).find(path) == std::string::npos) throw;  // must name the file
     }
   };
-  gpipm_fuzz::allow<gpipm_learning::FileFormatError>([&] { read({}); });
-  gpipm_fuzz::allow<gpipm_learning::FileFormatError>([&] { read(unlabelled); });
+  gpipm_fuzz::allow<gpipm::learning::FileFormatError>([&] { read({}); });
+  gpipm_fuzz::allow<gpipm::learning::FileFormatError>([&] { read(unlabelled); });
   return 0;
 }

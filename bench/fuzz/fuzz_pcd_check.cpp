@@ -5,6 +5,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = gpipm_fuzz::write_input("input.pcd", data, size);
-  gpipm_fuzz::allow<gpipm_perception::CloudError>([&] { gpipm_perception::check_pcd_file(path); });
+  gpipm_fuzz::allow<gpipm::perception::CloudError>([&] { gpipm::perception::check_pcd_file(path); });
   return 0;
 }

@@ -17,7 +17,7 @@
 // OpenBLAS's kernel name, if OpenBLAS is the BLAS in this process.
 extern "C" char* openblas_get_corename(void) __attribute__((weak));
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {

@@ -18,7 +18,7 @@
 #include "gpipm_learning/gp_classifier.hpp"
 #include "gpipm_learning/model_file.hpp"
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 using Clock = std::chrono::steady_clock;
 
 namespace {

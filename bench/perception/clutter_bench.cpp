@@ -30,10 +30,11 @@
 #include "gpipm_perception/segmentation_image.hpp"
 #include "gpipm_perception/segmentation_score.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
+#include "gpipm_viz/png_file.hpp"
 
 namespace {
 
-using namespace gpipm_perception;
+using namespace gpipm::perception;
 namespace fs = std::filesystem;
 using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 using Clock = std::chrono::steady_clock;
@@ -246,7 +247,7 @@ int main(int argc, char** argv) {
           std::snprintf(title, sizeof title, "%s %s: %zu/%zu found, %zu segments, %zu under, %zu over, %.0f ms",
                         path.stem().string().c_str(), m.name.c_str(), s.found, s.objects, s.segments,
                         s.under_segmented, s.over_segmented, run.milliseconds);
-          write_png(render_segmentation_against_truth(*cloud, run.segmentation, labels, s, title),
+          gpipm::viz::write_png(render_segmentation_against_truth(*cloud, run.segmentation, labels, s, title),
                     (fs::path(png_dir) / (path.stem().string() + "_" + m.name + ".png")).string());
         }
       }

@@ -36,7 +36,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-namespace gp = gpipm_perception;
+namespace gp = gpipm::perception;
 using namespace gpipm::sim;
 
 // Resting dimensions in metres: footprint long >= short, height.

@@ -15,7 +15,7 @@ int openblas_get_num_threads(void) __attribute__((weak));
 void openblas_set_num_threads(int) __attribute__((weak));
 }
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -82,4 +82,4 @@ void for_each_class(int count, const std::function<void(int c, int worker)>& wor
     if (e) std::rethrow_exception(e);
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

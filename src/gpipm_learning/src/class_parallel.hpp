@@ -5,7 +5,7 @@
 
 #include <functional>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // While an instance lives, OpenBLAS (if it is the BLAS in use) runs every call on the calling thread:
 // our threads split the work by class, and OpenBLAS's own idle threads, which spin for a while after
@@ -29,4 +29,4 @@ int class_workers(int count);
 // exception of the lowest class index is rethrown after all calls have finished.
 void for_each_class(int count, const std::function<void(int c, int worker)>& work);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

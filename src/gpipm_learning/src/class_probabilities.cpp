@@ -9,7 +9,7 @@
 #include <random>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -75,4 +75,4 @@ const char* probability_method_name(ProbabilityMethod method) {
   return method == ProbabilityMethod::kSoftmaxMean ? "mean" : "monte_carlo";
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -161,4 +161,4 @@ ClassificationMetrics evaluate_probabilities(const Eigen::MatrixXd& probabilitie
   return m;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

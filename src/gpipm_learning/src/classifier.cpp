@@ -2,7 +2,7 @@
 
 #include "gpipm_learning/errors.hpp"
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 std::vector<int> labels_in_model_order(const Dataset& data, const std::vector<std::string>& model_classes) {
   const std::string source = data.source.empty() ? std::string("training data") : data.source;
@@ -28,4 +28,4 @@ std::vector<int> labels_in_model_order(const Dataset& data, const std::vector<st
   return out;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

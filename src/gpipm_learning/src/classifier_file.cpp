@@ -6,7 +6,7 @@
 #include "gpipm_learning/svm_model_file.hpp"
 #include "model_reader.hpp"
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 ModelFileKind model_file_kind(const std::string& path) {
   const std::string kind = detail::read_model_kind(path);
@@ -26,4 +26,4 @@ std::shared_ptr<Classifier> load_classifier(const std::string& path, const Proba
   throw FileFormatError(path + ": unknown model kind");  // not reached: every kind is handled above
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -76,4 +76,4 @@ GpClassifier update_classifier(const GpClassifier& model, const Eigen::MatrixXd&
   return updated;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <map>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -176,4 +176,4 @@ CrossValidationResult cross_validate(Classifier& classifier, const Dataset& data
   return result;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -12,7 +12,7 @@
 #include <map>
 #include <sstream>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -309,4 +309,4 @@ Dataset read_csv_dataset(const std::string& path, const CsvDatasetOptions& optio
   return data;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

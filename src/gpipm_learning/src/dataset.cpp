@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 std::string where(const Dataset& d) { return d.source.empty() ? std::string("data set") : d.source; }
@@ -71,4 +71,4 @@ Dataset Dataset::subset(const std::vector<std::size_t>& rows) const {
   return out;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -23,7 +23,7 @@ void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a
             const int* incx, const double* beta, double* y, const int* incy);
 }
 
-namespace gpipm_learning::dense {
+namespace gpipm::learning::dense {
 
 namespace {
 

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-namespace gpipm_learning::dense {
+namespace gpipm::learning::dense {
 
 // Lower Cholesky factor of the symmetric matrix `a` in place (only the lower triangle is read; the
 // strictly upper triangle is left as it was). False if `a` is not numerically positive definite.

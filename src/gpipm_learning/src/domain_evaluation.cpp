@@ -8,7 +8,7 @@
 #include <cmath>
 #include <map>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -170,4 +170,4 @@ DomainEvaluation evaluate_domains(Classifier& classifier, const std::vector<Doma
   return out;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -6,7 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -63,4 +63,4 @@ std::string format_domain_evaluation(const DomainEvaluation& e) {
   return out.str();
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

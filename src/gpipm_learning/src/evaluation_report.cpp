@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -67,4 +67,4 @@ std::string format_cross_validation(const CrossValidationResult& result) {
   return out.str();
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 std::string source_of(const Dataset& d) { return d.source.empty() ? std::string("training data") : d.source; }
@@ -140,7 +140,7 @@ LatentPrediction GpClassifier::predict_latent(const Eigen::MatrixXd& features) c
   const Eigen::MatrixXd x = standardizer_.transform(features);
   const Eigen::MatrixXd cross = rbf_kernel(squared_distances(inputs_, x), theta_);
   const Eigen::VectorXd self = Eigen::VectorXd::Constant(x.rows(), std::exp(theta_.log_signal_variance));
-  return gpipm_learning::predict_latent(factors_, targets_, cross, self);
+  return gpipm::learning::predict_latent(factors_, targets_, cross, self);
 }
 
 Prediction GpClassifier::predict(const Eigen::MatrixXd& features, const ProbabilityOptions& options) const {
@@ -161,4 +161,4 @@ std::vector<int> GpClassifier::model_labels(const Dataset& data) const {
   return labels_in_model_order(data, class_names_);
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

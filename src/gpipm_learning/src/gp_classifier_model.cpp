@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 GpClassifierModel::GpClassifierModel(FitOptions fit_options, ProbabilityOptions probability_options)
     : fit_options_(std::move(fit_options)), probability_options_(probability_options) {}
@@ -44,4 +44,4 @@ std::string GpClassifierModel::fit_summary() const {
   return line;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 FoldPlan grouped_k_fold_plan(const Dataset& data, int k) {
   const FoldPlan per_group = grouped_fold_plan(data);  // checks the group ids
@@ -45,4 +45,4 @@ FoldPlan grouped_k_fold_plan(const Dataset& data, int k) {
   return plan;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

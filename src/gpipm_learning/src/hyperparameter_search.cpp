@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 std::pair<Eigen::Vector2d, Eigen::Vector2d> hyperparameter_bounds(double median_distance,
                                                                    const HyperparameterSearchOptions& options) {
@@ -115,4 +115,4 @@ HyperparameterSearchResult optimise_hyperparameters(LaplaceMarginalLikelihood& o
   return result;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

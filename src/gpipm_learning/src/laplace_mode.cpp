@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 Eigen::MatrixXd one_hot(const std::vector<int>& labels, int num_classes) {
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(labels.size()), num_classes);
@@ -130,4 +130,4 @@ LaplaceMode find_laplace_mode(const Eigen::MatrixXd& K, const Eigen::MatrixXd& y
   return search.run();
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

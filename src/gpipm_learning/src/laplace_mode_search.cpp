@@ -10,7 +10,7 @@
 #include <string>
 #include <utility>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 int backtrack(ModePoint& to, const ModePoint& from, const Eigen::MatrixXd& y, int max_halvings, double slack) {
   int halvings = 0;
@@ -170,4 +170,4 @@ LaplaceMode ModeSearch::finish(int iteration) {
   return mode;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -5,7 +5,7 @@
 
 #include <limits>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // factorize_laplace into `out`, reusing its matrices' storage when the sizes match (a mode search factorises many
 // times; fresh n x n allocations would be page-faulted in every time).
@@ -73,4 +73,4 @@ class ModeSearch {
   bool polished_factors_current_ = false;
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

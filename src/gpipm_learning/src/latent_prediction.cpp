@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -63,4 +63,4 @@ LatentPrediction predict_latent(const LaplaceFactors& factors, const Eigen::Matr
   return out;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

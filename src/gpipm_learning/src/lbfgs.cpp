@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -157,4 +157,4 @@ LbfgsResult minimize_lbfgs_bounded(const LbfgsObjective& f, const Eigen::VectorX
   return r;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <new>
 
-namespace gpipm_learning::detail {
+namespace gpipm::learning::detail {
 
 namespace {
 // libsvm prints optimisation progress to stdout unless given a sink.

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning::detail {
+namespace gpipm::learning::detail {
 
 // An svm_problem with its node storage. A model trained by svm_train points into this storage for its
 // support vectors, so the problem must outlive every model trained on it.

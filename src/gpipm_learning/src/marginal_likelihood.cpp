@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 LaplaceMarginalLikelihood::LaplaceMarginalLikelihood(const Eigen::MatrixXd& inputs, const std::vector<int>& labels,
                                                      int num_classes, LaplaceOptions options)
@@ -23,7 +23,7 @@ LaplaceMarginalLikelihood::LaplaceMarginalLikelihood(const Eigen::MatrixXd& inpu
   if (!inputs.allFinite()) throw DataError("LaplaceMarginalLikelihood: inputs contain NaN or infinite values");
   if (!(options_.jitter >= 0.0)) throw DataError("LaplaceMarginalLikelihood: jitter must be >= 0");
   targets_ = one_hot(labels, num_classes);
-  squared_distances_ = gpipm_learning::squared_distances(inputs);
+  squared_distances_ = gpipm::learning::squared_distances(inputs);
 }
 
 Eigen::MatrixXd LaplaceMarginalLikelihood::kernel_matrix(const RbfHyperparameters& theta) const {
@@ -180,4 +180,4 @@ Eigen::Vector2d log_marginal_likelihood_gradient(const Eigen::MatrixXd& kernel_n
   return gradient;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

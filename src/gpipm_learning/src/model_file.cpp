@@ -7,7 +7,7 @@
 #include <fstream>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 using detail::format_double;
 
@@ -74,4 +74,4 @@ GpClassifier load_model(const std::string& path) {
   }
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

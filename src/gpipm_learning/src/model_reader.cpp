@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <sstream>
 
-namespace gpipm_learning::detail {
+namespace gpipm::learning::detail {
 
 const char* const kGpClassifierKind = "gp_classifier";
 const char* const kSvmClassifierKind = "svm_classifier";

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning::detail {
+namespace gpipm::learning::detail {
 
 // The first line of a model file is "gpipm_learning <kind>"; these are the kinds.
 extern const char* const kGpClassifierKind;

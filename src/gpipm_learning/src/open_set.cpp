@@ -7,7 +7,7 @@
 #include <cmath>
 #include <map>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 const char* const kUnknownClass = "unknown";
 
@@ -141,4 +141,4 @@ Eigen::MatrixXd open_set_probabilities(const Eigen::MatrixXd& probabilities, con
   return out;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

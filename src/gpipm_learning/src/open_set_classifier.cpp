@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 std::vector<std::string> with_unknown(std::vector<std::string> names) {
@@ -53,4 +53,4 @@ std::string OpenSetGpClassifier::fit_summary() const {
   return gp_.fit_summary() + line;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

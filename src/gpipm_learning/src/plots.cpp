@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace {
 
@@ -190,4 +190,4 @@ std::vector<std::string> write_evaluation_plots(const ClassificationMetrics& met
   return paths;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 Eigen::MatrixXd squared_distances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   if (a.cols() != b.cols()) {
@@ -52,4 +52,4 @@ Eigen::MatrixXd rbf_kernel(const Eigen::MatrixXd& squared_distances, const RbfHy
   return (a2 * (-inv_two_b2 * squared_distances.array()).exp()).matrix();
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

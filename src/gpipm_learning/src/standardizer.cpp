@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 Standardizer::Standardizer(Eigen::VectorXd mean, Eigen::VectorXd scale, std::vector<int> constant_features)
     : mean_(std::move(mean)), scale_(std::move(scale)), constant_features_(std::move(constant_features)) {
@@ -51,4 +51,4 @@ Eigen::MatrixXd Standardizer::transform(const Eigen::MatrixXd& x) const {
   return ((x.rowwise() - mean_.transpose()).array().rowwise() / scale_.transpose().array()).matrix();
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 std::vector<std::vector<std::size_t>> stratified_folds(const std::vector<int>& labels, int k, std::uint64_t seed) {
   if (k < 2) throw DataError("stratified_folds: need at least 2 folds, got " + std::to_string(k));
@@ -38,4 +38,4 @@ std::vector<std::size_t> complement_indices(std::size_t n, const std::vector<std
   return rest;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -12,7 +12,7 @@
 #include <optional>
 #include <set>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 std::vector<double> powers_of_two(int first, int last, int step) {
   if (step < 1) throw DataError("powers_of_two: step must be positive, got " + std::to_string(step));
@@ -318,4 +318,4 @@ std::string SvmClassifier::fit_summary() const {
   return line;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 using detail::format_double;
 
@@ -117,4 +117,4 @@ SvmClassifier load_svm_model(const std::string& path) {
   }
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -18,7 +18,7 @@
 #include "test_support.hpp"
 
 using namespace std::chrono_literals;
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 namespace msg = gpipm_interfaces::msg;
 namespace fs = std::filesystem;
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 namespace {
 

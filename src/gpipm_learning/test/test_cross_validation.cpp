@@ -15,7 +15,7 @@
 #include <fstream>
 #include <set>
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 namespace {
 

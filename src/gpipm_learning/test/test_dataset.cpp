@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include <random>
 #include <set>
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 namespace {
 

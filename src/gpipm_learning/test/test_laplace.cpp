@@ -9,8 +9,8 @@
 
 #include <cmath>
 
-using namespace gpipm_learning;
-using gpipm_learning::test::classification_file;
+using namespace gpipm::learning;
+using gpipm::learning::test::classification_file;
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <initializer_list>
 #include <limits>
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 namespace {
 

@@ -8,8 +8,8 @@
 
 #include "test_support.hpp"
 
-using namespace gpipm_learning;
-using gpipm_learning::test::expect_data_error;
+using namespace gpipm::learning;
+using gpipm::learning::test::expect_data_error;
 
 namespace {
 

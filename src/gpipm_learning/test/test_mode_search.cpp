@@ -21,7 +21,7 @@
 
 extern "C" int openblas_get_num_threads(void) __attribute__((weak));
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 namespace {
 

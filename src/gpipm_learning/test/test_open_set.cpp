@@ -4,7 +4,7 @@
 
 #include "test_support.hpp"
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 namespace {
 
 // Three clusters in 3-D; every 4 views of one class are one "object" (group), as the simulator's turntable makes.
@@ -101,4 +101,4 @@ TEST(OpenSet, AClassNamedUnknownIsRefusedNamingTheSource) {
 }
 
 }  // namespace
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

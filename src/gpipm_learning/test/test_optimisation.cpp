@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 namespace {
 

@@ -11,7 +11,7 @@
 
 #include <cmath>
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 namespace {
 

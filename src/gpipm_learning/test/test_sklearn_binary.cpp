@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <random>
 
-namespace gpipm_learning::test {
+namespace gpipm::learning::test {
 
 std::string data_dir() {
   const char* env = std::getenv("GPIPM_DATA");

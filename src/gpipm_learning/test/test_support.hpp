@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning::test {
+namespace gpipm::learning::test {
 
 // Folder with the shared real data: $GPIPM_DATA, else ../shared/data next to the workspace.
 std::string data_dir();

@@ -14,7 +14,7 @@
 #include <functional>
 #include <sstream>
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 namespace {
 

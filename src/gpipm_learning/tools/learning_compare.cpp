@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 namespace command_line = gpipm::command_line;
 namespace fs = std::filesystem;
 

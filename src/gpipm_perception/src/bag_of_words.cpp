@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 Eigen::VectorXf encode(const Codebook& codebook, const Eigen::MatrixXf& fpfh, Pooling pooling) {
   Eigen::VectorXf code = Eigen::VectorXf::Zero(codebook.words());
@@ -25,4 +25,4 @@ Eigen::VectorXf encode(const Codebook& codebook, const Eigen::MatrixXf& fpfh, Po
 
 bool is_empty_code(const Eigen::VectorXf& code) { return code.size() == 0 || (code.array() == 0.0f).all(); }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

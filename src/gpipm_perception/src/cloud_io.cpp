@@ -13,7 +13,7 @@
 #include <sstream>
 #include <vector>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 namespace {
 
@@ -271,4 +271,4 @@ void set_xyz_color_layout(sensor_msgs::msg::PointCloud2& cloud, const char* colo
   cloud.point_step = 16;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

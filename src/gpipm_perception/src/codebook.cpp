@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 namespace {
 
@@ -219,4 +219,4 @@ Codebook Codebook::load(const std::string& path) {
   return Codebook(std::move(centres));
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -6,7 +6,7 @@
 
 #include <map>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 
@@ -56,4 +56,4 @@ std::vector<pcl::Indices> split_by_convexity(const Cloud& cloud, const pcl::Indi
   return out;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 void write_descriptor_csv(const std::string& path, const std::string& option, int words,
                           const std::vector<DescriptorRow>& rows) {
@@ -18,4 +18,4 @@ void write_descriptor_csv(const std::string& path, const std::string& option, in
   if (!csv.flush()) throw std::runtime_error(option + " " + path + ": writing failed");
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

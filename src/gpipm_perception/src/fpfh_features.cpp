@@ -11,7 +11,7 @@
 
 #include "gpipm_perception/grid_search.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 
@@ -184,4 +184,4 @@ std::vector<Eigen::MatrixXf> FpfhFeatures::compute(const TableSegmentation& segm
   return out;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 GridSearch::GridSearch(float cell_size)
     : Base("GridSearch", false), cell_size_(cell_size), inverse_cell_(1.0f / cell_size) {
@@ -119,4 +119,4 @@ int GridSearch::nearestKSearch(const PointT& point, int k, pcl::Indices& k_indic
   return static_cast<int>(n);
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

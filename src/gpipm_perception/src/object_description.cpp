@@ -5,7 +5,7 @@
 #include <chrono>
 #include <numeric>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 using Clock = std::chrono::steady_clock;
 
@@ -41,4 +41,4 @@ ObjectCode describe_object(const pcl::PointCloud<pcl::PointXYZRGBA>& points, flo
   return out;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 OrientedBox fit_oriented_box(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const pcl::Indices& indices,
                              const Eigen::Vector4f& plane) {
@@ -47,4 +47,4 @@ OrientedBox fit_oriented_box(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, co
   return box;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <optional>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 
 namespace {
@@ -106,4 +106,4 @@ pcl::PointCloud<pcl::PointXYZRGBA>::Ptr load_pcd_as_pcl(const std::string& path)
   }
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

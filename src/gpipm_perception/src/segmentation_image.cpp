@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 namespace {
 
@@ -193,4 +193,4 @@ cv::Mat render_segmentation_against_truth(const pcl::PointCloud<pcl::PointXYZRGB
   return image;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -4,7 +4,7 @@
 
 #include "gpipm_perception/pcl_conversion.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 namespace msg = gpipm_interfaces::msg;
 
@@ -65,4 +65,4 @@ msg::SegmentedObjects to_message(const TableSegmentation& s, const pcl::PointClo
   return out;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -7,7 +7,7 @@
 
 #include "gpipm_perception/cloud_io.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 double SegmentationScore::recall() const {
   return objects ? static_cast<double>(found) / static_cast<double>(objects) : 1.0;
@@ -110,4 +110,4 @@ SegmentationScore score_segmentation(const std::vector<uint32_t>& labels, const 
   return s;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

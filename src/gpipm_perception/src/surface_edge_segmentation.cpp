@@ -9,7 +9,7 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 
@@ -332,4 +332,4 @@ std::vector<pcl::Indices> segment_surface_edges(const Cloud& cloud, const std::v
   return regions;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

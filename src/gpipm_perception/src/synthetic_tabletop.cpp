@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 
 namespace {
@@ -147,4 +147,4 @@ sensor_msgs::msg::PointCloud2 make_synthetic_tabletop(const SyntheticTabletopOpt
   return m;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -26,7 +26,7 @@
 #include "gpipm_perception/grid_search.hpp"
 #include "gpipm_perception/surface_edge_segmentation.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 
@@ -644,4 +644,4 @@ TableSegmentation TableSegmenter::segment(const Cloud& cloud) const {
   return result;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -12,8 +12,8 @@
 #include "gpipm_perception/pcl_conversion.hpp"
 #include "gpipm_perception/synthetic_tabletop.hpp"
 
-using namespace gpipm_perception;
-using namespace gpipm_perception::test;
+using namespace gpipm::perception;
+using namespace gpipm::perception::test;
 namespace fs = std::filesystem;
 
 namespace {

@@ -23,8 +23,8 @@
 #include "gpipm_perception/synthetic_tabletop.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
 
-using namespace gpipm_perception;
-using namespace gpipm_perception::test;
+using namespace gpipm::perception;
+using namespace gpipm::perception::test;
 namespace fs = std::filesystem;
 using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 

@@ -61,8 +61,8 @@ Csv read_csv(const std::string& path) {
 }
 
 // The objects the TableSegmenter finds with the built-in parameters (what the command uses without --params).
-gpipm_perception::TableSegmentation segment(const std::string& pcd) {
-  using namespace gpipm_perception;
+gpipm::perception::TableSegmentation segment(const std::string& pcd) {
+  using namespace gpipm::perception;
   const TableSegmenter segmenter(parameters_from_file("", "/table_segmenter", declare_table_segmenter_parameters));
   return segmenter.segment(*load_pcd_as_pcl(pcd));
 }
@@ -75,9 +75,9 @@ class LearnDataset : public ::testing::Test {
     // A small codebook of random FPFH-like words: the rows' width is what is checked, not what they mean.
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> u(0.0f, 100.0f);
-    Eigen::MatrixXf features(200, gpipm_perception::kFpfhBins);
+    Eigen::MatrixXf features(200, gpipm::perception::kFpfhBins);
     for (Eigen::Index i = 0; i < features.size(); ++i) features.data()[i] = u(rng);
-    gpipm_perception::Codebook::learn(features, kWords, 1).save(path("codebook.txt"));
+    gpipm::perception::Codebook::learn(features, kWords, 1).save(path("codebook.txt"));
   }
   std::string path(const std::string& name) const { return dir_.path(name); }
   CommandRun dataset(const std::string& args, const std::string& stdin_text = "") {
@@ -90,7 +90,7 @@ class LearnDataset : public ::testing::Test {
     gpipm::bag::McapWriter writer(out, {gpipm::bag::Compression::zstd, 1, 4 << 20, "ros2", "test"});
     const auto schema = writer.add_schema("sensor_msgs/msg/PointCloud2", "ros2msg", std::string());
     const auto channel = writer.add_channel(schema, "/camera/points", "cdr");
-    const auto bytes = gpipm::bag::encode_recorded(gpipm_perception::load_pcd(pcd));
+    const auto bytes = gpipm::bag::encode_recorded(gpipm::perception::load_pcd(pcd));
     for (int k = 0; k < messages; ++k) writer.write_message(channel, k, 1000 + k, 1000 + k, bytes);
     writer.close();
   }

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-namespace gpipm_perception::test {
+namespace gpipm::perception::test {
 
 inline std::string data_dir() {
   const char* d = std::getenv("GPIPM_DATA");

@@ -9,7 +9,7 @@
 #include "gpipm_perception/pcl_conversion.hpp"
 #include "gpipm_perception/synthetic_tabletop.hpp"
 
-using namespace gpipm_perception;
+using namespace gpipm::perception;
 namespace fs = std::filesystem;
 
 namespace {

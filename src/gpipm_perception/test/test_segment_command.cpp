@@ -26,11 +26,11 @@ std::string shell_quoted(const std::string& path) {
 }
 
 void save_tabletop(const std::string& path) {
-  gpipm_perception::SyntheticTabletopOptions options;
+  gpipm::perception::SyntheticTabletopOptions options;
   options.width = 320;
   options.height = 240;
   options.fx = options.fy = 262.5;
-  ASSERT_EQ(pcl::io::savePCDFileBinary(path, *gpipm_perception::to_pcl(gpipm_perception::make_synthetic_tabletop(options))), 0);
+  ASSERT_EQ(pcl::io::savePCDFileBinary(path, *gpipm::perception::to_pcl(gpipm::perception::make_synthetic_tabletop(options))), 0);
 }
 
 // Standard output only (standard error goes nowhere), so PCL's warnings cannot spoil the JSON.

@@ -11,7 +11,7 @@
 
 #include "gpipm_perception/surface_edge_segmentation.hpp"
 
-using namespace gpipm_perception;
+using namespace gpipm::perception;
 using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 
 namespace {

@@ -23,7 +23,7 @@ struct Score {
 };
 
 // Ground-truth objects are the ids with at least `min_points` valid points in the cloud.
-Score score(const RgbdFrame& frame, const gpipm_perception::TableSegmentation& r, std::size_t min_points) {
+Score score(const RgbdFrame& frame, const gpipm::perception::TableSegmentation& r, std::size_t min_points) {
   Score s;
   std::map<int32_t, std::size_t> size;
   for (std::size_t i = 0; i < frame.depth.size(); ++i) {
@@ -64,8 +64,8 @@ Score score(const RgbdFrame& frame, const gpipm_perception::TableSegmentation& r
 }
 
 Score run(const char* title, double close_fraction, int objects) {
-  const gpipm_perception::SegmentationParameters parameters;
-  const gpipm_perception::TableSegmenter segmenter(parameters);
+  const gpipm::perception::SegmentationParameters parameters;
+  const gpipm::perception::TableSegmenter segmenter(parameters);
   std::printf("\n%s\n%-6s %3s %5s %5s %7s %9s %5s  best IoU per GT object (id:points@IoU)\n", title, "seed", "GT",
               "segs", "found", "correct", "mean IoU", "under");
   Score all;
@@ -80,7 +80,7 @@ Score run(const char* title, double close_fraction, int objects) {
     EXPECT_EQ(cloud.width, 640u);
     EXPECT_EQ(cloud.height, 480u);
     const auto result = segmenter.segment(cloud);
-    EXPECT_EQ(result.status, gpipm_perception::SegmentationStatus::ok) << result.message;
+    EXPECT_EQ(result.status, gpipm::perception::SegmentationStatus::ok) << result.message;
     const Score s = score(frame, result, parameters.min_cluster_points);
     std::printf("%-6llu %3zu %5zu %5zu %7zu %9.3f %5zu %s\n", static_cast<unsigned long long>(seed), s.gt, s.segments,
                 s.found, s.correct, s.gt ? s.iou_sum / double(s.gt) : 0.0, s.under, s.detail.c_str());

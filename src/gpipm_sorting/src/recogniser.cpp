@@ -6,7 +6,7 @@
 
 namespace gpipm::sorting {
 
-namespace gp = gpipm_perception;
+namespace gp = gpipm::perception;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -14,7 +14,7 @@ double ms_since(Clock::time_point t) { return std::chrono::duration<double, std:
 }  // namespace
 
 Recogniser::Recogniser(gp::SegmentationParameters segmentation, gp::DescriptionParameters description,
-                       gp::Codebook codebook, std::shared_ptr<const gpipm_learning::Classifier> classifier)
+                       gp::Codebook codebook, std::shared_ptr<const gpipm::learning::Classifier> classifier)
     : segmenter_(std::move(segmentation)),
       description_(std::move(description)),
       features_(description_.fpfh),
@@ -23,7 +23,7 @@ Recogniser::Recogniser(gp::SegmentationParameters segmentation, gp::DescriptionP
   if (!classifier_ || !classifier_->fitted()) throw std::invalid_argument("Recogniser: the classifier is not fitted");
 }
 
-Recogniser Recogniser::with_classifier(std::shared_ptr<const gpipm_learning::Classifier> classifier) const {
+Recogniser Recogniser::with_classifier(std::shared_ptr<const gpipm::learning::Classifier> classifier) const {
   Recogniser copy = *this;
   if (!classifier || !classifier->fitted()) throw std::invalid_argument("Recogniser: the classifier is not fitted");
   copy.classifier_ = std::move(classifier);

@@ -9,7 +9,7 @@
 
 namespace gpipm::sorting {
 
-namespace gl = gpipm_learning;
+namespace gl = gpipm::learning;
 
 std::vector<int> tracks_of_recognised(const Recognition& recognition, const std::vector<std::size_t>& kept,
                                       const std::vector<int>& track_of_object) {

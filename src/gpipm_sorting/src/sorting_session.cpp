@@ -203,7 +203,7 @@ class Session {
     rec.outcome = r.accepted ? "sorted into " + rec.bin : "refused: " + r.reason;
     if (!r.accepted) return;
     if (rec.correct) result_.correct++;
-    else if (rec.bin == gpipm_learning::kUnknownClass) result_.set_aside++;
+    else if (rec.bin == gpipm::learning::kUnknownClass) result_.set_aside++;
     else result_.wrong++;
   }
 

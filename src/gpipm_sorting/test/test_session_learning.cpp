@@ -16,7 +16,7 @@
 #include "gpipm_sorting/sorting_session.hpp"
 
 using namespace gpipm::sorting;
-namespace gl = gpipm_learning;
+namespace gl = gpipm::learning;
 
 namespace {
 
@@ -39,9 +39,9 @@ gl::Dataset small_data() {
 Recogniser recogniser_with(std::shared_ptr<const gl::Classifier> classifier) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  Eigen::MatrixXf centres(kWords, gpipm_perception::kFpfhBins);
+  Eigen::MatrixXf centres(kWords, gpipm::perception::kFpfhBins);
   for (Eigen::Index i = 0; i < centres.size(); ++i) centres(i) = u(rng);
-  return Recogniser({}, {}, gpipm_perception::Codebook(centres), std::move(classifier));
+  return Recogniser({}, {}, gpipm::perception::Codebook(centres), std::move(classifier));
 }
 
 std::shared_ptr<gl::GpClassifierModel> trained_gp() {

@@ -39,9 +39,9 @@ class SortCommand : public ::testing::Test {
     const char* names[] = {"box", "can", "bottle"};
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    Eigen::MatrixXf centres(8, gpipm_perception::kFpfhBins);
+    Eigen::MatrixXf centres(8, gpipm::perception::kFpfhBins);
     for (Eigen::Index i = 0; i < centres.size(); ++i) centres(i) = u(rng);
-    gpipm_perception::Codebook(centres).save(path("codebook.txt"));
+    gpipm::perception::Codebook(centres).save(path("codebook.txt"));
     std::ofstream csv(path("views.csv"));
     for (int w = 0; w < 8; ++w) csv << "w" << w << ",";
     csv << "label,group\n";

@@ -9,7 +9,7 @@
 #include "gpipm_bag/compression.hpp"
 #include "gpipm_bag/recorder.hpp"
 
-namespace gpipm_bag {
+namespace gpipm::bag {
 
 class BagRecorder : public gpipm::Node {
  public:
@@ -54,6 +54,6 @@ class BagRecorder : public gpipm::Node {
   std::thread thread_;
 };
 
-}  // namespace gpipm_bag
+}  // namespace gpipm::bag
 
-GPIPM_REGISTER_COMPONENT(gpipm_bag, BagRecorder)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_bag, BagRecorder, gpipm::bag::BagRecorder)

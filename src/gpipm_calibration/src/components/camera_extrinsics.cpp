@@ -19,7 +19,7 @@
 #include "gpipm_calibration/handeye_calibration.hpp"
 #include "gpipm_calibration/pan_tilt_head.hpp"
 
-namespace gpipm_calibration {
+namespace gpipm::calibration {
 
 namespace calibration = gpipm::calibration;
 
@@ -113,6 +113,6 @@ class CameraExtrinsics : public gpipm::Node {
   size_t suppressed_ = 0;
 };
 
-}  // namespace gpipm_calibration
+}  // namespace gpipm::calibration
 
-GPIPM_REGISTER_COMPONENT(gpipm_calibration, CameraExtrinsics)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_calibration, CameraExtrinsics, gpipm::calibration::CameraExtrinsics)

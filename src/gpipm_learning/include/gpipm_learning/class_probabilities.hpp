@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 enum class ProbabilityMethod {
   kMonteCarlo,   // average softmax over samples of the latent Gaussian (the predictive probabilities)
@@ -35,4 +35,4 @@ Eigen::MatrixXd class_probabilities(const LatentPrediction& latent, const Probab
 ProbabilityMethod parse_probability_method(const std::string& name);
 const char* probability_method_name(ProbabilityMethod method);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Probabilities below this are raised to it before taking the log, so one confidently wrong prediction
 // gives a large but finite negative log predictive probability (-log 1e-15 = 34.5), as scikit-learn's
@@ -64,4 +64,4 @@ ClassificationMetrics evaluate_probabilities(const Eigen::MatrixXd& probabilitie
 void check_probabilities(const Eigen::MatrixXd& probabilities, const std::vector<int>& truth, int num_classes,
                          const std::string& what);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // What the evaluation needs from a classifier, so the GP and the SVM baseline are run the same way.
 class Classifier {
@@ -43,4 +43,4 @@ class Classifier {
 // and class if `data` has a label out of range or an example of a class not in `model_classes`.
 std::vector<int> labels_in_model_order(const Dataset& data, const std::vector<std::string>& model_classes);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // The kinds of model file, as named on their first line ("gpipm_learning gp_classifier" / "... svm_classifier").
 enum class ModelFileKind { kGpClassifier, kSvmClassifier };
@@ -19,4 +19,4 @@ ModelFileKind model_file_kind(const std::string& path);
 // `gp_probabilities`) or an SvmClassifier (load_svm_model). Throws FileFormatError like those loaders.
 std::shared_ptr<Classifier> load_classifier(const std::string& path, const ProbabilityOptions& gp_probabilities = {});
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 struct UpdateReport {
   int added = 0;              // examples appended
@@ -31,4 +31,4 @@ GpClassifier update_classifier(const GpClassifier& model, const Eigen::MatrixXd&
                                const std::vector<std::string>& classes, const LaplaceOptions& options = {},
                                UpdateReport* report = nullptr);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

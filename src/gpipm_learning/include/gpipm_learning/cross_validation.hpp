@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Which rows of a data set are held out in each fold. Every row is in exactly one test fold.
 struct FoldPlan {
@@ -72,4 +72,4 @@ using FoldProgress = std::function<void(std::size_t fold, const FoldOutcome&)>;
 CrossValidationResult cross_validate(Classifier& classifier, const Dataset& data, const FoldPlan& plan,
                                      const FoldProgress& progress = {}, int reliability_bins = 10);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 struct CsvDatasetOptions {
   // Name of the label column in files with a column header; empty picks "Type", "label", "class" or
@@ -31,4 +31,4 @@ bool is_unlabelled(const CsvDatasetOptions& options);
 // DataError naming the file when it holds no examples (a header alone).
 Dataset read_csv_dataset(const std::string& path, const CsvDatasetOptions& options = {});
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

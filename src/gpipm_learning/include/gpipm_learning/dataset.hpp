@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // A labelled classification data set: one example per row of `features`, labels are indices into
 // `class_names`. `groups` optionally names the physical object instance each row was recorded from
@@ -35,4 +35,4 @@ struct Dataset {
   Dataset subset(const std::vector<std::size_t>& rows) const;
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // A labelled data set and the name of its domain ("sim", "real", ...).
 struct Domain {
@@ -65,4 +65,4 @@ DomainEvaluation evaluate_domains(Classifier& classifier, const std::vector<Doma
 // has), then for each setting its notes and format_metrics.
 std::string format_domain_evaluation(const DomainEvaluation& evaluation);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Base of every error this library throws; the message names what went wrong and where.
 class LearningError : public std::runtime_error {
@@ -29,4 +29,4 @@ class NumericalError : public LearningError {
   using LearningError::LearningError;
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Plain-text report of one evaluation: accuracy, NLPP, ECE, a table of per-class counts and true-positive
 // rates, the confusion matrix (rows true, columns predicted) and the reliability bins.
@@ -14,4 +14,4 @@ std::string format_metrics(const ClassificationMetrics& metrics);
 // format_metrics with a heading naming the classifier and fold plan, and one line per fold.
 std::string format_cross_validation(const CrossValidationResult& result);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 struct FitOptions {
   LaplaceOptions laplace;
@@ -96,4 +96,4 @@ class GpClassifier {
   FitReport report_;
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

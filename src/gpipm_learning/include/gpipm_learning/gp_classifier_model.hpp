@@ -6,7 +6,7 @@
 
 #include <optional>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // The multi-class GP classifier behind the Classifier interface: fit() calls GpClassifier::fit with
 // `fit_options`, predict_proba() returns GpClassifier::predict(...).probabilities.
@@ -34,4 +34,4 @@ class GpClassifierModel : public Classifier {
   std::optional<GpClassifier> model_;
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -3,7 +3,7 @@
 #include "gpipm_learning/cross_validation.hpp"
 #include "gpipm_learning/dataset.hpp"
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // k folds of whole groups (data.groups), so that no group is ever split: the largest groups first, each to the
 // fold that holds the fewest examples of the group's classes so far (then the fewest rows), so that every class
@@ -11,4 +11,4 @@ namespace gpipm_learning {
 // than two groups, or k < 2.
 FoldPlan grouped_k_fold_plan(const Dataset& data, int k);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 struct HyperparameterSearchOptions {
   // Starting points (deterministic, spread over the box). Each is screened by its marginal likelihood
@@ -62,4 +62,4 @@ HyperparameterSearchResult optimise_hyperparameters(LaplaceMarginalLikelihood& o
                                                     const HyperparameterSearchOptions& options = {},
                                                     const HyperparameterProgressCallback& progress = {});
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Settings of the Newton search for the posterior mode (GPML algorithm 3.3).
 struct LaplaceOptions {
@@ -77,4 +77,4 @@ LaplaceMode find_laplace_mode(const Eigen::MatrixXd& K, const Eigen::MatrixXd& y
                               const Eigen::MatrixXd* initial_a = nullptr,
                               const LaplaceFactors* initial_factors = nullptr, LaplaceFactors* workspace = nullptr);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Gaussian approximation of the latent values at m test points (GPML algorithm 3.4).
 struct LatentPrediction {
@@ -20,4 +20,4 @@ struct LatentPrediction {
 LatentPrediction predict_latent(const LaplaceFactors& factors, const Eigen::MatrixXd& targets,
                                 const Eigen::MatrixXd& cross_kernel, const Eigen::VectorXd& self_variance);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 struct LbfgsOptions {
   int max_iterations = 100;
@@ -39,4 +39,4 @@ LbfgsResult minimize_lbfgs_bounded(const LbfgsObjective& f, const Eigen::VectorX
                                    const Eigen::VectorXd& upper, const LbfgsOptions& options = {},
                                    const LbfgsCallback& callback = {});
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 struct MarginalLikelihoodValue {
   double log_marginal_likelihood = 0.0;
@@ -75,4 +75,4 @@ Eigen::Vector2d log_marginal_likelihood_gradient(const Eigen::MatrixXd& kernel_n
                                                  const RbfHyperparameters& theta, const Eigen::MatrixXd& targets,
                                                  const LaplaceMode& mode, Eigen::MatrixXd (*mode_derivative)[2] = nullptr);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Version written by save_model and the only one load_model accepts.
 constexpr int kModelFormatVersion = 1;
@@ -19,4 +19,4 @@ void save_model(const GpClassifier& model, const std::string& path);
 // missing file, another format or version, a truncated file or an unreadable value.
 GpClassifier load_model(const std::string& path);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -17,7 +17,7 @@
 
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // The name of the extra class an open-set prediction appends after the model's classes.
 extern const char* const kUnknownClass;
@@ -53,4 +53,4 @@ double unknown_probability(double novelty, const OpenSetCalibration& calibration
 Eigen::MatrixXd open_set_probabilities(const Eigen::MatrixXd& probabilities, const Eigen::VectorXd& novelty,
                                        const OpenSetCalibration& calibration);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

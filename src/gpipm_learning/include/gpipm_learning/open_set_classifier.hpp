@@ -9,7 +9,7 @@
 
 #include <optional>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 class OpenSetGpClassifier : public Classifier {
  public:
@@ -36,4 +36,4 @@ class OpenSetGpClassifier : public Classifier {
   std::vector<std::string> names_;  // the model's classes, then kUnknownClass
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

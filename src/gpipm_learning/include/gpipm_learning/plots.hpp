@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Confusion matrix image (8-bit BGR): rows are true classes, columns predicted classes, each cell shaded
 // by its share of the row (white = 0, dark blue = all of the row) with the count written in it, class
@@ -31,4 +31,4 @@ cv::Mat render_reliability_diagram(const std::vector<ReliabilityBin>& bins, doub
 std::vector<std::string> write_evaluation_plots(const ClassificationMetrics& metrics, const std::string& title,
                                                 const std::string& path_stem);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

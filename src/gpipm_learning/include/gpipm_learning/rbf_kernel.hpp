@@ -2,7 +2,7 @@
 
 #include <Eigen/Core>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Hyper-parameters of the shared RBF kernel k(x1,x2) = a^2 exp(-|x1-x2|^2 / (2 b^2)), in the log space
 // in which they are optimised: theta = (log a^2, log b).
@@ -27,4 +27,4 @@ double median_distance(const Eigen::MatrixXd& squared_distances);
 // a^2 exp(-D / (2 b^2)) elementwise for a matrix of squared distances D (no jitter).
 Eigen::MatrixXd rbf_kernel(const Eigen::MatrixXd& squared_distances, const RbfHyperparameters& theta);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Per-feature affine map x -> (x - mean) / scale, fitted on training data with the population standard
 // deviation. A constant feature (std below `constant_threshold` times max(1, |mean|)) is only centred
@@ -32,4 +32,4 @@ class Standardizer {
   std::vector<int> constant_features_;
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

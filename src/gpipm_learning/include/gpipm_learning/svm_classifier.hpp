@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // 2^first, 2^(first+step), ..., up to 2^last.
 std::vector<double> powers_of_two(int first, int last, int step = 1);
@@ -90,4 +90,4 @@ class SvmClassifier : public Classifier {
   std::unique_ptr<Trained> trained_;
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

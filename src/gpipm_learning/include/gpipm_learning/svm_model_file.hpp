@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Version written by save_svm_model and the only one load_svm_model accepts.
 constexpr int kSvmModelFormatVersion = 1;
@@ -22,4 +22,4 @@ void save_svm_model(const SvmClassifier& model, const std::string& path);
 // or contents that do not fit together.
 SvmClassifier load_svm_model(const std::string& path);
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

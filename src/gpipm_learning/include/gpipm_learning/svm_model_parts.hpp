@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // Everything a trained SvmClassifier consists of, as plain data without libsvm types: what a model file stores
 // and all SvmClassifier needs to be rebuilt with identical predictions. k is the number of classes libsvm
@@ -28,4 +28,4 @@ struct SvmModelParts {
   Eigen::VectorXd platt_b;                 //   (libsvm's probA and probB)
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

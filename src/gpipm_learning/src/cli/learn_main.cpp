@@ -38,7 +38,7 @@
 
 namespace {
 
-using namespace gpipm_learning;
+using namespace gpipm::learning;
 
 const char* kUsage =
     "usage: gpipm learn train DATA.csv -o MODEL [--classifier gp|svm] [--label-column NAME]\n"

@@ -33,7 +33,7 @@
 #include "gpipm_learning/svm_model_file.hpp"
 #include "operator_corrections.hpp"
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace msg = gpipm_interfaces::msg;
 
@@ -237,6 +237,6 @@ class ObjectClassifier : public gpipm::Node {
   std::shared_ptr<gpipm::Subscription<msg::ClassHypotheses>> labelled_sub_;
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning
 
-GPIPM_REGISTER_COMPONENT(gpipm_learning, ObjectClassifier)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_learning, ObjectClassifier, gpipm::learning::ObjectClassifier)

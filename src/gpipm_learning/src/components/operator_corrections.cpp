@@ -7,7 +7,7 @@
 #include "gpipm_learning/errors.hpp"
 #include "gpipm_learning/model_file.hpp"
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 namespace msg = gpipm_interfaces::msg;
 
@@ -67,4 +67,4 @@ GpClassifier OperatorCorrections::learn(const GpClassifier& model, const msg::Cl
   return updated;
 }
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

@@ -13,7 +13,7 @@
 
 #include "gpipm_learning/gp_classifier.hpp"
 
-namespace gpipm_learning {
+namespace gpipm::learning {
 
 // objects.gpm -> objects.updated.gpm (any other name: NAME.updated.gpm).
 std::string updated_model_path(const std::string& model_path);
@@ -35,4 +35,4 @@ class OperatorCorrections {
   std::map<int64_t, gpipm_interfaces::msg::ObjectDescriptors> views_;  // by stamp, the last few
 };
 
-}  // namespace gpipm_learning
+}  // namespace gpipm::learning

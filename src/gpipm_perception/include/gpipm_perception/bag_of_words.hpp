@@ -5,7 +5,7 @@
 
 #include "gpipm_perception/codebook.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 enum class Pooling {
   max,  // entry = 1 when at least one point is assigned to the word (hard assignment), the thesis's choice
@@ -19,4 +19,4 @@ Eigen::VectorXf encode(const Codebook& codebook, const Eigen::MatrixXf& fpfh, Po
 // The flag for an object that had no points: true exactly for the zero vector encode returns then.
 bool is_empty_code(const Eigen::VectorXf& code);
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 class CloudError : public std::runtime_error {
  public:
@@ -31,4 +31,4 @@ void set_xyz_color_layout(sensor_msgs::msg::PointCloud2& cloud, const char* colo
 // Points whose x, y and z are all finite (a PCL/ROS cloud marks missing depth with NaN).
 size_t count_finite_points(const sensor_msgs::msg::PointCloud2& cloud);
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 class CodebookError : public std::runtime_error {
  public:
@@ -59,4 +59,4 @@ class Codebook {
   Eigen::MatrixXf centres_;  // words x dimension
 };
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -8,7 +8,7 @@
 
 #include "gpipm_perception/segmentation_parameters.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 // The patches of `points` (indices into `cloud`) as indices into `cloud`. Patches with less than
 // min_segment_fraction of the points, and points no supervoxel took, stay with the largest patch; the largest
@@ -16,4 +16,4 @@ namespace gpipm_perception {
 std::vector<pcl::Indices> split_by_convexity(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                                              const pcl::Indices& points, const SegmentationParameters& parameters);
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

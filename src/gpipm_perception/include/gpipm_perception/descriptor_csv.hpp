@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 struct DescriptorRow {
   Eigen::VectorXf code;  // the codebook's words
@@ -17,4 +17,4 @@ struct DescriptorRow {
 void write_descriptor_csv(const std::string& path, const std::string& option, int words,
                           const std::vector<DescriptorRow>& rows);
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -10,7 +10,7 @@
 
 #include "gpipm_perception/table_segmenter.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 struct FpfhParameters {
   float normal_radius = 0.01f;   // metres
@@ -46,4 +46,4 @@ class FpfhFeatures {
   FpfhParameters parameters_;
 };
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -12,7 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 class GridSearch : public pcl::search::Search<pcl::PointXYZRGBA> {
  public:
@@ -51,4 +51,4 @@ class GridSearch : public pcl::search::Search<pcl::PointXYZRGBA> {
   Eigen::Vector3i lowest_ = Eigen::Vector3i::Zero(), highest_ = Eigen::Vector3i::Zero();
 };
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -11,7 +11,7 @@
 #include "gpipm_perception/fpfh_features.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 // FPFH rows (N x 33) of `points` after a voxel grid of `voxel_size` (0 = none). Empty cloud -> 0 x 33.
 Eigen::MatrixXf object_fpfh(const pcl::PointCloud<pcl::PointXYZRGBA>& points, float voxel_size,
@@ -26,4 +26,4 @@ struct ObjectCode {
 ObjectCode describe_object(const pcl::PointCloud<pcl::PointXYZRGBA>& points, float voxel_size,
                            const FpfhFeatures& features, const Codebook& codebook, Pooling pooling);
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

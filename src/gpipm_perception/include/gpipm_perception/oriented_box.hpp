@@ -7,7 +7,7 @@
 #include <pcl/point_types.h>
 #include <pcl/types.h>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 struct OrientedBox {
   Eigen::Vector3f centre = Eigen::Vector3f::Zero();
@@ -21,4 +21,4 @@ struct OrientedBox {
 OrientedBox fit_oriented_box(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud, const pcl::Indices& indices,
                              const Eigen::Vector4f& plane);
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -9,7 +9,7 @@
 
 #include "gpipm_perception/cloud_io.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 // Keeps width and height (an organized cloud stays organized). Fields x, y, z must be FLOAT32; the colour comes
 // from a 4-byte field named "rgb" or "rgba" (FLOAT32 or UINT32, the packed PCL layout); without one every point
@@ -23,4 +23,4 @@ pcl::PointCloud<pcl::PointXYZRGBA>::Ptr load_pcd_as_pcl(const std::string& path)
 sensor_msgs::msg::PointCloud2 to_message(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                                               const std::string& frame_id);
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

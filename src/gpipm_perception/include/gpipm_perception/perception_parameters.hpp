@@ -11,7 +11,7 @@
 #include "gpipm_perception/fpfh_features.hpp"
 #include "gpipm_perception/segmentation_parameters.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 // Throws gpipm::ParameterError (naming the parameter) for a wrong type or shape, std::invalid_argument from
 // SegmentationParameters::validate for a value out of range.
@@ -44,4 +44,4 @@ auto parameters_from_file(const std::string& file, const std::string& node, Decl
   return p;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

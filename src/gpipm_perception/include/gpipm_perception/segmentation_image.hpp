@@ -11,7 +11,7 @@
 #include "gpipm_perception/segmentation_score.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 // Organized cloud: one pixel per point, NaN pixels black. Unorganized cloud: a top-down orthographic view
 // (along the table normal when there is a plane, else along the camera's y axis), 640 pixels wide.
@@ -26,4 +26,4 @@ cv::Mat render_segmentation_against_truth(const pcl::PointCloud<pcl::PointXYZRGB
                                           const TableSegmentation& segmentation, const std::vector<uint32_t>& labels,
                                           const SegmentationScore& score, const std::string& title);
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

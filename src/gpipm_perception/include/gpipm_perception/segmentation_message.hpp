@@ -8,7 +8,7 @@
 
 #include "gpipm_perception/table_segmenter.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 // `cloud` is the segmented input (its points are copied into each object); `header` that of the input message.
 // Object ids are 1, 2, ... in the segmentation's order (nearest first). Timings are the segmentation's stages.
@@ -16,4 +16,4 @@ gpipm_interfaces::msg::SegmentedObjects to_message(const TableSegmentation& segm
                                                   const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                                                   const std_msgs::msg::Header& header);
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

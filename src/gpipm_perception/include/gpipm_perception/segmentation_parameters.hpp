@@ -7,7 +7,7 @@
 
 #include "gpipm_perception/surface_edge_segmentation.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 struct SegmentationParameters {
   // Workspace box (metres) in the frame camera_to_workspace maps camera points into; identity = camera frame.
@@ -56,4 +56,4 @@ struct SegmentationParameters {
   void validate() const;
 };
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

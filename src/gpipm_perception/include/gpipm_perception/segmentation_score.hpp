@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 struct ScoreRules {
   uint32_t min_object_label = 20;
@@ -55,4 +55,4 @@ std::vector<uint32_t> ground_truth_labels(const sensor_msgs::msg::PointCloud2& c
 SegmentationScore score_segmentation(const std::vector<uint32_t>& labels, const std::vector<pcl::Indices>& segments,
                                      const ScoreRules& rules = {});
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

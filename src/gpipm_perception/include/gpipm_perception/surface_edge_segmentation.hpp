@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 // Defaults measured on the 51 mOSD scenes (Kinect, 0.6-1.5 m) with bench/perception/clutter_run.sh.
 struct SurfaceEdgeParameters {
@@ -40,4 +40,4 @@ std::vector<pcl::Indices> segment_surface_edges(const pcl::PointCloud<pcl::Point
 // the steps); 0 when the cloud gives too few neighbours to tell.
 float focal_length_pixels(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud);
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 struct SyntheticTabletopOptions {
   uint32_t width = 640;
@@ -18,4 +18,4 @@ struct SyntheticTabletopOptions {
 
 sensor_msgs::msg::PointCloud2 make_synthetic_tabletop(const SyntheticTabletopOptions& options = {});
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

@@ -15,7 +15,7 @@
 #include "gpipm_perception/oriented_box.hpp"
 #include "gpipm_perception/segmentation_parameters.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 enum class SegmentationStatus { ok, empty_input, no_points_in_workspace, no_plane, no_objects };
 const char* to_string(SegmentationStatus status);
@@ -65,4 +65,4 @@ class TableSegmenter {
   SegmentationParameters parameters_;
 };
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

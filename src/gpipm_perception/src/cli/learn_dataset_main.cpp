@@ -28,8 +28,8 @@
 
 namespace {
 
-using namespace gpipm_perception;
-using namespace gpipm_perception::dataset;
+using namespace gpipm::perception;
+using namespace gpipm::perception::dataset;
 using Cloud = pcl::PointCloud<pcl::PointXYZRGBA>;
 using Clock = std::chrono::steady_clock;
 

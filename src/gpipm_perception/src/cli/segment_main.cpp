@@ -30,7 +30,7 @@
 
 namespace {
 
-using namespace gpipm_perception;
+using namespace gpipm::perception;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 

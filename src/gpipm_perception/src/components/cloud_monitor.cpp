@@ -10,7 +10,7 @@
 
 #include "gpipm_perception/cloud_io.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 
 class CloudMonitor : public gpipm::Node {
@@ -79,6 +79,6 @@ class CloudMonitor : public gpipm::Node {
   std::shared_ptr<gpipm::Timer> timer_;
 };
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception
 
-GPIPM_REGISTER_COMPONENT(gpipm_perception, CloudMonitor)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_perception, CloudMonitor, gpipm::perception::CloudMonitor)

@@ -14,7 +14,7 @@
 #include "gpipm_perception/pcl_conversion.hpp"
 #include "gpipm_perception/perception_parameters.hpp"
 
-namespace gpipm_perception::components {
+namespace gpipm::perception::components {
 
 namespace msg = gpipm_interfaces::msg;
 using Clock = std::chrono::steady_clock;
@@ -82,4 +82,4 @@ class ObjectDescriber : public gpipm::Node {
 
 }  // namespace gpipm_perception::components
 
-GPIPM_REGISTER_COMPONENT_AS(gpipm_perception, ObjectDescriber, gpipm_perception::components::ObjectDescriber)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_perception, ObjectDescriber, gpipm::perception::components::ObjectDescriber)

@@ -7,7 +7,7 @@
 #include "gpipm_perception/cloud_io.hpp"
 #include "gpipm_perception/synthetic_tabletop.hpp"
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 
 
 class PcdPublisher : public gpipm::Node {
@@ -45,6 +45,6 @@ class PcdPublisher : public gpipm::Node {
   std::shared_ptr<gpipm::Timer> timer_;
 };
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception
 
-GPIPM_REGISTER_COMPONENT(gpipm_perception, PcdPublisher)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_perception, PcdPublisher, gpipm::perception::PcdPublisher)

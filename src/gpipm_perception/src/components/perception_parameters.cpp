@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace gpipm_perception {
+namespace gpipm::perception {
 namespace {
 
 double number(gpipm::ParameterStore& s, const std::string& name, double value, const std::string& description) {
@@ -143,4 +143,4 @@ DescriptionParameters declare_description_parameters(gpipm::ParameterStore& s) {
   return p;
 }
 
-}  // namespace gpipm_perception
+}  // namespace gpipm::perception

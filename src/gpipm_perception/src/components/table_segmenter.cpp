@@ -16,7 +16,7 @@
 #include "gpipm_perception/table_segmenter.hpp"
 #include "gpipm_perception/perception_parameters.hpp"
 
-namespace gpipm_perception::components {
+namespace gpipm::perception::components {
 
 namespace msg = gpipm_interfaces::msg;
 using Clock = std::chrono::steady_clock;
@@ -65,7 +65,7 @@ class TableSegmenter : public gpipm::Node {
       return;
     }
     const double convert_ms = milliseconds_since(start);
-    const TableSegmentation result = gpipm_perception::TableSegmenter(p).segment(*cloud);
+    const TableSegmentation result = gpipm::perception::TableSegmenter(p).segment(*cloud);
     if (result.status != last_status_) {
       get_logger().info("segmentation: %s (%s)", to_string(result.status), result.message.c_str());
       last_status_ = result.status;
@@ -96,4 +96,4 @@ class TableSegmenter : public gpipm::Node {
 
 }  // namespace gpipm_perception::components
 
-GPIPM_REGISTER_COMPONENT_AS(gpipm_perception, TableSegmenter, gpipm_perception::components::TableSegmenter)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_perception, TableSegmenter, gpipm::perception::components::TableSegmenter)

@@ -42,7 +42,7 @@
 namespace {
 
 using namespace gpipm::sim;
-namespace gp = gpipm_perception;
+namespace gp = gpipm::perception;
 using Clock = std::chrono::steady_clock;
 
 const char* kRenderUsage =

@@ -15,7 +15,7 @@
 #include "gpipm_sim/camera.hpp"
 #include "gpipm_sim/world_yaml.hpp"
 
-namespace gpipm_sim {
+namespace gpipm::sim {
 
 namespace sim = gpipm::sim;
 
@@ -117,6 +117,6 @@ class RgbdSensor : public gpipm::Node {
   std::shared_ptr<gpipm::Timer> timer_;
 };
 
-}  // namespace gpipm_sim
+}  // namespace gpipm::sim
 
-GPIPM_REGISTER_COMPONENT(gpipm_sim, RgbdSensor)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_sim, RgbdSensor, gpipm::sim::RgbdSensor)

@@ -21,7 +21,7 @@
 #include "gpipm_sim/world_generator.hpp"
 #include "gpipm_sim/world_yaml.hpp"
 
-namespace gpipm_sim {
+namespace gpipm::sim {
 
 namespace msg = gpipm_interfaces::msg;
 namespace sim = gpipm::sim;
@@ -174,6 +174,6 @@ class SimOperatorNode : public gpipm::Node {
   std::shared_ptr<gpipm::Subscription<std_msgs::msg::String>> new_world_sub_;
 };
 
-}  // namespace gpipm_sim
+}  // namespace gpipm::sim
 
-GPIPM_REGISTER_COMPONENT_AS(gpipm_sim, SimOperator, gpipm_sim::SimOperatorNode)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_sim, SimOperator, gpipm::sim::SimOperatorNode)

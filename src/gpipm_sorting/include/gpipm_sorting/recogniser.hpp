@@ -39,19 +39,19 @@ struct Recognition {
 class Recogniser {
  public:
   // `classifier` must be fitted on codes of `codebook`'s length; it is shared, not copied.
-  Recogniser(gpipm_perception::SegmentationParameters segmentation, gpipm_perception::DescriptionParameters description,
-             gpipm_perception::Codebook codebook, std::shared_ptr<const gpipm_learning::Classifier> classifier);
+  Recogniser(gpipm::perception::SegmentationParameters segmentation, gpipm::perception::DescriptionParameters description,
+             gpipm::perception::Codebook codebook, std::shared_ptr<const gpipm::learning::Classifier> classifier);
   Recognition recognise(const pcl::PointCloud<pcl::PointXYZRGBA>& cloud) const;
-  const std::shared_ptr<const gpipm_learning::Classifier>& classifier() const { return classifier_; }
+  const std::shared_ptr<const gpipm::learning::Classifier>& classifier() const { return classifier_; }
   // The same segmentation and description with another classifier (e.g. one updated by the operator).
-  Recogniser with_classifier(std::shared_ptr<const gpipm_learning::Classifier> classifier) const;
+  Recogniser with_classifier(std::shared_ptr<const gpipm::learning::Classifier> classifier) const;
 
  private:
-  gpipm_perception::TableSegmenter segmenter_;
-  gpipm_perception::DescriptionParameters description_;
-  gpipm_perception::FpfhFeatures features_;
-  gpipm_perception::Codebook codebook_;
-  std::shared_ptr<const gpipm_learning::Classifier> classifier_;
+  gpipm::perception::TableSegmenter segmenter_;
+  gpipm::perception::DescriptionParameters description_;
+  gpipm::perception::FpfhFeatures features_;
+  gpipm::perception::Codebook codebook_;
+  std::shared_ptr<const gpipm::learning::Classifier> classifier_;
 };
 
 }  // namespace gpipm::sorting

@@ -13,21 +13,21 @@ void OpenSetTally::add(const sim::World& world, const SessionResult& session, co
   for (const CycleRecord& c : session.cycles) {
     if (!c.executed || c.decision.kind != Decision::Kind::sort) continue;
     const bool is_unseen = unseen_categories.count(c.true_category) > 0;
-    const bool aside = c.bin == gpipm_learning::kUnknownClass;
+    const bool aside = c.bin == gpipm::learning::kUnknownClass;
     if (is_unseen) (aside ? unseen_set_aside : unseen_wrong)++;
     else if (aside) known_set_aside++;
     else (c.correct ? known_right : known_wrong)++;
   }
 }
 
-gpipm_learning::Dataset without_categories(const gpipm_learning::Dataset& data, const std::vector<std::string>& categories,
+gpipm::learning::Dataset without_categories(const gpipm::learning::Dataset& data, const std::vector<std::string>& categories,
                                            const std::string& option) {
   const auto& names = data.class_names;
   for (const std::string& c : categories)
     if (std::find(names.begin(), names.end(), c) == names.end())
       throw std::invalid_argument(option + ": '" + c + "' is not a category of " + data.source);
   std::vector<int> index(names.size(), -1);
-  gpipm_learning::Dataset kept;
+  gpipm::learning::Dataset kept;
   for (std::size_t c = 0; c < names.size(); ++c)
     if (std::find(categories.begin(), categories.end(), names[c]) == categories.end()) {
       index[c] = static_cast<int>(kept.class_names.size());

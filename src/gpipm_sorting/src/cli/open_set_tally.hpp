@@ -23,7 +23,7 @@ struct OpenSetTally {
 
 // `data` without the examples and classes of `categories`. Throws std::invalid_argument naming `option` and the
 // category when one is not a class of `data`, or when fewer than two classes would remain.
-gpipm_learning::Dataset without_categories(const gpipm_learning::Dataset& data, const std::vector<std::string>& categories,
+gpipm::learning::Dataset without_categories(const gpipm::learning::Dataset& data, const std::vector<std::string>& categories,
                                            const std::string& option);
 
 // The table, one row per (policy label, tally), in that order.

@@ -105,7 +105,7 @@ void tally_sort(CycleRecord& c, const sim::BinnedObject& binned, SessionSummary&
   SessionResult& s = out.result;
   c.true_category = binned.object.model.category;
   c.correct = c.true_category == c.bin;
-  const bool aside = c.bin == gpipm_learning::kUnknownClass;  // the open set's: neither right nor wrong
+  const bool aside = c.bin == gpipm::learning::kUnknownClass;  // the open set's: neither right nor wrong
   (c.correct ? s.correct : aside ? s.set_aside : s.wrong)++;
   if (aside) out.set_aside.push_back(c.true_category);
   else if (!c.correct) out.wrong.push_back(c.true_category + " into the " + c.bin + " bin");

@@ -38,8 +38,8 @@
 namespace gpipm::sorting {
 namespace {
 
-namespace gp = gpipm_perception;
-namespace gl = gpipm_learning;
+namespace gp = gpipm::perception;
+namespace gl = gpipm::learning;
 using Clock = std::chrono::steady_clock;
 using command_line::split_list;
 using command_line::UsageError;

@@ -36,7 +36,7 @@
 #include "gpipm_sorting/operator_labels.hpp"
 #include "gpipm_sorting/scene_observation.hpp"
 
-namespace gpipm_sorting {
+namespace gpipm::sorting {
 
 namespace msg = gpipm_interfaces::msg;
 namespace scene = gpipm::scene;
@@ -141,7 +141,7 @@ class SceneModelNode : public gpipm::Node {
   }
 
   void integrate(const sensor_msgs::msg::PointCloud2& cloud_msg, const msg::SegmentedObjects& seg, const msg::ClassHypotheses& h) {
-    const auto cloud = gpipm_perception::to_pcl(cloud_msg);
+    const auto cloud = gpipm::perception::to_pcl(cloud_msg);
     const gpipm::StampedTransform t = buffer_.lookup(world_frame_, cloud_msg.header.frame_id, gpipm::Time{});
     std::map<uint32_t, const msg::ClassHypothesis*> by_object;
     for (const auto& x : h.hypotheses) by_object[x.object_id] = &x;
@@ -307,6 +307,6 @@ class SceneModelNode : public gpipm::Node {
   std::shared_ptr<gpipm::Subscription<std_msgs::msg::String>> reset_sub_;
 };
 
-}  // namespace gpipm_sorting
+}  // namespace gpipm::sorting
 
-GPIPM_REGISTER_COMPONENT_AS(gpipm_sorting, SceneModel, gpipm_sorting::SceneModelNode)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_sorting, SceneModel, gpipm::sorting::SceneModelNode)

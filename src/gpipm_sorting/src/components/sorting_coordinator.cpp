@@ -36,23 +36,22 @@
 #include "gpipm_sorting/operator_dialogue.hpp"
 #include "gpipm_sorting/policy.hpp"
 
-namespace gpipm_sorting {
+namespace gpipm::sorting {
 
 namespace msg = gpipm_interfaces::msg;
-namespace so = gpipm::sorting;
 using Clock = std::chrono::steady_clock;
 
 class SortingCoordinator : public gpipm::Node {
  public:
   explicit SortingCoordinator(const gpipm::NodeOptions& options) : Node("sorting_coordinator", options) {
     const auto policy = declare_parameter<std::string>("policy", "gp_ipm", "gp_ipm, svm, greedy or random");
-    so::PolicyOptions po;
+    PolicyOptions po;
     po.confidence_threshold = declare_parameter<double>("confidence_threshold", po.confidence_threshold,
                                                         "sort only above this confidence (gp_ipm, svm)");
     po.max_investigations = static_cast<int>(declare_parameter<int64_t>(
         "max_investigations", po.max_investigations, "isolate an object at most this often"));
     po.seed = static_cast<uint64_t>(declare_parameter<int64_t>("seed", 1, "seed of the random policy"));
-    policy_ = so::make_policy(policy, po);
+    policy_ = make_policy(policy, po);
     policy_name_ = policy;
     policy_options_ = po;
     max_cycles_ = static_cast<int>(declare_parameter<int64_t>("max_cycles", 40, "stop after this many cycles of a round"));
@@ -224,7 +223,7 @@ class SortingCoordinator : public gpipm::Node {
   // What the policy is offered of a scene state: the tracks on the table (not refused twice), what the report
   // keeps of each, and every track by id.
   struct TableView {
-    std::vector<so::TrackView> tracks;
+    std::vector<TrackView> tracks;
     std::vector<msg::ClassHypothesis> hypotheses;
     std::map<uint32_t, const msg::ObjectTrack*> by_id;
   };
@@ -243,9 +242,9 @@ class SortingCoordinator : public gpipm::Node {
     if (!open_set_checked_ && !class_names_.empty()) adopt_open_set();
     for (uint32_t id : s.unexpected_changes)
       get_logger().warn("cycle %d: track %u changed without an action", cycle_, id);
-    const so::Decision d = policy_->choose(view.tracks, static_cast<int>(class_names_.size()));
+    const Decision d = policy_->choose(view.tracks, static_cast<int>(class_names_.size()));
     start_report(s, view, observed);
-    if (d.kind == so::Decision::Kind::none) return on_empty_view();
+    if (d.kind == Decision::Kind::none) return on_empty_view();
     empty_views_ = 0;
     send_action(make_action(s, d, *view.by_id.at(d.track_id)), d, view.tracks.size(), observed);
   }
@@ -258,7 +257,7 @@ class SortingCoordinator : public gpipm::Node {
                             t.status == msg::ObjectTrack::STATUS_INVESTIGATING ||
                             t.status == msg::ObjectTrack::STATUS_MOVED;
       if (!on_table || t.belief.empty() || refusals_[t.track_id] >= 2) continue;
-      so::TrackView v;
+      TrackView v;
       v.track_id = t.track_id;
       v.position = {t.position.x, t.position.y, t.position.z};
       v.belief = Eigen::Map<const Eigen::VectorXd>(t.belief.data(), static_cast<Eigen::Index>(t.belief.size()));
@@ -301,25 +300,25 @@ class SortingCoordinator : public gpipm::Node {
     observe();
   }
 
-  msg::SortingAction make_action(const msg::SceneState& s, const so::Decision& d, const msg::ObjectTrack& track) {
+  msg::SortingAction make_action(const msg::SceneState& s, const Decision& d, const msg::ObjectTrack& track) {
     msg::SortingAction a;
     a.header = s.header;
     a.action_id = ++action_id_;
     a.cycle = static_cast<uint32_t>(cycle_);
-    a.kind = d.kind == so::Decision::Kind::sort ? msg::SortingAction::SORT : msg::SortingAction::ISOLATE;
+    a.kind = d.kind == Decision::Kind::sort ? msg::SortingAction::SORT : msg::SortingAction::ISOLATE;
     a.track_id = d.track_id;
-    if (d.kind == so::Decision::Kind::sort) a.bin = class_names_.at(static_cast<std::size_t>(d.bin));
+    if (d.kind == Decision::Kind::sort) a.bin = class_names_.at(static_cast<std::size_t>(d.bin));
     a.target.x = track.position.x;
     a.target.y = track.position.y;
     a.target.z = track.position.z;
     return a;
   }
 
-  void send_action(msg::SortingAction a, const so::Decision& d, std::size_t objects, Clock::time_point observed) {
-    if (d.kind == so::Decision::Kind::isolate) ++investigations_[d.track_id];
+  void send_action(msg::SortingAction a, const Decision& d, std::size_t objects, Clock::time_point observed) {
+    if (d.kind == Decision::Kind::isolate) ++investigations_[d.track_id];
     get_logger().info("cycle %d: %zu objects; %s track %u%s (%s)", cycle_, objects,
-                      d.kind == so::Decision::Kind::sort ? "sort" : "isolate", d.track_id,
-                      d.kind == so::Decision::Kind::sort ? (" into " + a.bin).c_str() : "", d.reason.c_str());
+                      d.kind == Decision::Kind::sort ? "sort" : "isolate", d.track_id,
+                      d.kind == Decision::Kind::sort ? (" into " + a.bin).c_str() : "", d.reason.c_str());
     msg::StageTiming decide;
     decide.stage = "decide";
     decide.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - observed).count();
@@ -362,11 +361,11 @@ class SortingCoordinator : public gpipm::Node {
   // The classes are known from the first scene state: an "unknown" among them is the open set's set-aside bin.
   void adopt_open_set() {
     open_set_checked_ = true;
-    const auto it = std::find(class_names_.begin(), class_names_.end(), gpipm_learning::kUnknownClass);
+    const auto it = std::find(class_names_.begin(), class_names_.end(), gpipm::learning::kUnknownClass);
     if (it == class_names_.end()) return;
     policy_options_.unknown_bin = static_cast<int>(it - class_names_.begin());
-    policy_ = so::make_policy(policy_name_, policy_options_);
-    get_logger().info("open set: objects most likely '%s' are set aside into that bin", gpipm_learning::kUnknownClass);
+    policy_ = make_policy(policy_name_, policy_options_);
+    get_logger().info("open set: objects most likely '%s' are set aside into that bin", gpipm::learning::kUnknownClass);
   }
 
   // A new table: what was learnt about this one's tracks does not carry over (the scene model's ids start again).
@@ -393,9 +392,9 @@ class SortingCoordinator : public gpipm::Node {
     if (exit_when_done_) context()->shutdown("sorting finished: " + reason);
   }
 
-  std::unique_ptr<so::Policy> policy_;
+  std::unique_ptr<Policy> policy_;
   std::string policy_name_;
-  so::PolicyOptions policy_options_;
+  PolicyOptions policy_options_;
   bool open_set_checked_ = false;
   int max_cycles_ = 40, rounds_ = 1, round_ = 1, round_first_cycle_ = 0;
   std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2}, retrigger_after_{4},
@@ -427,6 +426,6 @@ class SortingCoordinator : public gpipm::Node {
   std::optional<Clock::time_point> back_since_;  // when the missing publishers were all seen again
 };
 
-}  // namespace gpipm_sorting
+}  // namespace gpipm::sorting
 
-GPIPM_REGISTER_COMPONENT(gpipm_sorting, SortingCoordinator)
+GPIPM_REGISTER_COMPONENT_AS(gpipm_sorting, SortingCoordinator, gpipm::sorting::SortingCoordinator)

@@ -13,7 +13,7 @@
 #include "gpipm_perception/cloud_io.hpp"
 #include "gpipm_perception/pcl_conversion.hpp"
 
-namespace gpipm_perception::dataset {
+namespace gpipm::perception::dataset {
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-namespace gpipm_perception::dataset {
+namespace gpipm::perception::dataset {
 
 struct CaptureOptions {
   std::string topic;  // "" = the recording's only PointCloud2 topic

@@ -5,7 +5,7 @@
 
 #include "object_labels.hpp"
 
-namespace gpipm_perception::dataset {
+namespace gpipm::perception::dataset {
 
 using gpipm::command_line::UsageError;
 

@@ -5,7 +5,7 @@
 
 #include "capture_source.hpp"
 
-namespace gpipm_perception::dataset {
+namespace gpipm::perception::dataset {
 
 extern const char* const kUsage;
 

@@ -7,7 +7,7 @@
 #include "gpipm_viz/png_file.hpp"
 #include "object_labels.hpp"
 
-namespace gpipm_perception::dataset {
+namespace gpipm::perception::dataset {
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "capture_source.hpp"
 #include "gpipm_perception/table_segmenter.hpp"
 
-namespace gpipm_perception::dataset {
+namespace gpipm::perception::dataset {
 
 struct Answers {
   std::vector<std::string> labels;  // one per object, "" = skipped

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-namespace gpipm_perception::dataset {
+namespace gpipm::perception::dataset {
 
 namespace {
 

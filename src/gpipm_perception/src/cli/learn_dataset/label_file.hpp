@@ -14,7 +14,7 @@
 #include "capture_source.hpp"
 #include "object_labels.hpp"
 
-namespace gpipm_perception::dataset {
+namespace gpipm::perception::dataset {
 
 class LabelFile {
  public:

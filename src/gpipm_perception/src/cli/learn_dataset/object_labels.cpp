@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace gpipm_perception::dataset {
+namespace gpipm::perception::dataset {
 
 std::string label_problem(const std::string& label) {
   if (label.empty()) return "the category is empty";

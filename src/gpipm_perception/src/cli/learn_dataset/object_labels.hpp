@@ -12,7 +12,7 @@
 
 #include "gpipm_perception/table_segmenter.hpp"
 
-namespace gpipm_perception::dataset {
+namespace gpipm::perception::dataset {
 
 struct PlacedLabel {
   Eigen::Vector3f at = Eigen::Vector3f::Zero();  // in the cloud's frame, metres
