@@ -160,4 +160,4 @@ void copy_lower_to_upper(Eigen::MatrixXd& a) {
   }
 }
 
-}  // namespace gpipm_learning::dense
+}  // namespace gpipm::learning::dense

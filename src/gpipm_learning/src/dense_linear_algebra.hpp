@@ -42,4 +42,4 @@ double symmetric_inner_product_lower(const Eigen::MatrixXd& a, const Eigen::Matr
 // Copies the strictly lower triangle of the square matrix `a` onto its upper triangle (in cache-sized tiles).
 void copy_lower_to_upper(Eigen::MatrixXd& a);
 
-}  // namespace gpipm_learning::dense
+}  // namespace gpipm::learning::dense

@@ -139,4 +139,4 @@ void fill_nodes(const Eigen::Ref<const Eigen::RowVectorXd>& x, std::vector<svm_n
   nodes[static_cast<std::size_t>(d)] = svm_node{-1, 0.0};
 }
 
-}  // namespace gpipm_learning::detail
+}  // namespace gpipm::learning::detail

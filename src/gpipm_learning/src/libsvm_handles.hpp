@@ -57,4 +57,4 @@ LibsvmModel build_libsvm_model(const SvmModelParts& parts, const svm_parameter& 
 // Fills `nodes` (size d + 1) with one example for svm_predict*.
 void fill_nodes(const Eigen::Ref<const Eigen::RowVectorXd>& x, std::vector<svm_node>& nodes);
 
-}  // namespace gpipm_learning::detail
+}  // namespace gpipm::learning::detail

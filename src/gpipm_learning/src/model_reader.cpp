@@ -186,4 +186,4 @@ std::string read_model_kind(const std::string& path) {
   return magic.substr(kMagicPrefix.size());
 }
 
-}  // namespace gpipm_learning::detail
+}  // namespace gpipm::learning::detail

@@ -64,4 +64,4 @@ Standardizer read_standardizer(ModelReader& in);
 // file that is not a gpipm_learning model file.
 std::string read_model_kind(const std::string& path);
 
-}  // namespace gpipm_learning::detail
+}  // namespace gpipm::learning::detail

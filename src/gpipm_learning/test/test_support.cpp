@@ -91,4 +91,4 @@ std::string read_text(const std::string& path) {
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
-}  // namespace gpipm_learning::test
+}  // namespace gpipm::learning::test

@@ -51,4 +51,4 @@ void expect_data_error(F&& f, const std::string& fragment) {
   }
 }
 
-}  // namespace gpipm_learning::test
+}  // namespace gpipm::learning::test

@@ -20,4 +20,4 @@ inline std::filesystem::path temp_path(const std::string& name) {
   return std::filesystem::temp_directory_path() / ("gpipm_test_" + std::to_string(::getpid()) + "_" + name);
 }
 
-}  // namespace gpipm_perception::test
+}  // namespace gpipm::perception::test

@@ -80,6 +80,6 @@ class ObjectDescriber : public gpipm::Node {
   std::shared_ptr<gpipm::Subscription<msg::SegmentedObjects>> sub_;
 };
 
-}  // namespace gpipm_perception::components
+}  // namespace gpipm::perception::components
 
 GPIPM_REGISTER_COMPONENT_AS(gpipm_perception, ObjectDescriber, gpipm::perception::components::ObjectDescriber)

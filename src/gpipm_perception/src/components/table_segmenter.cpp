@@ -94,6 +94,6 @@ class TableSegmenter : public gpipm::Node {
   std::shared_ptr<gpipm::Subscription<sensor_msgs::msg::PointCloud2>> sub_;
 };
 
-}  // namespace gpipm_perception::components
+}  // namespace gpipm::perception::components
 
 GPIPM_REGISTER_COMPONENT_AS(gpipm_perception, TableSegmenter, gpipm::perception::components::TableSegmenter)

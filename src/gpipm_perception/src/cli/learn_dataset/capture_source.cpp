@@ -112,4 +112,4 @@ bool visit_captures(const std::string& input, const CaptureOptions& options,
   return visit(c);
 }
 
-}  // namespace gpipm_perception::dataset
+}  // namespace gpipm::perception::dataset

@@ -32,4 +32,4 @@ bool is_recording(const std::string& path);
 bool visit_captures(const std::string& input, const CaptureOptions& options,
                     const std::function<bool(const Capture&)>& visit);
 
-}  // namespace gpipm_perception::dataset
+}  // namespace gpipm::perception::dataset

@@ -73,4 +73,4 @@ Options parse_options(const std::vector<std::string>& args) {
   return o;
 }
 
-}  // namespace gpipm_perception::dataset
+}  // namespace gpipm::perception::dataset

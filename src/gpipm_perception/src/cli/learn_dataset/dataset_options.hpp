@@ -19,4 +19,4 @@ struct Options {
 // Throws gpipm::command_line::UsageError naming the option for anything missing, unknown or malformed.
 Options parse_options(const std::vector<std::string>& args);
 
-}  // namespace gpipm_perception::dataset
+}  // namespace gpipm::perception::dataset

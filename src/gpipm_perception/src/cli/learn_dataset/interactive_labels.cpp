@@ -55,4 +55,4 @@ Answers ask_labels(const Capture& capture, const pcl::PointCloud<pcl::PointXYZRG
   return answers;
 }
 
-}  // namespace gpipm_perception::dataset
+}  // namespace gpipm::perception::dataset

@@ -24,4 +24,4 @@ struct Answers {
 Answers ask_labels(const Capture& capture, const pcl::PointCloud<pcl::PointXYZRGBA>& cloud,
                    const TableSegmentation& segmentation, const std::string& picture_dir, std::istream& in);
 
-}  // namespace gpipm_perception::dataset
+}  // namespace gpipm::perception::dataset

@@ -131,4 +131,4 @@ const CaptureLabels* LabelFile::find(const Capture& capture) const {
   return nullptr;
 }
 
-}  // namespace gpipm_perception::dataset
+}  // namespace gpipm::perception::dataset

@@ -29,4 +29,4 @@ class LabelFile {
   std::map<std::string, CaptureLabels> entries_;
 };
 
-}  // namespace gpipm_perception::dataset
+}  // namespace gpipm::perception::dataset

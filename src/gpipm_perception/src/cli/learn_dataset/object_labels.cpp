@@ -57,4 +57,4 @@ std::vector<std::string> object_labels(const CaptureLabels& labels, const TableS
   return out;
 }
 
-}  // namespace gpipm_perception::dataset
+}  // namespace gpipm::perception::dataset

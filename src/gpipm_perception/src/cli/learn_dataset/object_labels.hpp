@@ -36,4 +36,4 @@ std::string label_problem(const std::string& label);
 std::vector<std::string> object_labels(const CaptureLabels& labels, const TableSegmentation& segmentation,
                                        bool largest_only);
 
-}  // namespace gpipm_perception::dataset
+}  // namespace gpipm::perception::dataset
