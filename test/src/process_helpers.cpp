@@ -8,6 +8,8 @@
 #include <regex>
 #include <thread>
 
+#include "gpipm/testing/wait_until.hpp"
+
 namespace gpipm::system_tests {
 
 Background::Background(const std::vector<std::string>& argv, const std::string& name)
@@ -61,15 +63,12 @@ const std::string& Background::output() {
   return output_;
 }
 
+// The runtime's polling wait (gpipm/testing/wait_until.hpp), with a failure message naming what did not happen.
 ::testing::AssertionResult wait_until(const std::function<bool()>& predicate, std::chrono::milliseconds timeout,
                                       const std::string& what) {
-  const auto start = std::chrono::steady_clock::now();
-  while (!predicate()) {
-    if (std::chrono::steady_clock::now() - start > timeout)
-      return ::testing::AssertionFailure() << "timed out after " << timeout.count() << " ms waiting for " << what;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return ::testing::AssertionSuccess();
+  if (gpipm::testing::wait_until(predicate, timeout, std::chrono::milliseconds(20)))
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "timed out after " << timeout.count() << " ms waiting for " << what;
 }
 
 std::uint64_t recorded_messages(const std::string& output) {

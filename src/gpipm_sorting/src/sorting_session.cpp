@@ -42,6 +42,7 @@ class Session {
         arm_(options.seed, in_view(camera_)), stranger_(options.seed + 1, in_view(camera_)),  // stranger: the unannounced moves
         disturb_rng_(options.seed ^ 0x5eedULL),
         learning_(recogniser, classes, options.operator_corrects, options.scene.probability_floor) {
+    sim::prepare(world_);  // the meshes the camera renders and the operator places
     result_.policy = policy.name();
     result_.world = world_.name;
     result_.objects = world_.objects.size();
@@ -56,8 +57,7 @@ class Session {
   }
 
  private:
-  static sim::RgbdCamera make_camera(sim::World& world, const SessionOptions& options) {
-    sim::prepare(world);
+  static sim::RgbdCamera make_camera(const sim::World& world, const SessionOptions& options) {
     sim::DepthNoiseOptions noise;
     noise.enabled = options.noise;
     return sim::RgbdCamera(sim::CameraIntrinsics{},
