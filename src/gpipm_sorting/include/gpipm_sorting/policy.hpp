@@ -18,12 +18,20 @@ struct TrackView {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world frame
   Eigen::VectorXd belief;                              // fused class probabilities, parallel to the class names
   int investigations = 0;                              // times it was isolated and looked at again
+  int looks = 0;                                       // times it was looked at again from another viewpoint
+  int views = 0;                                       // views of it the belief fuses
+  // What says the segment may not be one whole object, beyond the class belief (segment_doubt.hpp):
+  Eigen::Vector3d extents = Eigen::Vector3d::Zero();   // its box's edges, largest first (metres); zero: unknown
+  double novelty = 0.0;   // the GP's latent variance relative to the prior's, 0 (like training) .. 1 (unlike any)
+  double concavity = 0.0; // share of the segment's points outside its largest convex patch (0: one convex piece)
+  int merges = 0;         // views in which its segment also held another track's voxels
+  int splits = 0;         // views in which its voxels came as two or more segments
   int label() const;                                   // argmax of belief
   double confidence() const;                           // max of belief
 };
 
 struct Decision {
-  enum class Kind { sort, isolate, none };
+  enum class Kind { sort, isolate, look, none };  // look: observe it again from another viewpoint
   Kind kind = Kind::none;
   std::uint32_t track_id = 0;
   int bin = -1;            // class index of the destination bin (sort); PolicyOptions::unknown_bin sets it aside
