@@ -15,6 +15,8 @@ gpipm_public_dependency(gpipm_viz)
 # Policies, the DDS-free sorting session and its picture.
 add_library(gpipm_sorting SHARED
   src/policies.cpp
+  src/sorting_loop.cpp
+  src/viewpoints.cpp
   src/recogniser.cpp
   src/scene_observation.cpp
   src/sorting_session.cpp
@@ -56,7 +58,7 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(name test_policies test_operator_dialogue test_session_learning test_operator_labels)
+  foreach(name test_policies test_sorting_loop test_operator_dialogue test_session_learning test_operator_labels)
     add_executable(${name} test/${name}.cpp)
     target_link_libraries(${name} PRIVATE gpipm_sorting GTest::gtest_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,7 +1,10 @@
 #include "gpipm_sorting/sorting_session.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
+#include <memory>
+#include <optional>
 #include <random>
 #include <utility>
 
@@ -13,6 +16,8 @@
 #include "gpipm_sim/sim_operator.hpp"
 #include "gpipm_sorting/scene_observation.hpp"
 #include "gpipm_sorting/session_learning.hpp"
+#include "gpipm_sorting/sorting_loop.hpp"
+#include "gpipm_sorting/viewpoints.hpp"
 
 namespace gpipm::sorting {
 
@@ -33,23 +38,26 @@ struct CycleView {
 // the tracks to the policy, act (sort or isolate) through the simulated operator. Each cycle runs them in order.
 class Session {
  public:
-  Session(sim::World world, const Recogniser& recogniser, Policy& policy, const std::vector<std::string>& classes,
-          const SessionOptions& options)
-      : world_(std::move(world)), policy_(policy), classes_(classes), options_(options),
+  Session(sim::World world, const Recogniser& recogniser, std::unique_ptr<Policy> policy,
+          const std::vector<std::string>& classes, const SessionOptions& options)
+      : world_(std::move(world)), classes_(classes), options_(options),
+        loop_(std::move(policy), loop_options(options)),
         camera_(make_camera(world_, options)), model_(scene_parameters(options, classes)),
         // The arm (and the stranger) put objects only where the camera sees them: out of sight they could never
         // be sorted.
         arm_(options.seed, in_view(camera_)), stranger_(options.seed + 1, in_view(camera_)),  // stranger: the unannounced moves
         disturb_rng_(options.seed ^ 0x5eedULL),
-        learning_(recogniser, classes, options.operator_corrects, options.scene.probability_floor) {
+        learning_(recogniser, classes, options.operator_corrects, options.scene.probability_floor),
+        home_(camera_.pose()) {
     sim::prepare(world_);  // the meshes the camera renders and the operator places
-    result_.policy = policy.name();
+    result_.policy = loop_.policy().name();
     result_.world = world_.name;
     result_.objects = world_.objects.size();
   }
 
+  // The loop says what to do next; a cycle is one observation and what it led to.
   SessionResult run() && {
-    for (int cycle = 1; cycle <= options_.max_cycles && !world_.objects.empty(); ++cycle) run_cycle(cycle);
+    for (LoopStep step = loop_.start(); step.kind == LoopStep::Kind::observe;) step = run_cycle(step.cycle);
     result_.left = world_.objects.size();
     result_.corrections = learning_.corrections();
     result_.views_learnt = learning_.views_learnt();
@@ -65,6 +73,11 @@ class Session {
                                                     options.camera_azimuth),
                            noise, options.seed);
   }
+  static LoopOptions loop_options(const SessionOptions& options) {
+    LoopOptions o;
+    o.max_cycles = options.max_cycles;
+    return o;
+  }
   static scene::SceneParameters scene_parameters(const SessionOptions& options, const std::vector<std::string>& classes) {
     scene::SceneParameters p = options.scene;
     p.class_count = static_cast<int>(classes.size());
@@ -76,19 +89,26 @@ class Session {
     return o;
   }
 
-  void run_cycle(int cycle) {
+  LoopStep run_cycle(int cycle) {
     CycleRecord rec;
     rec.cycle = cycle;
     disturb(rec);
     const CycleView view = look(rec);
     judge_reports(rec);
     const auto t = Clock::now();
-    const std::vector<TrackView> tracks = track_views(rec);
-    rec.decision = policy_.choose(tracks, static_cast<int>(classes_.size()));
+    LoopStep step = loop_.on_view(track_views(rec), static_cast<int>(classes_.size()));
     rec.stages.push_back({"policy", ms_since(t)});
     rec.perception_ms = ms_since(perception_start_);
-    act(rec, view);
+    rec.decision = step.decision;
+    if (step.kind == LoopStep::Kind::act) {
+      act(rec, view);
+      step = loop_.on_result({rec.executed, !rec.corrected_to.empty()});
+    } else if (rec.decision.kind == Decision::Kind::none) {
+      rec.outcome = rec.decision.reason;  // nothing seen: look again (two empty views in a row end the session)
+    }
+    if (step.kind == LoopStep::Kind::finish) rec.outcome += (rec.outcome.empty() ? "" : "; ") + step.reason;
     result_.cycles.push_back(std::move(rec));
+    return step;
   }
 
   // Only between two views: before the first one there is nothing the change could be told from.
@@ -111,6 +131,10 @@ class Session {
 
   CycleView look(CycleRecord& rec) {
     auto t = Clock::now();
+    // A look-again action set the viewpoint of this one view; the camera goes back home after it.
+    rec.viewpoint = next_viewpoint_ ? "look-again" : "home";
+    camera_.set_pose(next_viewpoint_ ? *next_viewpoint_ : home_);
+    next_viewpoint_.reset();
     const sim::RgbdFrame frame = camera_.render(world_);
     rec.stages.push_back({"render", ms_since(t)});
     perception_start_ = Clock::now();  // the observation exists: from here to the chosen action
@@ -146,18 +170,17 @@ class Session {
     if (detected) result_.disturbances_detected++;
   }
 
-  // The tracks the policy may act on: present, seen, and not refused twice by the operator (a phantom of the
-  // segmentation is not offered again).
+  // The tracks on the table as the scene model holds them (the loop leaves out those refused twice).
   std::vector<TrackView> track_views(CycleRecord& rec) {
     std::vector<TrackView> tracks;
     for (const scene::Track& k : model_.tracks()) {
-      if (!scene::is_active(k.status) || k.views() == 0 || refusals_[k.id] >= 2) continue;
+      if (!scene::is_active(k.status) || k.views() == 0) continue;
       TrackView v;
       v.track_id = static_cast<std::uint32_t>(k.id);
       v.position = k.position;
       const auto& b = k.belief.probabilities();
       v.belief = Eigen::Map<const Eigen::VectorXd>(b.data(), static_cast<Eigen::Index>(b.size()));
-      v.investigations = investigations_[k.id];
+      v.views = k.views();
       learning_.apply(v);
       rec.confidences.push_back(v.confidence());
       tracks.push_back(std::move(v));
@@ -167,17 +190,12 @@ class Session {
   }
 
   void act(CycleRecord& rec, const CycleView& view) {
-    if (rec.decision.kind == Decision::Kind::none) {
-      // The model sees nothing on a table that is not empty: look again (the cycle limit ends a blind session).
-      rec.outcome = rec.decision.reason;
-      return;
-    }
     const int track_id = static_cast<int>(rec.decision.track_id);
+    if (rec.decision.kind == Decision::Kind::look) return look_again(rec, track_id);
     std::string why;
     const int object = sim::object_near(world_, model_.track(track_id).position.head<2>(), options_.pick_radius, &why);
     if (object == 0) {
       rec.outcome = "refused: " + why;
-      refusals_[track_id]++;
       return;
     }
     rec.object_id = object;
@@ -212,15 +230,23 @@ class Session {
     const sim::ActionResult r = arm_.apply(world_, sim::Action::move(object));
     rec.executed = r.accepted;
     if (!r.accepted) model_.clear_expectation(track_id);
-    investigations_[track_id]++;
     result_.investigations++;
     rec.outcome = r.accepted ? "isolated" : "refused: " + r.reason;
   }
 
+  // The arm carries the camera: the next view is from another side of the track, nothing on the table is touched.
+  void look_again(CycleRecord& rec, int track_id) {
+    const Eigen::Vector3d target = model_.track(track_id).position;
+    next_viewpoint_ = look_again_pose(home_, target, loop_.looks(static_cast<std::uint32_t>(track_id)));
+    rec.executed = true;
+    result_.looks++;
+    rec.outcome = "looks again from another side";
+  }
+
   sim::World world_;
-  Policy& policy_;
   const std::vector<std::string>& classes_;
   const SessionOptions& options_;
+  SortingLoop loop_;
   sim::RgbdCamera camera_;
   scene::SceneModel model_;
   sim::SimOperator arm_;
@@ -228,17 +254,23 @@ class Session {
   std::mt19937_64 disturb_rng_;
   SessionLearning learning_;
   SessionResult result_;
-  std::map<int, int> investigations_;
-  std::map<int, int> refusals_;  // tracks the operator found nothing at
+  const Eigen::Isometry3d home_;  // where the camera looks from between look-again actions
+  std::optional<Eigen::Isometry3d> next_viewpoint_;
   Eigen::Vector2d disturbed_from_ = Eigen::Vector2d::Zero(), disturbed_to_ = Eigen::Vector2d::Zero();
   Clock::time_point perception_start_;
 };
 
 }  // namespace
 
-SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy& policy,
+double SessionResult::actions_per_object() const {
+  const auto acted = std::count_if(cycles.begin(), cycles.end(),
+                                   [](const CycleRecord& c) { return c.decision.kind != Decision::Kind::none; });
+  return objects ? static_cast<double>(acted) / static_cast<double>(objects) : 0.0;
+}
+
+SessionResult run_session(sim::World world, const Recogniser& recogniser, std::unique_ptr<Policy> policy,
                           const std::vector<std::string>& classes, const SessionOptions& options) {
-  return Session(std::move(world), recogniser, policy, classes, options).run();
+  return Session(std::move(world), recogniser, std::move(policy), classes, options).run();
 }
 
 }  // namespace gpipm::sorting

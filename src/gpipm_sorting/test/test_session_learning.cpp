@@ -124,7 +124,7 @@ TEST(SessionLearning, ASessionWithACorrectingOperatorPutsNothingInAWrongBin) {
   options.max_cycles = 25;
   options.operator_corrects = true;
   auto greedy = make_policy("greedy");
-  const SessionResult r = run_session(world, recogniser, *greedy, {"box", "can"}, options);
+  const SessionResult r = run_session(world, recogniser, std::move(greedy), {"box", "can"}, options);
   EXPECT_EQ(r.wrong, 0u);
   int refused = 0;
   for (const CycleRecord& c : r.cycles) {
@@ -139,7 +139,7 @@ TEST(SessionLearning, ASessionWithACorrectingOperatorPutsNothingInAWrongBin) {
   // The same world without corrections: the robot's own mistakes are executed.
   options.operator_corrects = false;
   auto again = make_policy("greedy");
-  const SessionResult plain = run_session(world, recogniser, *again, {"box", "can"}, options);
+  const SessionResult plain = run_session(world, recogniser, std::move(again), {"box", "can"}, options);
   EXPECT_EQ(plain.corrections, 0);
   EXPECT_GT(plain.wrong, 0u);
 }

@@ -1,9 +1,11 @@
 #pragma once
-// One sorting session on the simulated table without DDS: look (render), recognise, update the scene model,
-// choose an action with the policy, let the simulated operator execute it, repeat until the table is empty or
-// the cycle limit. The evaluation runs many of these; the SortingCoordinator component runs the same cycle
-// over DDS.
+// One sorting session on the simulated table without DDS: the SortingLoop (sorting_loop.hpp) driven with the
+// simulated camera and operator: look (render), recognise, update the scene model, let the loop's policy choose,
+// execute it (sort, isolate, or look again from another viewpoint), until the loop ends it (the table seen empty
+// twice, or the cycle limit). The evaluation runs many of these; the SortingCoordinator component drives the same
+// loop over DDS.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,7 @@ struct CycleRecord {
   bool operator_label = false;     // sort: the bin is the operator's earlier correction, not the classifier's
   std::string corrected_to;        // the category the operator named refusing this sort (empty: no correction)
   std::string learnt;              // what the robot learnt from that correction
+  std::string viewpoint;           // where the camera looked from: home, or look-again (after a look action)
 };
 
 struct SessionResult {
@@ -59,18 +62,21 @@ struct SessionResult {
   std::size_t wrong = 0;     // sorted into another bin
   std::size_t set_aside = 0; // put into the open set's "unknown" bin (neither right nor wrong)
   std::size_t left = 0;      // still on the table at the end
-  int investigations = 0;
+  int investigations = 0;     // isolations done
+  int looks = 0;              // look-again actions done
   int corrections = 0;         // sorts the operator refused naming the right category
   int views_learnt = 0;        // of which the GP was updated with the view
   int disturbances = 0;        // unannounced moves made (SessionOptions::disturb_rate)
   int disturbances_detected = 0;  // of which the scene model reported a change where the object was or went
   int false_alarms = 0;        // unexpected changes reported anywhere else
   std::vector<CycleRecord> cycles;
+  // Actions of any kind (sorts, isolations, looks, refused ones too) per object on the table.
+  double actions_per_object() const;
   double accuracy() const { return objects ? static_cast<double>(correct) / static_cast<double>(objects) : 0.0; }
 };
 
 // `classes` are the bins, parallel to the classifier's probabilities. The world is copied and changed.
-SessionResult run_session(sim::World world, const Recogniser& recogniser, Policy& policy,
+SessionResult run_session(sim::World world, const Recogniser& recogniser, std::unique_ptr<Policy> policy,
                           const std::vector<std::string>& classes, const SessionOptions& options);
 
 }  // namespace gpipm::sorting

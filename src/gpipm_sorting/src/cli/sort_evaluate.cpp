@@ -261,7 +261,7 @@ SessionResult run_policy(const gpipm::sim::World& world, int w, const std::strin
   auto chooser = make_policy(policy == "gp_ipm_closed" ? "gp_ipm" : policy, po);
   SessionOptions so = o.session;
   so.seed = o.session.seed * 31 + static_cast<std::uint64_t>(w);
-  return run_session(world, recognisers.for_policy(policy), *chooser, recognisers.classes_for(policy), so);
+  return run_session(world, recognisers.for_policy(policy), std::move(chooser), recognisers.classes_for(policy), so);
 }
 
 void print_progress(const EvaluateOptions& o, const Evaluation& e, int w, int objects, Clock::time_point start) {
