@@ -24,6 +24,7 @@ add_library(gpipm_sim SHARED
   src/world_yaml.cpp
   src/world_generator.cpp
   src/camera.cpp
+  src/viewpoints.cpp
   src/rasteriser.cpp
   src/depth_noise.cpp
   src/rgbd_camera.cpp

@@ -16,7 +16,6 @@ gpipm_public_dependency(gpipm_viz)
 add_library(gpipm_sorting SHARED
   src/policies.cpp
   src/sorting_loop.cpp
-  src/viewpoints.cpp
   src/recogniser.cpp
   src/scene_observation.cpp
   src/sorting_session.cpp

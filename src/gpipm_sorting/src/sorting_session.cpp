@@ -14,10 +14,10 @@
 #include "gpipm_sim/pcl_cloud.hpp"
 #include "gpipm_sim/rgbd_camera.hpp"
 #include "gpipm_sim/sim_operator.hpp"
+#include "gpipm_sim/viewpoints.hpp"
 #include "gpipm_sorting/scene_observation.hpp"
 #include "gpipm_sorting/session_learning.hpp"
 #include "gpipm_sorting/sorting_loop.hpp"
-#include "gpipm_sorting/viewpoints.hpp"
 
 namespace gpipm::sorting {
 
@@ -237,7 +237,7 @@ class Session {
   // The arm carries the camera: the next view is from another side of the track, nothing on the table is touched.
   void look_again(CycleRecord& rec, int track_id) {
     const Eigen::Vector3d target = model_.track(track_id).position;
-    next_viewpoint_ = look_again_pose(home_, target, loop_.looks(static_cast<std::uint32_t>(track_id)));
+    next_viewpoint_ = sim::look_again_pose(home_, target, loop_.looks(static_cast<std::uint32_t>(track_id)));
     rec.executed = true;
     result_.looks++;
     rec.outcome = "looks again from another side";
