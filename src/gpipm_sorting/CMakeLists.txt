@@ -16,6 +16,7 @@ gpipm_public_dependency(gpipm_viz)
 add_library(gpipm_sorting SHARED
   src/policies.cpp
   src/sorting_loop.cpp
+  src/look_first_policy.cpp
   src/recogniser.cpp
   src/scene_observation.cpp
   src/sorting_session.cpp
@@ -57,7 +58,7 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(name test_policies test_sorting_loop test_operator_dialogue test_session_learning test_operator_labels)
+  foreach(name test_policies test_sorting_loop test_look_first_policy test_operator_dialogue test_session_learning test_operator_labels)
     add_executable(${name} test/${name}.cpp)
     target_link_libraries(${name} PRIVATE gpipm_sorting GTest::gtest_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -57,11 +57,12 @@ int SortingLoop::count(const std::map<std::uint32_t, int>& counts, std::uint32_t
 }
 int SortingLoop::isolations(std::uint32_t id) const { return count(isolations_, id); }
 int SortingLoop::looks(std::uint32_t id) const { return count(looks_, id); }
+bool SortingLoop::refused(std::uint32_t id) const { return count(refusals_, id) >= options_.max_refusals; }
 
 Decision SortingLoop::decide(std::vector<TrackView> tracks, int classes) {
   std::vector<TrackView> offered;
   for (TrackView& t : tracks) {
-    if (count(refusals_, t.track_id) >= options_.max_refusals) continue;
+    if (refused(t.track_id)) continue;
     t.investigations = isolations(t.track_id);
     t.looks = looks(t.track_id);
     offered.push_back(std::move(t));
@@ -85,7 +86,7 @@ LoopStep SortingLoop::on_view(std::vector<TrackView> tracks, int classes) {
     return s;
   }
   empty_in_a_row_ = 0;
-  const std::string why = "the table was seen empty " + std::to_string(options_.empty_views) + " times in a row";
+  const std::string why = "the table is empty (seen empty " + std::to_string(options_.empty_views) + " times in a row)";
   if (round_ >= options_.rounds) return finish(why);
   state_ = State::idle;
   return step(LoopStep::Kind::next_round, {}, why);

@@ -1,17 +1,12 @@
 #include <gtest/gtest.h>
 
 #include "gpipm_sorting/sorting_loop.hpp"
+#include "test_tracks.hpp"
 
 using namespace gpipm::sorting;
+using gpipm::sorting::test_data::track;
 
 namespace {
-
-TrackView track(std::uint32_t id, double p0) {
-  TrackView t;
-  t.track_id = id;
-  t.belief = Eigen::Vector2d(p0, 1.0 - p0);
-  return t;
-}
 
 SortingLoop loop(LoopOptions o = {}, PolicyOptions po = {}) { return SortingLoop(make_policy("gp_ipm", po), o); }
 
@@ -69,6 +64,8 @@ TEST(SortingLoop, ATrackRefusedTwiceIsNotOfferedAgainUnlessTheOperatorNamedIt) {
     ASSERT_EQ(l.on_view({track(7, 0.9), track(8, 0.85)}, 2).decision.track_id, 7u);
     l.on_result({false, false});  // nothing there to grasp
   }
+  EXPECT_TRUE(l.refused(7));  // a driver leaves it out of what it reports as seen, too
+  EXPECT_FALSE(l.refused(8));
   EXPECT_EQ(l.on_view({track(7, 0.9), track(8, 0.85)}, 2).decision.track_id, 8u);
   l.on_result({false, true});  // refused, but the operator said what it is: it is real
   EXPECT_EQ(l.on_view({track(8, 0.85)}, 2).decision.track_id, 8u);

@@ -74,6 +74,7 @@ class SortingLoop {
   // Per track of this round.
   int isolations(std::uint32_t track_id) const;
   int looks(std::uint32_t track_id) const;
+  bool refused(std::uint32_t track_id) const;  // refused max_refusals times without a correction: not offered again
 
  private:
   LoopStep observe();
