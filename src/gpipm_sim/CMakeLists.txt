@@ -23,6 +23,9 @@ add_library(gpipm_sim SHARED
   src/world.cpp
   src/world_yaml.cpp
   src/world_generator.cpp
+  src/world_draw.cpp
+  src/world_presets.cpp
+  src/world_clutter.cpp
   src/camera.cpp
   src/viewpoints.cpp
   src/rasteriser.cpp
@@ -37,10 +40,12 @@ target_link_libraries(gpipm_sim PUBLIC Eigen3::Eigen PRIVATE yaml-cpp gpipm_viz:
 get_filename_component(GPIPM_SIM_DEFAULT_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
 add_executable(gpipm_sim_render_png bench/render_png.cpp)
 target_link_libraries(gpipm_sim_render_png PRIVATE gpipm_sim)
+add_executable(gpipm_sim_clutter_figures bench/clutter_figures.cpp)
+target_link_libraries(gpipm_sim_clutter_figures PRIVATE gpipm_sim)
 
 install(TARGETS gpipm_sim EXPORT gpipm_simTargets LIBRARY DESTINATION lib)
 gpipm_install_config()
-install(TARGETS gpipm_sim_render_png RUNTIME DESTINATION lib/gpipm_sim)
+install(TARGETS gpipm_sim_render_png gpipm_sim_clutter_figures RUNTIME DESTINATION lib/gpipm_sim)
 install(DIRECTORY include/ DESTINATION include)
 
 # The components (RgbdSensor, SimOperator): thin adapters from the library to messages.
@@ -67,7 +72,7 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # Default data folder: the workspace's ../shared/data; GPIPM_DATA overrides it at run time.
-  foreach(name test_mesh test_stable_poses test_mesh_io test_world test_camera test_operator)
+  foreach(name test_mesh test_stable_poses test_mesh_io test_world test_camera test_operator test_world_presets)
     add_executable(${name} test/${name}.cpp)
     target_compile_definitions(${name} PRIVATE GPIPM_SIM_DEFAULT_DATA="${GPIPM_SIM_DEFAULT_DATA}")
     target_link_libraries(${name} PRIVATE gpipm_sim GTest::gtest_main)

@@ -38,18 +38,46 @@ Eigen::Isometry3d default_camera_pose(const Table& table, double distance, doubl
   return look_at(target + distance * from, target);
 }
 
+namespace {
+
+// True when one point (world frame) is beyond the near plane and projects margin_pixels inside the image.
+bool in_view(const CameraView& view, const Eigen::Isometry3d& camera_T_world, const Eigen::Vector3d& w) {
+  const CameraIntrinsics& k = view.intrinsics;
+  const Eigen::Vector3d p = camera_T_world * w;
+  if (!(p.z() > k.near_plane)) return false;
+  const double u = k.fx * p.x() / p.z() + k.cx;
+  const double v = k.fy * p.y() / p.z() + k.cy;
+  const double m = view.margin_pixels;
+  return u >= m - 0.5 && u <= k.width - 0.5 - m && v >= m - 0.5 && v <= k.height - 0.5 - m;
+}
+
+std::vector<Eigen::Vector3d> hull_points(const WorldObject& object, const char* who) {
+  if (!object.hull) {
+    throw std::invalid_argument(std::string("CameraView::") + who + ": object " + std::to_string(object.id) +
+                                " is not prepared");
+  }
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(object.hull->vertices.size());
+  for (const auto& v : object.hull->vertices) points.push_back(object.pose * v.cast<double>());
+  return points;
+}
+
+}  // namespace
+
 bool CameraView::sees(const std::vector<Eigen::Vector3d>& world_points) const {
   const Eigen::Isometry3d camera_T_world = world_T_camera.inverse();
-  const double lo_u = margin_pixels - 0.5, hi_u = intrinsics.width - 0.5 - margin_pixels;
-  const double lo_v = margin_pixels - 0.5, hi_v = intrinsics.height - 0.5 - margin_pixels;
   for (const auto& w : world_points) {
-    const Eigen::Vector3d p = camera_T_world * w;
-    if (!(p.z() > intrinsics.near_plane)) return false;
-    const double u = intrinsics.fx * p.x() / p.z() + intrinsics.cx;
-    const double v = intrinsics.fy * p.y() / p.z() + intrinsics.cy;
-    if (!(u >= lo_u && u <= hi_u && v >= lo_v && v <= hi_v)) return false;
+    if (!in_view(*this, camera_T_world, w)) return false;
   }
   return true;
+}
+
+double CameraView::visible_fraction(const std::vector<Eigen::Vector3d>& world_points) const {
+  if (world_points.empty()) return 0.0;
+  const Eigen::Isometry3d camera_T_world = world_T_camera.inverse();
+  std::size_t seen = 0;
+  for (const auto& w : world_points) seen += in_view(*this, camera_T_world, w) ? 1 : 0;
+  return static_cast<double>(seen) / static_cast<double>(world_points.size());
 }
 
 CameraView default_camera_view(const Table& table, double distance, double elevation_degrees,
@@ -59,12 +87,10 @@ CameraView default_camera_view(const Table& table, double distance, double eleva
   return view;
 }
 
-bool CameraView::sees(const WorldObject& object) const {
-  if (!object.hull) throw std::invalid_argument("CameraView::sees: object " + std::to_string(object.id) + " is not prepared");
-  std::vector<Eigen::Vector3d> points;
-  points.reserve(object.hull->vertices.size());
-  for (const auto& v : object.hull->vertices) points.push_back(object.pose * v.cast<double>());
-  return sees(points);
+bool CameraView::sees(const WorldObject& object) const { return sees(hull_points(object, "sees")); }
+
+double CameraView::visible_fraction(const WorldObject& object) const {
+  return visible_fraction(hull_points(object, "visible_fraction"));
 }
 
 }  // namespace gpipm::sim

@@ -38,6 +38,12 @@ struct CameraView {
   bool sees(const std::vector<Eigen::Vector3d>& world_points) const;
   // The object's hull, at its pose, seen whole; the object must be prepared.
   bool sees(const WorldObject& object) const;
+  // The share of the points (of the prepared object's hull at its pose) that sees() would accept one by one:
+  // 1 = seen whole, 0 = wholly out of view (or empty). Occlusion is not considered.
+  double visible_fraction(const std::vector<Eigen::Vector3d>& world_points) const;
+  double visible_fraction(const WorldObject& object) const;
+  // Where the camera stands, seen from above: its position on the table plane (x, y).
+  Eigen::Vector2d ground_position() const { return world_T_camera.translation().head<2>(); }
 };
 
 // The default camera (default_camera_pose, default intrinsics) as a CameraView.
