@@ -42,3 +42,7 @@ parameters:
     type: string
     default: ''
     description: "world YAML; empty: generate from seed"
+  world_preset:
+    type: string
+    default: ''
+    description: "evaluation worlds: benign, cluttered, ycb or cluttered_ycb; empty: as before presets"

@@ -53,6 +53,19 @@ TEST_F(SimCommand, OutputFoldersAreMadeOrRefusedBeforeTheWork) {
   }
 }
 
+// A preset renders its world and prints its options; an unknown one is a usage error naming the presets, and
+// nothing is written.
+TEST_F(SimCommand, RenderTakesAWorldPreset) {
+  const CommandRun r = sim("render --preset cluttered --objects 5 --no-noise -o " + path("clutter"));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("clutter.png")) && fs::exists(path("clutter.yaml"))) << r.output;
+  EXPECT_TRUE(has(r.output, "behind")) << "the preset's options are not printed:\n" << r.output;
+  const CommandRun bad = sim("render --preset messy -o " + path("messy"));
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_TRUE(has(bad.output, "--preset") && has(bad.output, "cluttered_ycb")) << bad.output;
+  EXPECT_FALSE(fs::exists(path("messy.png"))) << bad.output;
+}
+
 // Five stable poses asked of objects that have fewer: the count covers only the poses there are.
 TEST_F(SimCommand, DatasetCountsTheViewsItRenders) {
   const CommandRun r = sim("dataset -o " + path("d/views.csv") + " --categories ball,bowl --instances 1 --poses 5 --azimuths 2 "

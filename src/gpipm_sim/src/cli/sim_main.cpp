@@ -1,5 +1,5 @@
 // gpipm-sim (run as `gpipm sim ...`):
-//   gpipm sim render [--seed S] [--objects N] [--categories a,b,..] [--world FILE] [-o OUT]
+//   gpipm sim render [--seed S] [--objects N] [--categories a,b,..] [--preset NAME] [--world FILE] [-o OUT]
 //       a world (generated or read) rendered by the default camera: OUT.png (colour | depth | ids) and OUT.yaml
 //   gpipm sim dataset -o DESCRIPTORS.csv [--categories a,b,..] [--instances N] [--elevations 35,55]
 //       [--azimuths K] [--seed S] [--params FILE] [--codebook FILE | --save-codebook FILE] [--words N] [--no-noise]
@@ -36,7 +36,10 @@
 #include "gpipm_sim/frame_picture.hpp"
 #include "gpipm_sim/rgbd_camera.hpp"
 #include "gpipm_sim/stable_poses.hpp"
+#include "gpipm_sim/world_draw.hpp"
 #include "gpipm_sim/world_generator.hpp"
+#include "gpipm_sim/world_presets.hpp"
+#include "gpipm_sim/ycb_catalog.hpp"
 #include "gpipm_sim/world_yaml.hpp"
 
 namespace {
@@ -46,9 +49,12 @@ namespace gp = gpipm::perception;
 using Clock = std::chrono::steady_clock;
 
 const char* kRenderUsage =
-    "usage: gpipm sim render [--seed S] [--objects N] [--categories a,b,..] [--world FILE] [-o OUT] [--no-noise]\n"
+    "usage: gpipm sim render [--seed S] [--objects N] [--categories a,b,..] [--preset NAME] [--world FILE]\n"
+    "                        [-o OUT] [--no-noise]\n"
     "  render:  a generated (or --world) scene seen by the default camera: OUT.png (colour | depth | ids), OUT.yaml.\n"
-    "           Defaults: --seed 1, --objects 8, every built-in category, -o sim_world, depth noise on.\n";
+    "           --preset: an evaluation world (benign, cluttered, ycb, cluttered_ycb; YCB scans from\n"
+    "           $GPIPM_DATA/models/ycb), drawn again with another seed or fewer objects when it cannot be placed.\n"
+    "           Defaults: --seed 1, --objects 8, every built-in category, no preset, -o sim_world, depth noise on.\n";
 const char* kDatasetUsage =
     "usage: gpipm sim dataset -o DESCRIPTORS.csv [--categories a,b,..] [--instances N] [--elevations 35,55]\n"
     "                         [--azimuths K] [--seed S] [--params FILE] [--codebook FILE | --save-codebook FILE]\n"
@@ -66,7 +72,7 @@ const std::string kUsage = std::string(kRenderUsage) + kDatasetUsage;
 using gpipm::command_line::UsageError;
 
 struct Options {
-  std::string verb, output, world_file, params, codebook, save_codebook, png_dir;
+  std::string verb, output, world_file, params, codebook, save_codebook, png_dir, preset;
   std::vector<std::string> categories;
   std::vector<double> elevations = {35, 55};
   int azimuths = 8, instances = 4, objects = 8, words = 256, poses = 2;
@@ -86,6 +92,7 @@ Options parse(const std::vector<std::string>& args) {
   app.add_option("--objects", o.objects)->check(whole);
   app.add_option("--categories", o.categories)->delimiter(',')->allow_extra_args(false);
   app.add_option("--world", o.world_file);
+  app.add_option("--preset", o.preset);
   app.add_option("--instances", o.instances)->check(whole);
   app.add_option("--azimuths", o.azimuths)->check(whole);
   app.add_option("--poses", o.poses)->check(whole);
@@ -114,12 +121,28 @@ Options parse(const std::vector<std::string>& args) {
   return o;
 }
 
+// The world to render: read, generated, or drawn from a preset (saying what was drawn instead, if anything).
+World render_world(const Options& o) {
+  if (!o.world_file.empty()) return load_world(o.world_file);
+  CategoryMix mix;
+  for (const auto& c : o.categories) mix[c] = 1.0;
+  if (o.preset.empty()) return generate_world(o.seed, o.objects, mix);
+  WorldGeneratorOptions options;
+  try {
+    options = world_preset(o.preset, ycb_directory(), default_camera_view(Table{}));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--preset: ") + e.what());
+  }
+  std::printf("preset %s: %s\n", o.preset.c_str(), describe_world_options(options).c_str());
+  DrawnWorld drawn = draw_world(o.seed, o.objects, mix, options);
+  if (!drawn.note.empty()) std::fprintf(stderr, "note: %s\n", drawn.note.c_str());
+  return std::move(drawn.world);
+}
+
 int render(const Options& o) {
   const std::string out = o.output.empty() ? "sim_world" : o.output;
   gpipm::command_line::prepare_output_file("-o", out + ".png");
-  CategoryMix mix;
-  for (const auto& c : o.categories) mix[c] = 1.0;
-  World world = o.world_file.empty() ? generate_world(o.seed, o.objects, mix) : load_world(o.world_file);
+  World world = render_world(o);
   RgbdCamera camera(CameraIntrinsics{}, default_camera_pose(world.table));
   camera.noise().enabled = o.noise;
   const RgbdFrame frame = camera.render(world);

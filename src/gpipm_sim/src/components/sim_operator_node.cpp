@@ -6,6 +6,8 @@
 // "round N" on `new_world` replaces the table: a world generated from seed + N - 1 (or the world file again).
 // Generated and isolated objects go only where the camera (camera_distance, camera_elevation and camera_azimuth,
 // which must be the RgbdSensor's) sees them whole; keep_in_view: false places them anywhere on the table.
+// world_preset (benign, cluttered, ycb, cluttered_ycb) generates the evaluation's worlds instead. A seed whose
+// objects cannot be placed is drawn again (another seed, then fewer objects) with a warning: no round is lost.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm_interfaces/msg/action_result.hpp>
@@ -18,7 +20,10 @@
 #include <sstream>
 
 #include "gpipm_sim/sim_operator.hpp"
+#include "gpipm_sim/world_draw.hpp"
 #include "gpipm_sim/world_generator.hpp"
+#include "gpipm_sim/world_presets.hpp"
+#include "gpipm_sim/ycb_catalog.hpp"
 #include "gpipm_sim/world_yaml.hpp"
 
 namespace gpipm::sim {
@@ -42,12 +47,15 @@ class SimOperatorNode : public gpipm::Node {
     const double distance = declare_parameter<double>("camera_distance", 0.9, "the sensor's distance, metres");
     const double elevation = declare_parameter<double>("camera_elevation", 50.0, "the sensor's elevation, degrees");
     const double azimuth = declare_parameter<double>("camera_azimuth", 0.0, "the sensor's azimuth, degrees");
+    const auto preset = declare_parameter<std::string>(
+        "world_preset", "", "evaluation worlds: benign, cluttered, ycb or cluttered_ycb; empty: as before presets");
     if (objects < 1 || objects > 30) throw std::invalid_argument("parameter objects must be in [1, 30]");
     world_file_ = file;
     seed_ = static_cast<uint64_t>(seed);
     objects_ = static_cast<int>(objects);
     for (const auto& c : categories) mix_[c] = 1.0;
     if (keep_in_view) generator_.view = sim::default_camera_view(generator_.table, distance, elevation, azimuth);
+    if (!preset.empty()) generator_ = preset_options(preset, generator_.view);
     world_ = make_world(seed_);
     sim::OperatorOptions arm;
     if (keep_in_view) arm.view = sim::default_camera_view(world_.table, distance, elevation, azimuth);  // a world file's table may differ from the generator's
@@ -66,8 +74,23 @@ class SimOperatorNode : public gpipm::Node {
   }
 
  private:
-  sim::World make_world(uint64_t seed) const {
-    return world_file_.empty() ? sim::generate_world(seed, objects_, mix_, generator_) : sim::load_world(world_file_);
+  // A preset's options for this camera; throws std::invalid_argument naming the parameter.
+  static sim::WorldGeneratorOptions preset_options(const std::string& preset,
+                                                   const std::optional<sim::CameraView>& view) {
+    if (!view) throw std::invalid_argument("parameter world_preset '" + preset + "' needs keep_in_view: true");
+    try {
+      return sim::world_preset(preset, sim::ycb_directory(), *view);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("parameter world_preset: ") + e.what());
+    }
+  }
+
+  // Never fails for bad luck with the seed: the demo's rounds go on (with a warning saying what was drawn).
+  sim::World make_world(uint64_t seed) {
+    if (!world_file_.empty()) return sim::load_world(world_file_);
+    sim::DrawnWorld drawn = sim::draw_world(seed, objects_, mix_, generator_);
+    if (!drawn.note.empty()) get_logger().warn("new world: %s", drawn.note.c_str());
+    return std::move(drawn.world);
   }
 
   void on_new_world(const std::string& command) {
