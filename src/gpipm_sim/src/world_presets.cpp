@@ -7,8 +7,10 @@ namespace gpipm::sim {
 
 namespace {
 
-// Chosen so that over 50 evaluation worlds of 4-10 objects about half the objects touch a neighbour and a
-// quarter are hidden in part (figures in the README).
+// Chosen so that a real share of objects touch or hide each other: over 50 evaluation worlds of 4-10 objects
+// (gpipm_sim_clutter_figures 50 99) 72 % have a neighbour within 1 cm (benign: 47 %), 28 % are less than 90 %
+// unoccluded (11 %) and 15 % are not wholly in the image (0 %). behind_fraction takes precedence over
+// close_fraction, so about 0.7 x 0.65 = 45 % of the objects after the first are placed against another.
 void add_clutter(WorldGeneratorOptions& o) {
   o.close_fraction = 0.7;
   o.behind_fraction = 0.35;
