@@ -21,6 +21,7 @@ add_library(gpipm_sorting SHARED
   src/scene_observation.cpp
   src/sorting_session.cpp
   src/session_plot.cpp
+  src/cycle_summary.cpp
   src/evaluation_plot.cpp
   src/operator_dialogue.cpp
   src/session_learning.cpp
