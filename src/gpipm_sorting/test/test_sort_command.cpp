@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gpipm_interfaces/msg/cycle_report.hpp>
 #include <std_msgs/msg/string.hpp>
@@ -120,8 +121,9 @@ TEST_F(SortCommand, AnUnseenCategoryTheDatasetLacksIsRefusedBeforeTheTraining) {
   EXPECT_TRUE(has(q.output, "--unknown-quantile")) << q.output;
 }
 
-// A recorded session of two sorts: one object into its category's bin, one set aside into the open set's "unknown".
-void write_open_set_session(const std::string& path) {
+// A recorded session of two sorts: one object into its category's bin, one set aside into the open set's "unknown";
+// between them, done actions of the `between` kinds on track 2.
+void write_open_set_session(const std::string& path, const std::vector<uint8_t>& between = {}) {
   gpipm::sim::World world = gpipm::sim::generate_world(3, 2, {{"cup", 1.0}, {"bowl", 1.0}});
   gpipm::bag::McapWriter writer(path);
   const uint16_t text = writer.add_schema("std_msgs/msg/String", "ros2msg", std::string("string data\n"));
@@ -134,17 +136,23 @@ void write_open_set_session(const std::string& path) {
     writer.write_message(worlds, seq, 1000 + seq, 1000 + seq, gpipm::bag::encode_recorded(m));
   };
   world_message(0);
-  const std::string bins[] = {world.objects[0].model.category, "unknown"};
-  for (uint32_t k = 0; k < 2; ++k) {
+  std::vector<gpipm_interfaces::msg::SortingAction> actions(between.size() + 2);
+  actions.front().kind = actions.back().kind = gpipm_interfaces::msg::SortingAction::SORT;
+  actions.front().bin = world.objects[0].model.category;
+  actions.back().bin = "unknown";
+  for (std::size_t k = 0; k < between.size(); ++k) {
+    actions[k + 1].kind = between[k];
+    actions[k + 1].track_id = 2;
+  }
+  for (uint32_t k = 0; k < actions.size(); ++k) {
     gpipm_interfaces::msg::CycleReport r;
     r.cycle = k + 1;
     r.policy = "gp_ipm";
-    r.action.kind = gpipm_interfaces::msg::SortingAction::SORT;
-    r.action.bin = bins[k];
+    r.action = actions[k];
     r.result.success = true;
     writer.write_message(reports, k, 2000 + k, 2000 + k, gpipm::bag::encode_recorded(r));
   }
-  world.removed = {{world.objects[0], bins[0]}, {world.objects[1], bins[1]}};
+  world.removed = {{world.objects[0], actions.front().bin}, {world.objects[1], actions.back().bin}};
   world.objects.clear();
   world_message(1);
   writer.close();
@@ -156,6 +164,21 @@ TEST_F(SortCommand, ReportCountsAnObjectSetAsideAsUnknownApartFromTheWrongBins) 
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(has(r.output, "1 in the right bin, 0 in a wrong bin, 1 set aside as unknown")) << r.output;
   EXPECT_FALSE(has(r.output, "wrong:")) << r.output;
+}
+
+// A look again is read back as a look, not as an isolation; a kind none of the four is an error naming the file.
+TEST_F(SortCommand, ReportTellsALookAgainFromAnIsolation) {
+  namespace msg = gpipm_interfaces::msg;
+  write_open_set_session(path("look.mcap"), {msg::SortingAction::LOOK_AGAIN, msg::SortingAction::ISOLATE});
+  const CommandRun r = sort("report " + path("look.mcap") + " --png " + path("look.png"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "2 sorts, 1 isolations, 1 looks again")) << r.output;
+  EXPECT_TRUE(fs::exists(path("look.png"))) << r.output;
+  write_open_set_session(path("broken.mcap"), {7});
+  const CommandRun broken = sort("report " + path("broken.mcap") + " --png " + path("broken.png"));
+  EXPECT_NE(broken.code, 0) << broken.output;
+  EXPECT_TRUE(has(broken.output, path("broken.mcap"))) << broken.output;
+  EXPECT_FALSE(fs::exists(path("broken.png"))) << broken.output;
 }
 
 // Every verb's options through CLI11: a bad, fractional or missing value, or an unknown option, is a usage error

@@ -10,6 +10,7 @@
 #include <std_msgs/msg/string.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
@@ -17,6 +18,7 @@
 #include "gpipm_bag/mcap_reader.hpp"
 #include "gpipm_learning/open_set.hpp"
 #include "gpipm_sim/world_yaml.hpp"
+#include "gpipm_sorting/operator_dialogue.hpp"
 #include "gpipm_sorting/session_plot.hpp"
 
 namespace gpipm::sorting {
@@ -79,30 +81,54 @@ RecordedSession read_session(const ReportOptions& o) {
   return r;
 }
 
-// The session as the report tells it: the result, and what the cycles add up to.
+// The session as the report tells it: the result, what the cycles add up to, and per cycle the confidence of
+// the track acted on (NaN: none, or not among the cycle's hypotheses).
 struct SessionSummary {
   SessionResult result;
   std::map<std::string, std::vector<double>> stage_ms;
   std::vector<std::string> wrong, set_aside;
-  std::size_t sorts = 0, refused = 0;
+  std::size_t sorts = 0, looks = 0, refused = 0;
+  std::vector<double> acted_confidence;
 };
 
-CycleRecord cycle_record(const msg::CycleReport& r) {
+// The recorded action's kind; a number none of the four constants is an error naming the recording and cycle.
+Decision::Kind decision_kind(const msg::CycleReport& r, const std::string& path) {
+  switch (r.action.kind) {
+    case msg::SortingAction::SORT: return Decision::Kind::sort;
+    case msg::SortingAction::ISOLATE: return Decision::Kind::isolate;
+    case msg::SortingAction::LOOK_AGAIN: return Decision::Kind::look;
+    case msg::SortingAction::NONE: return Decision::Kind::none;
+    default: break;
+  }
+  throw std::runtime_error(path + ": cycle " + std::to_string(r.cycle) + "'s action has kind " +
+                           std::to_string(r.action.kind) + ", none of SORT, ISOLATE, LOOK_AGAIN and NONE");
+}
+
+CycleRecord cycle_record(const msg::CycleReport& r, const std::string& path) {
   CycleRecord c;
   c.cycle = static_cast<int>(r.cycle);
   c.tracks = r.object_count;
-  c.decision.kind = r.action.kind == msg::SortingAction::SORT ? Decision::Kind::sort : Decision::Kind::isolate;
+  c.decision.kind = decision_kind(r, path);
   c.decision.track_id = r.action.track_id;
   c.executed = r.result.success;
   c.outcome = r.result.message;
+  c.corrected_to = c.executed ? "" : parse_correction(r.result.message);
   c.bin = r.action.bin;
   for (const auto& h : r.hypotheses) c.confidences.push_back(h.confidence);
   return c;
 }
 
+double acted_confidence(const msg::CycleReport& r) {
+  if (r.action.kind == msg::SortingAction::NONE) return std::nan("");
+  for (const auto& h : r.hypotheses)
+    if (h.object_id == r.action.track_id) return h.confidence;
+  return std::nan("");
+}
+
 // An accepted sort against the object the simulator binned for it: right, wrong or set aside.
 void tally_sort(CycleRecord& c, const sim::BinnedObject& binned, SessionSummary& out) {
   SessionResult& s = out.result;
+  c.object_id = binned.object.id;
   c.true_category = binned.object.model.category;
   c.correct = c.true_category == c.bin;
   const bool aside = c.bin == gpipm::learning::kUnknownClass;  // the open set's: neither right nor wrong
@@ -111,7 +137,7 @@ void tally_sort(CycleRecord& c, const sim::BinnedObject& binned, SessionSummary&
   else if (!c.correct) out.wrong.push_back(c.true_category + " into the " + c.bin + " bin");
 }
 
-SessionSummary summarize(const RecordedSession& recorded) {
+SessionSummary summarize(const RecordedSession& recorded, const std::string& path) {
   const auto& worlds = recorded.worlds;
   SessionSummary out;
   SessionResult& s = out.result;
@@ -123,7 +149,8 @@ SessionSummary summarize(const RecordedSession& recorded) {
   const std::vector<sim::BinnedObject> binned =
       worlds.empty() ? std::vector<sim::BinnedObject>{} : worlds.back().removed;
   for (const msg::CycleReport& r : recorded.reports) {
-    CycleRecord c = cycle_record(r);
+    CycleRecord c = cycle_record(r, path);
+    out.acted_confidence.push_back(acted_confidence(r));
     for (const auto& t : r.timings) out.stage_ms[t.stage].push_back(t.milliseconds);
     if (!r.result.success) ++out.refused;
     if (r.result.success && c.decision.kind == Decision::Kind::sort) {
@@ -131,6 +158,7 @@ SessionSummary summarize(const RecordedSession& recorded) {
       ++out.sorts;
     }
     if (r.result.success && c.decision.kind == Decision::Kind::isolate) ++s.investigations;
+    if (r.result.success && c.decision.kind == Decision::Kind::look) ++out.looks;
     s.cycles.push_back(std::move(c));
   }
   return out;
@@ -144,8 +172,8 @@ void print_medians(const char* title, const std::map<std::string, std::vector<do
 void print_report(const ReportOptions& o, const RecordedSession& recorded, const SessionSummary& summary) {
   const SessionResult& s = summary.result;
   std::printf("session %s: policy %s, world '%s'\n", o.path.c_str(), s.policy.c_str(), s.world.c_str());
-  std::printf("  %zu cycles with an action: %zu sorts, %d isolations, %zu refused\n", recorded.reports.size(),
-              summary.sorts, s.investigations, summary.refused);
+  std::printf("  %zu cycles with an action: %zu sorts, %d isolations, %zu looks again, %zu refused\n",
+              recorded.reports.size(), summary.sorts, s.investigations, summary.looks, summary.refused);
   if (!recorded.worlds.empty()) {
     std::printf("  %zu objects: %zu in the right bin, %zu in a wrong bin, %s%zu left on the table\n", s.objects,
                 s.correct, s.wrong,
@@ -168,10 +196,10 @@ void print_report(const ReportOptions& o, const RecordedSession& recorded, const
 int report_command(const std::vector<std::string>& args) {
   const ReportOptions o = parse_report_options(args);
   const RecordedSession recorded = read_session(o);
-  const SessionSummary summary = summarize(recorded);
+  const SessionSummary summary = summarize(recorded, o.path);
   print_report(o, recorded, summary);
   if (!o.png.empty()) {
-    write_session_png(summary.result, o.png, o.threshold);
+    write_session_png(summary.result, o.png, o.threshold, summary.acted_confidence);
     std::printf("  picture: %s\n", o.png.c_str());
   }
   return 0;
