@@ -72,7 +72,7 @@ std::string elided(std::string s, double scale, int max_width) {
 // white on a dark one.
 void draw_glyph(cv::Mat& img, const cv::Rect& cell, const Glyph& g, const std::string& label = "") {
   cv::rectangle(img, cell, g.colour, cv::FILLED);
-  const std::string shown = !label.empty() && text_width(label, 0.4) + 8 <= cell.width ? label : g.letter;
+  const std::string shown = !label.empty() && text_width(label, 0.4) + 4 <= cell.width ? label : g.letter;
   if (cell.width < 10 || shown.empty()) return;
   const double luma = 0.114 * g.colour[0] + 0.587 * g.colour[1] + 0.299 * g.colour[2];
   const int w = text_width(shown, 0.4);
