@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <optional>
 
 namespace gpipm {
 
@@ -22,23 +23,25 @@ CdrBufferPool::~CdrBufferPool() {
 }
 
 CdrBufferPool::Block CdrBufferPool::take(std::size_t size) {
+  std::optional<Block> spare;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     auto best = spares_.end();
     for (auto it = spares_.begin(); it != spares_.end(); ++it)
       if (it->capacity >= size && (best == spares_.end() || it->capacity < best->capacity)) best = it;
-    // None large enough: the largest spare, which DDS's serializer grows (one realloc instead of a new block).
+    // None large enough: the largest spare, grown below (one realloc instead of a new block).
     if (best == spares_.end() && !spares_.empty())
       best = std::max_element(spares_.begin(), spares_.end(),
                               [](const Block& a, const Block& b) { return a.capacity < b.capacity; });
     if (best != spares_.end()) {
-      const Block b = *best;
+      spare = *best;
       spares_.erase(best);
-      return b;
+    } else {
+      ++blocks_;
+      ++allocated_;
     }
-    ++blocks_;
-    ++allocated_;
   }
+  if (spare) return grown(*spare, size);
   const std::size_t capacity = std::max<std::size_t>(size, 64);
   try {
     return Block{allocate(capacity), capacity};
@@ -47,6 +50,20 @@ CdrBufferPool::Block CdrBufferPool::take(std::size_t size) {
     --blocks_;
     throw;
   }
+}
+
+// The caller writes `size` bytes into the block: a smaller spare must grow first (a sample a few bytes longer
+// than the last, such as a cloud in a frame with a longer name, was written past its end).
+CdrBufferPool::Block CdrBufferPool::grown(Block block, std::size_t size) {
+  if (block.capacity >= size) return block;
+  auto* data = static_cast<unsigned char*>(std::realloc(block.data, size));
+  if (data == nullptr) {
+    std::free(block.data);
+    std::lock_guard<std::mutex> lock(mutex_);
+    --blocks_;
+    throw std::bad_alloc();
+  }
+  return Block{data, size};
 }
 
 void CdrBufferPool::give(Block block) noexcept {

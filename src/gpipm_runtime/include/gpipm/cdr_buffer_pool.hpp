@@ -25,7 +25,8 @@ class CdrBufferPool {
   CdrBufferPool(const CdrBufferPool&) = delete;
   CdrBufferPool& operator=(const CdrBufferPool&) = delete;
 
-  // The smallest spare block of at least `size` bytes, else a new one of `size` (throws std::bad_alloc).
+  // The smallest spare block of at least `size` bytes, else the largest spare grown to `size`, else a new one of
+  // `size` (throws std::bad_alloc). Its capacity is at least `size`.
   Block take(std::size_t size);
   // Kept as a spare, or freed when the pool holds its number of blocks already (the smallest one goes).
   void give(Block block) noexcept;
@@ -39,6 +40,8 @@ class CdrBufferPool {
   std::uint64_t allocated_count() const;
 
  private:
+  Block grown(Block block, std::size_t size);
+
   const std::size_t max_blocks_;
   mutable std::mutex mutex_;
   std::vector<Block> spares_;
