@@ -1,5 +1,7 @@
 #include "gpipm_learning/gp_classifier_model.hpp"
 
+#include "gpipm_learning/open_set.hpp"
+
 #include "gpipm_learning/errors.hpp"
 
 #include <cstdio>
@@ -27,6 +29,12 @@ const GpClassifier& GpClassifierModel::model() const {
 
 Eigen::MatrixXd GpClassifierModel::predict_proba(const Eigen::MatrixXd& features) const {
   return model().predict(features, probability_options_).probabilities;
+}
+
+Eigen::MatrixXd GpClassifierModel::predict_with_novelty(const Eigen::MatrixXd& features, Eigen::VectorXd& novelty) const {
+  Prediction p = model().predict(features, probability_options_);
+  novelty = novelty_scores(model(), p.latent);
+  return std::move(p.probabilities);
 }
 
 const std::vector<std::string>& GpClassifierModel::class_names() const {

@@ -40,9 +40,16 @@ const OpenSetCalibration& OpenSetGpClassifier::calibration() const {
 }
 
 Eigen::MatrixXd OpenSetGpClassifier::predict_proba(const Eigen::MatrixXd& features) const {
+  Eigen::VectorXd novelty;
+  return predict_with_novelty(features, novelty);
+}
+
+Eigen::MatrixXd OpenSetGpClassifier::predict_with_novelty(const Eigen::MatrixXd& features,
+                                                          Eigen::VectorXd& novelty) const {
   const OpenSetCalibration& c = calibration();
   const Prediction p = gp_.model().predict(features);
-  return open_set_probabilities(p.probabilities, novelty_scores(gp_.model(), p.latent), c);
+  novelty = novelty_scores(gp_.model(), p.latent);
+  return open_set_probabilities(p.probabilities, novelty, c);
 }
 
 std::string OpenSetGpClassifier::fit_summary() const {

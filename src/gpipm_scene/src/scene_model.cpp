@@ -123,6 +123,7 @@ struct SceneModel::ViewMatch {
   // Where the robot's own actions of this view took objects from: a sorted track's place, or an isolated one's
   // old place (a piece of that object left behind, segmented apart, vanishes with it).
   std::vector<std::pair<int, Eigen::Vector3d>> acted_from;
+  Eigen::Vector3d sensor_origin = Eigen::Vector3d::Zero();  // where this view was taken from
 };
 
 namespace {
@@ -182,6 +183,7 @@ IntegrationResult SceneModel::integrate(const Observation& observation) {
   result.cycle = ++cycle_;
   changes_.clear();
   ViewMatch view;
+  view.sensor_origin = observation.sensor_origin;
   observe(observation, view, result);
   match_at_place(observation, view);
   refind_elsewhere(observation, view);
@@ -302,6 +304,7 @@ void SceneModel::update_sighted_track(Track& t, const SegmentedObject& object, c
                                       bool elsewhere, const ViewMatch& view) {
   if (elsewhere) {
     place_voxels(t, voxels);  // a new place: the old voxels say nothing about it
+    t.placements++;
   } else {
     // Same place: keep what earlier views saw of it, minus what this view saw through.
     VoxelSet kept;
@@ -310,9 +313,22 @@ void SceneModel::update_sighted_track(Track& t, const SegmentedObject& object, c
       if (view.evidence->at(key) != CellEvidence::free) kept.push_back(key);
     place_voxels(t, unite(kept, voxels));
   }
-  t.belief.fuse(object.class_probabilities, parameters_.probability_floor);
+  fuse_view(t, object, view.sensor_origin);
   t.last_confidence = object.confidence;
   t.last_seen_cycle = cycle_;
+}
+
+// The view's evidence about the track: new unless the track was seen from about the same place before without
+// having moved since (SceneParameters::viewpoint_resolution).
+void SceneModel::fuse_view(Track& t, const SegmentedObject& object, const Eigen::Vector3d& sensor_origin) const {
+  const double r = parameters_.viewpoint_resolution;
+  if (r <= 0) return t.belief.fuse(object.class_probabilities, parameters_.probability_floor);
+  const auto cell = [&](int axis) {
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(sensor_origin(axis) / r)));
+  };
+  const std::uint64_t key = (cell(0) * 73856093ULL) ^ (cell(1) * 19349663ULL) ^ (cell(2) * 83492791ULL) ^
+                            (static_cast<std::uint64_t>(t.placements) * 0x9E3779B97F4A7C15ULL);
+  t.belief.fuse_view(object.class_probabilities, parameters_.probability_floor, key);
 }
 
 // A track that vanished beside one the robot took away (sorted or isolated) in this same view was a piece of that
@@ -351,7 +367,7 @@ void SceneModel::create_tracks(const Observation& observation, ViewMatch& view, 
     Track t;
     t.id = next_id_++;
     place_voxels(t, std::move(view.object_voxels[o]));
-    t.belief.fuse(object.class_probabilities, parameters_.probability_floor);
+    fuse_view(t, object, view.sensor_origin);
     t.last_confidence = object.confidence;
     t.first_seen_cycle = t.last_seen_cycle = cycle_;
     t.history.push_back({cycle_, TrackStatus::present, "first seen"});

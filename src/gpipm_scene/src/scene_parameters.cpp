@@ -60,6 +60,8 @@ void SceneParameters::validate() const {
   if (min_observed_fraction == 0) bad("min_observed_fraction", 0, "must be > 0 (an unseen place proves nothing)");
   if (free_fraction == 0) bad("free_fraction", 0, "must be > 0");
   positive("move_distance", move_distance);
+  if (!(viewpoint_resolution >= 0) || !std::isfinite(viewpoint_resolution))
+    bad("viewpoint_resolution", viewpoint_resolution, "must be >= 0 (0: every view is new evidence)");
   positive("refind_max_cost", refind_max_cost);
   positive("refind_max_cost_after_move", refind_max_cost_after_move);
   share("appear_free_share", appear_free_share);

@@ -50,3 +50,17 @@ TEST(ClassBelief, RejectsAWrongSizeOrNonProbability) {
   EXPECT_THROW(belief.fuse({1.5, -0.5}, 1e-3), std::invalid_argument);
   EXPECT_EQ(belief.views(), 1);  // the bad views changed nothing
 }
+
+TEST(ClassBelief, TheSameViewAgainReplacesItsEvidenceInsteadOfAddingToIt) {
+  ClassBelief belief;
+  for (int i = 0; i < 5; ++i) belief.fuse_view({0.6, 0.4}, 1e-3, 7);
+  EXPECT_NEAR(belief.confidence(), 0.6, 1e-12);  // five looks from one place are one view's evidence
+  EXPECT_EQ(belief.views(), 5);
+  EXPECT_EQ(belief.distinct_views(), 1);
+  belief.fuse_view({0.7, 0.3}, 1e-3, 7);  // the latest of that place counts
+  EXPECT_NEAR(belief.confidence(), 0.7, 1e-12);
+  belief.fuse_view({0.6, 0.4}, 1e-3, 8);  // another place is new evidence
+  EXPECT_NEAR(belief.probabilities()[0], 0.42 / (0.42 + 0.12), 1e-12);
+  EXPECT_EQ(belief.distinct_views(), 2);
+  EXPECT_THROW(belief.fuse_view({0.5, 0.3, 0.2}, 1e-3, 9), std::invalid_argument);
+}

@@ -61,7 +61,10 @@ struct Scene {
   sim::World world;
   sim::RgbdCamera camera;
   SceneModel model;
-  explicit Scene(uint64_t seed, int objects) : world(sim::generate_world(seed, objects)) { sim::prepare(world); }
+  explicit Scene(uint64_t seed, int objects, SceneParameters parameters = {})
+      : world(sim::generate_world(seed, objects)), model(parameters) {
+    sim::prepare(world);
+  }
   std::pair<sim_views::SimView, IntegrationResult> look(const sim_views::Classifier& classify = by_category) {
     sim_views::SimView view = observe(world, camera, classify);
     IntegrationResult r = model.integrate(view.observation);
@@ -116,6 +119,26 @@ TEST(SceneModel, TwoViewpointsKeepOneTrackAndFuseTheBelief) {
   for (const Track& t : scene.model.tracks()) {
     EXPECT_EQ(t.status, TrackStatus::present) << "track " << t.id;
   }
+}
+
+TEST(SceneModel, TheSameViewpointAgainIsNotNewEvidence) {
+  Scene scene(12, 5);
+  const auto [first, r1] = scene.look(sim_views::sixty_forty);
+  const auto [again, r2] = scene.look(sim_views::sixty_forty);  // nothing moved, the camera neither
+  for (const auto& [object_id, track_id] : tracks_by_object(again, r2)) {
+    const Track& t = scene.model.track(track_id);
+    EXPECT_EQ(t.views(), 2);
+    EXPECT_EQ(t.belief.distinct_views(), 1) << "object " << object_id;
+    EXPECT_NEAR(t.belief.confidence(), 0.6, 1e-9) << "object " << object_id;  // not 0.69: one view's worth
+  }
+  // The plain product over every view, as before the viewpoint rule.
+  SceneParameters every_view;
+  every_view.viewpoint_resolution = 0;
+  Scene plain(12, 5, every_view);
+  plain.look(sim_views::sixty_forty);
+  const auto [second, r3] = plain.look(sim_views::sixty_forty);
+  for (const auto& [object_id, track_id] : tracks_by_object(second, r3))
+    EXPECT_NEAR(plain.model.track(track_id).belief.confidence(), 0.36 / 0.52, 1e-9) << "object " << object_id;
 }
 
 TEST(SceneModel, SortedObjectIsRemovedOnceItsVoxelsAreSeenFree) {

@@ -36,6 +36,14 @@ class Classifier {
 
   // Number of features the model expects; 0 before fit(). (Last, so that the earlier slots keep their places.)
   virtual int dimension() const = 0;
+
+  // predict_proba(features), and in `novelty` how unlike the training data each view is, in one prediction: the
+  // GP's latent variance relative to the prior's (open_set.hpp's novelty_scores; 0 like training, 1 unlike any
+  // of it). A classifier without such a measure (the SVM) leaves `novelty` empty.
+  virtual Eigen::MatrixXd predict_with_novelty(const Eigen::MatrixXd& features, Eigen::VectorXd& novelty) const {
+    novelty.resize(0);
+    return predict_proba(features);
+  }
 };
 
 // Labels of `data` translated to the indices of `model_classes` by class name (for evaluating a trained model

@@ -19,6 +19,7 @@ class GpClassifierModel : public Classifier {
   std::string name() const override { return "GP (Laplace)"; }
   void fit(const Dataset& train) override;
   Eigen::MatrixXd predict_proba(const Eigen::MatrixXd& features) const override;
+  Eigen::MatrixXd predict_with_novelty(const Eigen::MatrixXd& features, Eigen::VectorXd& novelty) const override;
   bool fitted() const override { return model_.has_value(); }
   std::string fit_summary() const override;
   int dimension() const override { return model_ ? model_->dimension() : 0; }

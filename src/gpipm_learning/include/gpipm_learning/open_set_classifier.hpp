@@ -20,6 +20,7 @@ class OpenSetGpClassifier : public Classifier {
   std::string name() const override { return "GP (Laplace), open set"; }
   void fit(const Dataset& train) override;
   Eigen::MatrixXd predict_proba(const Eigen::MatrixXd& features) const override;
+  Eigen::MatrixXd predict_with_novelty(const Eigen::MatrixXd& features, Eigen::VectorXd& novelty) const override;
   bool fitted() const override { return gp_.fitted() && calibration_.has_value(); }
   std::string fit_summary() const override;
   const std::vector<std::string>& class_names() const override { return names_; }

@@ -65,6 +65,7 @@ class SceneModel {
   void update_tracks(const Observation& observation, ViewMatch& view, IntegrationResult& result);
   void update_sighted_track(Track& track, const SegmentedObject& object, const VoxelSet& voxels, bool elsewhere,
                             const ViewMatch& view);
+  void fuse_view(Track& track, const SegmentedObject& object, const Eigen::Vector3d& sensor_origin) const;
   void explain_vanished_beside_actions(ViewMatch& view);
   void create_tracks(const Observation& observation, ViewMatch& view, IntegrationResult& result);
 

@@ -22,6 +22,11 @@ struct SceneParameters {
   int class_count = 0;            // K; 0 = taken from the first segmented object, then fixed
   double probability_floor = 1e-3;  // per-view probabilities below this count as this (one bad view cannot veto)
   double probability_sum_tolerance = 1e-3;
+  // A view of an object that has not moved, taken from within this distance (metres, on a grid of it) of an earlier
+  // view of it, replaces that view's evidence instead of adding to it: the same image again is not new evidence,
+  // and fusing it as such makes the belief certain of whatever the first view said. 0: every view is independent
+  // evidence (the plain product over all views).
+  double viewpoint_resolution = 0.05;
 
   // --- association of segmented objects with tracks ---
   double gate_distance = 0.08;  // metres between centroids; further pairs are never matched unless voxels overlap

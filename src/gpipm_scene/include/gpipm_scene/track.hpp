@@ -41,6 +41,7 @@ struct Track {
   ClassBelief belief;     // fused over every view that saw it
   double last_confidence = 0;  // the classifier's confidence in the last view
   uint64_t first_seen_cycle = 0, last_seen_cycle = 0;
+  int placements = 0;     // times it was seen at a new place (moved): a view after a move is new evidence
   uint64_t move_announced_cycle = 0;  // the last observation before the robot's last announced move (0: none)
   std::vector<TrackEvent> history;
 
