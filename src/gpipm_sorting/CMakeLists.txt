@@ -10,12 +10,16 @@ gpipm_public_dependency(gpipm_learning)
 gpipm_public_dependency(gpipm_sim)
 gpipm_public_dependency(gpipm_scene)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(fmt REQUIRED)
 gpipm_public_dependency(gpipm_viz)
 
 # Policies, the DDS-free sorting session and its picture.
 add_library(gpipm_sorting SHARED
   src/policies.cpp
+  src/interactive_policy.cpp
   src/sorting_loop.cpp
+  src/track_evidence.cpp
+  src/category_sizes.cpp
   src/look_first_policy.cpp
   src/recogniser.cpp
   src/scene_observation.cpp
@@ -30,7 +34,7 @@ target_include_directories(gpipm_sorting PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gpipm_sorting PUBLIC Eigen3::Eigen gpipm_perception::gpipm_perception
   gpipm_perception::gpipm_perception_parameters gpipm_learning::gpipm_learning gpipm_sim::gpipm_sim
-  gpipm_scene::gpipm_scene PRIVATE ${OpenCV_LIBS} gpipm_viz::gpipm_viz)
+  gpipm_scene::gpipm_scene PRIVATE ${OpenCV_LIBS} gpipm_viz::gpipm_viz fmt::fmt)
 install(TARGETS gpipm_sorting EXPORT gpipm_sortingTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
 gpipm_install_config()

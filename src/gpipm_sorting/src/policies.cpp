@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "gpipm_sorting/policy.hpp"
+#include "gpipm_sorting/interactive_policy.hpp"
 
 namespace gpipm::sorting {
 
@@ -29,42 +30,15 @@ const TrackView& most_confident(const std::vector<TrackView>& tracks) {
                            [](const TrackView& a, const TrackView& b) { return a.confidence() < b.confidence(); });
 }
 
-// Into the bin of the most likely class; when that is the open set's "unknown", the object is set aside.
-Decision sort(const TrackView& t, const std::string& why, int unknown_bin) {
+}  // namespace
+
+Decision sort_decision(const TrackView& t, const std::string& why, int unknown_bin) {
   const int bin = t.label();
   return {Decision::Kind::sort, t.track_id, bin,
           bin >= 0 && bin == unknown_bin ? "unlike every known class, set aside: " + why : why};
 }
 
-// Sorts the most confident object when it passes the threshold; otherwise isolates the least certain object
-// that may still be investigated, and looks again; when every uncertain one has been investigated enough,
-// sorts the most confident after all.
-class InteractivePolicy : public Policy {
- public:
-  InteractivePolicy(std::string name, PolicyOptions o) : name_(std::move(name)), options_(o) {}
-  std::string name() const override { return name_; }
-  Decision choose(const std::vector<TrackView>& tracks, int) override {
-    if (tracks.empty()) return {Decision::Kind::none, 0, -1, "the table is empty"};
-    const TrackView& best = most_confident(tracks);
-    if (best.confidence() >= options_.confidence_threshold)
-      return sort(best, "confidence " + percent(best.confidence()) + " >= threshold " +
-                            percent(options_.confidence_threshold), options_.unknown_bin);
-    const TrackView* unsure = nullptr;
-    for (const TrackView& t : tracks)
-      if (t.investigations < options_.max_investigations && (!unsure || t.confidence() < unsure->confidence()))
-        unsure = &t;
-    if (unsure)
-      return {Decision::Kind::isolate, unsure->track_id, -1,
-              "least certain (confidence " + percent(unsure->confidence()) + "): isolate and look again"};
-    return sort(best, "every uncertain object investigated " + std::to_string(options_.max_investigations) +
-                          " times: sort the most confident (" + percent(best.confidence()) + ")",
-                options_.unknown_bin);
-  }
-
- private:
-  std::string name_;
-  PolicyOptions options_;
-};
+namespace {
 
 class GreedyPolicy : public Policy {
  public:
@@ -73,7 +47,7 @@ class GreedyPolicy : public Policy {
   Decision choose(const std::vector<TrackView>& tracks, int) override {
     if (tracks.empty()) return {Decision::Kind::none, 0, -1, "the table is empty"};
     const TrackView& best = most_confident(tracks);
-    return sort(best, "most confident (" + percent(best.confidence()) + ")", unknown_bin_);
+    return sort_decision(best, "most confident (" + percent(best.confidence()) + ")", unknown_bin_);
   }
 
  private:

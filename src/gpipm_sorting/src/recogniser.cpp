@@ -44,11 +44,15 @@ Recognition Recogniser::recognise(const pcl::PointCloud<pcl::PointXYZRGBA>& clou
   }
   r.stages.push_back({"describe", ms_since(t)});
   t = Clock::now();
-  const Eigen::MatrixXd p = s.objects.empty() ? Eigen::MatrixXd() : classifier_->predict_proba(codes);
+  Eigen::VectorXd novelty;
+  const Eigen::MatrixXd p = s.objects.empty() ? Eigen::MatrixXd() : classifier_->predict_with_novelty(codes, novelty);
   r.stages.push_back({"classify", ms_since(t)});
-  for (std::size_t k = 0; k < s.objects.size(); ++k)
-    r.objects.push_back({s.objects[k].indices, s.objects[k].centroid, p.row(static_cast<Eigen::Index>(k)).transpose(),
-                         codes.row(static_cast<Eigen::Index>(k)).transpose()});
+  for (std::size_t k = 0; k < s.objects.size(); ++k) {
+    const auto row = static_cast<Eigen::Index>(k);
+    r.objects.push_back({s.objects[k].indices, s.objects[k].centroid, p.row(row).transpose(),
+                         codes.row(row).transpose(), s.objects[k].box.extents,
+                         row < novelty.size() ? novelty(row) : 0.0});
+  }
   return r;
 }
 

@@ -18,6 +18,7 @@
 #include "gpipm_sorting/scene_observation.hpp"
 #include "gpipm_sorting/session_learning.hpp"
 #include "gpipm_sorting/sorting_loop.hpp"
+#include "gpipm_sorting/track_evidence.hpp"
 
 namespace gpipm::sorting {
 
@@ -32,7 +33,26 @@ struct CycleView {
   pcl::PointCloud<pcl::PointXYZRGBA> cloud;
   Recognition recognition;
   std::vector<int> track_of;
+  std::vector<std::int32_t> object_id;  // ground truth per pixel (the evaluation's, never the policy's)
 };
+
+// How many world objects the track's segment of this view covers (ground truth; each with at least 10 % of the
+// segment's points): 1 for a whole object alone, 2 or more for a merged segment, 0 when the view has no segment of
+// it.
+int objects_in_segment(const CycleView& view, int track_id) {
+  for (std::size_t k = 0; k < view.recognition.objects.size() && k < view.track_of.size(); ++k) {
+    if (view.track_of[k] != track_id) continue;
+    std::map<std::int32_t, int> count;
+    const pcl::Indices& indices = view.recognition.objects[k].indices;
+    for (const auto i : indices)
+      if (static_cast<std::size_t>(i) < view.object_id.size() && view.object_id[static_cast<std::size_t>(i)] > 0)
+        count[view.object_id[static_cast<std::size_t>(i)]]++;
+    int objects = 0;
+    for (const auto& [id, n] : count) objects += 10 * n >= static_cast<int>(indices.size()) ? 1 : 0;
+    return objects;
+  }
+  return 0;
+}
 
 // One session as its stages: disturb, look (render, recognise, integrate), judge the scene model's reports, offer
 // the tracks to the policy, act (sort or isolate) through the simulated operator. Each cycle runs them in order.
@@ -140,6 +160,7 @@ class Session {
     perception_start_ = Clock::now();  // the observation exists: from here to the chosen action
     CycleView view;
     view.cloud = sim::to_pcl_cloud(frame.cloud);
+    view.object_id = frame.object_id;
     view.recognition = learning_.recogniser().recognise(view.cloud);
     rec.stages.insert(rec.stages.end(), view.recognition.stages.begin(), view.recognition.stages.end());
     rec.segmented = view.recognition.objects.size();
@@ -151,6 +172,7 @@ class Session {
         model_.integrate(make_observation(view.cloud, frame.world_T_camera, evidence, &kept));
     view.track_of = tracks_of_recognised(view.recognition, kept, integration.track_of_object);
     learning_.observe(view.recognition, view.track_of);
+    evidence_.add_view(view.recognition, view.track_of, model_.tracks(), integration.cycle);
     rec.stages.push_back({"scene", ms_since(t)});
     return view;
   }
@@ -181,6 +203,7 @@ class Session {
       const auto& b = k.belief.probabilities();
       v.belief = Eigen::Map<const Eigen::VectorXd>(b.data(), static_cast<Eigen::Index>(b.size()));
       v.views = k.views();
+      evidence_.fill(v);
       learning_.apply(v);
       rec.confidences.push_back(v.confidence());
       tracks.push_back(std::move(v));
@@ -191,15 +214,19 @@ class Session {
 
   void act(CycleRecord& rec, const CycleView& view) {
     const int track_id = static_cast<int>(rec.decision.track_id);
-    if (rec.decision.kind == Decision::Kind::look) return look_again(rec, track_id);
     std::string why;
     const int object = sim::object_near(world_, model_.track(track_id).position.head<2>(), options_.pick_radius, &why);
+    if (object != 0) {  // what the action is about, for the evaluation
+      rec.object_id = object;
+      rec.true_category = world_.find(object)->model.category;
+      rec.scanned_object = !world_.find(object)->mesh_file.empty();
+      rec.segment_objects = objects_in_segment(view, track_id);
+    }
+    if (rec.decision.kind == Decision::Kind::look) return look_again(rec, track_id);  // the camera moves, not the arm
     if (object == 0) {
       rec.outcome = "refused: " + why;
       return;
     }
-    rec.object_id = object;
-    rec.true_category = world_.find(object)->model.category;
     if (rec.decision.kind == Decision::Kind::sort) sort(rec, view, track_id, object);
     else isolate(rec, track_id, object);
   }
@@ -253,6 +280,7 @@ class Session {
   sim::SimOperator stranger_;
   std::mt19937_64 disturb_rng_;
   SessionLearning learning_;
+  EvidenceLog evidence_;
   SessionResult result_;
   const Eigen::Isometry3d home_;  // where the camera looks from between look-again actions
   std::optional<Eigen::Isometry3d> next_viewpoint_;
@@ -262,10 +290,9 @@ class Session {
 
 }  // namespace
 
-double SessionResult::actions_per_object() const {
-  const auto acted = std::count_if(cycles.begin(), cycles.end(),
-                                   [](const CycleRecord& c) { return c.decision.kind != Decision::Kind::none; });
-  return objects ? static_cast<double>(acted) / static_cast<double>(objects) : 0.0;
+int SessionResult::actions() const {
+  return static_cast<int>(std::count_if(cycles.begin(), cycles.end(),
+                                        [](const CycleRecord& c) { return c.decision.kind != Decision::Kind::none; }));
 }
 
 SessionResult run_session(sim::World world, const Recogniser& recogniser, std::unique_ptr<Policy> policy,

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "gpipm_sorting/interactive_policy.hpp"
 #include "gpipm_sorting/policy.hpp"
 
 using namespace gpipm::sorting;
@@ -26,15 +27,79 @@ TEST(Policies, InteractiveSortsTheSurestWhenItPassesTheThreshold) {
   EXPECT_EQ(d.bin, 1);
 }
 
-TEST(Policies, InteractiveIsolatesTheLeastCertainOtherwise) {
+TEST(Policies, InteractiveInvestigatesTheUncertainByGainPerCost) {
+  // Nothing but the belief says anything: looking (cheap) comes first, then isolating, then it is sorted anyway.
   auto p = make_policy("gp_ipm");
   const Decision d = p->choose({track(1, {0.55, 0.45}), track(2, {0.3, 0.7}), track(3, {0.65, 0.35})}, 2);
+  EXPECT_EQ(d.kind, Decision::Kind::look);
+  EXPECT_EQ(d.track_id, 1u);  // the least certain gains most
+  TrackView looked = track(1, {0.55, 0.45});
+  looked.looks = 1;
+  const Decision next = p->choose({looked}, 2);
+  EXPECT_EQ(next.kind, Decision::Kind::isolate);
+  looked.investigations = 2;
+  TrackView spent = track(2, {0.3, 0.7}, 2);
+  spent.looks = 1;
+  const Decision last = p->choose({looked, spent}, 2);
+  EXPECT_EQ(last.kind, Decision::Kind::sort);
+  EXPECT_EQ(last.track_id, 2u);  // every budget spent: the surest is sorted
+  // An investigation that is not worth its cost is not made.
+  PolicyOptions o;
+  o.min_gain_per_cost = 10;
+  EXPECT_EQ(make_policy("gp_ipm", o)->choose({track(1, {0.55, 0.45})}, 2).kind, Decision::Kind::sort);
+}
+
+namespace {
+
+PolicyOptions with_sizes() {
+  auto sizes = std::make_shared<CategorySizes>();
+  sizes->add("mug", {0.12, 0.09, 0.08});
+  sizes->add("mug", {0.10, 0.08, 0.07});
+  sizes->add("bottle", {0.30, 0.08, 0.08});
+  PolicyOptions o;
+  o.sizes = sizes;
+  o.class_names = {"mug", "bottle"};
+  return o;
+}
+
+}  // namespace
+
+TEST(Policies, ASegmentTooBigForItsCategoryIsIsolatedNotSorted) {
+  const PolicyOptions o = with_sizes();
+  TrackView merged = track(1, {0.9, 0.1});  // "mug 0.9" but as long as a mug and a bottle side by side
+  merged.extents = {0.22, 0.10, 0.12};
+  const TrackAssessment a = assess(merged, o);
+  EXPECT_GT(a.merged, 0.5);
+  EXPECT_LT(a.right_bin, 0.5);
+  EXPECT_NE(a.evidence.find("mug"), std::string::npos) << a.evidence;
+  const Decision d = make_policy("gp_ipm", o)->choose({merged}, 2);
   EXPECT_EQ(d.kind, Decision::Kind::isolate);
-  EXPECT_EQ(d.track_id, 1u);
-  // Once investigated enough it is no longer picked; when none is left the surest is sorted after all.
-  const Decision next = p->choose({track(1, {0.55, 0.45}, 2), track(2, {0.3, 0.7}, 2)}, 2);
-  EXPECT_EQ(next.kind, Decision::Kind::sort);
-  EXPECT_EQ(next.track_id, 2u);
+  EXPECT_NE(d.reason.find("size"), std::string::npos) << d.reason;
+  // The same belief on a segment of a mug's size is sorted.
+  TrackView whole = merged;
+  whole.extents = {0.11, 0.09, 0.08};
+  EXPECT_EQ(make_policy("gp_ipm", o)->choose({whole}, 2).kind, Decision::Kind::sort);
+  // Greedy never asks.
+  EXPECT_EQ(make_policy("greedy", o)->choose({merged}, 2).kind, Decision::Kind::sort);
+}
+
+TEST(Policies, ASegmentTooSmallForItsCategoryIsLookedAtAgain) {
+  const PolicyOptions o = with_sizes();
+  TrackView part = track(1, {0.1, 0.9});  // "bottle 0.9", but only its top shows
+  part.extents = {0.09, 0.07, 0.05};
+  const TrackAssessment a = assess(part, o);
+  EXPECT_GT(a.partial, 0.5);
+  EXPECT_GT(a.look_gain / o.look_cost, a.isolate_gain / o.isolate_cost);
+  EXPECT_EQ(make_policy("gp_ipm", o)->choose({part}, 2).kind, Decision::Kind::look);
+}
+
+TEST(Policies, TracksThatRanIntoEachOtherAreDoubted) {
+  TrackView t = track(1, {0.95, 0.05});
+  EXPECT_EQ(make_policy("gp_ipm")->choose({t}, 2).kind, Decision::Kind::sort);
+  t.merges = 1;
+  const TrackAssessment a = assess(t, {});
+  EXPECT_NE(a.evidence.find("overlaps another track"), std::string::npos);
+  EXPECT_EQ(make_policy("gp_ipm")->choose({t}, 2).kind, Decision::Kind::isolate);
 }
 
 TEST(Policies, GreedyNeverInvestigatesAndRandomUsesEveryBin) {
@@ -78,8 +143,10 @@ TEST(Policies, AnObjectMostLikelyUnknownIsSetAsideNotSortedIntoAKnownBin) {
   EXPECT_NE(d.reason.find("set aside"), std::string::npos) << d.reason;
   // Unsure whether it is unknown: look again first; investigated enough, it goes where its belief points.
   const Decision look = p->choose({track(1, {0.3, 0.1, 0.6})}, 3);
-  EXPECT_EQ(look.kind, Decision::Kind::isolate);
-  const Decision after = p->choose({track(1, {0.3, 0.1, 0.6}, 2)}, 3);
+  EXPECT_EQ(look.kind, Decision::Kind::look);
+  TrackView spent = track(1, {0.3, 0.1, 0.6}, 2);
+  spent.looks = 1;
+  const Decision after = p->choose({spent}, 3);
   EXPECT_EQ(after.kind, Decision::Kind::sort);
   EXPECT_EQ(after.bin, 2);
   auto g = make_policy("greedy", o);

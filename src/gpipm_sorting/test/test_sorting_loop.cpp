@@ -8,7 +8,14 @@ using gpipm::sorting::test_data::track;
 
 namespace {
 
-SortingLoop loop(LoopOptions o = {}, PolicyOptions po = {}) { return SortingLoop(make_policy("gp_ipm", po), o); }
+// The interactive policy without looks unless asked: the loop's counts are the subject here, not the policy's choice.
+PolicyOptions isolating() {
+  PolicyOptions po;
+  po.max_looks = 0;
+  return po;
+}
+
+SortingLoop loop(LoopOptions o = {}, PolicyOptions po = isolating()) { return SortingLoop(make_policy("gp_ipm", po), o); }
 
 }  // namespace
 
@@ -71,8 +78,21 @@ TEST(SortingLoop, ATrackRefusedTwiceIsNotOfferedAgainUnlessTheOperatorNamedIt) {
   EXPECT_EQ(l.on_view({track(8, 0.85)}, 2).decision.track_id, 8u);
 }
 
-TEST(SortingLoop, CountsIsolationsForThePolicy) {
+TEST(SortingLoop, CountsLooksForThePolicy) {
   PolicyOptions po;
+  po.max_investigations = 0;
+  po.max_looks = 1;
+  SortingLoop l = loop({}, po);
+  l.start();
+  ASSERT_EQ(l.on_view({track(3, 0.6)}, 2).decision.kind, Decision::Kind::look);
+  l.on_result({true, false});
+  EXPECT_EQ(l.looks(3), 1);
+  EXPECT_EQ(l.isolations(3), 0);
+  EXPECT_EQ(l.on_view({track(3, 0.6)}, 2).decision.kind, Decision::Kind::sort);
+}
+
+TEST(SortingLoop, CountsIsolationsForThePolicy) {
+  PolicyOptions po = isolating();
   po.max_investigations = 1;
   SortingLoop l = loop({}, po);
   l.start();

@@ -6,8 +6,11 @@
 namespace gpipm::sim {
 
 // The k-th look again (k = 0, 1, ...) at `target` (world frame, on the table), from a camera that otherwise
-// looks from `home`: alternately 60 degrees to the left and right of home's direction around the target, 15
-// degrees steeper, at 0.75 of home's distance from the target (closer: the track fills more of the image).
-Eigen::Isometry3d look_again_pose(const Eigen::Isometry3d& home, const Eigen::Vector3d& target, int k);
+// looks from `home`: alternately 60 degrees to the left and right of home's direction around the target, at
+// `range` metres from it and `elevation_degrees` above the table. The defaults are the middle of the training
+// views' (`gpipm sim dataset`: 0.9 m, 35 and 55 degrees): a view like those the classifier learnt from, not a
+// closer or steeper one whose point density and outline it has never seen.
+Eigen::Isometry3d look_again_pose(const Eigen::Isometry3d& home, const Eigen::Vector3d& target, int k,
+                                  double range = 0.9, double elevation_degrees = 45.0);
 
 }  // namespace gpipm::sim

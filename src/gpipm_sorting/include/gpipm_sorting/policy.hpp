@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "gpipm_sorting/category_sizes.hpp"
+
 namespace gpipm::sorting {
 
 // One object on the table as the scene model tracks it.
@@ -39,8 +41,22 @@ struct Decision {
 };
 
 struct PolicyOptions {
-  double confidence_threshold = 0.8;  // gp_ipm / svm: sort only above this
+  // gp_ipm / svm: sort only when the chance that the object lands in its right bin is above this (the belief's
+  // confidence, discounted by the doubt that the segment is one whole object).
+  double confidence_threshold = 0.8;
   int max_investigations = 2;         // an object is isolated at most this often, then sorted anyway
+  int max_looks = 1;                  // and looked at again from another viewpoint at most this often
+  // What an investigation costs against a sort (1): isolating moves an object, looking only moves the camera.
+  double isolate_cost = 1.0;
+  double look_cost = 0.5;
+  // Investigate only when the expected gain in right-bin chance per unit cost reaches this; else sort the best.
+  double min_gain_per_cost = 0.05;
+  // Size judgement (category_sizes.hpp): a segment edge this many times the category's largest is likely two
+  // objects; a largest edge below this share of the category's smallest is likely part of one. Null sizes: off.
+  double oversize_limit = 1.2;
+  double undersize_limit = 0.6;
+  std::shared_ptr<const CategorySizes> sizes;
+  std::vector<std::string> class_names;  // parallel to the beliefs: what the size table is looked up by
   std::uint64_t seed = 1;             // random
   // Open set: the class index of the "unknown" bin, where an object unlike every known class is set aside (the
   // classifier appends it after the known classes; it is fused over views like any class). -1: closed set.
@@ -55,9 +71,14 @@ class Policy {
   virtual Decision choose(const std::vector<TrackView>& tracks, int classes) = 0;
 };
 
-// "gp_ipm" and "svm" (the interactive policy; which classifier feeds it is the caller's choice), "greedy"
+// "gp_ipm" and "svm" (the interactive policy, interactive_policy.hpp; which classifier feeds it is the caller's
+// choice), "greedy"
 // (always sort the most confident, never investigate), "random" (a random object into a random bin, the
 // thesis's baseline). Throws std::invalid_argument listing the names for anything else.
+// A sort of `t` into the bin of its most likely class; when that is the open set's "unknown" (`unknown_bin`), the
+// object is set aside and the reason says so.
+Decision sort_decision(const TrackView& t, const std::string& why, int unknown_bin);
+
 std::unique_ptr<Policy> make_policy(const std::string& name, const PolicyOptions& options = {});
 const std::vector<std::string>& policy_names();
 

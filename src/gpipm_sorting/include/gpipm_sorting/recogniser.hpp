@@ -24,6 +24,8 @@ struct RecognisedObject {
   Eigen::Vector3f centroid;        // input cloud frame
   Eigen::VectorXd probabilities;   // parallel to the classifier's classes
   Eigen::VectorXd code;            // the descriptor it was classified from (what a correction teaches)
+  Eigen::Vector3f extents = Eigen::Vector3f::Zero();  // its box on the table: footprint x >= y, height z (metres)
+  double novelty = 0;              // how unlike the training views (Classifier::predict_with_novelty); 0 if unknown
 };
 
 struct StageTime {

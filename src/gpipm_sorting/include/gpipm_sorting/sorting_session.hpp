@@ -41,6 +41,8 @@ struct CycleRecord {
   std::string outcome;             // what happened, or why it was refused
   int object_id = 0;               // the world object acted on (0: none)
   std::string true_category;       // its category (ground truth, for the evaluation only)
+  bool scanned_object = false;     // it is a YCB scan, not a parametric model (ground truth)
+  int segment_objects = 0;         // world objects in the track's segment of this view (ground truth; 2+: merged)
   std::string bin;                 // sort: the bin it went to
   bool correct = false;            // sort: bin == true category
   std::vector<StageTime> stages;   // render, segment, describe, classify, scene, policy
@@ -70,8 +72,9 @@ struct SessionResult {
   int disturbances_detected = 0;  // of which the scene model reported a change where the object was or went
   int false_alarms = 0;        // unexpected changes reported anywhere else
   std::vector<CycleRecord> cycles;
-  // Actions of any kind (sorts, isolations, looks, refused ones too) per object on the table.
-  double actions_per_object() const;
+  // Actions of any kind chosen (sorts, isolations, looks, refused ones too), and per object on the table.
+  int actions() const;
+  double actions_per_object() const { return objects ? actions() / static_cast<double>(objects) : 0.0; }
   double accuracy() const { return objects ? static_cast<double>(correct) / static_cast<double>(objects) : 0.0; }
 };
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -27,7 +28,9 @@
 #include "gpipm_learning/svm_classifier.hpp"
 #include "gpipm_perception/perception_parameters.hpp"
 #include "gpipm_sim/parametric_models.hpp"
-#include "gpipm_sim/world_generator.hpp"
+#include "gpipm_sim/world_draw.hpp"
+#include "gpipm_sim/world_presets.hpp"
+#include "gpipm_sorting/category_sizes.hpp"
 #include "gpipm_sorting/evaluation_plot.hpp"
 #include "gpipm_sorting/session_plot.hpp"
 #include "gpipm_sorting/sorting_session.hpp"
@@ -52,6 +55,7 @@ std::string joined(const std::vector<std::string>& items) {
 
 struct EvaluateOptions {
   std::string dataset_path, codebook_path, params, png_dir, output;
+  std::string preset = "benign", ycb_directory;  // the worlds (gpipm_sim/world_presets.hpp)
   int worlds = 50, min_objects = 4, max_objects = 10;
   std::vector<std::string> policies = {"gp_ipm", "svm", "greedy", "random"};
   SessionOptions session;
@@ -65,6 +69,12 @@ struct EvaluateOptions {
   }
 };
 
+// The YCB scans of the shared data: $GPIPM_DATA/models/ycb, else ../shared/data/models/ycb.
+std::string default_ycb_directory() {
+  const char* data = std::getenv("GPIPM_DATA");
+  return (std::filesystem::path(data && *data ? data : "../shared/data") / "models" / "ycb").string();
+}
+
 void check(const EvaluateOptions& o) {
   if (o.dataset_path.empty() || o.codebook_path.empty()) throw UsageError("evaluate needs --dataset and --codebook");
   if (!(o.session.disturb_rate >= 0.0 && o.session.disturb_rate <= 1.0))
@@ -74,6 +84,13 @@ void check(const EvaluateOptions& o) {
   if (!(o.open_set_options.quantile > 0.0 && o.open_set_options.quantile < 1.0))
     throw UsageError("--unknown-quantile expects a value in (0, 1), got " + std::to_string(o.open_set_options.quantile));
   for (const auto& p : o.policies) make_policy(p);  // unknown names fail here, before any training
+  const auto& presets = gpipm::sim::world_preset_names();
+  if (std::find(presets.begin(), presets.end(), o.preset) == presets.end())
+    throw UsageError("--preset: unknown '" + o.preset + "' (" + joined(presets) + ")");
+  if (o.preset.find("ycb") != std::string::npos &&
+      !std::filesystem::exists(std::filesystem::path(o.ycb_directory) / "categories.csv"))
+    throw UsageError("--preset " + o.preset + " mixes in YCB scans, but " + o.ycb_directory +
+                     "/categories.csv does not exist (set GPIPM_DATA or --ycb DIR)");
 }
 
 // The options as CLI11 reads them; lists and the mix stay text until the whole line is read.
@@ -93,6 +110,10 @@ void add_evaluate_options(CLI::App& app, EvaluateOptions& o, EvaluateText& text)
   app.add_option("--policies", text.policies);
   app.add_option("--threshold", s.policy.confidence_threshold);
   app.add_option("--max-investigations", s.policy.max_investigations)->check(whole);
+  app.add_option("--max-looks", s.policy.max_looks)->check(whole);
+  app.add_option("--isolate-cost", s.policy.isolate_cost)->check(CLI::PositiveNumber);
+  app.add_option("--look-cost", s.policy.look_cost)->check(CLI::PositiveNumber);
+  app.add_option("--min-gain", s.policy.min_gain_per_cost)->check(CLI::NonNegativeNumber);
   app.add_option("--max-cycles", s.max_cycles)->check(whole);
   app.add_option("--seed", s.seed)->check(whole);
   app.add_flag("!--no-noise", s.noise);
@@ -104,6 +125,8 @@ void add_evaluate_options(CLI::App& app, EvaluateOptions& o, EvaluateText& text)
   app.add_flag("--operator-corrects", s.operator_corrects);
   app.add_option("--mix", text.mix);
   app.add_option("--png-dir", o.png_dir);
+  app.add_option("--preset", o.preset);
+  app.add_option("--ycb", o.ycb_directory);
   app.add_option("-o,--output", o.output);
 }
 
@@ -117,6 +140,7 @@ EvaluateOptions parse_options(const std::vector<std::string>& args) {
   if (app.count("--policies")) o.policies = split_list(text.policies);
   if (app.count("--unseen")) o.unseen = split_list(text.unseen), o.open_set = true;
   if (app.count("--mix")) o.mix_weights = parse_category_weights(text.mix, "--mix");
+  if (o.ycb_directory.empty()) o.ycb_directory = default_ycb_directory();
   check(o);
   // The same GP without its "unknown" class, for comparison.
   if (o.open_set && o.runs("gp_ipm"))
@@ -156,6 +180,7 @@ struct Recognisers {
   gl::Dataset train;  // without --unseen
   std::shared_ptr<gl::OpenSetGpClassifier> open_model;
   std::unique_ptr<Recogniser> gp, open, svm;
+  std::shared_ptr<const CategorySizes> sizes;  // what the policies judge a segment's size against
 
   // gp_ipm and greedy take the open set's "unknown" (the last class); svm, random and gp_ipm_closed do not.
   bool open_for(const std::string& policy) const { return open && (policy == "gp_ipm" || policy == "greedy"); }
@@ -192,13 +217,19 @@ Recognisers train_recognisers(const EvaluateOptions& o) {
   r.gp = std::make_unique<Recogniser>(sp, dp, codebook, gp_model);
   if (o.open_set) r.open = std::make_unique<Recogniser>(sp, dp, codebook, r.open_model);
   if (svm_model) r.svm = std::make_unique<Recogniser>(sp, dp, codebook, svm_model);
+  // Every category as the simulator builds it, the YCB scans too when they are there, whatever the preset: what
+  // a category allows does not depend on which objects this evaluation happens to lay out.
+  const bool ycb = std::filesystem::exists(std::filesystem::path(o.ycb_directory) / "categories.csv");
+  r.sizes = std::make_shared<CategorySizes>(measure_simulated_sizes(r.data.class_names, ycb ? o.ycb_directory : ""));
+  std::fprintf(stderr, "[evaluate] category sizes from %zu categories%s\n", r.sizes->ranges().size(),
+               ycb ? (" and the YCB scans in " + o.ycb_directory).c_str() : " (no YCB scans found)");
   return r;
 }
 
 // What one policy did over all worlds.
 struct PolicyTotals {
   std::size_t objects = 0, correct = 0, wrong = 0, left = 0, sessions = 0;
-  int cycles = 0, investigations = 0, disturbances = 0, detected = 0, false_alarms = 0;
+  int cycles = 0, actions = 0, investigations = 0, looks = 0, disturbances = 0, detected = 0, false_alarms = 0;
   std::vector<double> accuracies;  // per world, in world order
 
   void add(const SessionResult& r) {
@@ -208,6 +239,8 @@ struct PolicyTotals {
     left += r.left;
     cycles += static_cast<int>(r.cycles.size());
     investigations += r.investigations;
+    looks += r.looks;
+    actions += r.actions();
     disturbances += r.disturbances;
     detected += r.disturbances_detected;
     false_alarms += r.false_alarms;
@@ -223,10 +256,27 @@ struct Evaluation {
   std::map<std::string, CorrectionTally> learning;
   std::map<std::string, std::vector<double>> stage_ms;  // of gp_ipm's sessions (or the only policy's)
   std::vector<double> perception_ms;
+  int redrawn = 0;  // worlds drawn again because their seed could not place the objects
 };
 
+// The preset's placement, for the session's camera (every object where it sees it, wholly or, as the preset
+// says, partly).
+gpipm::sim::WorldGeneratorOptions world_options(const EvaluateOptions& o) {
+  const gpipm::sim::Table table;
+  return gpipm::sim::world_preset(o.preset, o.ycb_directory,
+                                  gpipm::sim::default_camera_view(table, o.session.camera_distance,
+                                                                  o.session.camera_elevation,
+                                                                  o.session.camera_azimuth));
+}
+
 const char* kind_name(Decision::Kind kind) {
-  return kind == Decision::Kind::sort ? "sort" : kind == Decision::Kind::isolate ? "isolate" : "none";
+  switch (kind) {
+    case Decision::Kind::sort: return "sort";
+    case Decision::Kind::isolate: return "isolate";
+    case Decision::Kind::look: return "look";
+    case Decision::Kind::none: return "none";
+  }
+  return "?";
 }
 
 // --log-cycles: every cycle of a session on stderr, with what moved unannounced and what was learnt.
@@ -242,7 +292,9 @@ void log_cycles(const SessionResult& r, const std::string& policy) {
                    r.world.c_str(), policy.c_str(), c.cycle, moved.c_str(), c.unexpected_changes.size(), said.c_str());
     }
     const std::string acted_on =
-        c.object_id ? " [object " + std::to_string(c.object_id) + ", a " + c.true_category + "]" : "";
+        c.object_id ? " [object " + std::to_string(c.object_id) + (c.scanned_object ? ", a scanned " : ", a ") +
+                          c.true_category + ", " + std::to_string(c.segment_objects) + " in its segment]"
+                    : "";
     std::fprintf(stderr, "  %s %s cycle %d: %zu segmented, %zu tracks; %s track %u (%s): %s%s\n", r.world.c_str(),
                  policy.c_str(), c.cycle, c.segmented, c.tracks, kind_name(c.decision.kind), c.decision.track_id,
                  c.decision.reason.c_str(), c.outcome.c_str(), acted_on.c_str());
@@ -258,6 +310,8 @@ SessionResult run_policy(const gpipm::sim::World& world, int w, const std::strin
   po.seed = o.session.seed + static_cast<std::uint64_t>(w);
   if (recognisers.open_for(policy))
     po.unknown_bin = static_cast<int>(recognisers.open_model->class_names().size()) - 1;
+  po.sizes = recognisers.sizes;
+  po.class_names = recognisers.classes_for(policy);
   auto chooser = make_policy(policy == "gp_ipm_closed" ? "gp_ipm" : policy, po);
   SessionOptions so = o.session;
   so.seed = o.session.seed * 31 + static_cast<std::uint64_t>(w);
@@ -283,19 +337,22 @@ Evaluation run_worlds(const EvaluateOptions& o, const Recognisers& recognisers) 
   if (!o.output.empty()) {
     sessions_csv.open(o.output);
     if (!sessions_csv) throw std::runtime_error("cannot write " + o.output);
-    sessions_csv << "world,objects,policy,correct,wrong,left,cycles,investigations,accuracy\n";
+    sessions_csv << "world,objects,policy,correct,wrong,left,cycles,investigations,looks,actions,accuracy\n";
   }
   const std::set<std::string> unseen(o.unseen.begin(), o.unseen.end());
-  // Every object where the session's camera sees it whole, as the arm puts them.
-  gpipm::sim::WorldGeneratorOptions placement;
-  placement.view = gpipm::sim::default_camera_view(placement.table, o.session.camera_distance,
-                                                   o.session.camera_elevation, o.session.camera_azimuth);
+  const gpipm::sim::WorldGeneratorOptions placement = world_options(o);
   std::mt19937_64 rng(o.session.seed);
   const auto start = Clock::now();
   for (int w = 0; w < o.worlds; ++w) {
     const int n = std::uniform_int_distribution<int>(o.min_objects, o.max_objects)(rng);
-    const gpipm::sim::World world =
-        gpipm::sim::generate_world(o.session.seed * 7919 + static_cast<std::uint64_t>(w), n, mix, placement);
+    // One world that cannot be laid as asked must not end the evaluation: another is drawn, and the log says so.
+    const gpipm::sim::DrawnWorld drawn =
+        gpipm::sim::draw_world(o.session.seed * 7919 + static_cast<std::uint64_t>(w), n, mix, placement);
+    if (!drawn.note.empty()) {
+      std::fprintf(stderr, "%s[evaluate] world %d: %s\n", isatty(2) ? "\n" : "", w + 1, drawn.note.c_str());
+      e.redrawn++;
+    }
+    const gpipm::sim::World& world = drawn.world;
     for (const std::string& name : o.policies) {
       const SessionResult r = run_policy(world, w, name, o, recognisers);
       if (o.open_set) e.open_set[name].add(world, r, unseen);
@@ -309,7 +366,8 @@ Evaluation run_worlds(const EvaluateOptions& o, const Recognisers& recognisers) 
         }
       if (sessions_csv)
         sessions_csv << r.world << "," << r.objects << "," << name << "," << r.correct << "," << r.wrong << ","
-                     << r.left << "," << r.cycles.size() << "," << r.investigations << "," << r.accuracy() << "\n";
+                     << r.left << "," << r.cycles.size() << "," << r.investigations << "," << r.looks << ","
+                     << r.actions() << "," << r.accuracy() << "\n";
       if (!o.png_dir.empty() && w < 5)
         write_session_png(r, (std::filesystem::path(o.png_dir) / ("session_" + std::to_string(w) + "_" + name + ".png")).string(),
                           o.session.policy.confidence_threshold);
@@ -322,16 +380,18 @@ Evaluation run_worlds(const EvaluateOptions& o, const Recognisers& recognisers) 
 
 std::vector<PolicyScore> print_policy_table(const EvaluateOptions& o, const Evaluation& e) {
   std::printf("| policy | objects | right bin | wrong bin | left | right-bin share | per world, mean and 95 %% CI "
-              "| cycles per object | isolations | unannounced moves detected | false alarms |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "| actions per object | isolations | looks | cycles per object | unannounced moves detected "
+              "| false alarms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<PolicyScore> scores;
   for (const auto& name : o.policies) {
     const PolicyTotals& t = e.totals.at(name);
     const auto [mean, half] = mean_and_ci95(t.accuracies);
     scores.push_back({name, mean, half, t.pooled()});
-    std::printf("| %s | %zu | %zu | %zu | %zu | **%.1f %%** | %.1f +- %.1f %% | %.2f | %d | %d of %d | %d |\n",
+    const double objects = double(std::max<std::size_t>(1, t.objects));
+    std::printf("| %s | %zu | %zu | %zu | %zu | **%.1f %%** | %.1f +- %.1f %% | %.2f | %d | %d | %.2f | %d of %d | %d |\n",
                 name.c_str(), t.objects, t.correct, t.wrong, t.left, 100.0 * t.pooled(), 100.0 * mean, 100.0 * half,
-                double(t.cycles) / double(std::max<std::size_t>(1, t.objects)), t.investigations, t.detected,
+                double(t.actions) / objects, t.investigations, t.looks, double(t.cycles) / objects, t.detected,
                 t.disturbances, t.false_alarms);
   }
   return scores;
@@ -357,6 +417,8 @@ void print_evaluation(const EvaluateOptions& o, const Recognisers& recognisers, 
   std::printf("%d worlds of %d-%d objects, %d categories (%s), threshold %.2f, at most %d isolations per object\n",
               o.worlds, o.min_objects, o.max_objects, recognisers.data.num_classes(), o.dataset_path.c_str(),
               o.session.policy.confidence_threshold, o.session.policy.max_investigations);
+  std::printf("worlds: preset %s: %s%s\n", o.preset.c_str(), gpipm::sim::describe_world_options(world_options(o)).c_str(),
+              e.redrawn ? (" (" + std::to_string(e.redrawn) + " drawn again, see the log)").c_str() : "");
   if (o.open_set)
     std::printf("open set: trained on %d categories%s; %s\n", recognisers.train.num_classes(),
                 o.unseen.empty() ? "" : (", unseen: " + joined(o.unseen)).c_str(),
@@ -405,7 +467,7 @@ std::string evaluate_usage() {
          "                           [--max-investigations K] [--max-cycles C] [--seed S] [--params FILE] [--no-noise]\n"
          "                           [--disturb RATE] [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]\n"
          "                           [--unseen A,B,C] [--open-set] [--unknown-quantile Q] [--operator-corrects]\n"
-         "                           [--mix CAT=W,..]\n"
+         "                           [--mix CAT=W,..] [--preset benign|cluttered|ycb|cluttered_ycb] [--ycb DIR]\n"
          "  N generated worlds of A..B objects of the dataset's categories, each sorted by every policy on the same\n"
          "  world, camera and noise; the classifiers (GP for gp_ipm, greedy and random; SVM for svm) are trained on\n"
          "  DESCRIPTORS.csv (`gpipm sim dataset`) whose codes were made with the codebook FILE.\n"
@@ -418,7 +480,12 @@ std::string evaluate_usage() {
          "  --operator-corrects: the operator refuses a sort into a wrong bin naming the category; the robot takes\n"
          "  its word for that object and the GP learns the view (theta kept) for the rest of the session (the SVM\n"
          "  does not learn). --mix cup=6: a category's weight in the worlds (default 1 each). Either adds a table\n"
-         "  of the robot's own sorts per category before and after the session's 3rd mistake with it.\n" +
+         "  of the robot's own sorts per category before and after the session's 3rd mistake with it.\n"
+         "  --preset: the worlds. benign (default): every object wholly in view, some touching; cluttered: many\n"
+         "  touching, some behind others, some only partly in view; ycb: half the objects YCB scans of the\n"
+         "  categories DIR/categories.csv lists (--ycb DIR, default $GPIPM_DATA/models/ycb, else\n"
+         "  ../shared/data/models/ycb); cluttered_ycb: both. The report prints the preset's options. A world whose\n"
+         "  seed cannot place its objects is drawn again (another seed, then fewer objects) and the log says so.\n" +
          std::string(defaults);
 }
 int evaluate_command(const std::vector<std::string>& args) {
