@@ -21,6 +21,7 @@ add_library(gpipm_sorting SHARED
   src/track_evidence.cpp
   src/category_sizes.cpp
   src/look_first_policy.cpp
+  src/input_pause.cpp
   src/recogniser.cpp
   src/scene_observation.cpp
   src/sorting_session.cpp
@@ -44,7 +45,9 @@ find_package(gpipm_interfaces REQUIRED)
 find_package(gpipm_runtime REQUIRED)
 add_library(gpipm_sorting_components SHARED
   src/components/scene_model_node.cpp
-  src/components/sorting_coordinator.cpp)
+  src/components/sorting_coordinator.cpp
+  src/components/coordinator_parameters.cpp
+  src/components/coordinator_messages.cpp)
 target_link_libraries(gpipm_sorting_components PRIVATE gpipm_sorting gpipm_runtime::gpipm_runtime
   gpipm_interfaces::gpipm_interfaces gpipm_viz::gpipm_viz)
 gpipm_register_component(gpipm_sorting_components "gpipm_sorting::SceneModel" "gpipm_sorting::SortingCoordinator")
@@ -63,7 +66,8 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(name test_policies test_sorting_loop test_look_first_policy test_operator_dialogue test_session_learning test_operator_labels)
+  foreach(name test_policies test_sorting_loop test_look_first_policy test_input_pause
+                 test_operator_dialogue test_session_learning test_operator_labels)
     add_executable(${name} test/${name}.cpp)
     target_link_libraries(${name} PRIVATE gpipm_sorting GTest::gtest_main)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

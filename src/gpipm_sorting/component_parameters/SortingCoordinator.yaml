@@ -22,6 +22,10 @@ parameters:
     type: integer
     default: 2
     description: "isolate an object at most this often"
+  max_looks:
+    type: integer
+    default: 0
+    description: "look at a track the policy would isolate from another side first, at most this often (0: never; the arm's camera moves, nothing is touched)"
   max_pause:
     type: double
     default: 120.0

@@ -1,9 +1,11 @@
-// gpipm_sorting::SortingCoordinator: runs the perception-action cycles over DDS. Each cycle it asks the sensor
-// for an observation (`trigger`), waits for the scene model's `state` of that view, chooses an action with the
-// policy (parameter `policy`: gp_ipm, greedy, random; svm = gp_ipm fed by an SVM classifier), sends it on
-// `action` (target = the track's position; the executor picks the object there), waits for its `result`, and
-// publishes a CycleReport on `report`. It stops when the table is seen empty twice, at `max_cycles`, or when a
-// wait times out; the reason is logged, and with `exit_when_done` the process shuts down (the demo ends).
+// gpipm_sorting::SortingCoordinator: drives the sorting loop (SortingLoop, the one `gpipm sort evaluate` drives
+// too) over DDS. Each cycle it asks the sensor for an observation (`trigger`), waits for the scene model's `state`
+// of that view, hands its tracks to the loop, which chooses with the policy (parameter `policy`: gp_ipm, greedy,
+// random; svm = gp_ipm fed by an SVM classifier), sends the action on `action` (target = the track's position;
+// the executor picks the object there, or for LOOK_AGAIN the arm's camera looks at it from another side; with
+// `max_looks` > 0 a track the policy would isolate is looked at first), waits for its `result`, and publishes a
+// CycleReport on `report`. The loop ends it when the table is seen empty twice or at `max_cycles`; a wait that
+// times out ends it too; the reason is logged, and with `exit_when_done` the process shuts down (the demo ends).
 // With `mode: follow` it only decides: on every scene state (of a replayed session) it publishes the action it
 // would take, so a replay shows whether perception, classification and the scene model reproduce the decisions.
 // While a required input has no publisher on the network (`required_publishers`; its process died or its host
@@ -29,61 +31,41 @@
 #include <cstdio>
 #include <map>
 #include <memory>
-#include <optional>
 #include <set>
 
+#include "coordinator_messages.hpp"
+#include "coordinator_parameters.hpp"
 #include "gpipm_learning/open_set.hpp"
+#include "gpipm_sorting/input_pause.hpp"
+#include "gpipm_sorting/look_first_policy.hpp"
 #include "gpipm_sorting/operator_dialogue.hpp"
-#include "gpipm_sorting/policy.hpp"
+#include "gpipm_sorting/sorting_loop.hpp"
 
 namespace gpipm::sorting {
 
 namespace msg = gpipm_interfaces::msg;
 using Clock = std::chrono::steady_clock;
+using Seconds = std::chrono::duration<double>;
 
 class SortingCoordinator : public gpipm::Node {
  public:
-  explicit SortingCoordinator(const gpipm::NodeOptions& options) : Node("sorting_coordinator", options) {
-    const auto policy = declare_parameter<std::string>("policy", "gp_ipm", "gp_ipm, svm, greedy or random");
-    PolicyOptions po;
-    po.confidence_threshold = declare_parameter<double>("confidence_threshold", po.confidence_threshold,
-                                                        "sort only above this confidence (gp_ipm, svm)");
-    po.max_investigations = static_cast<int>(declare_parameter<int64_t>(
-        "max_investigations", po.max_investigations, "isolate an object at most this often"));
-    po.seed = static_cast<uint64_t>(declare_parameter<int64_t>("seed", 1, "seed of the random policy"));
-    policy_ = make_policy(policy, po);
-    policy_name_ = policy;
-    policy_options_ = po;
-    max_cycles_ = static_cast<int>(declare_parameter<int64_t>("max_cycles", 40, "stop after this many cycles of a round"));
-    rounds_ = static_cast<int>(declare_parameter<int64_t>("rounds", 1, "tables to sort, one after the other"));
-    if (rounds_ < 1) throw std::invalid_argument("parameter rounds must be at least 1");
-    round_delay_ = std::chrono::duration<double>(declare_parameter<double>(
-        "round_delay", 0.5, "seconds between announcing a new round and its first view"));
-    observation_timeout_ = std::chrono::duration<double>(
-        declare_parameter<double>("observation_timeout", 20.0, "seconds to wait for the scene state of a view"));
-    action_timeout_ = std::chrono::duration<double>(
-        declare_parameter<double>("action_timeout", 20.0, "seconds to wait for an action's result"));
-    retrigger_after_ = std::chrono::duration<double>(declare_parameter<double>(
-        "retrigger_after", 4.0, "seconds without a scene state before the view is requested again"));
-    max_retries_ = static_cast<int>(declare_parameter<int64_t>("max_retries", 3, "view requests per cycle beyond the first"));
-    start_delay_ = std::chrono::duration<double>(
-        declare_parameter<double>("start_delay", 2.0, "seconds before the first cycle (discovery settles)"));
-    exit_when_done_ = declare_parameter<bool>("exit_when_done", false, "shut the process down when finished");
-    const auto mode = declare_parameter<std::string>(
-        "mode", "drive", "drive: run the cycles; follow: decide on every scene state without triggering or "
-                         "waiting (replaying a recorded session)");
-    if (mode != "drive" && mode != "follow")
-      throw std::invalid_argument("parameter mode must be drive or follow, got '" + mode + "'");
-    follow_ = mode == "follow";
-    required_ = declare_parameter<std::vector<std::string>>(
-        "required_publishers", {},
-        "topics that must have a publisher somewhere on the network, else the cycle pauses (empty: state and result)");
-    max_pause_ = std::chrono::duration<double>(declare_parameter<double>(
-        "max_pause", 120.0, "seconds to wait for a missing required publisher before the session ends"));
-    resume_grace_ = std::chrono::duration<double>(declare_parameter<double>(
-        "resume_grace", 1.5,
-        "seconds the required publishers must be back before a paused cycle resumes (the other hosts, such as a "
-        "recorder's, find a rejoined host at its next discovery announcement, up to one SPDP interval later)"));
+  explicit SortingCoordinator(const gpipm::NodeOptions& options)
+      : Node("sorting_coordinator", options),
+        p_(declare_coordinator_parameters(*this)),
+        loop_(std::make_unique<SortingLoop>(make_loop_policy(), p_.loop)),
+        pause_(p_.max_pause, p_.resume_grace) {
+    create_topics();
+    phase_started_ = Clock::now();
+    // Follow: every state is a view to decide on, without triggers or waits; drive: the timer runs the cycles.
+    if (!p_.follow) timer_ = create_wall_timer(std::chrono::milliseconds(20), [this] { tick(); });
+    get_logger().info("policy %s, at most %d cycles%s", loop_->policy().name().c_str(), p_.loop.max_cycles,
+                      p_.follow ? ", following the scene states (no triggers, no waiting)" : "");
+  }
+
+ private:
+  enum class Phase { starting, observing, acting, done };
+
+  void create_topics() {
     trigger_ = create_publisher<std_msgs::msg::String>("trigger", gpipm::QoS::reliable(10));
     action_ = create_publisher<msg::SortingAction>("action", gpipm::QoS::reliable(10));
     report_ = create_publisher<msg::CycleReport>("report", gpipm::QoS::reliable(50));
@@ -91,46 +73,46 @@ class SortingCoordinator : public gpipm::Node {
                                                       [this](const msg::SceneState& s) { on_state(s); });
     result_sub_ = create_subscription<msg::ActionResult>("result", gpipm::QoS::reliable(10),
                                                          [this](const msg::ActionResult& r) { on_result(r); });
+    required_ = p_.required;
     if (required_.empty()) required_ = {state_sub_->topic_name(), result_sub_->topic_name()};
     for (auto& t : required_) t = resolve_name(t);
     status_ = create_publisher<std_msgs::msg::String>("~/status", gpipm::QoS::latched(1));
     round_pub_ = create_publisher<std_msgs::msg::String>("round", gpipm::QoS::reliable(10));
-    phase_started_ = Clock::now();
-    if (follow_) {
-      phase_ = Phase::observing;  // every state is a view to decide on; results only count refusals
-    } else {
-      timer_ = create_wall_timer(std::chrono::milliseconds(20), [this] { tick(); });
-    }
-    get_logger().info("policy %s, at most %d cycles%s", policy_->name().c_str(), max_cycles_,
-                      follow_ ? ", following the scene states (no triggers, no waiting)" : "");
   }
 
- private:
-  enum class Phase { starting, observing, acting, done };
+  std::unique_ptr<Policy> make_loop_policy() const {
+    auto policy = make_policy(p_.policy, p_.policy_options);
+    return p_.max_looks > 0 ? look_before_isolating(std::move(policy), p_.max_looks) : std::move(policy);
+  }
+
+  // --- the cycle's waits (drive) ---
+
+  Phase phase() const {
+    if (done_) return Phase::done;
+    switch (loop_->state()) {
+      case SortingLoop::State::observing: return Phase::observing;
+      case SortingLoop::State::acting: return Phase::acting;
+      case SortingLoop::State::finished: return Phase::done;
+      case SortingLoop::State::idle: break;
+    }
+    return Phase::starting;  // before the first cycle, or between rounds
+  }
+
+  int cycle() const { return p_.follow ? followed_ : loop_->cycle(); }
 
   void tick() {
-    if (phase_ == Phase::done || !inputs_present()) return;
+    if (phase() == Phase::done || !inputs_present()) return;
     const auto waited = Clock::now() - phase_started_;
-    switch (phase_) {
+    switch (phase()) {
       case Phase::starting:
-        if (waited >= start_delay_) observe();
+        if (waited >= start_delay_) handle(loop_->cycle() == 0 ? loop_->start() : loop_->begin_round());
         break;
       case Phase::observing:
-        // A best-effort camera may lose a 5 MB frame: ask again a few times before concluding the chain is down.
-        if (waited > retrigger_after_ && retries_ < max_retries_ && waited <= observation_timeout_) {
-          ++retries_;
-          get_logger().warn("cycle %d: no scene state %.1f s after the trigger (a lost view?): triggering again (%d of %d)",
-                            cycle_, retrigger_after_.count(), retries_, max_retries_);
-          send_trigger();
-          break;
-        }
-        if (Clock::now() - cycle_started_ > observation_timeout_)
-          finish("no scene state within " + seconds(observation_timeout_) + " s of cycle " + std::to_string(cycle_) +
-                 "'s trigger on " + trigger_->topic_name() + ": is the sensor, perception or scene model running?");
+        await_observation(waited);
         break;
       case Phase::acting:
-        if (waited > action_timeout_)
-          finish("no result for action " + std::to_string(action_id_) + " within " + seconds(action_timeout_) +
+        if (waited > p_.action_timeout)
+          finish("no result for action " + std::to_string(action_id_) + " within " + seconds(p_.action_timeout) +
                  " s on " + result_sub_->topic_name() + ": is the executor running?");
         break;
       case Phase::done:
@@ -138,11 +120,54 @@ class SortingCoordinator : public gpipm::Node {
     }
   }
 
+  void await_observation(Clock::duration waited) {
+    // A best-effort camera may lose a 5 MB frame: ask again a few times before concluding the chain is down.
+    if (waited > p_.retrigger_after && retries_ < p_.max_retries && waited <= p_.observation_timeout) {
+      ++retries_;
+      get_logger().warn("cycle %d: no scene state %.1f s after the trigger (a lost view?): triggering again (%d of %d)",
+                        cycle(), p_.retrigger_after.count(), retries_, p_.max_retries);
+      return send_trigger();
+    }
+    if (Clock::now() - cycle_started_ > p_.observation_timeout)
+      finish("no scene state within " + seconds(p_.observation_timeout) + " s of cycle " + std::to_string(cycle()) +
+             "'s trigger on " + trigger_->topic_name() + ": is the sensor, perception or scene model running?");
+  }
+
+  // --- pause and resume while a required publisher is missing ---
+
   // Checks the required publishers every 250 ms; pauses on a loss and resumes on the return.
   bool inputs_present() {
     const auto now_steady = Clock::now();
-    if (now_steady - last_presence_check_ < std::chrono::milliseconds(250)) return !paused_;
+    if (now_steady - last_presence_check_ < std::chrono::milliseconds(250)) return !pause_.paused();
     last_presence_check_ = now_steady;
+    const bool starting = phase() == Phase::starting;
+    switch (pause_.update(missing_publishers(), now_steady, starting)) {
+      case InputPause::Event::paused:
+        set_status(starting ? "waiting: no publisher of " + pause_.missing() + " yet"
+                            : "paused in cycle " + std::to_string(cycle()) + ": no publisher of " + pause_.missing() +
+                                  " (its process or host is gone)");
+        break;
+      case InputPause::Event::gave_up:
+        finish("no publisher of " + pause_.missing() + " for " + seconds(p_.max_pause) + " s" +
+               (starting ? ": is it running, under that name?" : ""));
+        break;
+      case InputPause::Event::back:
+        // A recorder on another host may not see them yet: DDS volatile samples written before its reader
+        // matches them never reach it, so the cycle waits before anything new is published.
+        if (p_.resume_grace.count() > 0)
+          get_logger().info("cycle %d: every required publisher is back; resuming in %.1f s, once the other hosts "
+                            "have found them too", cycle(), p_.resume_grace.count());
+        break;
+      case InputPause::Event::resumed:
+        resume(pause_.pause_length());
+        break;
+      case InputPause::Event::none:
+        break;
+    }
+    return !pause_.paused();
+  }
+
+  std::string missing_publishers() {
     if (!graph_) graph_ = std::make_unique<gpipm::GraphView>(context());
     std::set<std::string> published;
     for (const auto& e : graph_->endpoints())
@@ -150,46 +175,21 @@ class SortingCoordinator : public gpipm::Node {
     std::string missing;
     for (const auto& t : required_)
       if (published.count(t) == 0) missing += (missing.empty() ? "" : ", ") + t;
-    if (!missing.empty()) back_since_.reset();
-    if (!missing.empty() && (!paused_ || missing != missing_)) {
-      // Peers of one host are declared lost one by one, as each lease runs out: say so when the list changes.
-      if (!paused_) paused_since_ = now_steady;
-      paused_ = true;
-      missing_ = missing;
-      set_status(phase_ == Phase::starting ? "waiting: no publisher of " + missing + " yet"
-                                           : "paused in cycle " + std::to_string(cycle_) + ": no publisher of " +
-                                                 missing + " (its process or host is gone)");
-    } else if (!missing.empty() && paused_ && now_steady - paused_since_ > max_pause_) {
-      finish("no publisher of " + missing_ + " for " + seconds(max_pause_) + " s" +
-             (phase_ == Phase::starting ? ": is it running, under that name?" : ""));
-      return false;
-    } else if (missing.empty() && paused_ && phase_ != Phase::starting && !back_since_) {
-      // We see the publishers again, but a recorder on another host may not yet: DDS volatile samples written
-      // before its reader matches them never reach it, so the cycle waits before anything new is published.
-      back_since_ = now_steady;
-      if (resume_grace_.count() > 0)
-        get_logger().info("cycle %d: every required publisher is back; resuming in %.1f s, once the other hosts "
-                          "have found them too", cycle_, resume_grace_.count());
-    } else if (missing.empty() && paused_ && (phase_ == Phase::starting || now_steady - *back_since_ >= resume_grace_)) {
-      paused_ = false;
-      back_since_.reset();
-      const auto pause = now_steady - paused_since_;
-      // The pause does not count against the cycle's timeouts.
-      phase_started_ += std::chrono::duration_cast<Clock::duration>(pause);
-      cycle_started_ += std::chrono::duration_cast<Clock::duration>(pause);
-      if (phase_ == Phase::starting) {
-        set_status("running: every required publisher is there");
-      } else {
-        char after[32];
-        std::snprintf(after, sizeof after, "%.1f", std::chrono::duration<double>(pause).count());
-        set_status("resumed in cycle " + std::to_string(cycle_) + " after " + after +
-                   " s: every required publisher is back");
-        // What was in flight may have been lost with the peer: ask again.
-        if (phase_ == Phase::observing) send_trigger();
-        if (phase_ == Phase::acting) action_->publish(msg::SortingAction(report_msg_.action));
-      }
-    }
-    return !paused_;
+    return missing;
+  }
+
+  void resume(Clock::duration pause) {
+    // The pause does not count against the cycle's timeouts.
+    phase_started_ += pause;
+    cycle_started_ += pause;
+    if (phase() == Phase::starting) return set_status("running: every required publisher is there");
+    char after[32];
+    std::snprintf(after, sizeof after, "%.1f", Seconds(pause).count());
+    set_status("resumed in cycle " + std::to_string(cycle()) + " after " + after +
+               " s: every required publisher is back");
+    // What was in flight may have been lost with the peer: ask again.
+    if (phase() == Phase::observing) send_trigger();
+    if (phase() == Phase::acting) action_->publish(msg::SortingAction(report_msg_.action));
   }
 
   void set_status(const std::string& text) {
@@ -200,13 +200,20 @@ class SortingCoordinator : public gpipm::Node {
     status_->publish(std::move(m));
   }
 
-  static std::string seconds(std::chrono::duration<double> d) { return std::to_string(static_cast<int>(d.count())); }
+  static std::string seconds(Seconds d) { return std::to_string(static_cast<int>(d.count())); }
 
-  void observe() {
-    if (cycle_ - round_first_cycle_ >= max_cycles_)
-      return finish("cycle limit " + std::to_string(max_cycles_) + " reached");
-    ++cycle_;
-    phase_ = Phase::observing;
+  // --- what the loop asks for ---
+
+  void handle(const LoopStep& step) {
+    switch (step.kind) {
+      case LoopStep::Kind::observe: return begin_cycle();
+      case LoopStep::Kind::act: return send_action(step.decision);
+      case LoopStep::Kind::next_round: return announce_round(step.reason);
+      case LoopStep::Kind::finish: return finish(step.reason);
+    }
+  }
+
+  void begin_cycle() {
     retries_ = 0;
     cycle_started_ = Clock::now();
     send_trigger();
@@ -216,146 +223,91 @@ class SortingCoordinator : public gpipm::Node {
     phase_started_ = Clock::now();
     trigger_time_ = now();
     std_msgs::msg::String t;
-    t.data = "cycle " + std::to_string(cycle_);
+    t.data = "cycle " + std::to_string(cycle());
     trigger_->publish(std::move(t));
   }
 
-  // What the policy is offered of a scene state: the tracks on the table (not refused twice), what the report
-  // keeps of each, and every track by id.
-  struct TableView {
-    std::vector<TrackView> tracks;
-    std::vector<msg::ClassHypothesis> hypotheses;
-    std::map<uint32_t, const msg::ObjectTrack*> by_id;
-  };
+  // --- a scene state: the view the loop (drive) or the policy alone (follow) decides on ---
 
   void on_state(const msg::SceneState& s) {
-    if (phase_ != Phase::observing) return;
-    const gpipm::Time stamp = gpipm::Time::from_sec_nanosec(s.header.stamp.sec, s.header.stamp.nanosec);
-    if (follow_) {
-      ++cycle_;
+    if (done_) return;
+    if (!p_.follow && phase() != Phase::observing) return;
+    if (p_.follow) {
+      ++followed_;
       phase_started_ = Clock::now();  // no trigger to time from: the observation stage is this state's handling
-    } else if (stamp < trigger_time_) {
+    } else if (gpipm::Time::from_sec_nanosec(s.header.stamp.sec, s.header.stamp.nanosec) < trigger_time_) {
       return;  // a view from before this cycle's trigger
     }
-    const auto observed = Clock::now();
+    observed_ = Clock::now();
     TableView view = table_view(s);
     if (!open_set_checked_ && !class_names_.empty()) adopt_open_set();
-    for (uint32_t id : s.unexpected_changes)
-      get_logger().warn("cycle %d: track %u changed without an action", cycle_, id);
-    const Decision d = policy_->choose(view.tracks, static_cast<int>(class_names_.size()));
-    start_report(s, view, observed);
-    if (d.kind == Decision::Kind::none) return on_empty_view();
-    empty_views_ = 0;
-    send_action(make_action(s, d, *view.by_id.at(d.track_id)), d, view.tracks.size(), observed);
+    for (uint32_t id : s.unexpected_changes) get_logger().warn("cycle %d: track %u changed without an action", cycle(), id);
+    start_report(s, view);
+    if (!p_.follow) return handle(loop_->on_view(std::move(view.tracks), classes()));
+    last_decision_ = loop_->decide(std::move(view.tracks), classes());
+    if (last_decision_.kind != Decision::Kind::none) send_action(last_decision_);
   }
 
+  int classes() const { return static_cast<int>(class_names_.size()); }
+
   TableView table_view(const msg::SceneState& s) {
-    TableView view;
-    for (const auto& t : s.tracks) {
-      view.by_id[t.track_id] = &t;
-      const bool on_table = t.status == msg::ObjectTrack::STATUS_PRESENT ||
-                            t.status == msg::ObjectTrack::STATUS_INVESTIGATING ||
-                            t.status == msg::ObjectTrack::STATUS_MOVED;
-      if (!on_table || t.belief.empty() || refusals_[t.track_id] >= 2) continue;
-      TrackView v;
-      v.track_id = t.track_id;
-      v.position = {t.position.x, t.position.y, t.position.z};
-      v.belief = Eigen::Map<const Eigen::VectorXd>(t.belief.data(), static_cast<Eigen::Index>(t.belief.size()));
-      v.investigations = investigations_[t.track_id];
-      if (class_names_.empty()) class_names_ = t.class_names;
-      msg::ClassHypothesis h;  // the report keeps what the policy saw of each object
-      h.object_id = t.track_id;
-      h.class_names = t.class_names;
-      h.probabilities = t.belief;
-      h.confidence = v.confidence();
-      if (v.label() >= 0 && static_cast<std::size_t>(v.label()) < t.class_names.size())
-        h.label = t.class_names[static_cast<std::size_t>(v.label())];
-      view.hypotheses.push_back(std::move(h));
-      view.tracks.push_back(std::move(v));
-    }
+    TableView view = gpipm::sorting::table_view(s, [this](uint32_t id) { return loop_->refused(id); });
+    view_header_ = s.header;
+    positions_ = std::move(view.positions);
+    if (class_names_.empty()) class_names_ = std::move(view.class_names);
     return view;
   }
 
-  void start_report(const msg::SceneState& s, TableView& view, Clock::time_point observed) {
+  void start_report(const msg::SceneState& s, TableView& view) {
     report_msg_ = msg::CycleReport{};
     report_msg_.header = s.header;
-    report_msg_.cycle = static_cast<uint32_t>(cycle_);
+    report_msg_.cycle = static_cast<uint32_t>(cycle());
     report_msg_.object_count = static_cast<uint32_t>(view.tracks.size());
-    report_msg_.policy = policy_->name();
+    report_msg_.policy = loop_->policy().name();
     report_msg_.hypotheses = std::move(view.hypotheses);
-    msg::StageTiming wait;
-    wait.stage = "observation";
-    wait.milliseconds = std::chrono::duration<double, std::milli>(observed - phase_started_).count();
-    report_msg_.timings = {wait};
+    report_msg_.timings = {timing("observation", observed_ - phase_started_)};
   }
 
-  // Nothing to act on: look once more before concluding that the table (or this round) is done.
-  void on_empty_view() {
-    if (follow_) return;
-    if (++empty_views_ >= 2) {
-      if (round_ < rounds_) return next_round();
-      return finish("the table is empty after " + std::to_string(cycle_) + " cycles" +
-                    (rounds_ > 1 ? " (" + std::to_string(rounds_) + " rounds)" : ""));
-    }
-    observe();
-  }
+  // --- the action and its result ---
 
-  msg::SortingAction make_action(const msg::SceneState& s, const Decision& d, const msg::ObjectTrack& track) {
+  msg::SortingAction make_action(const Decision& d) {
     msg::SortingAction a;
-    a.header = s.header;
+    a.header = view_header_;
     a.action_id = ++action_id_;
-    a.cycle = static_cast<uint32_t>(cycle_);
-    a.kind = d.kind == Decision::Kind::sort ? msg::SortingAction::SORT : msg::SortingAction::ISOLATE;
+    a.cycle = static_cast<uint32_t>(cycle());
+    a.kind = action_kind(d.kind);
     a.track_id = d.track_id;
     if (d.kind == Decision::Kind::sort) a.bin = class_names_.at(static_cast<std::size_t>(d.bin));
-    a.target.x = track.position.x;
-    a.target.y = track.position.y;
-    a.target.z = track.position.z;
+    a.target = positions_.at(d.track_id);  // sort, isolate: the object there; look: the camera looks at it
     return a;
   }
 
-  void send_action(msg::SortingAction a, const Decision& d, std::size_t objects, Clock::time_point observed) {
-    if (d.kind == Decision::Kind::isolate) ++investigations_[d.track_id];
-    get_logger().info("cycle %d: %zu objects; %s track %u%s (%s)", cycle_, objects,
-                      d.kind == Decision::Kind::sort ? "sort" : "isolate", d.track_id,
-                      d.kind == Decision::Kind::sort ? (" into " + a.bin).c_str() : "", d.reason.c_str());
-    msg::StageTiming decide;
-    decide.stage = "decide";
-    decide.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - observed).count();
-    report_msg_.timings.push_back(decide);
+  void send_action(const Decision& d) {
+    msg::SortingAction a = make_action(d);
+    get_logger().info("cycle %d: %u objects; %s track %u%s (%s)", cycle(), report_msg_.object_count, action_verb(d.kind),
+                      d.track_id, d.kind == Decision::Kind::sort ? (" into " + a.bin).c_str() : "", d.reason.c_str());
+    report_msg_.timings.push_back(timing("decide", Clock::now() - observed_));
     report_msg_.action = a;
-    if (follow_) {
-      action_->publish(std::move(a));
-      report_->publish(report_msg_);
-      return;
-    }
-    phase_ = Phase::acting;
     phase_started_ = Clock::now();
     action_->publish(std::move(a));
+    if (p_.follow) report_->publish(report_msg_);
   }
 
   void on_result(const msg::ActionResult& r) {
-    if (follow_) {
-      // The recorded session's results: a refused track is offered less, exactly as it was live.
-      if (!r.success && gpipm::sorting::parse_correction(r.message).empty()) ++refusals_[r.track_id];
-      return;
+    // Refused without the operator naming the object: a phantom of the segmentation, offered less.
+    const ActionOutcome outcome{r.success, !r.success && !parse_correction(r.message).empty()};
+    if (p_.follow) {
+      // The recorded session's results, counted as they were live: on the track this replay decided on too.
+      const bool ours = last_decision_.kind != Decision::Kind::none && last_decision_.track_id == r.track_id;
+      return loop_->record(r.track_id, ours ? last_decision_.kind : Decision::Kind::none, outcome);
     }
-    if (phase_ != Phase::acting || r.action_id != action_id_) return;
+    if (phase() != Phase::acting || r.action_id != action_id_) return;
     report_msg_.result = r;
-    msg::StageTiming act;
-    act.stage = "act";
-    act.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - phase_started_).count();
-    report_msg_.timings.push_back(act);
-    if (!r.success) {
-      // Twice refused: a phantom of the segmentation, not offered again; unless the operator said what it is.
-      if (gpipm::sorting::parse_correction(r.message).empty()) ++refusals_[r.track_id];
-      get_logger().warn("cycle %d: action refused: %s", cycle_, r.message.c_str());
-    } else {
-      get_logger().info("cycle %d: %s", cycle_, r.message.c_str());
-      if (report_msg_.action.kind == msg::SortingAction::SORT) ++sorted_;
-    }
+    report_msg_.timings.push_back(timing("act", Clock::now() - phase_started_));
+    if (r.success) get_logger().info("cycle %d: %s", cycle(), r.message.c_str());
+    else get_logger().warn("cycle %d: action refused: %s", cycle(), r.message.c_str());
     report_->publish(report_msg_);
-    observe();
+    handle(loop_->on_result(outcome));
   }
 
   // The classes are known from the first scene state: an "unknown" among them is the open set's set-aside bin.
@@ -363,67 +315,53 @@ class SortingCoordinator : public gpipm::Node {
     open_set_checked_ = true;
     const auto it = std::find(class_names_.begin(), class_names_.end(), gpipm::learning::kUnknownClass);
     if (it == class_names_.end()) return;
-    policy_options_.unknown_bin = static_cast<int>(it - class_names_.begin());
-    policy_ = make_policy(policy_name_, policy_options_);
+    p_.policy_options.unknown_bin = static_cast<int>(it - class_names_.begin());
+    loop_->replace_policy(make_loop_policy());
     get_logger().info("open set: objects most likely '%s' are set aside into that bin", gpipm::learning::kUnknownClass);
   }
 
-  // A new table: what was learnt about this one's tracks does not carry over (the scene model's ids start again).
-  void next_round() {
-    ++round_;
-    round_first_cycle_ = cycle_;
-    empty_views_ = 0;
-    investigations_.clear();
-    refusals_.clear();
+  // A new table (the simulator lays it, the scene model starts empty); its first view after round_delay.
+  void announce_round(const std::string& why) {
     std_msgs::msg::String m;
-    m.data = "round " + std::to_string(round_);
+    m.data = "round " + std::to_string(loop_->round() + 1);
     round_pub_->publish(std::move(m));
-    get_logger().info("round %d of %d: a new table after %d cycles, %d objects sorted so far", round_, rounds_,
-                      cycle_, sorted_);
-    phase_ = Phase::starting;
-    start_delay_ = round_delay_;
+    get_logger().info("round %d of %d: a new table after %d cycles (%s), %d objects sorted so far", loop_->round() + 1,
+                      p_.loop.rounds, cycle(), why.c_str(), loop_->sorted());
+    start_delay_ = p_.round_delay;
     phase_started_ = Clock::now();
   }
 
   void finish(const std::string& reason) {
-    if (phase_ == Phase::done) return;
-    phase_ = Phase::done;
-    get_logger().info("sorting finished: %s; %d cycles, %d objects sorted", reason.c_str(), cycle_, sorted_);
-    if (exit_when_done_) context()->shutdown("sorting finished: " + reason);
+    if (done_) return;
+    done_ = true;
+    const std::string rounds = p_.loop.rounds > 1 ? " in " + std::to_string(loop_->round()) + " rounds" : "";
+    get_logger().info("sorting finished: %s; %d cycles%s, %d objects sorted", reason.c_str(), cycle(), rounds.c_str(),
+                      loop_->sorted());
+    if (p_.exit_when_done) context()->shutdown("sorting finished: " + reason);
   }
 
-  std::unique_ptr<Policy> policy_;
-  std::string policy_name_;
-  PolicyOptions policy_options_;
-  bool open_set_checked_ = false;
-  int max_cycles_ = 40, rounds_ = 1, round_ = 1, round_first_cycle_ = 0;
-  std::chrono::duration<double> observation_timeout_{20}, action_timeout_{20}, start_delay_{2}, retrigger_after_{4},
-      max_pause_{120}, round_delay_{0.5}, resume_grace_{1.5};
-  int max_retries_ = 3, retries_ = 0;
-  Clock::time_point cycle_started_;
-  bool exit_when_done_ = false, follow_ = false;
-  Phase phase_ = Phase::starting;
-  Clock::time_point phase_started_;
+  CoordinatorParameters p_;
+  std::unique_ptr<SortingLoop> loop_;
+  InputPause pause_;
+  bool open_set_checked_ = false, done_ = false;
+  Seconds start_delay_ = p_.start_delay;  // then round_delay before each new round's first view
+  int retries_ = 0, followed_ = 0;
+  Clock::time_point cycle_started_, phase_started_, observed_, last_presence_check_;
   gpipm::Time trigger_time_;
-  int cycle_ = 0, empty_views_ = 0, sorted_ = 0;
   uint64_t action_id_ = 0;
   std::vector<std::string> class_names_;
-  std::map<uint32_t, int> investigations_, refusals_;
+  std_msgs::msg::Header view_header_;                        // of the scene state the last decision was made on
+  std::map<uint32_t, geometry_msgs::msg::Point> positions_;  // its tracks' positions
+  Decision last_decision_;                                   // follow: what this replay decided last
   msg::CycleReport report_msg_;
-  std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> trigger_;
+  std::vector<std::string> required_;
+  std::unique_ptr<gpipm::GraphView> graph_;
+  std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> trigger_, status_, round_pub_;
   std::shared_ptr<gpipm::Publisher<msg::SortingAction>> action_;
   std::shared_ptr<gpipm::Publisher<msg::CycleReport>> report_;
   std::shared_ptr<gpipm::Subscription<msg::SceneState>> state_sub_;
   std::shared_ptr<gpipm::Subscription<msg::ActionResult>> result_sub_;
-  std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> status_;
-  std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> round_pub_;
   std::shared_ptr<gpipm::Timer> timer_;
-  std::vector<std::string> required_;
-  std::unique_ptr<gpipm::GraphView> graph_;
-  bool paused_ = false;
-  std::string missing_;  // the required publishers missing when last reported
-  Clock::time_point paused_since_, last_presence_check_;
-  std::optional<Clock::time_point> back_since_;  // when the missing publishers were all seen again
 };
 
 }  // namespace gpipm::sorting
