@@ -18,6 +18,10 @@ parameters:
     type: string
     default: camera
     description: "frame of the cloud and images"
+  look_frame_id:
+    type: string
+    default: camera_look
+    description: "frame of the cloud and images taken from a pose on camera_pose (on /tf at their stamp)"
   noise:
     type: bool
     default: true

@@ -2,7 +2,9 @@
 // `world` (the YAML the SimOperator publishes, latched) and publishes `points` (organized xyz+rgba cloud, camera
 // frame), `image` (rgb8), `depth` (32FC1), `camera_info`, `ground_truth` (32SC1 object ids, for evaluation) and
 // the camera's pose on /tf_static. It renders on each message on `trigger` (what the sorting coordinator sends
-// when it wants an observation) and, when `rate` > 0, periodically.
+// when it wants an observation) and, when `rate` > 0, periodically. The camera is on the arm: a pose on
+// `camera_pose` (world_T_camera, from the SimOperator's LOOK_AGAIN) is where the next frame is taken from; that
+// frame is in `look_frame_id`, whose pose goes out on /tf at the frame's stamp; the frame after it is from home.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
 #include <gpipm/transforms.hpp>
@@ -30,6 +32,10 @@ class RgbdSensor : public gpipm::Node {
     const int64_t seed = declare_parameter<int64_t>("seed", 1, "seed of the noise");
     frame_id_ = declare_parameter<std::string>("frame_id", "camera", "frame of the cloud and images");
     world_frame_ = declare_parameter<std::string>("world_frame", "world", "frame of the world (table) coordinates");
+    look_frame_id_ = declare_parameter<std::string>("look_frame_id", "camera_look",
+                                                    "frame of the cloud and images taken from a pose on camera_pose (on /tf at their stamp)");
+    if (look_frame_id_.empty() || look_frame_id_ == frame_id_)
+      throw std::invalid_argument("parameter look_frame_id must be a frame other than frame_id ('" + frame_id_ + "')");
     if (rate < 0 || rate > 60) throw std::invalid_argument("parameter rate must be in [0, 60] Hz");
     sim::DepthNoiseOptions noise_options;
     noise_options.enabled = noise;
@@ -42,6 +48,9 @@ class RgbdSensor : public gpipm::Node {
     ids_ = create_publisher<sensor_msgs::msg::Image>("ground_truth", gpipm::QoS::reliable(2), frames);
     info_ = create_publisher<sensor_msgs::msg::CameraInfo>("camera_info", gpipm::QoS::latched());
     tf_ = std::make_unique<gpipm::StaticTransformBroadcaster>(*this);
+    moving_tf_ = std::make_unique<gpipm::TransformBroadcaster>(*this);
+    pose_sub_ = create_subscription<geometry_msgs::msg::TransformStamped>(
+        "camera_pose", gpipm::QoS::reliable(10), [this](const geometry_msgs::msg::TransformStamped& m) { on_pose(m); });
     world_sub_ = create_subscription<std_msgs::msg::String>("world", gpipm::QoS::latched(), [this](const std_msgs::msg::String& m) {
       on_world(m.data);
     });
@@ -58,13 +67,34 @@ class RgbdSensor : public gpipm::Node {
       for (auto& object : world.objects) sim::prepare(object);
       const bool first = !world_;
       if (first || world.table.height != world_->table.height || world.table.size != world_->table.size) {
-        camera_->set_pose(sim::default_camera_pose(world.table, distance_, elevation_, azimuth_));
+        home_ = sim::default_camera_pose(world.table, distance_, elevation_, azimuth_);
+        camera_->set_pose(home_);
         announce_camera();
       }
       world_ = std::move(world);
     } catch (const std::exception& e) {
       get_logger().error("ignoring a world I cannot use: %s", e.what());
     }
+  }
+
+  void on_pose(const geometry_msgs::msg::TransformStamped& m) {
+    try {
+      next_pose_ = gpipm::from_msg(m).transform;
+    } catch (const std::exception& e) {
+      get_logger().error("ignoring a camera pose on %s: %s", pose_sub_->topic_name().c_str(), e.what());
+    }
+  }
+
+  // The frame from a pose the arm moved the camera to: its pose on /tf at the frame's stamp, for the scene model.
+  void announce_look(const std_msgs::msg::Header& h) {
+    gpipm::StampedTransform t;
+    t.parent = world_frame_;
+    t.child = look_frame_id_;
+    t.stamp = gpipm::Time::from_sec_nanosec(h.stamp.sec, h.stamp.nanosec);
+    t.transform = *next_pose_;
+    moving_tf_->send(t);
+    get_logger().info("frame from the arm's look-again pose (%.2f, %.2f, %.2f) m in %s", t.transform.translation().x(),
+                      t.transform.translation().y(), t.transform.translation().z(), look_frame_id_.c_str());
   }
 
   void announce_camera() {
@@ -84,12 +114,16 @@ class RgbdSensor : public gpipm::Node {
       get_logger().warn("no world received on %s yet: nothing to render", world_sub_->topic_name().c_str());
       return;
     }
-    camera_->render(*world_, frame_);
     std_msgs::msg::Header h;
-    h.frame_id = frame_id_;
+    h.frame_id = next_pose_ ? look_frame_id_ : frame_id_;
     const auto [sec, nsec] = now().to_sec_nanosec();
     h.stamp.sec = sec;
     h.stamp.nanosec = nsec;
+    if (next_pose_) announce_look(h);  // before the frame, so that its transform is there when the frame is fused
+    camera_->set_pose(next_pose_ ? *next_pose_ : home_);
+    next_pose_.reset();
+    camera_->render(*world_, frame_);
+    camera_->set_pose(home_);
     // The frame and its messages are the same buffers every time (loan()): megabytes not allocated again.
     publish_filled(*image_, [&](sensor_msgs::msg::Image& m) { sim::messages::to_colour_image(frame_, h, m); });
     publish_filled(*depth_, [&](sensor_msgs::msg::Image& m) { sim::messages::to_depth_image(frame_, h, m); });
@@ -105,7 +139,9 @@ class RgbdSensor : public gpipm::Node {
   }
 
   double distance_ = 0.9, elevation_ = 50, azimuth_ = 0;
-  std::string frame_id_, world_frame_;
+  std::string frame_id_, world_frame_, look_frame_id_;
+  Eigen::Isometry3d home_ = Eigen::Isometry3d::Identity();
+  std::optional<Eigen::Isometry3d> next_pose_;  // where the arm put the camera for the next frame
   std::optional<sim::RgbdCamera> camera_;
   std::optional<sim::World> world_;
   sim::RgbdFrame frame_;
@@ -113,6 +149,8 @@ class RgbdSensor : public gpipm::Node {
   std::shared_ptr<gpipm::Publisher<sensor_msgs::msg::Image>> image_, depth_, ids_;
   std::shared_ptr<gpipm::Publisher<sensor_msgs::msg::CameraInfo>> info_;
   std::unique_ptr<gpipm::StaticTransformBroadcaster> tf_;
+  std::unique_ptr<gpipm::TransformBroadcaster> moving_tf_;
+  std::shared_ptr<gpipm::Subscription<geometry_msgs::msg::TransformStamped>> pose_sub_;
   std::shared_ptr<gpipm::Subscription<std_msgs::msg::String>> world_sub_, trigger_sub_;
   std::shared_ptr<gpipm::Timer> timer_;
 };

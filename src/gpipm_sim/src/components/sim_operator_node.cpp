@@ -1,25 +1,32 @@
 // gpipm_sim::SimOperator: owns the simulated world and changes it as an arm (or a person) would. It publishes the
 // world as YAML on `world` (latched: every RgbdSensor renders the latest), executes each SortingAction received on
 // `action` on the object nearest to the action's target point (SORT: into the named bin; ISOLATE: to a free spot;
-// LOOK_AGAIN / NONE: nothing) and answers on `result`, with the reason when it refuses. A message on `disturb`
-// ("move <id>" or "remove <id>") changes the world without being asked, to test how the rest notices. A message
-// "round N" on `new_world` replaces the table: a world generated from seed + N - 1 (or the world file again).
+// NONE: nothing) and answers on `result`, with the reason when it refuses. LOOK_AGAIN touches nothing: the arm
+// carries the camera, and points it at the target from another side (look_again_pose from the camera's home) for
+// the next view; that pose goes out on `camera_pose` (world_T_camera) for the RgbdSensor to render it from.
+// A message on `disturb` ("move <id>" or "remove <id>") changes the world without being asked, to test how the
+// rest notices. A message "round N" on `new_world` replaces the table: a world generated from seed + N - 1 (or the
+// world file again).
 // Generated and isolated objects go only where the camera (camera_distance, camera_elevation and camera_azimuth,
 // which must be the RgbdSensor's) sees them whole; keep_in_view: false places them anywhere on the table.
 // world_preset (benign, cluttered, ycb, cluttered_ycb) generates the evaluation's worlds instead. A seed whose
 // objects cannot be placed is drawn again (another seed, then fewer objects) with a warning: no round is lost.
 #include <gpipm/component.hpp>
 #include <gpipm/node.hpp>
+#include <gpipm/transforms.hpp>
 #include <gpipm_interfaces/msg/action_result.hpp>
 #include <gpipm_interfaces/msg/sorting_action.hpp>
 #include <std_msgs/msg/string.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <limits>
 #include <sstream>
 
+#include "gpipm_sim/camera.hpp"
 #include "gpipm_sim/sim_operator.hpp"
+#include "gpipm_sim/viewpoints.hpp"
 #include "gpipm_sim/world_draw.hpp"
 #include "gpipm_sim/world_generator.hpp"
 #include "gpipm_sim/world_presets.hpp"
@@ -50,6 +57,7 @@ class SimOperatorNode : public gpipm::Node {
     const auto preset = declare_parameter<std::string>(
         "world_preset", "", "evaluation worlds: benign, cluttered, ycb or cluttered_ycb; empty: as before presets");
     if (objects < 1 || objects > 30) throw std::invalid_argument("parameter objects must be in [1, 30]");
+    home_ = {distance, elevation, azimuth};
     world_file_ = file;
     seed_ = static_cast<uint64_t>(seed);
     objects_ = static_cast<int>(objects);
@@ -62,6 +70,7 @@ class SimOperatorNode : public gpipm::Node {
     operator_.emplace(static_cast<uint64_t>(seed), arm);
     world_pub_ = create_publisher<std_msgs::msg::String>("world", gpipm::QoS::latched());
     result_pub_ = create_publisher<msg::ActionResult>("result", gpipm::QoS::reliable(10));
+    camera_pose_pub_ = create_publisher<geometry_msgs::msg::TransformStamped>("camera_pose", gpipm::QoS::reliable(10));
     action_sub_ = create_subscription<msg::SortingAction>("action", gpipm::QoS::reliable(10),
                                                           [this](const msg::SortingAction& a) { on_action(a); });
     disturb_sub_ = create_subscription<std_msgs::msg::String>("disturb", gpipm::QoS::reliable(10),
@@ -107,6 +116,7 @@ class SimOperatorNode : public gpipm::Node {
       get_logger().error("new_world '%s': %s", command.c_str(), e.what());
       return;
     }
+    looks_.clear();  // the new table's tracks are new
     get_logger().info("round %lld: world '%s' with %zu objects", round, world_.name.c_str(), world_.objects.size());
     publish_world();
   }
@@ -129,7 +139,8 @@ class SimOperatorNode : public gpipm::Node {
     r.action_id = a.action_id;
     r.track_id = a.track_id;
     using K = msg::SortingAction;
-    if (a.kind == K::LOOK_AGAIN || a.kind == K::NONE) {
+    if (a.kind == K::LOOK_AGAIN) return answer(a, look_again(a, r));
+    if (a.kind == K::NONE) {
       r.success = true;
       r.message = "nothing to do";
       result_pub_->publish(std::move(r));
@@ -157,6 +168,29 @@ class SimOperatorNode : public gpipm::Node {
                                   : result.reason;
       if (result.accepted) publish_world();
     }
+    answer(a, std::move(r));
+  }
+
+  // The camera looks at the target from the k-th side (k: looks at this track so far), once; the world stays.
+  msg::ActionResult look_again(const msg::SortingAction& a, msg::ActionResult r) {
+    const Eigen::Isometry3d home = sim::default_camera_pose(world_.table, home_.distance, home_.elevation, home_.azimuth);
+    const Eigen::Vector3d target(a.target.x, a.target.y, a.target.z);
+    gpipm::StampedTransform pose;
+    pose.parent = "world";
+    pose.child = "camera";
+    pose.stamp = now();
+    pose.transform = sim::look_again_pose(home, target, looks_[a.track_id]++);
+    camera_pose_pub_->publish(gpipm::to_msg(pose));  // before the result: the next trigger comes after it
+    const Eigen::Vector3d eye = pose.transform.translation();
+    char text[160];
+    std::snprintf(text, sizeof text, "looked again at track %u from (%.2f, %.2f, %.2f) m; nothing touched", a.track_id,
+                  eye.x(), eye.y(), eye.z());
+    r.success = true;
+    r.message = text;
+    return r;
+  }
+
+  void answer(const msg::SortingAction& a, msg::ActionResult r) {
     get_logger().info("action %llu: %s", static_cast<unsigned long long>(a.action_id), r.message.c_str());
     results_[a.action_id] = r;
     // Only an action in flight is ever repeated: the last answers are enough, and a long session stays bounded.
@@ -189,6 +223,9 @@ class SimOperatorNode : public gpipm::Node {
   sim::World world_;
   std::optional<sim::SimOperator> operator_;
   double pick_radius_ = 0.08;
+  struct { double distance, elevation, azimuth; } home_{0.9, 50.0, 0.0};  // the camera's home, as the sensor's
+  std::map<uint32_t, int> looks_;  // looks again per track of this table
+  std::shared_ptr<gpipm::Publisher<geometry_msgs::msg::TransformStamped>> camera_pose_pub_;
   std::shared_ptr<gpipm::Publisher<std_msgs::msg::String>> world_pub_;
   std::shared_ptr<gpipm::Publisher<msg::ActionResult>> result_pub_;
   std::map<uint64_t, msg::ActionResult> results_;  // every answer given, by action id
