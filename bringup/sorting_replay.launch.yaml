@@ -2,7 +2,9 @@
 # only follows (decides on every scene state, triggers and executes nothing), and records what it decided. Play the
 # session's views and actions into it, then compare the decisions:
 #   gpipm launch bringup/sorting_replay.launch.yaml model:=M codebook:=C record:=replay.mcap &
-#   gpipm bag play session.mcap --topic /sensor/points --topic /tf_static --topic /sim/action --topic /sim/result
+#   gpipm bag play session.mcap --topic /sensor/points --topic /tf_static --topic /tf --topic /sim/action \
+#     --topic /sim/result
+# (/tf: where the arm's camera was for a look-again view.)
 #   gpipm sort compare session.mcap replay.mcap
 # The model, codebook and parameters must be those of the session (its recording holds the launch and parameter
 # files as attachments: gpipm bag info lists them).
@@ -11,6 +13,7 @@ launch:
   - arg: {name: codebook, description: "the session's codebook"}
   - arg: {name: policy, default: "gp_ipm", description: "the session's policy"}
   - arg: {name: threshold, default: "0.8", description: "the session's confidence threshold"}
+  - arg: {name: looks, default: "0", description: "the session's looks before isolating (its max_looks)"}
   - arg: {name: record, default: "replay.mcap", description: "MCAP file of the replay's decisions"}
   - node_container:
       pkg: gpipm_container
@@ -63,6 +66,7 @@ launch:
             - {name: mode, value: follow}
             - {name: policy, value: "$(var policy)"}
             - {name: confidence_threshold, value: "$(var threshold)"}
+            - {name: max_looks, value: "$(var looks)"}
           remap:
             - {from: action, to: /replay/action}
             - {from: result, to: /sim/result}

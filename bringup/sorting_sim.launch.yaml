@@ -11,6 +11,7 @@ launch:
   - arg: {name: world, default: "", description: "world YAML; empty: generate one from the seed"}
   - arg: {name: policy, default: "gp_ipm", description: "gp_ipm, greedy, random; svm with an SVM model (gpipm learn train --classifier svm)"}
   - arg: {name: threshold, default: "0.8", description: "confidence needed to sort (gp_ipm)"}
+  - arg: {name: looks, default: "0", description: "look at an object the policy would isolate from another side first, this often (the arm's camera moves)"}
   - arg: {name: unknown_threshold, default: "0.0", description: "open set: novelty above which an object is unknown and set aside; 0: off"}
   - arg: {name: unknown_calibration, default: "", description: "open set: the model's training CSV, to calibrate that threshold from (groups held out)"}
   - arg: {name: record, default: "sorting_session.mcap", description: "MCAP file of the session"}
@@ -64,6 +65,8 @@ launch:
             - {name: rate, value: 0.0}
           remap:
             - {from: world, to: /sim/world}
+            # Where the arm put the camera for the next frame (LOOK_AGAIN).
+            - {from: camera_pose, to: /sim/camera_pose}
   - node_container:
       pkg: gpipm_container
       exec: component_container_mt
@@ -134,6 +137,7 @@ launch:
             - {name: action_timeout, value: "$(var action_timeout)"}
             - {name: max_pause, value: "$(var max_pause)"}
             - {name: rounds, value: "$(var rounds)"}
+            - {name: max_looks, value: "$(var looks)"}
             # The cycle pauses while any of these has no publisher (a process or host gone), and resumes after.
             - name: required_publishers
               value: [/sensor/points, /perception/objects, /perception/descriptors, /perception/hypotheses,

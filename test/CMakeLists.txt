@@ -90,6 +90,8 @@ if(BUILD_TESTING)
   target_compile_definitions(test_ros2_interop PRIVATE GPIPM_INTEROP_DIR="${gpipm_bag_DIR}/../interop")
   # The sorting demo end to end, and the scene model's unexpected changes.
   gpipm_system_test(test_sorting_system LIBS gpipm_bag::gpipm_bag TIMEOUT 900)
+  # The demo looking again from another side (LOOK_AGAIN: the arm's camera moves, the scene model fuses the view).
+  gpipm_system_test(test_look_again_system LIBS gpipm_bag::gpipm_bag TIMEOUT 600)
   # The demo with DDS Security: every process its own enclave; strangers see nothing.
   gpipm_system_test(test_security_system LIBS gpipm_bag::gpipm_bag TIMEOUT 600)
   # Two minutes of the soak run (bench/soak): no thread, descriptor or sample leaks, memory bounded.

@@ -1,8 +1,9 @@
 // gpipm_sorting::SceneModel: the OctoMap scene model as a component. For every view it pairs the cloud
 // (`points`), its segmentation (`objects`) and their classification (`hypotheses`) by the cloud's stamp, moves
-// the cloud into the world frame (transform from /tf_static), integrates it, and publishes `state`: every track
-// with its status and fused class belief, and the unexpected changes of this view. Sorting actions seen on
-// `action` are announced to the model (expected removal or move); a refused one (on `result`) is withdrawn.
+// the cloud into the world frame (the transform at the cloud's stamp: /tf_static, or /tf for a camera the arm
+// moved), integrates it, and publishes `state`: every track with its status and fused class belief, and the
+// unexpected changes of this view. Sorting actions seen on `action` are announced to the model (expected removal
+// or move); a refused one (on `result`) is withdrawn.
 // The octree is written to `save_map` (.bt) when the component is unloaded, if a path is given. With
 // `semantic_dir`, each view's cloud is also written there coloured by the fused category of its objects
 // (gpipm_viz palette) as cycle_NNN.pcd and cycle_NNN.png, labels and confidences drawn. A message on `reset` (a new
@@ -142,7 +143,10 @@ class SceneModelNode : public gpipm::Node {
 
   void integrate(const sensor_msgs::msg::PointCloud2& cloud_msg, const msg::SegmentedObjects& seg, const msg::ClassHypotheses& h) {
     const auto cloud = gpipm::perception::to_pcl(cloud_msg);
-    const gpipm::StampedTransform t = buffer_.lookup(world_frame_, cloud_msg.header.frame_id, gpipm::Time{});
+    // At the cloud's stamp: a camera on the arm (a look-again view) is somewhere else for each frame.
+    const gpipm::StampedTransform t = buffer_.lookup(
+        world_frame_, cloud_msg.header.frame_id,
+        gpipm::Time::from_sec_nanosec(cloud_msg.header.stamp.sec, cloud_msg.header.stamp.nanosec));
     std::map<uint32_t, const msg::ClassHypothesis*> by_object;
     for (const auto& x : h.hypotheses) by_object[x.object_id] = &x;
     std::vector<gpipm::sorting::ObjectEvidence> evidence;
