@@ -52,7 +52,8 @@ if(BUILD_TESTING)
   # The process helpers and the sorting test data, compiled once for all the system tests (each test compiled
   # them again before).
   find_package(gpipm_bag REQUIRED)
-  add_library(gpipm_system_test_support STATIC src/process_helpers.cpp src/sorting_test_data.cpp)
+  add_library(gpipm_system_test_support STATIC src/process_helpers.cpp src/sorting_test_data.cpp
+    src/session_replay.cpp)
   target_link_libraries(gpipm_system_test_support PUBLIC gpipm_container::gpipm_container gpipm_bag::gpipm_bag
     GTest::gtest)
   target_compile_definitions(gpipm_system_test_support PUBLIC

@@ -1,7 +1,8 @@
 // The demo with a policy that looks before it pushes (looks:=1): the coordinator sends LOOK_AGAIN for an uncertain
 // object, the simulated arm answers it without touching the table and tells the sensor where it put the camera,
 // the sensor's next frame is taken from there (its pose on /tf at the frame's stamp), the scene model fuses that
-// view, the frames of the other cycles are from home, and the session still sorts the table empty.
+// view, the frames of the other cycles are from home, and the session still sorts the table empty; replayed, each
+// of its decisions is taken again.
 #include <gtest/gtest.h>
 
 #include <gpipm_interfaces/msg/action_result.hpp>
@@ -11,6 +12,7 @@
 #include <tf2_msgs/msg/tf_message.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -19,6 +21,7 @@
 #include "gpipm_bag/mcap_reader.hpp"
 #include "gpipm_bag/recorded_message.hpp"
 #include "process_helpers.hpp"
+#include "session_replay.hpp"
 #include "sorting_test_data.hpp"
 
 using namespace gpipm;
@@ -119,4 +122,11 @@ TEST_F(LookAgainSystem, DemoLooksAtAnUncertainObjectFromAnotherSideAndStillSorts
   ASSERT_FALSE(r.clouds.empty());
   EXPECT_EQ(r.clouds.back().second, "camera") << "the empty table was seen from home";
   EXPECT_TRUE(contains(run.output, "all processes ended cleanly")) << run.output;
+
+  // Replayed in follow mode (its camera poses on /tf played too): every view it decided on gets a decision again.
+  std::string compared;
+  replay_session(path("looks.mcap"), path("looks_replay.mcap"),
+                 {"model:=" + path("m.gpm"), "codebook:=" + path("cb.txt"), "threshold:=1.0", "looks:=1"}, compared);
+  EXPECT_TRUE(contains(compared, "(0 views without a decision in the replay")) << compared;
+  std::printf("replay: %s", compared.c_str());
 }

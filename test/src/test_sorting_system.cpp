@@ -30,6 +30,7 @@
 #include "gpipm_bag/mcap_reader.hpp"
 #include "gpipm_bag/recorded_message.hpp"
 #include "process_helpers.hpp"
+#include "session_replay.hpp"
 #include "sorting_test_data.hpp"
 
 using namespace gpipm;
@@ -68,21 +69,6 @@ std::size_t files_named(const std::string& dir, const std::string& prefix, const
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().filename().string().rfind(prefix, 0) == 0 && e.path().extension() == extension) ++n;
   return n;
-}
-
-using Stamp = std::pair<int32_t, uint32_t>;
-
-// The views (stamps) a recorded session decided an action on.
-std::set<Stamp> decided_views(const std::string& file, const std::string& topic) {
-  const gpipm::bag::McapReader reader(file);
-  std::set<Stamp> views;
-  reader.read_messages([&](const gpipm::bag::MessageView& m) {
-    if (m.channel->topic != topic) return true;
-    const auto a = gpipm::bag::decode_recorded<msg::SortingAction>(m, file);
-    views.insert({a.header.stamp.sec, a.header.stamp.nanosec});
-    return true;
-  });
-  return views;
 }
 
 TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
@@ -127,52 +113,17 @@ TEST_F(SortingSystem, DemoSortsEveryObjectAndRecordsEveryCycle) {
   EXPECT_GT(fs::file_size(path("s.png")), 0u);
 
   // The session replayed: its views and actions played back through perception, classification, the scene model
-  // and a coordinator that only follows; every decision is taken again on the same view. Half speed: each action
-  // must reach the replay's scene model after the view it was decided on, even when the replay's chain is slower.
-  Background replay(launch({"bringup/sorting_replay.launch.yaml", "model:=" + path("m.gpm"),
-                            "codebook:=" + path("cb.txt"), "record:=" + path("replay.mcap")}),
-                    "replay");
-  ASSERT_TRUE(replay.wait_for_text("loaded gpipm_bag::BagRecorder", 60s)) << replay.output();
-  ASSERT_TRUE(replay.wait_for_text("loaded gpipm_sorting::SortingCoordinator", 60s)) << replay.output();
-  // Before the views are played: the recorder records what the chain publishes, the chain listens to the views and
-  // the arm's results, and this test hears the replay's decisions.
-  for (const std::string topic : {"/perception/objects", "/perception/hypotheses", "/scene/state", "/replay/action"})
-    ASSERT_TRUE(replay.wait_for_text("recording " + topic + " ", 30s)) << topic << " not recorded\n" << replay.output();
-  NodeOptions o;
-  o.publish_logs = false;
-  Node n("replay_test", "/", o);
-  SingleThreadedExecutor ex;
-  ex.add_node(n);
-  std::set<Stamp> replayed;
-  auto decisions = n.create_subscription<msg::SortingAction>("/replay/action", QoS::reliable(100), [&](const msg::SortingAction& a) {
-    replayed.insert({a.header.stamp.sec, a.header.stamp.nanosec});
-  });
-  auto points = n.create_publisher<sensor_msgs::msg::PointCloud2>("/sensor/points", QoS::reliable(1));
-  auto results = n.create_publisher<msg::ActionResult>("/sim/result", QoS::reliable(1));
-  ASSERT_TRUE(points->wait_for_subscriptions(2, 20s)) << "segmenter and scene model on /sensor/points";
-  ASSERT_TRUE(results->wait_for_subscriptions(2, 20s)) << "scene model and coordinator on /sim/result";
-  ASSERT_TRUE(ex.spin_until([&] { return decisions->remote_publisher_count() > 0; }, 20s)) << "/replay/action";
-  const CommandResult play = run_command({gpipm_exe(), "bag", "play", path("session.mcap"), "--topic", "/sensor/points",
-                                          "--topic", "/tf_static", "--topic", "/sim/action", "--topic", "/sim/result",
-                                          "--wait-for-subscribers", "10", "--rate", "0.5", "--no-progress"},
-                                         180s);
-  ASSERT_EQ(play.exit_code, 0) << play.output;
-  // The last view through the chain: a decision on every view the session decided on.
-  const std::set<Stamp> session_views = decided_views(path("session.mcap"), "/sim/action");
-  const auto all_decided = [&] {
-    return std::includes(replayed.begin(), replayed.end(), session_views.begin(), session_views.end());
-  };
-  EXPECT_TRUE(ex.spin_until(all_decided, 60s)) << replayed.size() << " of " << session_views.size()
-                                                << " views decided in the replay\n" << replay.output();
-  EXPECT_EQ(replay.stop(SIGINT, 30s), 0) << replay.output();
-  const CommandResult cmp = run_command({gpipm_exe(), "sort", "compare", path("session.mcap"), path("replay.mcap")}, 60s);
-  EXPECT_TRUE(contains(cmp.output, "reproduced")) << cmp.output;
+  // and a coordinator that only follows; every decision is taken again on the same view.
+  std::string compared;
+  replay_session(path("session.mcap"), path("replay.mcap"), {"model:=" + path("m.gpm"), "codebook:=" + path("cb.txt")},
+                 compared);
+  EXPECT_TRUE(contains(compared, "reproduced")) << compared;
   // Every view of the session got a decision in the replay. That each one is the same is printed, not required:
   // the replayed clouds are byte for byte the recorded ones, but the segmentation of a view can differ (an object
   // split in two), most likely because PCL's SupervoxelClustering, under the convexity split, depends on the
   // process's history (PointCloudLibrary/pcl issue 905); then a later decision can differ too.
-  EXPECT_TRUE(contains(cmp.output, "(0 views without a decision in the replay")) << cmp.output << replay.output();
-  std::printf("replay: %s", cmp.output.c_str());
+  EXPECT_TRUE(contains(compared, "(0 views without a decision in the replay")) << compared;
+  std::printf("replay: %s", compared.c_str());
   if (views != requests)
     std::printf("(the session lost %llu views on the way to perception; the replay saw them)\n",
                 static_cast<unsigned long long>(requests - views));
