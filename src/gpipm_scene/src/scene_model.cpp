@@ -64,9 +64,10 @@ void SceneModel::expect_removal(int track_id) {
   t.history.push_back({cycle_, t.status, "removal announced"});
 }
 
-void SceneModel::expect_move(int track_id) {
+void SceneModel::expect_move(int track_id, bool restart_belief) {
   Track& t = active_track(track_id, "expect_move");
   t.expectation = Expectation::move;
+  t.restart_belief = restart_belief;
   t.status = TrackStatus::investigating;
   t.move_announced_cycle = cycle_;
   t.history.push_back({cycle_, t.status, "move announced (isolate)"});
@@ -75,6 +76,7 @@ void SceneModel::expect_move(int track_id) {
 void SceneModel::clear_expectation(int track_id) {
   Track& t = active_track(track_id, "clear_expectation");
   t.expectation = Expectation::none;
+  t.restart_belief = false;
   if (t.status == TrackStatus::investigating) t.status = TrackStatus::present;
   t.history.push_back({cycle_, t.status, "announced action withdrawn"});
 }
@@ -305,6 +307,8 @@ void SceneModel::update_sighted_track(Track& t, const SegmentedObject& object, c
   if (elsewhere) {
     place_voxels(t, voxels);  // a new place: the old voxels say nothing about it
     t.placements++;
+    if (t.restart_belief) t.belief = ClassBelief();
+    t.restart_belief = false;
   } else {
     // Same place: keep what earlier views saw of it, minus what this view saw through.
     VoxelSet kept;

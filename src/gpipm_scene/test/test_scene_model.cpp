@@ -262,6 +262,20 @@ TEST(SceneModel, AnnouncedMoveKeepsTheTrackAndItsBelief) {
   EXPECT_LT(xy_distance(t.position, moved.new_pose->translation()), 0.06);
 }
 
+TEST(SceneModel, AMoveOfAMergedSegmentRestartsItsBeliefAtTheNewPlace) {
+  Scene scene(15, 6);
+  const auto [view, r] = scene.look();
+  const auto tracks = tracks_by_object(view, r);
+  const int object_id = tracks.begin()->first, track_id = tracks.begin()->second;
+  scene.model.expect_move(track_id, true);  // its segment held a neighbour too: those views are not its own
+  ASSERT_TRUE(move_in_view(scene.world, scene.camera, object_id).accepted);
+  const auto [view2, r2] = scene.look();
+  ASSERT_EQ(r2.track_of_object[view2.object_of_id.at(object_id)], track_id);
+  const Track& t = scene.model.track(track_id);
+  EXPECT_EQ(t.views(), 1);  // only the view at the new place
+  EXPECT_EQ(t.status, TrackStatus::present);
+}
+
 TEST(SceneModel, AnnouncedMoveReFindsTheObjectThoughItLooksDifferent) {
   // Re-finding by appearance is made strict here, so the moved object (turned, seen from another side) does not
   // pass it. After an announced move it must still be taken for the track, not start a new one and leave the old

@@ -38,12 +38,12 @@ TrackAssessment assess(const TrackView& t, const PolicyOptions& o) {
   TrackAssessment a;
   a.confidence = t.confidence();
   a.novelty = t.novelty;
-  judge_size(t, o, a);
-  if (t.merges > 0) {
+  if (o.segment_doubts) judge_size(t, o, a);
+  if (o.segment_doubts && t.merges > 0) {
     a.merged = either(a.merged, 0.5);
     add_evidence(a.evidence, "overlaps another track");
   }
-  if (t.splits > 0) {
+  if (o.segment_doubts && t.splits > 0) {
     a.merged = either(a.merged, 0.3);
     add_evidence(a.evidence, "came as several segments");
   }
@@ -97,10 +97,12 @@ Decision InteractivePolicy::choose(const std::vector<TrackView>& tracks, int) {
                          options_.unknown_bin);
   if (best_investigation.track && best_investigation.gain_per_cost >= options_.min_gain_per_cost) {
     const bool isolate = best_investigation.kind == Decision::Kind::isolate;
-    return {best_investigation.kind, best_investigation.track->track_id, -1,
-            fmt::format("{}: {} (expected gain {:.2f} per cost)", describe(best_investigation.assessment),
-                        isolate ? "isolate and look again" : "look again from another side",
-                        best_investigation.gain_per_cost)};
+    Decision d{best_investigation.kind, best_investigation.track->track_id, -1,
+               fmt::format("{}: {} (expected gain {:.2f} per cost)", describe(best_investigation.assessment),
+                           isolate ? "isolate and look again" : "look again from another side",
+                           best_investigation.gain_per_cost)};
+    d.restart_belief = isolate && best_investigation.assessment.merged >= 0.5;
+    return d;
   }
   return sort_decision(*best_sort.track,
                        describe(s) + ": below the threshold, but no investigation is worth its cost any more: sort the best",

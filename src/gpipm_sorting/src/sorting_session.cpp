@@ -116,10 +116,14 @@ class Session {
     const CycleView view = look(rec);
     judge_reports(rec);
     const auto t = Clock::now();
-    LoopStep step = loop_.on_view(track_views(rec), static_cast<int>(classes_.size()));
+    std::vector<TrackView> tracks = track_views(rec);
+    std::map<std::uint32_t, double> confidence_of;
+    for (const TrackView& v : tracks) confidence_of[v.track_id] = v.confidence();
+    LoopStep step = loop_.on_view(std::move(tracks), static_cast<int>(classes_.size()));
     rec.stages.push_back({"policy", ms_since(t)});
     rec.perception_ms = ms_since(perception_start_);
     rec.decision = step.decision;
+    if (step.kind == LoopStep::Kind::act) rec.acted_confidence = confidence_of[step.decision.track_id];
     if (step.kind == LoopStep::Kind::act) {
       act(rec, view);
       step = loop_.on_result({rec.executed, !rec.corrected_to.empty()});
@@ -253,7 +257,7 @@ class Session {
   }
 
   void isolate(CycleRecord& rec, int track_id, int object) {
-    model_.expect_move(track_id);
+    model_.expect_move(track_id, rec.decision.restart_belief);
     const sim::ActionResult r = arm_.apply(world_, sim::Action::move(object));
     rec.executed = r.accepted;
     if (!r.accepted) model_.clear_expectation(track_id);

@@ -36,7 +36,10 @@ class SceneModel {
   // Announce an action on a track before executing it. Throw std::invalid_argument for an unknown id or a track
   // that is no longer on the table (naming the id and its status).
   void expect_removal(int track_id);  // a sort action: the object will leave the table
-  void expect_move(int track_id);     // an isolate action: the object will be somewhere else; status investigating
+  // An isolate action: the object will be somewhere else; status investigating. `restart_belief`: the views so far
+  // were not of this object alone (its segment held a neighbour too), so its belief starts again from the first
+  // view at the new place instead of carrying the merged views' evidence there.
+  void expect_move(int track_id, bool restart_belief = false);
   void clear_expectation(int track_id);  // the action was refused or not executed
 
   const std::vector<UnexpectedChange>& unexpected_changes() const { return changes_; }  // of the last integrate

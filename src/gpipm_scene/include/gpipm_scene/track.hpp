@@ -42,6 +42,7 @@ struct Track {
   double last_confidence = 0;  // the classifier's confidence in the last view
   uint64_t first_seen_cycle = 0, last_seen_cycle = 0;
   int placements = 0;     // times it was seen at a new place (moved): a view after a move is new evidence
+  bool restart_belief = false;  // the announced move's first view at the new place replaces the belief
   uint64_t move_announced_cycle = 0;  // the last observation before the robot's last announced move (0: none)
   std::vector<TrackEvent> history;
 

@@ -38,6 +38,9 @@ struct Decision {
   std::uint32_t track_id = 0;
   int bin = -1;            // class index of the destination bin (sort); PolicyOptions::unknown_bin sets it aside
   std::string reason;      // why, for the cycle report
+  // isolate: the track's segment likely held more than this object, so the views so far are not its own evidence
+  // (the scene model restarts its belief at the new place).
+  bool restart_belief = false;
 };
 
 struct PolicyOptions {
@@ -57,6 +60,9 @@ struct PolicyOptions {
   double undersize_limit = 0.6;
   std::shared_ptr<const CategorySizes> sizes;
   std::vector<std::string> class_names;  // parallel to the beliefs: what the size table is looked up by
+  // Off: the interactive policy judges a track by its belief alone (no size, overlap or split doubts), as before
+  // issue 22; for ablations.
+  bool segment_doubts = true;
   std::uint64_t seed = 1;             // random
   // Open set: the class index of the "unknown" bin, where an object unlike every known class is set aside (the
   // classifier appends it after the known classes; it is fused over views like any class). -1: closed set.

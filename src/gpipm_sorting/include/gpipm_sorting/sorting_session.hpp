@@ -5,6 +5,7 @@
 // twice, or the cycle limit). The evaluation runs many of these; the SortingCoordinator component drives the same
 // loop over DDS.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,6 +49,7 @@ struct CycleRecord {
   std::vector<StageTime> stages;   // render, segment, describe, classify, scene, policy
   double perception_ms = 0;        // from the observation to the chosen action
   std::vector<double> confidences;  // of every track on the table, this cycle
+  double acted_confidence = std::numeric_limits<double>::quiet_NaN();  // of the track acted on (NaN: none)
   int disturbed_object = 0;        // moved unannounced before this cycle's view (0: none)
   std::vector<std::string> unexpected_changes;  // what the scene model reported this cycle
   bool operator_label = false;     // sort: the bin is the operator's earlier correction, not the classifier's

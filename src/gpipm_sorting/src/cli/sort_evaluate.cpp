@@ -24,6 +24,7 @@
 
 #include "gpipm_learning/csv_dataset.hpp"
 #include "gpipm_learning/gp_classifier_model.hpp"
+#include "gpipm_learning/open_set.hpp"
 #include "gpipm_learning/open_set_classifier.hpp"
 #include "gpipm_learning/svm_classifier.hpp"
 #include "gpipm_perception/perception_parameters.hpp"
@@ -114,6 +115,8 @@ void add_evaluate_options(CLI::App& app, EvaluateOptions& o, EvaluateText& text)
   app.add_option("--isolate-cost", s.policy.isolate_cost)->check(CLI::PositiveNumber);
   app.add_option("--look-cost", s.policy.look_cost)->check(CLI::PositiveNumber);
   app.add_option("--min-gain", s.policy.min_gain_per_cost)->check(CLI::NonNegativeNumber);
+  app.add_flag("!--no-doubts", s.policy.segment_doubts);
+  app.add_option("--viewpoint-resolution", s.scene.viewpoint_resolution)->check(CLI::NonNegativeNumber);
   app.add_option("--max-cycles", s.max_cycles)->check(whole);
   app.add_option("--seed", s.seed)->check(whole);
   app.add_flag("!--no-noise", s.noise);
@@ -230,7 +233,19 @@ Recognisers train_recognisers(const EvaluateOptions& o) {
 struct PolicyTotals {
   std::size_t objects = 0, correct = 0, wrong = 0, left = 0, sessions = 0;
   int cycles = 0, actions = 0, investigations = 0, looks = 0, disturbances = 0, detected = 0, false_alarms = 0;
+  // Sorts into a wrong bin by what the ground truth says went wrong: the segment held more than the object, the
+  // object was a YCB scan (a shape not trained on), or neither (the classifier on a plain view of a known shape).
+  int wrong_merged = 0, wrong_scan = 0, wrong_other = 0;
   std::vector<double> accuracies;  // per world, in world order
+
+  void count_wrong(const SessionResult& r) {
+    for (const CycleRecord& c : r.cycles) {
+      if (c.decision.kind != Decision::Kind::sort || !c.executed || c.correct || c.bin == gl::kUnknownClass) continue;
+      if (c.segment_objects >= 2) ++wrong_merged;
+      else if (c.scanned_object) ++wrong_scan;
+      else ++wrong_other;
+    }
+  }
 
   void add(const SessionResult& r) {
     objects += r.objects;
@@ -245,6 +260,7 @@ struct PolicyTotals {
     detected += r.disturbances_detected;
     false_alarms += r.false_alarms;
     accuracies.push_back(r.accuracy());
+    count_wrong(r);
     ++sessions;
   }
   double pooled() const { return objects ? double(correct) / double(objects) : 0.0; }
@@ -301,6 +317,12 @@ void log_cycles(const SessionResult& r, const std::string& policy) {
     if (!c.learnt.empty())
       std::fprintf(stderr, "  %s %s cycle %d: %s\n", r.world.c_str(), policy.c_str(), c.cycle, c.learnt.c_str());
   }
+}
+
+std::vector<double> acted_confidences(const SessionResult& r) {
+  std::vector<double> c;
+  for (const CycleRecord& cycle : r.cycles) c.push_back(cycle.acted_confidence);
+  return c;
 }
 
 // World w sorted by `policy`, with the seeds every policy shares on that world.
@@ -370,7 +392,7 @@ Evaluation run_worlds(const EvaluateOptions& o, const Recognisers& recognisers) 
                      << r.actions() << "," << r.accuracy() << "\n";
       if (!o.png_dir.empty() && w < 5)
         write_session_png(r, (std::filesystem::path(o.png_dir) / ("session_" + std::to_string(w) + "_" + name + ".png")).string(),
-                          o.session.policy.confidence_threshold);
+                          o.session.policy.confidence_threshold, acted_confidences(r));
     }
     print_progress(o, e, w, n, start);
   }
@@ -395,6 +417,16 @@ std::vector<PolicyScore> print_policy_table(const EvaluateOptions& o, const Eval
                 t.disturbances, t.false_alarms);
   }
   return scores;
+}
+
+void print_wrong_causes(const EvaluateOptions& o, const Evaluation& e) {
+  std::printf("\nwrong bin, by cause (ground truth): ");
+  for (const auto& name : o.policies) {
+    const PolicyTotals& t = e.totals.at(name);
+    std::printf("%s %d merged segment, %d YCB scan, %d other; ", name.c_str(), t.wrong_merged, t.wrong_scan,
+                t.wrong_other);
+  }
+  std::printf("\n");
 }
 
 // The policies sorted the same worlds: the per-world difference is the fair comparison.
@@ -437,6 +469,7 @@ void print_evaluation(const EvaluateOptions& o, const Recognisers& recognisers, 
     for (const auto& name : o.policies) rows.emplace_back(name, e.open_set.at(name));
     print_open_set_table(rows);
   }
+  print_wrong_causes(o, e);
   print_paired_differences(o, e);
   if (!o.png_dir.empty()) {
     char title[200];
@@ -468,6 +501,8 @@ std::string evaluate_usage() {
          "                           [--disturb RATE] [--png-dir DIR] [-o SESSIONS.csv] [--log-cycles]\n"
          "                           [--unseen A,B,C] [--open-set] [--unknown-quantile Q] [--operator-corrects]\n"
          "                           [--mix CAT=W,..] [--preset benign|cluttered|ycb|cluttered_ycb] [--ycb DIR]\n"
+         "                           [--max-looks L] [--isolate-cost C] [--look-cost C] [--min-gain G] [--no-doubts]\n"
+         "                           [--viewpoint-resolution M]\n"
          "  N generated worlds of A..B objects of the dataset's categories, each sorted by every policy on the same\n"
          "  world, camera and noise; the classifiers (GP for gp_ipm, greedy and random; SVM for svm) are trained on\n"
          "  DESCRIPTORS.csv (`gpipm sim dataset`) whose codes were made with the codebook FILE.\n"
@@ -485,7 +520,12 @@ std::string evaluate_usage() {
          "  touching, some behind others, some only partly in view; ycb: half the objects YCB scans of the\n"
          "  categories DIR/categories.csv lists (--ycb DIR, default $GPIPM_DATA/models/ycb, else\n"
          "  ../shared/data/models/ycb); cluttered_ycb: both. The report prints the preset's options. A world whose\n"
-         "  seed cannot place its objects is drawn again (another seed, then fewer objects) and the log says so.\n" +
+         "  seed cannot place its objects is drawn again (another seed, then fewer objects) and the log says so.\n"
+         "  The interactive policy (gp_ipm, svm) sorts when the right-bin chance passes --threshold, else isolates or\n"
+         "  looks again (--max-investigations, --max-looks per object) by expected gain per cost (--isolate-cost 1,\n"
+         "  --look-cost 0.5; only from --min-gain 0.05); --no-doubts: by the belief alone, without the segment's size,\n"
+         "  overlap and split doubts. --viewpoint-resolution M: views from within M metres of an earlier one of an\n"
+         "  unmoved object replace its evidence (default 0.05; 0: every view multiplies in, as before).\n" +
          std::string(defaults);
 }
 int evaluate_command(const std::vector<std::string>& args) {
