@@ -13,7 +13,7 @@ launch:
   - arg: {name: codebook, description: "the session's codebook"}
   - arg: {name: policy, default: "gp_ipm", description: "the session's policy"}
   - arg: {name: threshold, default: "0.8", description: "the session's confidence threshold"}
-  - arg: {name: looks, default: "0", description: "the session's looks before isolating (its max_looks)"}
+  - arg: {name: looks, default: "1", description: "the session's looks again per object (its max_looks)"}
   - arg: {name: record, default: "replay.mcap", description: "MCAP file of the replay's decisions"}
   - node_container:
       pkg: gpipm_container

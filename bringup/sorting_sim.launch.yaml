@@ -11,7 +11,7 @@ launch:
   - arg: {name: world, default: "", description: "world YAML; empty: generate one from the seed"}
   - arg: {name: policy, default: "gp_ipm", description: "gp_ipm, greedy, random; svm with an SVM model (gpipm learn train --classifier svm)"}
   - arg: {name: threshold, default: "0.8", description: "confidence needed to sort (gp_ipm)"}
-  - arg: {name: looks, default: "0", description: "look at an object the policy would isolate from another side first, this often (the arm's camera moves)"}
+  - arg: {name: looks, default: "1", description: "look at an object again from another side at most this often (the policy weighs it against isolating; the arm's camera moves, nothing is touched)"}
   - arg: {name: unknown_threshold, default: "0.0", description: "open set: novelty above which an object is unknown and set aside; 0: off"}
   - arg: {name: unknown_calibration, default: "", description: "open set: the model's training CSV, to calibrate that threshold from (groups held out)"}
   - arg: {name: record, default: "sorting_session.mcap", description: "MCAP file of the session"}

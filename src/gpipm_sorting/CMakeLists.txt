@@ -20,7 +20,6 @@ add_library(gpipm_sorting SHARED
   src/sorting_loop.cpp
   src/track_evidence.cpp
   src/category_sizes.cpp
-  src/look_first_policy.cpp
   src/input_pause.cpp
   src/recogniser.cpp
   src/scene_observation.cpp
@@ -66,7 +65,7 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(name test_policies test_sorting_loop test_look_first_policy test_input_pause
+  foreach(name test_policies test_sorting_loop test_input_pause
                  test_operator_dialogue test_session_learning test_operator_labels)
     add_executable(${name} test/${name}.cpp)
     target_link_libraries(${name} PRIVATE gpipm_sorting GTest::gtest_main)

@@ -53,6 +53,16 @@ ActionResult SimOperator::apply(World& world, const Action& action) {
   return result;
 }
 
+// Further from the others; or, with isolate_near, among spots clear enough, nearer that point.
+bool SimOperator::better_spot(const Eigen::Vector2d& xy, double gap, const Eigen::Vector2d& best,
+                              double best_gap) const {
+  if (!options_.isolate_near) return gap > best_gap;
+  const bool clear = gap >= options_.isolation_clearance, best_clear = best_gap >= options_.isolation_clearance;
+  if (clear != best_clear) return clear;
+  if (!clear) return gap > best_gap;
+  return (xy - *options_.isolate_near).norm() < (best - *options_.isolate_near).norm();
+}
+
 ActionResult SimOperator::move(World& world, const Action& action) {
   ActionResult result;
   result.action = action;
@@ -98,7 +108,7 @@ ActionResult SimOperator::move(World& world, const Action& action) {
       for (auto& p : moved) p += xy - object.pose.translation().head<2>();
       double gap = std::numeric_limits<double>::infinity();
       for (const auto& o : others) gap = std::min(gap, polygon_gap(o, moved));
-      if (gap > best_gap) {
+      if (better_spot(xy, gap, best, best_gap)) {
         best_gap = gap;
         best = xy;
       }

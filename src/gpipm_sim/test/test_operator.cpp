@@ -150,3 +150,22 @@ TEST(SimOperator, IsolatesOnlyWhereTheCameraSeesTheObject) {
   EXPECT_NE(r.reason.find("where the camera sees it"), std::string::npos) << r.reason;
   EXPECT_TRUE(world.objects[0].pose.isApprox(before));
 }
+
+TEST(SimOperator, IsolatesNearAPointWhenAsked) {
+  OperatorOptions near_middle;
+  near_middle.isolate_near = Eigen::Vector2d::Zero();
+  double near_sum = 0, far_sum = 0;
+  for (uint64_t seed = 40; seed < 46; ++seed) {
+    World a = generate_world(seed, 6), b = a;
+    prepare(a);
+    prepare(b);
+    SimOperator near_op(3, near_middle), far_op(3);
+    const int id = a.objects.front().id;
+    const ActionResult near = near_op.apply(a, Action::move(id)), far = far_op.apply(b, Action::move(id));
+    ASSERT_TRUE(near.accepted && far.accepted) << near.reason << far.reason;
+    EXPECT_GE(nearest_gap(a, id), near_middle.isolation_clearance);  // still set apart
+    near_sum += near.new_pose->translation().head<2>().norm();
+    far_sum += far.new_pose->translation().head<2>().norm();
+  }
+  EXPECT_LT(near_sum, 0.5 * far_sum);
+}

@@ -24,8 +24,8 @@ parameters:
     description: "isolate an object at most this often"
   max_looks:
     type: integer
-    default: 0
-    description: "look at a track the policy would isolate from another side first, at most this often (0: never; the arm's camera moves, nothing is touched)"
+    default: 1
+    description: "look at an object again from another side at most this often (gp_ipm, svm; the arm's camera moves, nothing is touched; 0: never)"
   max_pause:
     type: double
     default: 120.0

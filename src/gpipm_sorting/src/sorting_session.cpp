@@ -65,7 +65,7 @@ class Session {
         camera_(make_camera(world_, options)), model_(scene_parameters(options, classes)),
         // The arm (and the stranger) put objects only where the camera sees them: out of sight they could never
         // be sorted.
-        arm_(options.seed, in_view(camera_)), stranger_(options.seed + 1, in_view(camera_)),  // stranger: the unannounced moves
+        arm_(options.seed, in_view(camera_, true)), stranger_(options.seed + 1, in_view(camera_, false)),  // stranger: the unannounced moves
         disturb_rng_(options.seed ^ 0x5eedULL),
         learning_(recogniser, classes, options.operator_corrects, options.scene.probability_floor),
         home_(camera_.pose()) {
@@ -103,9 +103,11 @@ class Session {
     p.class_count = static_cast<int>(classes.size());
     return p;
   }
-  static sim::OperatorOptions in_view(const sim::RgbdCamera& camera) {
+  // The arm sets objects apart near where the camera looks (so it sees them as in training); a stranger anywhere.
+  static sim::OperatorOptions in_view(const sim::RgbdCamera& camera, bool near_the_middle) {
     sim::OperatorOptions o;
     o.view = sim::CameraView{camera.intrinsics(), camera.pose()};
+    if (near_the_middle) o.isolate_near = Eigen::Vector2d::Zero();
     return o;
   }
 

@@ -40,6 +40,10 @@ struct OperatorOptions {
   double isolation_clearance = 0.06;  // a moved object keeps at least this gap to every other (metres)
   double edge_margin = 0.03;          // and this far from the table edges
   int candidates = 600;               // random spots tried; the one furthest from the others wins
+  // When set: of the spots that keep isolation_clearance, the one nearest this point (world xy) wins instead,
+  // such as where the camera looks: an object set apart at the table's far corner is seen from further than
+  // anything the classifier learnt from.
+  std::optional<Eigen::Vector2d> isolate_near;
   // An isolated object is also turned about the vertical by 90 to 270 degrees, as a hand setting it apart would:
   // the camera then sees another side of it, which is what makes looking again informative.
   bool turn_on_isolate = true;
@@ -63,6 +67,7 @@ class SimOperator {
 
  private:
   ActionResult move(World& world, const Action& action);
+  bool better_spot(const Eigen::Vector2d& xy, double gap, const Eigen::Vector2d& best, double best_gap) const;
   OperatorOptions options_;
   Random random_;
   std::deque<ActionResult> log_;

@@ -27,9 +27,9 @@ void declare_loop(gpipm::Node& node, CoordinatorParameters& p) {
   po.max_investigations =
       integer(node, "max_investigations", po.max_investigations, "isolate an object at most this often", 0);
   po.seed = static_cast<uint64_t>(node.declare_parameter<int64_t>("seed", 1, "seed of the random policy"));
-  p.max_looks = integer(node, "max_looks", 0,
-                        "look at a track the policy would isolate from another side first, at most this often "
-                        "(0: never; the arm's camera moves, nothing is touched)", 0);
+  po.max_looks = integer(node, "max_looks", po.max_looks,
+                         "look at an object again from another side at most this often (gp_ipm, svm; the arm's "
+                         "camera moves, nothing is touched; 0: never)", 0);
   p.loop.max_cycles = integer(node, "max_cycles", 40, "stop after this many cycles of a round", 1);
   p.loop.rounds = integer(node, "rounds", 1, "tables to sort, one after the other", 1);
 }

@@ -16,7 +16,6 @@ struct CoordinatorParameters {
   using Seconds = std::chrono::duration<double>;
   std::string policy;
   PolicyOptions policy_options;
-  int max_looks = 0;  // looks before the policy's isolation of a track (look_before_isolating); 0: none
   LoopOptions loop;
   Seconds round_delay{0.5}, observation_timeout{20}, action_timeout{20}, retrigger_after{4}, start_delay{2},
       max_pause{120}, resume_grace{1.5};

@@ -2,8 +2,8 @@
 // too) over DDS. Each cycle it asks the sensor for an observation (`trigger`), waits for the scene model's `state`
 // of that view, hands its tracks to the loop, which chooses with the policy (parameter `policy`: gp_ipm, greedy,
 // random; svm = gp_ipm fed by an SVM classifier), sends the action on `action` (target = the track's position;
-// the executor picks the object there, or for LOOK_AGAIN the arm's camera looks at it from another side; with
-// `max_looks` > 0 a track the policy would isolate is looked at first), waits for its `result`, and publishes a
+// the executor picks the object there, or for LOOK_AGAIN the arm's camera looks at it from another side, at most
+// `max_looks` times per object), waits for its `result`, and publishes a
 // CycleReport on `report`. The loop ends it when the table is seen empty twice or at `max_cycles`; a wait that
 // times out ends it too; the reason is logged, and with `exit_when_done` the process shuts down (the demo ends).
 // With `mode: follow` it only decides: on every scene state (of a replayed session) it publishes the action it
@@ -37,7 +37,6 @@
 #include "coordinator_parameters.hpp"
 #include "gpipm_learning/open_set.hpp"
 #include "gpipm_sorting/input_pause.hpp"
-#include "gpipm_sorting/look_first_policy.hpp"
 #include "gpipm_sorting/operator_dialogue.hpp"
 #include "gpipm_sorting/sorting_loop.hpp"
 
@@ -81,8 +80,7 @@ class SortingCoordinator : public gpipm::Node {
   }
 
   std::unique_ptr<Policy> make_loop_policy() const {
-    auto policy = make_policy(p_.policy, p_.policy_options);
-    return p_.max_looks > 0 ? look_before_isolating(std::move(policy), p_.max_looks) : std::move(policy);
+    return make_policy(p_.policy, p_.policy_options);
   }
 
   // --- the cycle's waits (drive) ---
