@@ -10,6 +10,11 @@
 
 namespace gpipm::sorting {
 
+Eigen::Vector3d sorted_extents(Eigen::Vector3d extents) {
+  std::sort(extents.data(), extents.data() + 3, std::greater<double>());
+  return extents;
+}
+
 void CategorySizes::add(const std::string& category, const Eigen::Vector3d& e) {
   const auto it = ranges_.find(category);
   if (it == ranges_.end()) {
@@ -37,10 +42,7 @@ SizeJudgement CategorySizes::judge(const std::string& category, const Eigen::Vec
 namespace {
 
 Eigen::Vector3d sorted_mesh_extents(const sim::WorldObject& object) {
-  const sim::Bounds b = sim::bounds(*object.mesh);
-  Eigen::Vector3d e = (b.max - b.min).cast<double>();
-  std::sort(e.data(), e.data() + 3, std::greater<double>());
-  return e;
+  return sorted_extents(sim::bounds(*object.mesh).size());
 }
 
 }  // namespace

@@ -5,16 +5,6 @@
 
 namespace gpipm::sorting {
 
-const char* to_string(LoopStep::Kind kind) {
-  switch (kind) {
-    case LoopStep::Kind::observe: return "observe";
-    case LoopStep::Kind::act: return "act";
-    case LoopStep::Kind::next_round: return "next_round";
-    case LoopStep::Kind::finish: return "finish";
-  }
-  return "?";
-}
-
 SortingLoop::SortingLoop(std::unique_ptr<Policy> policy, LoopOptions options)
     : policy_(std::move(policy)), options_(options) {
   if (!policy_) throw std::invalid_argument("SortingLoop: no policy");

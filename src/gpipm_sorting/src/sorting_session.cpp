@@ -125,8 +125,8 @@ class Session {
     rec.stages.push_back({"policy", ms_since(t)});
     rec.perception_ms = ms_since(perception_start_);
     rec.decision = step.decision;
-    if (step.kind == LoopStep::Kind::act) rec.acted_confidence = confidence_of[step.decision.track_id];
     if (step.kind == LoopStep::Kind::act) {
+      rec.acted_confidence = confidence_of[step.decision.track_id];
       act(rec, view);
       step = loop_.on_result({rec.executed, !rec.corrected_to.empty()});
     } else if (rec.decision.kind == Decision::Kind::none) {

@@ -1,17 +1,11 @@
 #include "gpipm_sorting/track_evidence.hpp"
 
 #include <algorithm>
-#include <functional>
 
 #include "gpipm_scene/voxel_set.hpp"
+#include "gpipm_sorting/category_sizes.hpp"
 
 namespace gpipm::sorting {
-
-Eigen::Vector3d sorted_extents(const Eigen::Vector3f& extents) {
-  Eigen::Vector3d e = extents.cast<double>();
-  std::sort(e.data(), e.data() + 3, std::greater<double>());
-  return e;
-}
 
 namespace {
 
@@ -27,7 +21,7 @@ void EvidenceLog::add_view(const Recognition& recognition, const std::vector<int
   for (std::size_t k = 0; k < recognition.objects.size() && k < track_of.size(); ++k) {
     if (track_of[k] <= 0) continue;
     TrackEvidence& e = by_track_[track_of[k]];
-    e.extents = sorted_extents(recognition.objects[k].extents);
+    e.extents = sorted_extents(recognition.objects[k].extents.cast<double>());
     e.novelty = recognition.objects[k].novelty;
     e.merged = e.split = false;
     segments_of[track_of[k]]++;

@@ -19,6 +19,9 @@ struct SizeJudgement {
   double undersize = 0;  // largest edge of the segment over the category's smallest largest edge (< 1: too small)
 };
 
+// A box's edges largest first: its size without its orientation (an object lying down swaps height and length).
+Eigen::Vector3d sorted_extents(Eigen::Vector3d extents);
+
 class CategorySizes {
  public:
   void add(const std::string& category, const Eigen::Vector3d& sorted_extents);  // widens the category's range

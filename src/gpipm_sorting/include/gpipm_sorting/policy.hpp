@@ -25,7 +25,6 @@ struct TrackView {
   // What says the segment may not be one whole object, beyond the class belief (segment_doubt.hpp):
   Eigen::Vector3d extents = Eigen::Vector3d::Zero();   // its box's edges, largest first (metres); zero: unknown
   double novelty = 0.0;   // the GP's latent variance relative to the prior's, 0 (like training) .. 1 (unlike any)
-  double concavity = 0.0; // share of the segment's points outside its largest convex patch (0: one convex piece)
   int merges = 0;         // views in which its segment also held another track's voxels
   int splits = 0;         // views in which its voxels came as two or more segments
   int label() const;                                   // argmax of belief

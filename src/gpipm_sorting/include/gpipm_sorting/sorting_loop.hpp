@@ -31,7 +31,6 @@ struct LoopStep {
   Decision decision;    // act: what to do (sort, isolate, look); observe after an empty view: Kind::none and why
   std::string reason;   // next_round, finish: why
 };
-const char* to_string(LoopStep::Kind kind);
 
 // How the action the loop asked for went.
 struct ActionOutcome {

@@ -23,9 +23,6 @@ struct TrackEvidence {
   int merges = 0, splits = 0;  // views in which that was so
 };
 
-// Sorted largest first: a box's edges without its orientation (an object lying down swaps height and length).
-Eigen::Vector3d sorted_extents(const Eigen::Vector3f& extents);
-
 class EvidenceLog {
  public:
   // A view's recognised objects, the track each became (0: none; tracks_of_recognised) and the model's tracks

@@ -76,6 +76,10 @@ std::string default_ycb_directory() {
   return (std::filesystem::path(data && *data ? data : "../shared/data") / "models" / "ycb").string();
 }
 
+bool has_ycb_catalog(const std::string& directory) {
+  return std::filesystem::exists(std::filesystem::path(directory) / "categories.csv");
+}
+
 void check(const EvaluateOptions& o) {
   if (o.dataset_path.empty() || o.codebook_path.empty()) throw UsageError("evaluate needs --dataset and --codebook");
   if (!(o.session.disturb_rate >= 0.0 && o.session.disturb_rate <= 1.0))
@@ -88,8 +92,7 @@ void check(const EvaluateOptions& o) {
   const auto& presets = gpipm::sim::world_preset_names();
   if (std::find(presets.begin(), presets.end(), o.preset) == presets.end())
     throw UsageError("--preset: unknown '" + o.preset + "' (" + joined(presets) + ")");
-  if (o.preset.find("ycb") != std::string::npos &&
-      !std::filesystem::exists(std::filesystem::path(o.ycb_directory) / "categories.csv"))
+  if (o.preset.find("ycb") != std::string::npos && !has_ycb_catalog(o.ycb_directory))
     throw UsageError("--preset " + o.preset + " mixes in YCB scans, but " + o.ycb_directory +
                      "/categories.csv does not exist (set GPIPM_DATA or --ycb DIR)");
 }
@@ -222,7 +225,7 @@ Recognisers train_recognisers(const EvaluateOptions& o) {
   if (svm_model) r.svm = std::make_unique<Recogniser>(sp, dp, codebook, svm_model);
   // Every category as the simulator builds it, the YCB scans too when they are there, whatever the preset: what
   // a category allows does not depend on which objects this evaluation happens to lay out.
-  const bool ycb = std::filesystem::exists(std::filesystem::path(o.ycb_directory) / "categories.csv");
+  const bool ycb = has_ycb_catalog(o.ycb_directory);
   r.sizes = std::make_shared<CategorySizes>(measure_simulated_sizes(r.data.class_names, ycb ? o.ycb_directory : ""));
   std::fprintf(stderr, "[evaluate] category sizes from %zu categories%s\n", r.sizes->ranges().size(),
                ycb ? (" and the YCB scans in " + o.ycb_directory).c_str() : " (no YCB scans found)");
